@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.20)
+project(isc VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Intrinsic shape context (ISC-HKS) descriptors and shape classification")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ISC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ISC_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(ISC_WERROR "Treat warnings in isc's own code as errors" ON)
+set(ISC_SANITIZE "" CACHE STRING "Sanitizers for every isc target, e.g. address,undefined")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Spectra REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Warnings on our own targets only; dependencies come in as system headers.
+add_library(isc_warnings INTERFACE)
+target_compile_options(isc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+if(ISC_WERROR)
+  target_compile_options(isc_warnings INTERFACE -Werror)
+endif()
+if(ISC_SANITIZE)
+  target_compile_options(isc_warnings INTERFACE -fsanitize=${ISC_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(isc_warnings INTERFACE -fsanitize=${ISC_SANITIZE})
+endif()
+
+include(cmake/data.cmake)
+
+add_subdirectory(src)
+add_subdirectory(tools)
+if(ISC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ISC_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

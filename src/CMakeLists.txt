@@ -1,0 +1,26 @@
+# The isc library, in a few static parts so that a change to one concept
+# rebuilds little (CGAL-heavy sources are kept together in isc_mesh).
+# Link `isc::isc` for all of it.
+
+function(isc_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC Eigen3::Eigen ${ARG_DEPS} PRIVATE isc_warnings)
+endfunction()
+
+isc_library(isc_core SOURCES isc/atomic_file.cpp isc/colormap.cpp isc/mesh.cpp)
+isc_library(isc_mesh_io SOURCES isc/mesh_io.cpp isc/mesh_io_detail.cpp isc/mesh_io_readers.cpp DEPS isc_core)
+isc_library(isc_mesh SOURCES isc/mesh_check.cpp isc/resample.cpp DEPS isc_core)
+target_link_libraries(isc_mesh PRIVATE CGAL::CGAL)
+isc_library(isc_spectral SOURCES isc/laplacian.cpp isc/spectrum.cpp isc/hks.cpp DEPS isc_core)
+target_link_libraries(isc_spectral PRIVATE Spectra::Spectra)
+
+isc_library(isc_geodesic SOURCES isc/geodesic.cpp isc/sampling.cpp DEPS isc_core)
+isc_library(isc_descriptor SOURCES isc/chart.cpp isc/descriptor.cpp isc/descriptor_io.cpp
+            DEPS isc_core isc_spectral isc_geodesic opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(isc_geodesic PRIVATE CGAL::CGAL)
+
+add_library(isc_all INTERFACE)
+target_link_libraries(isc_all INTERFACE isc_core isc_mesh_io isc_mesh isc_spectral isc_geodesic isc_descriptor)
+add_library(isc::isc ALIAS isc_all)

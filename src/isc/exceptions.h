@@ -1,0 +1,37 @@
+#pragma once
+// Typed exceptions of the isc library. Every message is one line that names
+// what was wrong and, where there is one, the file it came from. The command
+// line front end prints `isc: <what()>` and exits with status 1.
+
+#include <stdexcept>
+#include <string>
+
+namespace isc {
+
+/// Base of every error the library throws on purpose.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The caller passed something the function cannot work with (bad options,
+/// a mesh that fails a precondition, a value out of range).
+class InvalidInput : public Error {
+ public:
+  using Error::Error;
+};
+
+/// A file could not be opened, read, parsed or written.
+class IoError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// A numerical solver failed (no convergence, factorization failure, a
+/// result that fails its own checks such as a NaN or a negative eigenvalue).
+class SolverError : public Error {
+ public:
+  using Error::Error;
+};
+
+}  // namespace isc

@@ -1,0 +1,81 @@
+#include "isc/atomic_file.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "isc/exceptions.h"
+
+namespace isc {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::path(ISC_TEST_TMP_DIR) / ("atomic_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::size_t count_files(const fs::path& dir) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+TEST(AtomicFile, WritesWholeFile) {
+  const fs::path dir = scratch("whole");
+  write_atomically((dir / "a.txt").string(), [](std::ostream& out) { out << "hello\n"; });
+  std::ifstream in(dir / "a.txt");
+  std::stringstream s;
+  s << in.rdbuf();
+  EXPECT_EQ(s.str(), "hello\n");
+  EXPECT_EQ(count_files(dir), 1u);  // no temporary left behind
+}
+
+TEST(AtomicFile, FailedWriterLeavesNothingAndKeepsTheOldFile) {
+  const fs::path dir = scratch("fail");
+  const std::string path = (dir / "a.txt").string();
+  write_atomically(path, [](std::ostream& out) { out << "old"; });
+  EXPECT_THROW(write_atomically(path,
+                                [](std::ostream& out) {
+                                  out << "half";
+                                  throw InvalidInput("stop");
+                                }),
+               InvalidInput);
+  std::ifstream in(path);
+  std::string content;
+  in >> content;
+  EXPECT_EQ(content, "old");
+  EXPECT_EQ(count_files(dir), 1u);
+}
+
+TEST(AtomicFile, UncommittedFileIsRemovedAndTempKeepsExtension) {
+  const fs::path dir = scratch("uncommitted");
+  std::string temp;
+  {
+    AtomicFile f((dir / "mesh.ply").string());
+    temp = f.temp_path();
+    EXPECT_EQ(fs::path(temp).extension(), ".ply");
+    EXPECT_EQ(fs::path(temp).parent_path(), dir);
+    std::ofstream(temp) << "x";
+  }
+  EXPECT_FALSE(fs::exists(temp));
+  EXPECT_FALSE(fs::exists(dir / "mesh.ply"));
+}
+
+TEST(AtomicFile, MissingFolderIsAnIoErrorNamingThePath) {
+  const std::string path = (fs::path(ISC_TEST_TMP_DIR) / "no" / "such" / "dir" / "a.txt").string();
+  try {
+    write_atomically(path, [](std::ostream& out) { out << "x"; });
+    FAIL() << "no exception";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot create file", 0), 0u) << e.what();
+  }
+  AtomicFile f(path);
+  EXPECT_THROW(f.commit(), IoError);  // nothing was written to the temporary
+}
+
+}  // namespace
+}  // namespace isc

@@ -1,0 +1,133 @@
+#pragma once
+// Procedural test shapes with known geometry.
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <algorithm>
+#include <map>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "isc/mesh.h"
+
+namespace isc::test {
+
+/// Icosahedron subdivided `levels` times, projected to the sphere of radius
+/// `radius`: 10·4^levels + 2 vertices, closed, genus 0, outward normals.
+inline TriMesh icosphere(int levels, double radius = 1.0) {
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                                    {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                                    {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<Eigen::Vector3i> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                    {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                    {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                    {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for (auto& p : v) p.normalize();
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<int, int>, int> midpoint;
+    auto mid = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      auto it = midpoint.find(key);
+      if (it != midpoint.end()) return it->second;
+      v.push_back((v[a] + v[b]).normalized());
+      const int id = static_cast<int>(v.size()) - 1;
+      midpoint.emplace(key, id);
+      return id;
+    };
+    std::vector<Eigen::Vector3i> next;
+    next.reserve(f.size() * 4);
+    for (const auto& tri : f) {
+      const int a = mid(tri[0], tri[1]), b = mid(tri[1], tri[2]), c = mid(tri[2], tri[0]);
+      next.push_back({tri[0], a, c});
+      next.push_back({tri[1], b, a});
+      next.push_back({tri[2], c, b});
+      next.push_back({a, b, c});
+    }
+    f.swap(next);
+  }
+  TriMesh mesh;
+  mesh.V.resize(static_cast<Eigen::Index>(v.size()), 3);
+  mesh.F.resize(static_cast<Eigen::Index>(f.size()), 3);
+  for (std::size_t i = 0; i < v.size(); ++i) mesh.V.row(static_cast<Eigen::Index>(i)) = radius * v[i].transpose();
+  for (std::size_t i = 0; i < f.size(); ++i) mesh.F.row(static_cast<Eigen::Index>(i)) = f[i].transpose();
+  return mesh;
+}
+
+/// Torus with major radius R and minor radius r, nu × nv quads split into
+/// triangles: nu·nv vertices, closed, genus 1, outward normals.
+inline TriMesh torus(int nu, int nv, double R = 1.0, double r = 0.35) {
+  TriMesh mesh;
+  mesh.V.resize(nu * nv, 3);
+  mesh.F.resize(2 * nu * nv, 3);
+  const double two_pi = 2.0 * M_PI;
+  for (int i = 0; i < nu; ++i) {
+    const double u = two_pi * i / nu;
+    for (int j = 0; j < nv; ++j) {
+      const double w = two_pi * j / nv;
+      mesh.V.row(i * nv + j) << (R + r * std::cos(w)) * std::cos(u), (R + r * std::cos(w)) * std::sin(u),
+          r * std::sin(w);
+    }
+  }
+  int k = 0;
+  for (int i = 0; i < nu; ++i) {
+    for (int j = 0; j < nv; ++j) {
+      const int a = i * nv + j, b = ((i + 1) % nu) * nv + j;
+      const int c = ((i + 1) % nu) * nv + (j + 1) % nv, d = i * nv + (j + 1) % nv;
+      mesh.F.row(k++) << a, b, c;
+      mesh.F.row(k++) << a, c, d;
+    }
+  }
+  return mesh;
+}
+
+/// Unit square [0,1]² in the z = 0 plane, n × n quads split into triangles
+/// (an open mesh with one boundary loop).
+inline TriMesh grid(int n) {
+  TriMesh mesh;
+  mesh.V.resize((n + 1) * (n + 1), 3);
+  mesh.F.resize(2 * n * n, 3);
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) mesh.V.row(i * (n + 1) + j) << double(j) / n, double(i) / n, 0.0;
+  int k = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + 1, c = a + n + 2, d = a + n + 1;
+      mesh.F.row(k++) << a, b, c;
+      mesh.F.row(k++) << a, c, d;
+    }
+  return mesh;
+}
+
+/// A random rotation, translation and uniform scale applied to every vertex.
+inline TriMesh rigid_motion(const TriMesh& mesh, unsigned seed, double scale = 1.0) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal;
+  Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
+  q.normalize();
+  const Eigen::Vector3d shift(normal(rng), normal(rng), normal(rng));
+  TriMesh out = mesh;
+  for (Eigen::Index i = 0; i < out.V.rows(); ++i)
+    out.V.row(i) = (scale * (q * mesh.V.row(i).transpose()) + shift).transpose();
+  return out;
+}
+
+/// The same mesh with vertices renumbered by a random permutation.
+/// perm[old] = new.
+inline TriMesh renumber(const TriMesh& mesh, unsigned seed, std::vector<int>* perm_out = nullptr) {
+  std::vector<int> perm(mesh.V.rows());
+  for (std::size_t i = 0; i < perm.size(); ++i) perm[i] = static_cast<int>(i);
+  std::mt19937 rng(seed);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  TriMesh out;
+  out.V.resize(mesh.V.rows(), 3);
+  out.F.resize(mesh.F.rows(), 3);
+  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) out.V.row(perm[i]) = mesh.V.row(i);
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    for (int c = 0; c < 3; ++c) out.F(f, c) = perm[mesh.F(f, c)];
+  if (perm_out) *perm_out = perm;
+  return out;
+}
+
+}  // namespace isc::test
