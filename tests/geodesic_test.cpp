@@ -1,0 +1,434 @@
+// Geodesic distances: against closed forms (sphere, plane), invariances,
+// symmetry, input validation, and heat against exact on real meshes.
+
+#include "isc/geodesic.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "isc/exceptions.h"
+#include "isc/mesh_check.h"
+#include "isc/mesh_io.h"
+#include "support/shapes.h"
+
+namespace isc {
+namespace {
+
+using test::grid;
+using test::icosphere;
+using test::renumber;
+using test::rigid_motion;
+using test::torus;
+
+const GeodesicMethod kMethods[] = {GeodesicMethod::Heat, GeodesicMethod::Exact};
+
+double great_circle(const TriMesh& sphere, double radius, int a, int b) {
+  const double c = sphere.V.row(a).dot(sphere.V.row(b)) / (radius * radius);
+  return radius * std::acos(std::clamp(c, -1.0, 1.0));
+}
+
+void expect_valid_field(const Eigen::VectorXd& d, std::size_t n, int source) {
+  ASSERT_EQ(static_cast<std::size_t>(d.size()), n);
+  EXPECT_TRUE(d.allFinite());
+  EXPECT_GE(d.minCoeff(), 0.0);
+  EXPECT_EQ(d[source], 0.0);
+}
+
+// Largest |a - b| relative to the largest |a|.
+double max_relative_difference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return (a - b).cwiseAbs().maxCoeff() / a.cwiseAbs().maxCoeff();
+}
+
+std::optional<TriMesh> repaired_data_mesh(const std::string& relative) {
+  const std::string path = std::string(ISC_DATA_DIR) + "/" + relative;
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  return repair_mesh(read_mesh(path)).mesh;
+}
+
+// A torus with every vertex moved by up to ±2% of the tube radius: generic
+// positions, so no intrinsic-Delaunay flip is a tie (the plain torus's quads
+// are isosceles trapezoids, i.e. cocircular, and rounding after a rigid
+// motion decides their diagonals differently, changing heat distances ~1%).
+TriMesh jittered_torus(int nu, int nv, unsigned seed = 1) {
+  TriMesh mesh = torus(nu, nv);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.007, 0.007);
+  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i)
+    for (int c = 0; c < 3; ++c) mesh.V(i, c) += jitter(rng);
+  return mesh;
+}
+
+struct FieldError {
+  double mean_relative = 0.0;  // mean over vertices (not the source) of |h - e| / e
+  double l1_relative = 0.0;    // sum |h - e| / sum e
+};
+
+FieldError field_error(const Eigen::VectorXd& approx, const Eigen::VectorXd& exact, int source) {
+  FieldError err;
+  double sum_abs = 0.0;
+  for (Eigen::Index v = 0; v < exact.size(); ++v) {
+    if (v == source) continue;
+    err.mean_relative += std::abs(approx[v] - exact[v]) / exact[v];
+    sum_abs += std::abs(approx[v] - exact[v]);
+  }
+  err.mean_relative /= static_cast<double>(exact.size() - 1);
+  err.l1_relative = sum_abs / exact.sum();
+  return err;
+}
+
+TEST(GeodesicMethodTest, NamesRoundTrip) {
+  for (GeodesicMethod m : kMethods) EXPECT_EQ(geodesic_method_from_string(to_string(m)), m);
+  EXPECT_EQ(to_string(GeodesicMethod::Heat), "heat");
+  EXPECT_EQ(to_string(GeodesicMethod::Exact), "exact");
+  EXPECT_THROW(geodesic_method_from_string("dijkstra"), InvalidInput);
+  EXPECT_THROW(geodesic_method_from_string("Heat"), InvalidInput);
+}
+
+// Level 4 icosphere (2562 vertices, edge ≈ 0.06 R). Measured: exact max
+// error 0.26% of the arc length (the inscribed polyhedron is slightly
+// shorter), heat max error 1.2% of πR and 1.6% mean relative error.
+TEST(GeodesicSphereTest, ExactAndHeatApproachGreatCircle) {
+  const double R = 2.0;
+  const TriMesh sphere = icosphere(4, R);
+  const std::size_t n = sphere.num_vertices();
+  for (GeodesicMethod m : kMethods) {
+    SCOPED_TRACE(to_string(m));
+    const GeodesicSolver solver(sphere, m);
+    EXPECT_EQ(solver.num_vertices(), n);
+    EXPECT_EQ(solver.method(), m);
+    for (int source : {0, 17, 1234}) {
+      SCOPED_TRACE(source);
+      const Eigen::VectorXd d = solver.distances(source);
+      expect_valid_field(d, n, source);
+      double max_abs = 0.0, max_rel = 0.0, mean_rel = 0.0;
+      int far = 0;
+      for (Eigen::Index v = 0; v < d.size(); ++v) {
+        const double g = great_circle(sphere, R, source, static_cast<int>(v));
+        max_abs = std::max(max_abs, std::abs(d[v] - g));
+        if (g > 0.25 * R) {  // relative error is meaningless right at the source
+          max_rel = std::max(max_rel, std::abs(d[v] - g) / g);
+          mean_rel += std::abs(d[v] - g) / g;
+          ++far;
+        }
+      }
+      mean_rel /= far;
+      std::cout << "[ measure  ] sphere " << to_string(m) << " source " << source << ": max |d - arc| = "
+                << max_abs / (M_PI * R) << " πR, max rel (arc > R/4) = " << max_rel << ", mean rel = " << mean_rel
+                << "\n";
+      if (m == GeodesicMethod::Exact) {
+        EXPECT_LT(max_rel, 0.01);
+        EXPECT_LT(max_abs, 0.005 * M_PI * R);
+      } else {
+        EXPECT_LT(max_rel, 0.05);
+        EXPECT_LT(mean_rel, 0.03);
+        EXPECT_LT(max_abs, 0.03 * M_PI * R);
+      }
+    }
+  }
+}
+
+TEST(GeodesicSphereTest, HeatConvergesUnderRefinement) {
+  // The heat method's error shrinks with the mesh spacing: level 5 must beat level 3.
+  double previous = 1e9;
+  for (int level : {3, 5}) {
+    const TriMesh sphere = icosphere(level);
+    const Eigen::VectorXd d = GeodesicSolver(sphere, GeodesicMethod::Heat).distances(0);
+    double max_abs = 0.0;
+    for (Eigen::Index v = 0; v < d.size(); ++v)
+      max_abs = std::max(max_abs, std::abs(d[v] - great_circle(sphere, 1.0, 0, static_cast<int>(v))));
+    std::cout << "[ measure  ] sphere level " << level << " heat max |d - arc| = " << max_abs << "\n";
+    EXPECT_LT(max_abs, previous);
+    previous = max_abs;
+  }
+  EXPECT_LT(previous, 0.02 * M_PI);
+}
+
+TEST(GeodesicPlaneTest, ExactIsEuclideanOnConvexGrid) {
+  const TriMesh plane = grid(12);
+  const GeodesicSolver solver(plane, GeodesicMethod::Exact);
+  for (int source : {0, 6 * 13 + 6, 13 * 13 - 1, 5}) {
+    SCOPED_TRACE(source);
+    const Eigen::VectorXd d = solver.distances(source);
+    expect_valid_field(d, plane.num_vertices(), source);
+    for (Eigen::Index v = 0; v < d.size(); ++v)
+      EXPECT_NEAR(d[v], (plane.V.row(v) - plane.V.row(source)).norm(), 1e-9) << "vertex " << v;
+  }
+}
+
+TEST(GeodesicPlaneTest, HeatIsCloseToEuclideanOnGrid) {
+  // An open mesh: the heat method is least accurate along the boundary.
+  // Measured on this grid: about 2% of the diameter at most.
+  const TriMesh plane = grid(30);
+  const int center = 15 * 31 + 15;
+  const Eigen::VectorXd d = GeodesicSolver(plane, GeodesicMethod::Heat).distances(center);
+  expect_valid_field(d, plane.num_vertices(), center);
+  double max_abs = 0.0;
+  for (Eigen::Index v = 0; v < d.size(); ++v)
+    max_abs = std::max(max_abs, std::abs(d[v] - (plane.V.row(v) - plane.V.row(center)).norm()));
+  std::cout << "[ measure  ] grid heat max |d - euclid| = " << max_abs << " (diameter √2)\n";
+  EXPECT_LT(max_abs, 0.04 * std::sqrt(2.0));
+}
+
+class GeodesicInvarianceTest : public ::testing::TestWithParam<GeodesicMethod> {};
+
+TEST_P(GeodesicInvarianceTest, RigidMotionLeavesDistancesUnchanged) {
+  const TriMesh mesh = jittered_torus(24, 12);
+  const GeodesicSolver a(mesh, GetParam()), b(rigid_motion(mesh, 7), GetParam());
+  for (int source : {0, 100, 287}) {
+    const double diff = max_relative_difference(a.distances(source), b.distances(source));
+    std::cout << "[ measure  ] " << to_string(GetParam()) << " rigid motion rel diff " << diff << "\n";
+    EXPECT_LT(diff, 1e-9) << "source " << source;
+  }
+}
+
+TEST_P(GeodesicInvarianceTest, ScalingScalesDistances) {
+  const TriMesh mesh = jittered_torus(24, 12);
+  const double s = 3.7;
+  const GeodesicSolver a(mesh, GetParam()), b(rigid_motion(mesh, 11, s), GetParam());
+  for (int source : {3, 150}) {
+    const Eigen::VectorXd da = a.distances(source);
+    const double diff = max_relative_difference(s * da, b.distances(source));
+    EXPECT_LT(diff, 1e-9) << "source " << source;
+    EXPECT_GT(da.maxCoeff(), 1.0);  // a real field, not all zeros
+  }
+}
+
+TEST_P(GeodesicInvarianceTest, RenumberingPermutesDistances) {
+  const TriMesh mesh = icosphere(3);
+  std::vector<int> perm;
+  const TriMesh renumbered = renumber(mesh, 5, &perm);
+  const GeodesicSolver a(mesh, GetParam()), b(renumbered, GetParam());
+  for (int source : {0, 321}) {
+    const Eigen::VectorXd da = a.distances(source), db = b.distances(perm[source]);
+    Eigen::VectorXd db_back(da.size());
+    for (Eigen::Index v = 0; v < da.size(); ++v) db_back[v] = db[perm[v]];
+    EXPECT_GT((da - db).cwiseAbs().maxCoeff(), 0.1);  // the renumbering really moved values
+    const double diff = max_relative_difference(da, db_back);
+    std::cout << "[ measure  ] " << to_string(GetParam()) << " renumbering rel diff " << diff << "\n";
+    EXPECT_LT(diff, 1e-9) << "source " << source;
+  }
+}
+
+TEST_P(GeodesicInvarianceTest, DistanceIsSymmetric) {
+  const TriMesh mesh = jittered_torus(60, 30);
+  const GeodesicSolver solver(mesh, GetParam());
+  const std::vector<int> vertices = {0, 437, 900, 1333, 1649};
+  std::vector<Eigen::VectorXd> fields;
+  for (int v : vertices) fields.push_back(solver.distances(v));
+  double worst = 0.0;
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    for (std::size_t j = i + 1; j < vertices.size(); ++j) {
+      const double ab = fields[i][vertices[j]], ba = fields[j][vertices[i]];
+      worst = std::max(worst, std::abs(ab - ba) / std::max(ab, ba));
+    }
+  std::cout << "[ measure  ] " << to_string(GetParam()) << " worst asymmetry " << worst << "\n";
+  EXPECT_LT(worst, GetParam() == GeodesicMethod::Exact ? 1e-9 : 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, GeodesicInvarianceTest, ::testing::ValuesIn(kMethods),
+                         [](const auto& param_info) { return to_string(param_info.param); });
+
+TEST(GeodesicSolverTest, QueriesAreRepeatableAndSafeAcrossThreads) {
+  const TriMesh mesh = icosphere(3);
+  for (GeodesicMethod m : kMethods) {
+    const GeodesicSolver solver(mesh, m);
+    const Eigen::VectorXd first = solver.distances(9);
+    solver.distances(100);  // state left behind by another source must not leak
+    EXPECT_EQ(solver.distances(9), first);
+    Eigen::VectorXd from_thread[2];
+    std::thread t0([&] { from_thread[0] = solver.distances(9); });
+    std::thread t1([&] { from_thread[1] = solver.distances(100); });
+    t0.join();
+    t1.join();
+    EXPECT_EQ(from_thread[0], first);
+    EXPECT_EQ(from_thread[1], solver.distances(100));
+  }
+}
+
+TEST(GeodesicSolverTest, MovedSolverKeepsWorking) {
+  const TriMesh mesh = icosphere(2);
+  GeodesicSolver a(mesh);
+  const Eigen::VectorXd expected = a.distances(4);
+  GeodesicSolver b(std::move(a));
+  EXPECT_EQ(b.distances(4), expected);
+  GeodesicSolver c(icosphere(1), GeodesicMethod::Exact);
+  c = std::move(b);
+  EXPECT_EQ(c.method(), GeodesicMethod::Heat);
+  EXPECT_EQ(c.num_vertices(), mesh.num_vertices());
+  EXPECT_EQ(c.distances(4), expected);
+}
+
+// --- invalid input ---------------------------------------------------------
+
+void expect_invalid(const TriMesh& mesh, const std::string& words) {
+  for (GeodesicMethod m : kMethods) {
+    try {
+      GeodesicSolver solver(mesh, m);
+      ADD_FAILURE() << to_string(m) << ": no exception, expected one mentioning '" << words << "'";
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  }
+}
+
+TriMesh tetrahedron() {
+  TriMesh m;
+  m.V.resize(4, 3);
+  m.V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1;
+  m.F.resize(4, 3);
+  m.F << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3;
+  return m;
+}
+
+TEST(GeodesicInputTest, SourceOutOfRange) {
+  const TriMesh mesh = tetrahedron();
+  for (GeodesicMethod m : kMethods) {
+    const GeodesicSolver solver(mesh, m);
+    EXPECT_THROW(solver.distances(-1), InvalidInput);
+    EXPECT_THROW(solver.distances(4), InvalidInput);
+    expect_valid_field(solver.distances(3), 4, 3);
+  }
+}
+
+TEST(GeodesicInputTest, EmptyMesh) {
+  expect_invalid(TriMesh{}, "no faces");
+  TriMesh no_faces = tetrahedron();
+  no_faces.F.resize(0, 3);
+  expect_invalid(no_faces, "no faces");
+}
+
+TEST(GeodesicInputTest, IndexOutOfRange) {
+  TriMesh mesh = tetrahedron();
+  mesh.F(2, 1) = 4;
+  expect_invalid(mesh, "out of range");
+  mesh.F(2, 1) = -1;
+  expect_invalid(mesh, "out of range");
+}
+
+TEST(GeodesicInputTest, NonManifoldEdge) {
+  // Three triangles on edge (0, 1).
+  TriMesh mesh;
+  mesh.V.resize(5, 3);
+  mesh.V << 0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -1, 0, 0.5, 0, 1;
+  mesh.F.resize(3, 3);
+  mesh.F << 0, 1, 2, 1, 0, 3, 0, 1, 4;
+  expect_invalid(mesh, "non-manifold");
+}
+
+TEST(GeodesicInputTest, InconsistentOrientation) {
+  TriMesh mesh = tetrahedron();
+  mesh.F.row(3) << 1, 3, 2;
+  expect_invalid(mesh, "inconsistently oriented");
+}
+
+TEST(GeodesicInputTest, NonManifoldVertex) {
+  // Two open fans (squares) touching only at vertex 0: add_face accepts it,
+  // the vertex check must not.
+  TriMesh mesh;
+  mesh.V.resize(7, 3);
+  mesh.V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, -1, 0, 0, -1, -1, 0, 0, -1, 0;
+  mesh.F.resize(4, 3);
+  mesh.F << 0, 1, 2, 0, 2, 3, 0, 4, 5, 0, 5, 6;
+  expect_invalid(mesh, "vertex 0 is non-manifold");
+}
+
+TEST(GeodesicInputTest, DegenerateFace) {
+  TriMesh mesh = tetrahedron();
+  mesh.F(1, 2) = 1;  // repeated corner
+  expect_invalid(mesh, "degenerate");
+  TriMesh flat;  // three collinear corners
+  flat.V.resize(4, 3);
+  flat.V << 0, 0, 0, 1, 0, 0, 2, 0, 0, 1, 1, 0;
+  flat.F.resize(2, 3);
+  flat.F << 0, 1, 2, 0, 3, 1;
+  expect_invalid(flat, "degenerate");
+}
+
+TEST(GeodesicInputTest, DisconnectedOrIsolated) {
+  TriMesh two = tetrahedron();
+  two.V.conservativeResize(8, 3);
+  two.V.bottomRows(4) = two.V.topRows(4).array() + 5.0;
+  two.F.conservativeResize(8, 3);
+  two.F.bottomRows(4) = two.F.topRows(4).array() + 4;
+  expect_invalid(two, "2 connected components");
+  TriMesh isolated = tetrahedron();
+  isolated.V.conservativeResize(5, 3);
+  isolated.V.row(4) << 3, 3, 3;
+  expect_invalid(isolated, "used by no face");
+}
+
+TEST(GeodesicInputTest, NonFiniteCoordinates) {
+  TriMesh mesh = tetrahedron();
+  mesh.V(2, 1) = std::nan("");
+  expect_invalid(mesh, "non-finite");
+}
+
+// --- real meshes and cost ----------------------------------------------------
+
+TEST(GeodesicRealMeshTest, HeatAgreesWithExactOnElephant) {
+  const auto mesh = repaired_data_mesh("cgal/elephant.off");
+  if (!mesh) GTEST_SKIP() << "cgal/elephant.off (libcgal-demo) not found in " ISC_DATA_DIR;
+  const GeodesicSolver heat(*mesh, GeodesicMethod::Heat), exact(*mesh, GeodesicMethod::Exact);
+  const int n = static_cast<int>(mesh->num_vertices());
+  double mean = 0.0;
+  const int sources = 6;
+  for (int k = 0; k < sources; ++k) {
+    const int source = k * n / sources;
+    const Eigen::VectorXd h = heat.distances(source), e = exact.distances(source);
+    expect_valid_field(h, mesh->num_vertices(), source);
+    expect_valid_field(e, mesh->num_vertices(), source);
+    const FieldError err = field_error(h, e, source);
+    EXPECT_LT(err.l1_relative, 0.05) << "source " << source;
+    mean += err.mean_relative / sources;
+  }
+  std::cout << "[ measure  ] elephant (" << n << " vertices): heat vs exact mean relative error " << mean << "\n";
+  EXPECT_LT(mean, 0.08);
+}
+
+// Timings are reported, not asserted; the accuracy check is asserted.
+TEST(GeodesicCostTest, Torus2000Vertices) {
+  using Clock = std::chrono::steady_clock;
+  auto seconds = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const TriMesh mesh = torus(50, 40);  // 2000 vertices
+  const int n = static_cast<int>(mesh.num_vertices());
+
+  auto t0 = Clock::now();
+  const GeodesicSolver heat(mesh, GeodesicMethod::Heat);
+  const double heat_setup = seconds(t0);
+  std::vector<Eigen::VectorXd> heat_fields;
+  t0 = Clock::now();
+  for (int k = 0; k < 500; ++k) heat_fields.push_back(heat.distances(k * n / 500));
+  const double heat_500 = seconds(t0);
+
+  t0 = Clock::now();
+  const GeodesicSolver exact(mesh, GeodesicMethod::Exact);
+  const double exact_setup = seconds(t0);
+  const int exact_sources = 20;
+  double mean_rel = 0.0, l1 = 0.0;
+  t0 = Clock::now();
+  for (int k = 0; k < exact_sources; ++k) {
+    const int index = k * 500 / exact_sources, source = index * n / 500;
+    const FieldError err = field_error(heat_fields[index], exact.distances(source), source);
+    mean_rel += err.mean_relative / exact_sources;
+    l1 += err.l1_relative / exact_sources;
+  }
+  const double exact_each = seconds(t0) / exact_sources;
+  std::cout << "[ measure  ] torus " << n << " vertices: heat setup " << heat_setup << " s, 500 heat sources "
+            << heat_500 << " s; exact setup " << exact_setup << " s, " << exact_each
+            << " s per exact source; heat vs exact over " << exact_sources << " sources: mean relative error "
+            << mean_rel << ", L1 relative error " << l1 << "\n";
+  EXPECT_LT(mean_rel, 0.06);
+  EXPECT_LT(l1, 0.06);
+}
+
+}  // namespace
+}  // namespace isc
