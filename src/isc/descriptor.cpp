@@ -1,0 +1,174 @@
+#include "isc/descriptor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <opencv2/core.hpp>
+
+#include "isc/exceptions.h"
+#include "isc/sampling.h"
+#include "isc/spectrum.h"
+
+namespace isc {
+
+std::string to_string(RowOrder order) {
+  switch (order) {
+    case RowOrder::Sampling: return "sampling";
+    case RowOrder::Canonical: return "canonical";
+    case RowOrder::ColumnSorted: return "sorted";
+  }
+  return "?";
+}
+
+RowOrder row_order_from_string(const std::string& name) {
+  for (auto order : {RowOrder::Sampling, RowOrder::Canonical, RowOrder::ColumnSorted})
+    if (name == to_string(order)) return order;
+  throw InvalidInput("unknown row order '" + name + "' (expected sampling, canonical or sorted)");
+}
+
+std::string to_string(FieldMode mode) {
+  switch (mode) {
+    case FieldMode::Mean: return "mean";
+    case FieldMode::Single: return "single";
+    case FieldMode::AllTimes: return "all";
+  }
+  return "?";
+}
+
+FieldMode field_mode_from_string(const std::string& name) {
+  for (auto mode : {FieldMode::Mean, FieldMode::Single, FieldMode::AllTimes})
+    if (name == to_string(mode)) return mode;
+  throw InvalidInput("unknown field '" + name + "' (expected mean, single or all)");
+}
+
+void DescriptorOptions::validate() const {
+  if (eigenpairs < 2) throw InvalidInput("descriptor: eigenpairs must be at least 2");
+  if (samples < 1) throw InvalidInput("descriptor: samples must be at least 1");
+  if (angular_bins < 1) throw InvalidInput("descriptor: angular bins must be at least 1");
+  if (radii.empty()) throw InvalidInput("descriptor: needs at least one radius");
+  for (std::size_t i = 0; i < radii.size(); ++i)
+    if (!(radii[i] > 0.0) || !std::isfinite(radii[i]) || (i > 0 && !(radii[i] > radii[i - 1])))
+      throw InvalidInput("descriptor: radii must be positive and increasing");
+  if (field == FieldMode::Single && time_index < 0) throw InvalidInput("descriptor: time index must be >= 0");
+}
+
+namespace {
+
+std::vector<double> absolute_radii(const TriMesh& mesh, const DescriptorOptions& options) {
+  if (options.absolute_radii) return options.radii;
+  const double scale = std::sqrt(surface_area(mesh));
+  std::vector<double> radii = options.radii;
+  for (double& r : radii) r *= scale;
+  return radii;
+}
+
+/// Landmark N's key and the sampling start: the first field (the mean field
+/// for FieldMode::Mean), a quantity intrinsic to the shape.
+int argmax_lowest_index(const Eigen::VectorXd& key) {
+  int best = 0;
+  for (int v = 1; v < key.size(); ++v)
+    if (key[v] > key[best]) best = v;
+  return best;
+}
+
+}  // namespace
+
+Eigen::MatrixXd descriptor_fields(const TriMesh& mesh, const DescriptorOptions& options) {
+  options.validate();
+  const Laplacian L = laplacian(mesh, options.laplacian);
+  SpectrumOptions spectrum_options;
+  spectrum_options.k = std::min<int>(options.eigenpairs, static_cast<int>(mesh.V.rows()) - 1);
+  const Spectrum s = spectrum(L, spectrum_options);
+  const Eigen::MatrixXd h = unit_range_columns(heat_kernel_signature(s, options.hks));
+  switch (options.field) {
+    case FieldMode::Mean: return h.rowwise().mean();
+    case FieldMode::Single:
+      if (options.time_index >= h.cols())
+        throw InvalidInput("descriptor: time index " + std::to_string(options.time_index) + " out of range (" +
+                           std::to_string(h.cols()) + " times)");
+      return h.col(options.time_index);
+    case FieldMode::AllTimes: return h;
+  }
+  throw InvalidInput("descriptor: unknown field mode");
+}
+
+std::vector<float> ring_spectra(const Eigen::MatrixXd& bin_means, int rings, int angular_bins) {
+  if (bin_means.rows() != rings * angular_bins)
+    throw InvalidInput("ring spectra: expected " + std::to_string(rings * angular_bins) + " bins");
+  std::vector<float> row;
+  row.reserve(static_cast<std::size_t>(bin_means.size()));
+  cv::Mat bins(1, angular_bins, CV_64F), spectrum;
+  for (Eigen::Index t = 0; t < bin_means.cols(); ++t)
+    for (int i = 0; i < rings; ++i) {
+      for (int a = 0; a < angular_bins; ++a) bins.at<double>(0, a) = bin_means(i * angular_bins + a, t);
+      cv::dft(bins, spectrum, cv::DFT_COMPLEX_OUTPUT);
+      for (int a = 0; a < angular_bins; ++a) {
+        const cv::Vec2d z = spectrum.at<cv::Vec2d>(0, a);
+        row.push_back(static_cast<float>(std::hypot(z[0], z[1])));
+      }
+    }
+  return row;
+}
+
+PolarChart descriptor_chart(const TriMesh& mesh, int vertex, const DescriptorOptions& options) {
+  if (vertex < 0 || vertex >= mesh.V.rows())
+    throw InvalidInput("chart vertex " + std::to_string(vertex) + " out of range (" +
+                       std::to_string(mesh.V.rows()) + " vertices)");
+  const Eigen::MatrixXd fields = descriptor_fields(mesh, options);
+  const GeodesicSolver geodesics(mesh, options.geodesic);
+  const PolarChartBuilder builder(mesh);
+  return builder.chart(vertex, geodesics.distances(vertex), fields.col(0), absolute_radii(mesh, options),
+                       options.angular_bins);
+}
+
+Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options) {
+  options.validate();
+  const auto n = static_cast<int>(mesh.V.rows());
+  if (n < options.samples)
+    throw InvalidInput("descriptor: the mesh has " + std::to_string(n) + " vertices, fewer than the " +
+                       std::to_string(options.samples) + " samples asked for");
+  const Eigen::MatrixXd fields = descriptor_fields(mesh, options);
+  const Eigen::VectorXd key = fields.col(0);
+  const std::vector<double> radii = absolute_radii(mesh, options);
+
+  const GeodesicSolver geodesics(mesh, options.geodesic);
+  FarthestPointOptions sampling;
+  sampling.count = options.samples;
+  sampling.start = argmax_lowest_index(key);
+  const FarthestPointSamples samples = farthest_point_samples(geodesics, sampling);
+
+  const PolarChartBuilder builder(mesh);
+  const int cols = static_cast<int>(radii.size()) * options.angular_bins * static_cast<int>(fields.cols());
+  cv::Mat matrix(options.samples, cols, CV_32FC1);
+  for (int j = 0; j < options.samples; ++j) {
+    const PolarChart chart =
+        builder.chart(samples.vertices[j], samples.distances.col(j), key, radii, options.angular_bins);
+    const std::vector<float> row =
+        ring_spectra(chart.bin_means(fields), static_cast<int>(radii.size()), options.angular_bins);
+    std::copy(row.begin(), row.end(), matrix.ptr<float>(j));
+  }
+
+  Descriptor d;
+  d.samples = samples.vertices;
+  switch (options.order) {
+    case RowOrder::Sampling: d.matrix = matrix; break;
+    case RowOrder::Canonical: {
+      std::vector<int> order(static_cast<std::size_t>(options.samples));
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(),
+                       [&](int a, int b) { return key[samples.vertices[a]] > key[samples.vertices[b]]; });
+      d.matrix.create(matrix.rows, matrix.cols, CV_32FC1);
+      for (int r = 0; r < options.samples; ++r) {
+        matrix.row(order[r]).copyTo(d.matrix.row(r));
+        d.samples[r] = samples.vertices[order[r]];
+      }
+      break;
+    }
+    case RowOrder::ColumnSorted:
+      cv::sort(matrix, d.matrix, cv::SORT_EVERY_COLUMN | cv::SORT_ASCENDING);
+      break;
+  }
+  return d;
+}
+
+}  // namespace isc

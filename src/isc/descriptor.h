@@ -1,0 +1,94 @@
+#pragma once
+// The ISC-HKS descriptor of a mesh: a matrix with one row per geodesic
+// farthest-point sample and, per diffusion-time field, R·A columns — the
+// |DFT| over the A angular bins of each of the R rings of the sample's
+// polar chart (chart.h), so rows do not depend on which border point became
+// landmark N. Stored as a CV_32FC1 cv::Mat: samples × (R·A·T).
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "isc/chart.h"
+#include "isc/geodesic.h"
+#include "isc/hks.h"
+#include "isc/laplacian.h"
+#include "isc/mesh.h"
+
+namespace isc {
+
+enum class RowOrder {
+  /// Farthest-point sampling order (the report's). Depends on the start.
+  Sampling,
+  /// Rows sorted by the field value at their sample vertex, largest first
+  /// (ties: sampling order): intrinsic, so comparable across shapes.
+  Canonical,
+  /// Each column sorted on its own, ascending: a quantile function per bin,
+  /// free of any row order.
+  ColumnSorted,
+};
+std::string to_string(RowOrder order);  ///< "sampling", "canonical", "sorted"
+RowOrder row_order_from_string(const std::string& name);
+
+enum class FieldMode {
+  /// One field: every HKS column scaled to [0, 1], then averaged over the
+  /// times (the report's). T = 1.
+  Mean,
+  /// One field: the HKS column `time_index`, scaled to [0, 1]. T = 1.
+  Single,
+  /// Every HKS time as its own field, each scaled to [0, 1]. T = #times.
+  AllTimes,
+};
+std::string to_string(FieldMode mode);  ///< "mean", "single", "all"
+FieldMode field_mode_from_string(const std::string& name);
+
+struct DescriptorOptions {
+  /// Laplace–Beltrami operator for the HKS (laplacian.h).
+  LaplacianKind laplacian = LaplacianKind::IntrinsicCotan;
+  /// Eigenpairs for the HKS (Kokkinos et al. use 300); capped at #V − 1.
+  int eigenpairs = 300;
+  /// Diffusion times and their normalization (hks.h).
+  HksOptions hks = hks_options_from_string("log");
+  FieldMode field = FieldMode::Mean;
+  int time_index = 0;  ///< for FieldMode::Single, 0-based
+  GeodesicMethod geodesic = GeodesicMethod::Heat;
+  /// Farthest-point samples, one row each (the report: 500).
+  int samples = 500;
+  /// Outer radii of the R rings, increasing. Fractions of √(surface area)
+  /// unless absolute_radii, then mesh units (the report: 10, 20, 30).
+  std::vector<double> radii = {0.1, 0.2, 0.3};
+  bool absolute_radii = false;
+  /// A, angular bins per ring (the report: 4).
+  int angular_bins = 4;
+  /// ColumnSorted by default: on resampled TOSCA poses (12 meshes, 6
+  /// classes) it made every mesh's nearest neighbour one of its own class
+  /// under TM_CCOEFF_NORMED, against 11 of 12 for Canonical.
+  RowOrder order = RowOrder::ColumnSorted;
+
+  /// Throws InvalidInput naming the first bad field.
+  void validate() const;
+};
+
+struct Descriptor {
+  cv::Mat matrix;            ///< samples × (R·A·T), CV_32FC1
+  std::vector<int> samples;  ///< sample vertex of each row (for ColumnSorted: sampling order)
+};
+
+/// Describes a (resampled, repaired) mesh. Deterministic: same mesh and
+/// options give the same bytes. Throws InvalidInput for bad options, fewer
+/// vertices than samples, or radii larger than the shape; SolverError when
+/// the spectrum fails.
+Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options = {});
+
+/// The per-vertex fields the charts average (#V by T), as describe() uses
+/// them: the HKS with the options' times, reduced by the options' FieldMode.
+Eigen::MatrixXd descriptor_fields(const TriMesh& mesh, const DescriptorOptions& options);
+
+/// The polar chart describe() builds around one vertex (for looking at it).
+PolarChart descriptor_chart(const TriMesh& mesh, int vertex, const DescriptorOptions& options);
+
+/// |DFT| over the angular bins of each ring: (R·A) by T bin means → one row of
+/// R·A·T magnitudes, laid out field-major, then ring, then frequency.
+std::vector<float> ring_spectra(const Eigen::MatrixXd& bin_means, int rings, int angular_bins);
+
+}  // namespace isc

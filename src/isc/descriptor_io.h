@@ -1,0 +1,35 @@
+#pragma once
+// Descriptor files: OpenCV FileStorage (.yml.gz) with the matrix and every
+// parameter that produced it, and a colour-mapped PNG picture of it.
+
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "isc/descriptor.h"
+
+namespace isc {
+
+/// What a descriptor file holds besides the matrix.
+struct DescriptorRecord {
+  Descriptor descriptor;
+  DescriptorOptions options;
+  std::size_t vertices = 0;  ///< resampling target the mesh was prepared with (0: kept as is)
+  std::string source;        ///< mesh file it was computed from
+};
+
+/// Writes a FileStorage file (YAML; gzip-compressed when the name ends in
+/// .gz) with nodes "descriptor" (the matrix), "samples", "source",
+/// "vertices" and one node per DescriptorOptions field. Atomic; throws
+/// IoError naming the path.
+void write_descriptor(const std::string& path, const DescriptorRecord& record);
+
+/// Reads what write_descriptor wrote. Throws IoError naming the path for a
+/// missing, unreadable, truncated or malformed file.
+DescriptorRecord read_descriptor(const std::string& path);
+
+/// The matrix as a picture: values scaled to [0, 255] over the matrix,
+/// colour-mapped blue → red (OpenCV's JET), each entry drawn as a
+/// cell_width × cell_height block. Atomic; throws IoError naming the path.
+void write_descriptor_png(const std::string& path, const cv::Mat& matrix, int cell_width = 16, int cell_height = 2);
+
+}  // namespace isc

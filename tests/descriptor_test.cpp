@@ -1,0 +1,196 @@
+#include "isc/descriptor.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "isc/descriptor_io.h"
+#include "isc/exceptions.h"
+#include "isc/mesh_check.h"
+#include "isc/mesh_io.h"
+#include "isc/resample.h"
+#include "support/shapes.h"
+
+namespace isc {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A torus of 2000 vertices with bumps, so that it has no symmetry that would
+/// make samples or landmarks ties.
+TriMesh bumpy_torus() {
+  TriMesh mesh = test::torus(50, 40);
+  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) {
+    const double x = mesh.V(i, 0), y = mesh.V(i, 1);
+    mesh.V.row(i) *= 1.0 + 0.08 * std::sin(3.0 * std::atan2(y, x)) + 0.03 * std::cos(5.0 * x);
+  }
+  return mesh;
+}
+
+/// Normalized correlation coefficient of two equal-size descriptors, by
+/// OpenCV's matchTemplate (what classification uses).
+double ccoeff_normed(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat result;
+  cv::matchTemplate(a, b, result, cv::TM_CCOEFF_NORMED);
+  return result.at<float>(0, 0);
+}
+
+bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
+  return a.size == b.size && a.type() == b.type() && a.isContinuous() && b.isContinuous() &&
+         std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
+}
+
+TEST(Descriptor, DefaultShapeIs500By12AndDeterministic) {
+  const TriMesh mesh = bumpy_torus();
+  const Descriptor a = describe(mesh);
+  EXPECT_EQ(a.matrix.rows, 500);
+  EXPECT_EQ(a.matrix.cols, 12);
+  EXPECT_EQ(a.matrix.type(), CV_32FC1);
+  EXPECT_TRUE(cv::checkRange(a.matrix));
+  EXPECT_EQ(a.samples.size(), 500u);
+  const Descriptor b = describe(mesh);
+  EXPECT_TRUE(same_bytes(a.matrix, b.matrix));
+  EXPECT_EQ(a.samples, b.samples);
+}
+
+TEST(Descriptor, InvariantUnderRigidMotionScalingAndRenumbering) {
+  const TriMesh mesh = bumpy_torus();
+  const Descriptor reference = describe(mesh);
+  const TriMesh moved = test::renumber(test::rigid_motion(mesh, 21, 3.7), 5);
+  const Descriptor other = describe(moved);
+  // Tolerance: the heat method's distances differ in rounding on the moved
+  // copy, which can change late farthest-point choices; the rows as a whole
+  // must still correlate almost perfectly.
+  EXPECT_GT(ccoeff_normed(reference.matrix, other.matrix), 0.98);  // column-sorted rows
+  // Rows in canonical order pair up samples by their field value, which a
+  // changed late sample disturbs more: the acceptance bound of 0.95.
+  DescriptorOptions canonical;
+  canonical.order = RowOrder::Canonical;
+  EXPECT_GT(ccoeff_normed(describe(mesh, canonical).matrix, describe(moved, canonical).matrix), 0.95);
+}
+
+TEST(Descriptor, RowOrders) {
+  const TriMesh mesh = bumpy_torus();
+  DescriptorOptions options;
+  options.samples = 200;
+  options.order = RowOrder::Sampling;
+  const Descriptor sampling = describe(mesh, options);
+  options.order = RowOrder::Canonical;
+  const Descriptor canonical = describe(mesh, options);
+  options.order = RowOrder::ColumnSorted;
+  const Descriptor sorted = describe(mesh, options);
+  // Same rows, reordered: canonical is a permutation of the sampling order.
+  std::vector<int> a = sampling.samples, b = canonical.samples;
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  EXPECT_EQ(a, b);
+  for (int r = 0; r < canonical.matrix.rows; ++r) {
+    const auto it = std::find(sampling.samples.begin(), sampling.samples.end(), canonical.samples[r]);
+    const int s = static_cast<int>(it - sampling.samples.begin());
+    EXPECT_TRUE(same_bytes(canonical.matrix.row(r).clone(), sampling.matrix.row(s).clone()));
+  }
+  // Sorted: every column ascending, and holding the same values.
+  for (int c = 0; c < sorted.matrix.cols; ++c) {
+    for (int r = 1; r < sorted.matrix.rows; ++r)
+      EXPECT_LE(sorted.matrix.at<float>(r - 1, c), sorted.matrix.at<float>(r, c));
+    cv::Mat col;
+    cv::sort(sampling.matrix.col(c).clone(), col, cv::SORT_EVERY_COLUMN | cv::SORT_ASCENDING);
+    EXPECT_TRUE(same_bytes(col, sorted.matrix.col(c).clone()));
+  }
+}
+
+TEST(Descriptor, AnyRingsAndBinsAndAllTimesAsColumns) {
+  const TriMesh mesh = bumpy_torus();
+  DescriptorOptions options;
+  options.samples = 100;
+  options.radii = {0.05, 0.1, 0.15, 0.2, 0.25};
+  options.angular_bins = 16;
+  EXPECT_EQ(describe(mesh, options).matrix.cols, 80);
+  options.radii = {0.1, 0.2, 0.3};
+  options.angular_bins = 4;
+  options.field = FieldMode::AllTimes;
+  options.hks = hks_options_from_string("10,20,40");
+  options.laplacian = LaplacianKind::Graph;
+  EXPECT_EQ(describe(mesh, options).matrix.cols, 36);
+}
+
+TEST(Descriptor, BadInputIsRefused) {
+  const TriMesh small = test::icosphere(2);  // 162 vertices
+  EXPECT_THROW(describe(small), InvalidInput);
+  DescriptorOptions options;
+  options.samples = 50;
+  options.radii = {10.0, 20.0};
+  options.absolute_radii = true;
+  try {
+    describe(small, options);
+    FAIL() << "no exception";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("larger than the shape"), std::string::npos) << e.what();
+  }
+  options.radii = {0.3, 0.2};
+  EXPECT_THROW(describe(small, options), InvalidInput);
+  EXPECT_THROW(row_order_from_string("random"), InvalidInput);
+}
+
+TEST(DescriptorIo, RoundTripAndPicture) {
+  const fs::path dir = fs::path(ISC_TEST_TMP_DIR) / "descriptor_io";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  DescriptorRecord record;
+  record.options.samples = 60;
+  record.options.radii = {0.12, 0.25};
+  record.options.hks = hks_options_from_string("5,50");
+  record.options.order = RowOrder::ColumnSorted;
+  record.descriptor = describe(bumpy_torus(), record.options);
+  record.vertices = 2000;
+  record.source = "torus.off";
+  const std::string path = (dir / "torus.yml.gz").string();
+  write_descriptor(path, record);
+  const DescriptorRecord back = read_descriptor(path);
+  EXPECT_TRUE(same_bytes(back.descriptor.matrix, record.descriptor.matrix));
+  EXPECT_EQ(back.descriptor.samples, record.descriptor.samples);
+  EXPECT_EQ(back.options.radii, record.options.radii);
+  EXPECT_EQ(back.options.hks.times, record.options.hks.times);
+  EXPECT_EQ(back.options.order, RowOrder::ColumnSorted);
+  EXPECT_EQ(back.source, "torus.off");
+  // A second write gives the same bytes.
+  const std::string again = (dir / "again.yml.gz").string();
+  write_descriptor(again, record);
+  std::ifstream f1(path, std::ios::binary), f2(again, std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(f1), {}), std::string(std::istreambuf_iterator<char>(f2), {}));
+
+  write_descriptor_png((dir / "torus.png").string(), record.descriptor.matrix);
+  const cv::Mat image = cv::imread((dir / "torus.png").string());
+  EXPECT_EQ(image.rows, 60 * 2);
+  EXPECT_EQ(image.cols, 8 * 16);
+
+  std::ofstream(dir / "bad.yml") << "%YAML:1.0\nformat: something\n";
+  EXPECT_THROW(read_descriptor((dir / "bad.yml").string()), IoError);
+  EXPECT_THROW(read_descriptor((dir / "missing.yml.gz").string()), IoError);
+}
+
+TEST(Descriptor, ToscaPosesAreCloserWithinAClass) {
+  const fs::path dir = fs::path(ISC_DATA_DIR) / "tosca-dev" / "meshes";
+  const std::vector<std::string> names = {"cat0", "cat2", "horse0", "horse5", "centaur0", "centaur1"};
+  for (const auto& n : names)
+    if (!fs::exists(dir / (n + ".off"))) GTEST_SKIP() << "TOSCA set not found in " << dir;
+  std::vector<cv::Mat> d;
+  for (const auto& n : names) {
+    const TriMesh mesh = resample(repair_mesh(read_mesh((dir / (n + ".off")).string())).mesh, {2000});
+    d.push_back(describe(mesh).matrix);
+  }
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const std::size_t same = i ^ 1;  // the other pose of the same class
+    for (std::size_t j = 0; j < d.size(); ++j) {
+      if (j / 2 == i / 2) continue;
+      EXPECT_GT(ccoeff_normed(d[i], d[same]), ccoeff_normed(d[i], d[j])) << names[i] << " vs " << names[j];
+    }
+  }
+}
+
+}  // namespace
+}  // namespace isc
