@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Runs the foundation benchmarks side by side in one run and prints the
+# figures that BENCHMARKS.md quotes. Needs a Release build in ./build and the
+# shared data unpacked there (configure with ../shared/data present).
+#
+#   bash bench/run.sh [repeats]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+repeat="${1:-5}"
+isc=./build/isc
+data=build/data
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+one_core="taskset -c 0"
+export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
+
+median() { sort -n | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
+# Wall seconds and peak RSS (MB) of a command, median over $repeat runs.
+measure() {
+  local times=() rss=()
+  for _ in $(seq "$repeat"); do
+    /usr/bin/time -f "%e %M" -o "$out/time" "$@" >/dev/null 2>"$out/err" || { cat "$out/err"; return 1; }
+    read -r t m <"$out/time"
+    times+=("$t"); rss+=("$m")
+  done
+  printf '%s %s\n' "$(printf '%s\n' "${times[@]}" | median)" "$(printf '%s\n' "${rss[@]}" | median | awk '{printf "%.0f", $1/1024}')"
+}
+
+mesh10k="$data/shrec07-dev/meshes/394.off"   # SHREC 2007 bird, 9009 vertices
+echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+echo "== spectrum: 2000-vertex cotangent problem from $mesh10k, k = 300, one core"
+$one_core ./build/bench/spectrum_bench "$mesh10k" --vertices 2000 -k 300 --laplacian cotan --repeat "$repeat" --export "$out"
+$one_core python3 bench/scipy_eigsh.py "$out" -k 300 --repeat "$repeat"
+
+echo "== isc hks end to end (read + resample + Laplacian + spectrum + HKS), one core, median of $repeat"
+for lap in idt cotan graph; do
+  read -r t m < <(measure $one_core $isc hks "$mesh10k" --laplacian "$lap" -o "$out/h.ply")
+  echo "hks --laplacian $lap on $(head -2 "$mesh10k" | tail -1 | cut -d' ' -f1) vertices: ${t} s, peak ${m} MB"
+done
+
+echo "== -k auto against -k 300 (graph Laplacian, seed times), one core"
+read -r t300 m < <(measure $one_core $isc hks "$mesh10k" --laplacian graph --times seed -k 300 -o "$out/h.ply")
+read -r tauto m < <(measure $one_core $isc hks "$mesh10k" --laplacian graph --times seed -k auto -o "$out/h.ply")
+kauto=$($isc hks "$mesh10k" --laplacian graph --times seed -k auto -o "$out/h.ply" 2>&1 | sed -n 's/.*chose k = \([0-9]*\).*/\1/p')
+echo "-k 300: ${t300} s;  -k auto (k = $kauto): ${tauto} s;  speed-up $(awk -v a="$t300" -v b="$tauto" 'BEGIN{printf "%.2f", a/b}')x"
+
+echo "== peak memory on a 50k-vertex input"
+big="$out/big.ply"
+$isc simplify "$data/tosca-dev/meshes/cat0.off" -n 50000 -o "$big" 2>/dev/null
+read -r t m < <(measure $one_core $isc hks "$big" -o "$out/h.ply")
+echo "hks on $($isc info "$big" --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["vertices"])') vertices (cat0 refined): ${t} s, peak ${m} MB"
+
+echo "== isc describe end to end (read + resample + spectrum + HKS + 500 geodesics + charts), one core"
+read -r t m < <(measure $one_core $isc describe "$mesh10k" -o "$out/d")
+echo "describe on $(head -2 "$mesh10k" | tail -1 | cut -d' ' -f1) vertices: ${t} s, peak ${m} MB"
+
+echo "== heat method against exact geodesics, 2000 vertices, one core"
+$one_core ./build/bench/geodesic_bench "$mesh10k" --vertices 2000 --sources 500 --exact-sources 50

@@ -1,0 +1,367 @@
+// End-to-end tests of the `isc` command line: exit statuses, one-line error
+// messages naming the file, outputs that are complete or absent.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "isc/mesh_io.h"
+#include "support/shapes.h"
+
+namespace isc {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(ISC_TEST_TMP_DIR) / (std::string("cli_") + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+
+  /// Runs `isc <args>` in the test's folder.
+  RunResult isc(const std::string& args) const {
+    RunResult r;
+    const fs::path out = dir_ / ".stdout", err = dir_ / ".stderr";
+    const std::string cmd = "cd '" + dir_.string() + "' && '" + std::string(ISC_TOOL) + "' " + args + " >'" +
+                            out.string() + "' 2>'" + err.string() + "' </dev/null";
+    const int raw = std::system(cmd.c_str());
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+  }
+
+  fs::path file(const std::string& name) const { return dir_ / name; }
+
+  void write_text(const std::string& name, const std::string& text) const {
+    std::ofstream(file(name), std::ios::binary) << text;
+  }
+
+  /// Files in the test's folder other than the inputs listed.
+  std::vector<std::string> outputs_besides(std::initializer_list<std::string> inputs) const {
+    std::vector<std::string> found;
+    for (const auto& e : fs::directory_iterator(dir_)) {
+      const std::string name = e.path().filename().string();
+      if (std::find(inputs.begin(), inputs.end(), name) == inputs.end()) found.push_back(name);
+    }
+    return found;
+  }
+
+  fs::path dir_;
+};
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+std::string cgal_mesh(const std::string& name) { return std::string(ISC_DATA_DIR) + "/cgal/" + name; }
+
+// --- usage -------------------------------------------------------------------
+
+TEST_F(Cli, VersionAndHelp) {
+  RunResult r = isc("--version");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.out.rfind("isc ", 0), 0u) << r.out;
+  for (const char* sub : {"info", "simplify", "spectrum", "hks"}) {
+    r = isc(std::string(sub) + " --help");
+    EXPECT_EQ(r.status, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
+  }
+}
+
+TEST_F(Cli, UsageErrorsExitWithStatusTwo) {
+  for (const char* args : {"", "frobnicate", "info", "info a.off --bogus", "spectrum a.off --laplacian heat",
+                           "spectrum a.off -k -3", "hks a.off"}) {
+    const RunResult r = isc(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("isc: ", 0), 0u) << r.err;
+  }
+}
+
+// --- bad input: one line naming the file, status 1 ----------------------------
+
+struct BadInput {
+  const char* name;
+  const char* text;
+  const char* message;  // expected substring of the error line
+};
+
+TEST_F(Cli, BadMeshFilesAreReportedOnOneLine) {
+  const BadInput cases[] = {
+      {"empty.off", "", "empty"},
+      {"truncated.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n", "truncated"},
+      {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "out of range"},
+      {"header.off", "PFF\n3 1 0\n", "header"},
+  };
+  for (const auto& c : cases) {
+    write_text(c.name, c.text);
+    for (const std::string sub : {"info", "spectrum", "hks"}) {
+      const std::string args = sub + " " + c.name + (sub == "hks" ? " -o out.ply" : "");
+      const RunResult r = isc(args);
+      EXPECT_EQ(r.status, 1) << args;
+      EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+      EXPECT_NE(r.err.find(c.name), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find(c.message), std::string::npos) << args << ": " << r.err;
+    }
+  }
+  EXPECT_TRUE(outputs_besides({"empty.off", "truncated.off", "range.off", "header.off"}).empty());
+}
+
+TEST_F(Cli, MissingFileAndUnknownFormat) {
+  RunResult r = isc("info nothing.off");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("nothing.off: cannot open"), std::string::npos) << r.err;
+  write_text("mesh.xyz", "1 2 3\n");
+  r = isc("info mesh.xyz");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("mesh.xyz: unknown mesh format"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, NonFiniteCoordinatesAreRefused) {
+  write_text("nan.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\nnan 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
+  RunResult r = isc("info nan.off --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["nonfinite_vertices"], 1);
+  r = isc("spectrum nan.off --vertices 0 -k 2");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("nan.off: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("NaN"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, SeveralComponentsKeepTheLargestOrAreRefusedWithStrict) {
+  TriMesh big = test::icosphere(2), small = test::icosphere(1, 0.3);
+  TriMesh both;
+  both.V.resize(big.V.rows() + small.V.rows(), 3);
+  both.V << big.V, (small.V.rowwise() + Eigen::RowVector3d(5, 0, 0));
+  both.F.resize(big.F.rows() + small.F.rows(), 3);
+  both.F << big.F, (small.F.array() + static_cast<int>(big.V.rows())).matrix();
+  write_mesh(file("two.off").string(), both);
+
+  RunResult r = isc("spectrum two.off --vertices 0 -k 5 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("two.off"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("component"), std::string::npos) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["vertices"], big.V.rows());
+
+  r = isc("spectrum two.off --vertices 0 -k 5 --strict");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("two.off: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("component"), std::string::npos) << r.err;
+}
+
+/// A closed tetrahedron (outward faces) plus extra text for a problem.
+std::string tetra_off(const std::string& extra_vertices, int extra_vertex_count, const std::string& extra_faces,
+                      int extra_face_count, const std::string& face0 = "3 0 2 1") {
+  return "OFF\n" + std::to_string(4 + extra_vertex_count) + " " + std::to_string(4 + extra_face_count) +
+         " 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n" + extra_vertices + face0 + "\n3 0 1 3\n3 1 2 3\n3 0 3 2\n" +
+         extra_faces;
+}
+
+TEST_F(Cli, MeshProblemsAreRepairedWithAWarningOrRefusedWithStrict) {
+  const BadInput cases[] = {
+      {"fin.off", "", "non-manifold"},      // an edge with three faces
+      {"bowtie.off", "", "non-manifold"},   // two tetrahedra sharing a vertex
+      {"degenerate.off", "", "degenerate"}, // a face with a repeated corner
+      {"duplicate.off", "", "duplicate"},   // a vertex repeated at the same position
+      {"isolated.off", "", "isolated"},     // a vertex no face uses
+  };
+  write_text("fin.off", tetra_off("0.5 -1 0.2\n", 1, "3 0 1 4\n", 1));
+  write_text("bowtie.off", "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
+                           "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 0 4 5\n3 0 6 4\n3 0 5 6\n3 4 6 5\n");
+  write_text("degenerate.off", tetra_off("", 0, "3 1 1 2\n", 1));
+  write_text("duplicate.off", tetra_off("0 0 0\n", 1, "", 0, "3 4 2 1"));
+  write_text("isolated.off", tetra_off("5 5 5\n", 1, "", 0));
+  for (const auto& c : cases) {
+    RunResult r = isc(std::string("spectrum ") + c.name + " --vertices 0 -k 3 --json");
+    EXPECT_EQ(r.status, 0) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find(std::string("warning: ") + c.name), std::string::npos) << c.name << ": " << r.err;
+    r = isc(std::string("spectrum ") + c.name + " --vertices 0 -k 3 --strict");
+    EXPECT_EQ(r.status, 1) << c.name;
+    EXPECT_EQ(lines(r.err), 1) << c.name << ": " << r.err;
+    EXPECT_EQ(r.err.rfind(std::string("isc: ") + c.name + ": ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.name << ": " << r.err;
+    r = isc(std::string("info ") + c.name + " --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_FALSE(nlohmann::json::parse(r.out)["problems"].empty()) << c.name;
+  }
+}
+
+// --- the subcommands on good input -------------------------------------------
+
+TEST_F(Cli, InfoReportsExactCounts) {
+  write_mesh(file("sphere.ply").string(), test::icosphere(2));
+  const RunResult r = isc("info sphere.ply --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["vertices"], 162);
+  EXPECT_EQ(j["faces"], 320);
+  EXPECT_EQ(j["components"], 1);
+  EXPECT_EQ(j["boundary_loops"], 0);
+  EXPECT_EQ(j["manifold"], true);
+  EXPECT_EQ(j["closed"], true);
+  EXPECT_TRUE(j["problems"].empty());
+  EXPECT_NEAR(j["area"].get<double>(), 4 * M_PI, 0.05 * 4 * M_PI);
+  EXPECT_EQ(isc("info sphere.ply").status, 0);
+}
+
+TEST_F(Cli, SpectrumJsonHasAscendingEigenvalues) {
+  write_mesh(file("torus.obj").string(), test::torus(30, 12));
+  for (const char* kind : {"graph", "normalized", "cotan", "idt"}) {
+    const RunResult r = isc(std::string("spectrum torus.obj --vertices 0 -k 40 --json --laplacian ") + kind);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["vertices"], 360);
+    EXPECT_EQ(j["laplacian"], kind);
+    const auto values = j["eigenvalues"].get<std::vector<double>>();
+    ASSERT_EQ(values.size(), 40u);
+    EXPECT_NEAR(values[0], 0.0, 1e-8);
+    EXPECT_TRUE(std::is_sorted(values.begin(), values.end()));
+  }
+}
+
+TEST_F(Cli, SpectrumRefusesTooManyEigenpairs) {
+  write_mesh(file("small.off").string(), test::icosphere(1));
+  const RunResult r = isc("spectrum small.off --vertices 0 -k 300");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("small.off: spectrum: k = 300 is out of range"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, SimplifyWritesTheRequestedVertexCount) {
+  write_mesh(file("sphere.off").string(), test::icosphere(4));
+  const RunResult r = isc("simplify sphere.off -n 500 -o small.ply");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const TriMesh out = read_mesh(file("small.ply").string());
+  EXPECT_NEAR(static_cast<double>(out.V.rows()), 500.0, 5.0);
+  EXPECT_EQ(isc("simplify sphere.off -n 500 -o small.stl").status, 1);
+  EXPECT_FALSE(fs::exists(file("small.stl")));
+}
+
+TEST_F(Cli, HksWritesAColouredPlyAndCsv) {
+  write_mesh(file("torus.off").string(), test::torus(40, 16));
+  const RunResult r = isc("hks torus.off --vertices 300 -k 50 -o hks.ply --csv hks.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const TriMesh out = read_mesh(file("hks.ply").string());
+  EXPECT_NEAR(static_cast<double>(out.V.rows()), 300.0, 3.0);
+  const std::string ply = slurp(file("hks.ply"));
+  EXPECT_NE(ply.find("property uchar red"), std::string::npos);
+  const std::string csv = slurp(file("hks.csv"));
+  EXPECT_EQ(lines(csv), out.V.rows() + 1);
+  EXPECT_EQ(csv.rfind("vertex,", 0), 0u);
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  EXPECT_TRUE(outputs_besides({"torus.off", "hks.ply", "hks.csv"}).empty());
+}
+
+TEST_F(Cli, HksLeavesNoOutputWhenItFails) {
+  write_mesh(file("small.off").string(), test::icosphere(1));
+  RunResult r = isc("hks small.off --vertices 0 -k 300 -o hks.ply --csv hks.csv");
+  EXPECT_EQ(r.status, 1);
+  r = isc("hks small.off --vertices 0 -k 10 -o hks.off");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("hks.off"), std::string::npos) << r.err;
+  r = isc("hks small.off --vertices 0 -k 10 -o hks.ply --csv no/such/folder/h.csv");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(outputs_besides({"small.off"}).empty());
+}
+
+TEST_F(Cli, HksOfTheCgalManHasTheDefaultVertexCount) {
+  if (!fs::exists(cgal_mesh("man.off"))) GTEST_SKIP() << "libcgal-demo's man.off not unpacked in " ISC_DATA_DIR;
+  const RunResult r = isc("hks '" + cgal_mesh("man.off") + "' -o man.ply");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const TriMesh out = read_mesh(file("man.ply").string());
+  EXPECT_NEAR(static_cast<double>(out.V.rows()), 2000.0, 20.0);
+}
+
+// --- describe ----------------------------------------------------------------
+
+TEST_F(Cli, DescribeWritesMatrixAndPictureAndJson) {
+  write_mesh(file("torus.off").string(), test::torus(40, 25));
+  write_mesh(file("sphere.ply").string(), test::icosphere(3));
+  RunResult r = isc("describe torus.off sphere.ply -o out --vertices 800 --samples 200 -k 60 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["file"], "torus.off");
+  EXPECT_EQ(j[0]["rows"], 200);
+  EXPECT_EQ(j[0]["cols"], 12);
+  EXPECT_EQ(j[0]["output"], "out/torus.yml.gz");
+  for (const char* f : {"out/torus.yml.gz", "out/torus.png", "out/sphere.yml.gz", "out/sphere.png"})
+    EXPECT_TRUE(fs::exists(file(f))) << f;
+  // A second run gives the same bytes.
+  const std::string first = slurp(file("out/torus.yml.gz"));
+  r = isc("describe torus.off -o again --vertices 800 --samples 200 -k 60");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(file("again/torus.yml.gz")), first);
+}
+
+TEST_F(Cli, DescribeGoesOnAfterAFailedMeshAndEndsWithStatusOne) {
+  write_mesh(file("good.off").string(), test::torus(40, 25));
+  write_text("bad.off", "OFF\n3 1 0\n0 0 0\n");
+  const RunResult r = isc("describe bad.off good.off -o out --vertices 800 --samples 100 -k 40");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("isc: bad.off: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 of 2 meshes failed"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(file("out/good.yml.gz")));
+  EXPECT_FALSE(fs::exists(file("out/bad.yml.gz")));
+  EXPECT_FALSE(fs::exists(file("out/bad.png")));
+}
+
+TEST_F(Cli, DescribeRefusesBadRequestsOnOneLine) {
+  write_mesh(file("small.off").string(), test::icosphere(2));  // 162 vertices
+  RunResult r = isc("describe small.off -o out --vertices 0");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("small.off: descriptor: the mesh has 162 vertices, fewer than the 500 samples"),
+            std::string::npos)
+      << r.err;
+  r = isc("describe small.off -o out --vertices 0 --samples 50 --radii 5,10 --absolute-radii -k 20");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("larger than the shape"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(file("out/small.yml.gz")));
+  for (const char* args : {"describe small.off", "describe small.off -o out --radii 0.3,0.2",
+                           "describe small.off -o out --order random", "describe a/x.off b/x.off -o out",
+                           "describe small.off --chart-vertex 3"}) {
+    r = isc(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+  }
+}
+
+TEST_F(Cli, DescribeDrawsAChart) {
+  write_mesh(file("torus.off").string(), test::torus(40, 25));
+  const RunResult r = isc("describe torus.off --vertices 800 -k 40 --chart-vertex 10 --chart-ply chart.ply");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const TriMesh chart = read_mesh(file("chart.ply").string());
+  EXPECT_EQ(chart.V.rows(), 800);
+  EXPECT_NE(slurp(file("chart.ply")).find("property uchar red"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace isc

@@ -1,0 +1,151 @@
+// isc describe MESH... -o DIR: the ISC-HKS descriptor of each mesh, as
+// DIR/<stem>.yml.gz (the matrix and every parameter) and DIR/<stem>.png.
+// isc describe MESH --chart-vertex V --chart-ply OUT.ply: one polar chart,
+// coloured by bin on the mesh.
+
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "common.h"
+#include "isc/atomic_file.h"
+#include "isc/colormap.h"
+#include "isc/descriptor_io.h"
+#include "isc/mesh_io.h"
+
+namespace isc::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct DescribeOptions {
+  std::vector<std::string> meshes;
+  std::string output_dir;
+  bool json = false;
+  MeshOptions intake;
+  DescriptorCliOptions descriptor;
+  int chart_vertex = -1;
+  std::string chart_ply;
+};
+
+/// "man.off" → "man"; "a/b/x.tar.off" → "x.tar".
+std::string stem_of(const std::string& path) { return fs::path(path).stem().string(); }
+
+/// Colours for a chart: each bin its own hue (angular position) and
+/// brightness (ring, darker inside); vertices outside the chart grey.
+RgbColors chart_colors(const PolarChart& chart) {
+  RgbColors colors(static_cast<Eigen::Index>(chart.bin.size()), 3);
+  for (std::size_t v = 0; v < chart.bin.size(); ++v) {
+    const int b = chart.bin[v];
+    if (b < 0) {
+      colors.row(static_cast<Eigen::Index>(v)) << 190, 190, 190;
+      continue;
+    }
+    const int ring = b / chart.angular_bins, a = b % chart.angular_bins;
+    const double hue = 360.0 * a / chart.angular_bins;
+    const double value = 0.45 + 0.55 * (ring + 1) / chart.rings;
+    // HSV (saturation 1) to RGB.
+    const double c = value, h = hue / 60.0, x = c * (1.0 - std::abs(std::fmod(h, 2.0) - 1.0));
+    double r = 0, g = 0, bl = 0;
+    if (h < 1) r = c, g = x;
+    else if (h < 2) r = x, g = c;
+    else if (h < 3) g = c, bl = x;
+    else if (h < 4) g = x, bl = c;
+    else if (h < 5) r = x, bl = c;
+    else r = c, bl = x;
+    colors.row(static_cast<Eigen::Index>(v)) << static_cast<unsigned char>(255 * r),
+        static_cast<unsigned char>(255 * g), static_cast<unsigned char>(255 * bl);
+  }
+  colors.row(chart.center) << 255, 255, 255;
+  for (int l : chart.landmarks) colors.row(l) << 0, 0, 0;
+  return colors;
+}
+
+void run_chart(const DescribeOptions& o, const DescriptorOptions& descriptor) {
+  if (o.meshes.size() != 1) throw UsageError("--chart-ply takes exactly one mesh");
+  if (mesh_format_from_path(o.chart_ply) != MeshFormat::Ply)
+    throw UsageError(o.chart_ply + ": the chart must be written as .ply");
+  const std::string& path = o.meshes.front();
+  const TriMesh mesh = prepare_mesh(path, o.intake);
+  PolarChart chart;
+  with_file(path, [&] { chart = descriptor_chart(mesh, o.chart_vertex, descriptor); });
+  const RgbColors colors = chart_colors(chart);
+  write_mesh(o.chart_ply, mesh, &colors);
+  std::cerr << "isc: wrote " << o.chart_ply << " (chart around vertex " << o.chart_vertex << " of the resampled mesh)\n";
+}
+
+}  // namespace
+
+Command make_describe_command(CLI::App& parent) {
+  auto options = std::make_shared<DescribeOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "describe", "ISC-HKS descriptors: per mesh DIR/<stem>.yml.gz (matrix + parameters) and DIR/<stem>.png");
+  app->add_option("meshes", options->meshes, "Mesh files (.off, .ply, .obj, .stl)")->required();
+  app->add_option("-o,--output", options->output_dir, "Folder for the descriptor files (created if missing)");
+  app->add_flag("--json", options->json, "Print [{\"file\", \"rows\", \"cols\", \"output\"}] as JSON");
+  add_mesh_options(*app, options->intake);
+  add_descriptor_options(*app, options->descriptor);
+  app->add_option("--chart-vertex", options->chart_vertex, "Vertex of the resampled mesh to draw the chart of")
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--chart-ply", options->chart_ply, "Write the chart around --chart-vertex, coloured by bin (.ply)");
+  return {app, [options] {
+            const DescribeOptions& o = *options;
+            const DescriptorOptions descriptor = to_descriptor_options(o.descriptor);
+            if (!o.chart_ply.empty() || o.chart_vertex >= 0) {
+              if (o.chart_ply.empty() || o.chart_vertex < 0)
+                throw UsageError("--chart-vertex and --chart-ply go together");
+              run_chart(o, descriptor);
+              return;
+            }
+            if (o.output_dir.empty()) throw UsageError("describe needs -o DIR");
+            std::set<std::string> stems;
+            for (const auto& m : o.meshes)
+              if (!stems.insert(stem_of(m)).second)
+                throw UsageError("two meshes share the name '" + stem_of(m) + "': their outputs would collide");
+            std::error_code ec;
+            fs::create_directories(o.output_dir, ec);
+            if (ec || !fs::is_directory(o.output_dir))
+              throw IoError(o.output_dir + ": cannot create output folder");
+
+            nlohmann::json report = nlohmann::json::array();
+            std::size_t failed = 0, done = 0;
+            const bool progress = stderr_is_terminal() && o.meshes.size() > 1;
+            for (const auto& path : o.meshes) {
+              if (progress)
+                std::cerr << "\r\033[Kisc: [" << done + 1 << "/" << o.meshes.size() << "] " << path << std::flush;
+              try {
+                const TriMesh mesh = prepare_mesh(path, o.intake);
+                DescriptorRecord record;
+                with_file(path, [&] { record.descriptor = describe(mesh, descriptor); });
+                record.options = descriptor;
+                record.vertices = o.intake.vertices;
+                record.source = path;
+                const std::string base = (fs::path(o.output_dir) / stem_of(path)).string();
+                // The pair appears together or not at all.
+                AtomicFile yml(base + ".yml.gz"), png(base + ".png");
+                write_descriptor(yml.temp_path(), record);
+                write_descriptor_png(png.temp_path(), record.descriptor.matrix);
+                png.commit();
+                yml.commit();
+                report.push_back({{"file", path},
+                                  {"rows", record.descriptor.matrix.rows},
+                                  {"cols", record.descriptor.matrix.cols},
+                                  {"output", base + ".yml.gz"}});
+              } catch (const Error& e) {
+                if (o.meshes.size() == 1) throw;
+                if (progress) std::cerr << "\r\033[K";
+                std::cerr << "isc: " << e.what() << '\n';
+                ++failed;
+              }
+              ++done;
+            }
+            if (progress) std::cerr << "\r\033[K";
+            if (o.json) std::cout << report.dump(2) << '\n';
+            if (failed > 0)
+              throw Error(std::to_string(failed) + " of " + std::to_string(o.meshes.size()) + " meshes failed");
+          }};
+}
+
+}  // namespace isc::cli

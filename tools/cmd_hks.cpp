@@ -1,0 +1,97 @@
+// isc hks MESH -o OUT.ply [--csv OUT.csv]: the heat kernel signature as a
+// colour-coded mesh (blue → green → yellow → red) and as a matrix.
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+#include "common.h"
+#include "isc/atomic_file.h"
+#include "isc/colormap.h"
+#include "isc/mesh_io.h"
+
+namespace isc::cli {
+
+namespace {
+struct HksCommandOptions {
+  std::string mesh;
+  std::string output;
+  std::string csv;
+  std::string times = "log";
+  MeshOptions intake;
+  SpectralOptions spectral;
+};
+
+void write_csv(const std::string& path, const std::vector<double>& times, const Eigen::MatrixXd& h) {
+  write_atomically(path, [&](std::ostream& out) {
+    out << "vertex";
+    char buf[64];
+    for (double t : times) {
+      std::snprintf(buf, sizeof buf, ",%.9g", t);
+      out << buf;
+    }
+    out << '\n';
+    for (Eigen::Index i = 0; i < h.rows(); ++i) {
+      out << i;
+      for (Eigen::Index j = 0; j < h.cols(); ++j) {
+        std::snprintf(buf, sizeof buf, ",%.9g", h(i, j));
+        out << buf;
+      }
+      out << '\n';
+    }
+  });
+}
+}  // namespace
+
+Command make_hks_command(CLI::App& parent) {
+  auto options = std::make_shared<HksCommandOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "hks", "Heat kernel signature: a PLY coloured by the time-averaged normalized HKS, and the HKS matrix");
+  app->add_option("mesh", options->mesh, "Mesh file (.off, .ply, .obj, .stl)")->required();
+  app->add_option("-o,--output", options->output, "Coloured mesh to write (.ply)")->required();
+  app->add_option("--csv", options->csv,
+                  "Also write the HKS matrix as CSV: header 'vertex,t1,t2,...', one row per vertex");
+  app->add_option("--times", options->times,
+                  "Diffusion times: seed (t = 100..1000, columns scaled to [0,1]; meant for the graph "
+                  "Laplacians), log (100 log-spaced times from the spectrum, heat-trace scaled; any "
+                  "Laplacian and scale), or a list t1,t2,...")
+      ->capture_default_str();
+  add_mesh_options(*app, options->intake);
+  add_spectral_options(*app, options->spectral, /*allow_auto=*/true);
+  return {app, [options] {
+            // Refuse bad arguments before the expensive part.
+            if (mesh_format_from_path(options->output) != MeshFormat::Ply)
+              throw InvalidInput(options->output + ": the coloured mesh must be a .ply file");
+            const HksOptions hks_options = hks_options_from_string(options->times);
+            double t_min = 0.0;
+            if (options->spectral.k == "auto") {
+              if (hks_options.preset == HksPreset::Log)
+                throw UsageError("-k auto needs times that do not depend on the spectrum (seed or a list), not log");
+              const std::vector<double> given = hks_times(Spectrum{}, hks_options);
+              t_min = *std::min_element(given.begin(), given.end());
+            }
+            const TriMesh mesh = prepare_mesh(options->mesh, options->intake);
+            const Spectrum s = mesh_spectrum(options->mesh, mesh, options->spectral, t_min);
+            if (options->spectral.k == "auto") std::cerr << "isc: -k auto chose k = " << s.values.size() << '\n';
+            std::vector<double> times;
+            Eigen::MatrixXd h;
+            with_file(options->mesh, [&] {
+              times = hks_times(s, hks_options);
+              h = heat_kernel_signature(s, hks_options);
+            });
+            const RgbColors colors = blue_green_yellow_red(hks_mean_normalized(h));
+            // Both files appear together or not at all.
+            AtomicFile ply(options->output);
+            write_mesh(ply.temp_path(), mesh, &colors);
+            if (!options->csv.empty()) {
+              AtomicFile csv(options->csv);
+              write_csv(csv.temp_path(), times, h);
+              csv.commit();
+            }
+            ply.commit();
+            std::cerr << "isc: wrote " << options->output << " (" << mesh.V.rows() << " vertices, " << times.size()
+                      << " times)\n";
+          }};
+}
+
+}  // namespace isc::cli

@@ -1,0 +1,36 @@
+// isc simplify MESH -n N -o OUT: resample a mesh to N vertices and write it.
+
+#include <iostream>
+
+#include "common.h"
+#include "isc/mesh_io.h"
+
+namespace isc::cli {
+
+namespace {
+struct SimplifyOptions {
+  std::string mesh;
+  std::string output;
+  MeshOptions intake;
+};
+}  // namespace
+
+Command make_simplify_command(CLI::App& parent) {
+  auto options = std::make_shared<SimplifyOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "simplify", "Repair and resample a mesh to a fixed vertex count (CGAL quadric edge collapse)");
+  app->add_option("mesh", options->mesh, "Mesh file (.off, .ply, .obj, .stl)")->required();
+  app->add_option("-n,--vertices", options->intake.vertices, "Target vertex count (0 keeps the mesh)")
+      ->capture_default_str();
+  app->add_option("-o,--output", options->output, "Output mesh (.ply, .off or .obj)")->required();
+  app->add_flag("--strict", options->intake.strict, "Refuse a mesh with problems instead of repairing it");
+  return {app, [options] {
+            mesh_format_from_path(options->output);  // refuse a bad extension before any work
+            const TriMesh mesh = prepare_mesh(options->mesh, options->intake);
+            write_mesh(options->output, mesh);
+            std::cerr << "isc: wrote " << options->output << " (" << mesh.V.rows() << " vertices, " << mesh.F.rows()
+                      << " faces)\n";
+          }};
+}
+
+}  // namespace isc::cli

@@ -1,0 +1,46 @@
+// isc spectrum MESH: the low spectrum of a Laplace–Beltrami operator.
+
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "common.h"
+
+namespace isc::cli {
+
+namespace {
+struct SpectrumCommandOptions {
+  std::string mesh;
+  MeshOptions intake;
+  SpectralOptions spectral;
+  bool json = false;
+};
+}  // namespace
+
+Command make_spectrum_command(CLI::App& parent) {
+  auto options = std::make_shared<SpectrumCommandOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "spectrum", "Smallest eigenvalues of the Laplace-Beltrami operator (W phi = lambda M phi)");
+  app->add_option("mesh", options->mesh, "Mesh file (.off, .ply, .obj, .stl)")->required();
+  add_mesh_options(*app, options->intake);
+  add_spectral_options(*app, options->spectral);
+  app->add_flag("--json", options->json,
+                "Print {\"file\", \"vertices\", \"laplacian\", \"solver\", \"eigenvalues\"} as JSON");
+  return {app, [options] {
+            const TriMesh mesh = prepare_mesh(options->mesh, options->intake);
+            const Spectrum s = mesh_spectrum(options->mesh, mesh, options->spectral);
+            if (options->json) {
+              nlohmann::json j;
+              j["file"] = options->mesh;
+              j["vertices"] = mesh.V.rows();
+              j["laplacian"] = options->spectral.laplacian;
+              j["solver"] = options->spectral.solver;
+              j["eigenvalues"] = std::vector<double>(s.values.data(), s.values.data() + s.values.size());
+              std::cout << j.dump(2) << '\n';
+            } else {
+              for (Eigen::Index i = 0; i < s.values.size(); ++i) std::printf("%.17g\n", s.values[i]);
+            }
+          }};
+}
+
+}  // namespace isc::cli

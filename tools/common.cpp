@@ -1,0 +1,162 @@
+#include "common.h"
+
+#include <iostream>
+#include <unistd.h>
+
+#include "isc/mesh_check.h"
+#include "isc/mesh_io.h"
+#include "isc/resample.h"
+
+namespace isc::cli {
+
+void warn(const std::string& message) { std::cerr << "isc: warning: " << message << '\n'; }
+
+void with_file(const std::string& path, const std::function<void()>& f) {
+  auto prefixed = [&](const std::exception& e) {
+    const std::string what = e.what();
+    return what.rfind(path + ":", 0) == 0 ? what : path + ": " + what;
+  };
+  try {
+    f();
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(prefixed(e));
+  } catch (const SolverError& e) {
+    throw SolverError(prefixed(e));
+  } catch (const IoError& e) {
+    throw IoError(prefixed(e));
+  } catch (const Error& e) {
+    throw Error(prefixed(e));
+  }
+}
+
+void add_mesh_options(CLI::App& app, MeshOptions& options) {
+  app.add_option("--vertices", options.vertices,
+                 "Resample to this many vertices with CGAL's quadric edge collapse (0 keeps the mesh)")
+      ->capture_default_str();
+  app.add_flag("--strict", options.strict,
+               "Refuse a mesh with problems (several components, non-manifold, degenerate faces, ...) "
+               "instead of repairing it");
+}
+
+TriMesh prepare_mesh(const std::string& path, const MeshOptions& options) {
+  TriMesh mesh;
+  with_file(path, [&] {
+    const TriMesh raw = read_mesh(path);
+    RepairOptions repair_options;
+    repair_options.strict = options.strict;
+    RepairResult repaired = repair_mesh(raw, repair_options);
+    for (const auto& note : repaired.notes) warn(path + ": " + note);
+    ResampleOptions resample_options;
+    resample_options.vertices = options.vertices;
+    mesh = resample(repaired.mesh, resample_options);
+  });
+  return mesh;
+}
+
+bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
+
+void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o) {
+  app.add_option("--laplacian", o.laplacian, "Laplace-Beltrami operator for the HKS: graph, normalized, cotan, idt")
+      ->check(CLI::IsMember({"graph", "normalized", "cotan", "idt"}))
+      ->capture_default_str();
+  app.add_option("-k,--eigenpairs", o.eigenpairs, "Eigenpairs for the HKS (capped at vertices - 1)")
+      ->check(CLI::Range(2, 100000))
+      ->capture_default_str();
+  app.add_option("--times", o.times, "HKS times: seed, log, or a list t1,t2,...")->capture_default_str();
+  app.add_option("--field", o.field,
+                 "Field averaged over the bins: mean (normalized HKS averaged over the times), single "
+                 "(one time, see --time-index), all (every time as its own columns)")
+      ->check(CLI::IsMember({"mean", "single", "all"}))
+      ->capture_default_str();
+  app.add_option("--time-index", o.time_index, "Time used by --field single (0-based)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--geodesic", o.geodesic, "Geodesic distances: heat (CGAL heat method) or exact")
+      ->check(CLI::IsMember({"heat", "exact"}))
+      ->capture_default_str();
+  app.add_option("--samples", o.samples, "Farthest-point samples (descriptor rows)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--radii", o.radii,
+                 "Outer radii of the rings, increasing: fractions of sqrt(area), or mesh units with "
+                 "--absolute-radii")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_flag("--absolute-radii", o.absolute_radii, "Radii are in mesh units (the report used 10,20,30)");
+  app.add_option("--angular-bins", o.angular_bins, "Angular bins per ring")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--order", o.order,
+                 "Row order: sampling (farthest-point order), canonical (rows sorted by the field at the "
+                 "sample), sorted (each column sorted on its own)")
+      ->check(CLI::IsMember({"sampling", "canonical", "sorted"}))
+      ->capture_default_str();
+}
+
+DescriptorOptions to_descriptor_options(const DescriptorCliOptions& c) {
+  DescriptorOptions o;
+  try {
+    o.laplacian = laplacian_kind_from_string(c.laplacian);
+    o.eigenpairs = c.eigenpairs;
+    o.hks = hks_options_from_string(c.times);
+    o.field = field_mode_from_string(c.field);
+    o.time_index = c.time_index;
+    o.geodesic = geodesic_method_from_string(c.geodesic);
+    o.samples = c.samples;
+    o.radii = c.radii;
+    o.absolute_radii = c.absolute_radii;
+    o.angular_bins = c.angular_bins;
+    o.order = row_order_from_string(c.order);
+    o.validate();
+  } catch (const InvalidInput& e) {
+    throw UsageError(e.what());
+  }
+  return o;
+}
+
+void add_spectral_options(CLI::App& app, SpectralOptions& options, bool allow_auto) {
+  app.add_option("--laplacian", options.laplacian,
+                 "Laplace-Beltrami operator: graph (D - A), normalized (I - D^-1/2 A D^-1/2), cotan "
+                 "(cotangent weights, Meyer's mixed Voronoi mass), idt (cotan on the intrinsic Delaunay "
+                 "triangulation: robust on skinny triangles)")
+      ->check(CLI::IsMember({"graph", "normalized", "cotan", "idt"}))
+      ->capture_default_str();
+  auto* k = app.add_option("-k,--eigenpairs", options.k,
+                           allow_auto ? "Number of eigenpairs, or auto: the smallest k whose truncation error "
+                                        "exp(-lambda_k t_min) at the shortest time is below 1e-6"
+                                      : "Number of eigenpairs");
+  k->capture_default_str();
+  const CLI::Validator positive_int(
+      [](std::string& value) {
+        int parsed = 0;
+        return CLI::detail::lexical_cast(value, parsed) && parsed > 0 ? std::string()
+                                                                       : "must be a positive integer";
+      },
+      "INT");
+  if (allow_auto)
+    k->check(positive_int | CLI::IsMember({"auto"}));
+  else
+    k->check(positive_int);
+  app.add_option("--solver", options.solver, "spectra (shift-invert Lanczos) or dense (full decomposition)")
+      ->check(CLI::IsMember({"spectra", "dense"}))
+      ->capture_default_str();
+}
+
+Spectrum mesh_spectrum(const std::string& path, const TriMesh& mesh, const SpectralOptions& options,
+                       double t_min) {
+  Spectrum result;
+  with_file(path, [&] {
+    const Laplacian L = laplacian(mesh, laplacian_kind_from_string(options.laplacian));
+    SpectrumOptions spectrum_options;
+    spectrum_options.solver = eigen_solver_from_string(options.solver);
+    if (options.k == "auto") {
+      result = spectrum_for_hks(L, t_min, spectrum_options);
+    } else {
+      spectrum_options.k = std::stoi(options.k);
+      result = spectrum(L, spectrum_options);
+    }
+  });
+  return result;
+}
+
+}  // namespace isc::cli

@@ -1,0 +1,90 @@
+#pragma once
+// What every `isc` subcommand shares: the mesh intake options and pipeline,
+// spectral options, warnings, and attaching the file name to errors.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "isc/descriptor.h"
+#include "isc/exceptions.h"
+#include "isc/hks.h"
+#include "isc/laplacian.h"
+#include "isc/mesh.h"
+#include "isc/spectrum.h"
+
+namespace isc::cli {
+
+/// A subcommand: its CLI11 node and what to run when it was chosen.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<void()> run;
+};
+
+Command make_info_command(CLI::App& parent);
+Command make_simplify_command(CLI::App& parent);
+Command make_spectrum_command(CLI::App& parent);
+Command make_hks_command(CLI::App& parent);
+Command make_describe_command(CLI::App& parent);
+
+/// Read → check/repair → resample.
+struct MeshOptions {
+  std::size_t vertices = 2000;  ///< resampling target; 0 keeps the mesh
+  bool strict = false;          ///< refuse meshes with problems instead of repairing
+};
+void add_mesh_options(CLI::App& app, MeshOptions& options);
+
+/// Reads, repairs (warning on stderr for each repair) and resamples a mesh.
+/// Errors carry the file name.
+TriMesh prepare_mesh(const std::string& path, const MeshOptions& options);
+
+/// A wrong combination of arguments found after parsing: exit status 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct SpectralOptions {
+  std::string laplacian = "idt";
+  std::string solver = "spectra";
+  std::string k = "300";  ///< a positive count, or "auto" where allow_auto
+};
+/// allow_auto: -k also takes "auto" (the smallest k whose HKS truncation
+/// error at the shortest time is below 1e-6).
+void add_spectral_options(CLI::App& app, SpectralOptions& options, bool allow_auto = false);
+
+/// Builds the Laplacian and solves the spectrum; errors carry the file name.
+/// With k = "auto", t_min (> 0) is the shortest diffusion time to serve.
+Spectrum mesh_spectrum(const std::string& path, const TriMesh& mesh, const SpectralOptions& options,
+                       double t_min = 0.0);
+
+/// Descriptor options as given on the command line (strings where the
+/// library type needs parsing); see descriptor.h for their meaning.
+struct DescriptorCliOptions {
+  std::string laplacian = "idt";
+  int eigenpairs = 300;
+  std::string times = "log";
+  std::string field = "mean";
+  int time_index = 0;
+  std::string geodesic = "heat";
+  int samples = 500;
+  std::vector<double> radii = {0.1, 0.2, 0.3};
+  bool absolute_radii = false;
+  int angular_bins = 4;
+  std::string order = "sorted";
+};
+void add_descriptor_options(CLI::App& app, DescriptorCliOptions& options);
+/// Parses and validates; throws UsageError for a bad value.
+DescriptorOptions to_descriptor_options(const DescriptorCliOptions& options);
+
+/// True when stderr is a terminal (progress is shown only then).
+bool stderr_is_terminal();
+
+/// Prints "isc: warning: <message>" on stderr.
+void warn(const std::string& message);
+
+/// Runs f; an isc::Error whose message does not already name `path` is
+/// rethrown as the same type with "<path>: " in front.
+void with_file(const std::string& path, const std::function<void()>& f);
+
+}  // namespace isc::cli

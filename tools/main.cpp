@@ -1,0 +1,51 @@
+// isc: intrinsic shape context descriptors (ISC-HKS) and shape classification.
+// Exit status: 0 success, 1 an error in the input or the computation,
+// 2 a usage error.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <vector>
+
+#include "common.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"isc: heat kernel signatures and intrinsic shape context descriptors of triangle meshes"};
+  app.set_version_flag("--version", std::string("isc ") + ISC_VERSION);
+  app.require_subcommand(1);
+  std::vector<isc::cli::Command> commands = {
+      isc::cli::make_info_command(app),
+      isc::cli::make_simplify_command(app),
+      isc::cli::make_spectrum_command(app),
+      isc::cli::make_hks_command(app),
+      isc::cli::make_describe_command(app),
+  };
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "isc: " << e.what() << " (see isc --help)\n";
+    return 2;
+  }
+  try {
+    for (const auto& command : commands)
+      if (app.got_subcommand(command.app)) command.run();
+  } catch (const isc::cli::UsageError& e) {
+    std::cerr << "isc: " << e.what() << " (see isc --help)\n";
+    return 2;
+  } catch (const isc::Error& e) {
+    std::cerr << "isc: " << e.what() << '\n';
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "isc: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "isc: internal error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}
