@@ -1,0 +1,207 @@
+#include "isc/resample.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "isc/exceptions.h"
+#include "isc/mesh_io.h"
+#include "isc/mesh_check.h"
+#include "support/shapes.h"
+
+namespace isc {
+namespace {
+
+/// Reads a data mesh with the library's reader; false if it is missing.
+bool load_off(const std::string& path, TriMesh& mesh) {
+  if (!std::ifstream(path)) return false;
+  mesh = read_mesh(path);
+  return true;
+}
+
+std::string data(const std::string& relative) { return std::string(ISC_DATA_DIR) + "/" + relative; }
+
+/// Lowest triangle shape quality, 4·sqrt(3)·area / Σ edge², 1 = equilateral.
+double min_quality(const TriMesh& m) {
+  double q = 1.0;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
+    const double l = (b - a).squaredNorm() + (c - b).squaredNorm() + (a - c).squaredNorm();
+    q = std::min(q, 2.0 * std::sqrt(3.0) * (b - a).cross(c - a).norm() / l);
+  }
+  return q;
+}
+
+/// V - E + F, with E counted from the faces of a closed mesh.
+long euler_characteristic(const TriMesh& m) {
+  return static_cast<long>(m.V.rows()) - static_cast<long>(3 * m.F.rows() / 2) + static_cast<long>(m.F.rows());
+}
+
+/// The properties every resampled mesh must have, given its input.
+void expect_resampled(const TriMesh& input, const TriMesh& out, std::size_t target, double area_tolerance,
+                      const std::string& what) {
+  const MeshReport in = check_mesh(input), r = check_mesh(out);
+  EXPECT_EQ(r.vertices, target) << what;
+  EXPECT_EQ(r.components, 1u) << what;
+  EXPECT_EQ(r.closed(), in.closed()) << what;
+  EXPECT_TRUE(r.manifold()) << what;
+  EXPECT_EQ(r.inconsistent_edges, 0u) << what;
+  EXPECT_EQ(r.degenerate_faces, 0u) << what;
+  EXPECT_EQ(r.duplicate_faces, 0u) << what;
+  EXPECT_EQ(r.isolated_vertices, 0u) << what;
+  EXPECT_TRUE(r.problems().empty()) << what << ": " << r.problems()[0];
+  EXPECT_NEAR(r.area, in.area, area_tolerance * in.area) << what;
+  if (in.closed()) {
+    EXPECT_GT(r.signed_volume, 0.0) << what << ": orientation lost";
+    EXPECT_NEAR(r.signed_volume, in.signed_volume, 2 * area_tolerance * in.signed_volume) << what;
+    EXPECT_EQ(euler_characteristic(out), euler_characteristic(input)) << what << ": genus changed";
+  }
+}
+
+TEST(Resample, ZeroKeepsTheMesh) {
+  const TriMesh m = test::torus(10, 7);
+  const TriMesh out = resample(m, {0});
+  EXPECT_EQ(out.V, m.V);
+  EXPECT_EQ(out.F, m.F);
+}
+
+TEST(Resample, TargetAlreadyMet) {
+  const TriMesh m = test::icosphere(2);
+  const TriMesh out = resample(m, {162});
+  EXPECT_EQ(out.V, m.V);
+  EXPECT_EQ(out.F, m.F);
+}
+
+TEST(Resample, Refusals) {
+  for (std::size_t target : {1u, 2u, 3u}) EXPECT_THROW(resample(test::icosphere(2), {target}), InvalidInput);
+  EXPECT_THROW(resample(TriMesh{}, {100}), InvalidInput);
+  TriMesh bowtie;
+  bowtie.V.resize(5, 3);
+  bowtie.V << 0, 0, 0, 1, 1, 0, 1, -1, 0, -1, 1, 0, -1, -1, 0;
+  bowtie.F.resize(2, 3);
+  bowtie.F << 0, 2, 1, 0, 3, 4;
+  EXPECT_THROW(resample(bowtie, {100}), InvalidInput);  // not a manifold: repair first
+  TriMesh flipped = test::icosphere(2);
+  std::swap(flipped.F(0, 1), flipped.F(0, 2));
+  EXPECT_THROW(resample(flipped, {100}), InvalidInput);
+}
+
+TEST(Resample, SimplifiesAnIcosphere) {
+  const TriMesh in = test::icosphere(5);
+  ASSERT_EQ(in.V.rows(), 10242);
+  const TriMesh out = resample(in);
+  expect_resampled(in, out, 2000, 0.02, "icosphere(5)");
+  for (Eigen::Index v = 0; v < out.V.rows(); ++v) EXPECT_NEAR(out.V.row(v).norm(), 1.0, 0.01);
+  EXPECT_GT(min_quality(out), 0.2);
+}
+
+TEST(Resample, RefinesAnIcosphere) {
+  const TriMesh in = test::icosphere(2);
+  const TriMesh out = resample(in);
+  expect_resampled(in, out, 2000, 0.01, "icosphere(2)");
+  // Subdivision and collapse only ever put vertices on (or very near) the
+  // input's faces, all inside the unit sphere.
+  for (Eigen::Index v = 0; v < out.V.rows(); ++v) EXPECT_LE(out.V.row(v).norm(), 1.0 + 1e-3);
+  EXPECT_GT(min_quality(out), 0.1);
+}
+
+TEST(Resample, KeepsTheGenusOfATorus) {
+  for (const auto& [nu, nv] : {std::pair{120, 60}, std::pair{40, 20}}) {
+    const TriMesh in = test::torus(nu, nv);
+    const TriMesh out = resample(in);
+    expect_resampled(in, out, 2000, 0.02, "torus " + std::to_string(nu * nv));
+    EXPECT_EQ(euler_characteristic(out), 0);
+  }
+}
+
+TEST(Resample, OpenMeshKeepsItsRim) {
+  const TriMesh in = test::rigid_motion(test::grid(40), 11);
+  const TriMesh out = resample(in, {400});
+  expect_resampled(in, out, 400, 0.01, "grid");
+  EXPECT_EQ(check_mesh(out).boundary_loops, 1u);
+}
+
+TEST(Resample, SmallTargets) {
+  const TriMesh sphere = test::icosphere(3);
+  for (std::size_t target : {4u, 5u, 12u, 100u}) {
+    const TriMesh out = resample(sphere, {target});
+    EXPECT_EQ(out.V.rows(), static_cast<Eigen::Index>(target));
+    EXPECT_TRUE(check_mesh(out).closed());
+    EXPECT_TRUE(check_mesh(out).manifold());
+    EXPECT_GT(check_mesh(out).signed_volume, 0.0);
+  }
+  // Upwards from a tetrahedron, to a few more vertices than it has.
+  TriMesh tetra;
+  tetra.V.resize(4, 3);
+  tetra.V << 1, 1, 1, 1, -1, -1, -1, 1, -1, -1, -1, 1;
+  tetra.F.resize(4, 3);
+  tetra.F << 0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2;
+  if (check_mesh(tetra).signed_volume < 0) tetra.F.col(1).swap(tetra.F.col(2));
+  for (std::size_t target : {5u, 6u, 40u}) {
+    const TriMesh out = resample(tetra, {target});
+    EXPECT_EQ(out.V.rows(), static_cast<Eigen::Index>(target));
+    EXPECT_NEAR(check_mesh(out).area, check_mesh(tetra).area, 1e-9) << "splitting a flat face keeps its area";
+  }
+}
+
+TEST(Resample, Deterministic) {
+  const TriMesh in = test::rigid_motion(test::icosphere(5), 5);
+  const TriMesh a = resample(in), b = resample(in);
+  ASSERT_EQ(a.V.rows(), b.V.rows());
+  EXPECT_EQ(a.F, b.F);
+  EXPECT_EQ(0, std::memcmp(a.V.data(), b.V.data(), sizeof(double) * static_cast<std::size_t>(a.V.size())));
+  const TriMesh small = test::torus(30, 15);
+  EXPECT_EQ(resample(small).F, resample(small).F);
+}
+
+/// Loads, repairs (as the pipeline does) and resamples a data mesh to 2000,
+/// checking the result and returning the time resample() took.
+double resample_data_mesh(const std::string& relative, double area_tolerance = 0.03) {
+  TriMesh raw;
+  if (!load_off(data(relative), raw)) return -1;
+  const TriMesh in = repair_mesh(raw).mesh;
+  const auto t0 = std::chrono::steady_clock::now();
+  const TriMesh out = resample(in);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  expect_resampled(in, out, 2000, area_tolerance, relative);
+  std::printf("resample %s: %ld -> %ld vertices in %.0f ms\n", relative.c_str(), static_cast<long>(in.V.rows()),
+              static_cast<long>(out.V.rows()), ms);
+  return ms;
+}
+
+TEST(Resample, CgalMan) {
+  if (resample_data_mesh("cgal/man.off") < 0) GTEST_SKIP() << "test data " << data("cgal/man.off") << " not found";
+}
+
+TEST(Resample, ShrecMeshes) {
+  // 305: the largest (27824 vertices); 321, 338: mech; 353: a bearing made of
+  // slivers, 262: a thin spring (771 vertices, refined); 125, 1: small, human.
+  int done = 0;
+  for (const char* file : {"305", "321", "338", "353", "262", "125", "1"}) {
+    const std::string path = std::string("shrec07-dev/meshes/") + file + ".off";
+    done += resample_data_mesh(path) >= 0;
+  }
+  if (done == 0) GTEST_SKIP() << "SHREC test data not found under " << data("shrec07-dev");
+  EXPECT_EQ(done, 7);
+}
+
+TEST(Resample, LargestShrecMesh) {
+  // Speed is measured in bench/ (BENCHMARKS.md), not asserted here.
+  if (resample_data_mesh("shrec07-dev/meshes/305.off") < 0) GTEST_SKIP() << "SHREC test data not found";
+}
+
+TEST(Resample, LargestToscaMesh) {
+  if (resample_data_mesh("tosca-dev/meshes/cat0.off") < 0) GTEST_SKIP() << "TOSCA test data not found";
+}
+
+}  // namespace
+}  // namespace isc
