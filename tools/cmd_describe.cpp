@@ -118,7 +118,7 @@ Command make_describe_command(CLI::App& parent) {
               try {
                 const TriMesh mesh = prepare_mesh(path, o.intake);
                 DescriptorRecord record;
-                with_file(path, [&] { record.descriptor = describe(mesh, descriptor); });
+                with_file(path, [&] { record.descriptor = describe(mesh, descriptor, o.descriptor.threads); });
                 record.options = descriptor;
                 record.vertices = o.intake.vertices;
                 record.source = path;

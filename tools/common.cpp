@@ -53,12 +53,21 @@ TriMesh prepare_mesh(const std::string& path, const MeshOptions& options) {
   return mesh;
 }
 
+namespace {
+void add_laplacian_option(CLI::App& app, std::string& laplacian) {
+  app.add_option("--laplacian", laplacian,
+                 "Laplace-Beltrami operator: graph (D - A), normalized (I - D^-1/2 A D^-1/2), cotan "
+                 "(cotangent weights, Meyer's mixed Voronoi mass), idt (cotan on the intrinsic Delaunay "
+                 "triangulation: robust on skinny triangles)")
+      ->check(CLI::IsMember({"graph", "normalized", "cotan", "idt"}))
+      ->capture_default_str();
+}
+}  // namespace
+
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o) {
-  app.add_option("--laplacian", o.laplacian, "Laplace-Beltrami operator for the HKS: graph, normalized, cotan, idt")
-      ->check(CLI::IsMember({"graph", "normalized", "cotan", "idt"}))
-      ->capture_default_str();
+  add_laplacian_option(app, o.laplacian);
   app.add_option("-k,--eigenpairs", o.eigenpairs, "Eigenpairs for the HKS (capped at vertices - 1)")
       ->check(CLI::Range(2, 100000))
       ->capture_default_str();
@@ -91,6 +100,9 @@ void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o) {
                  "sample), sorted (each column sorted on its own)")
       ->check(CLI::IsMember({"sampling", "canonical", "sorted"}))
       ->capture_default_str();
+  app.add_option("--threads", o.threads, "Threads for the charts (0: one per core); the output is the same for any")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
 }
 
 DescriptorOptions to_descriptor_options(const DescriptorCliOptions& c) {
@@ -115,12 +127,7 @@ DescriptorOptions to_descriptor_options(const DescriptorCliOptions& c) {
 }
 
 void add_spectral_options(CLI::App& app, SpectralOptions& options, bool allow_auto) {
-  app.add_option("--laplacian", options.laplacian,
-                 "Laplace-Beltrami operator: graph (D - A), normalized (I - D^-1/2 A D^-1/2), cotan "
-                 "(cotangent weights, Meyer's mixed Voronoi mass), idt (cotan on the intrinsic Delaunay "
-                 "triangulation: robust on skinny triangles)")
-      ->check(CLI::IsMember({"graph", "normalized", "cotan", "idt"}))
-      ->capture_default_str();
+  add_laplacian_option(app, options.laplacian);
   auto* k = app.add_option("-k,--eigenpairs", options.k,
                            allow_auto ? "Number of eigenpairs, or auto: the smallest k whose truncation error "
                                         "exp(-lambda_k t_min) at the shortest time is below 1e-6"

@@ -72,6 +72,7 @@ struct DescriptorCliOptions {
   bool absolute_radii = false;
   int angular_bins = 4;
   std::string order = "sorted";
+  int threads = 0;  ///< chart threads (0: one per core); not a descriptor parameter
 };
 void add_descriptor_options(CLI::App& app, DescriptorCliOptions& options);
 /// Parses and validates; throws UsageError for a bad value.

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <exception>
 #include <opencv2/core.hpp>
+#include <thread>
 
 #include "isc/exceptions.h"
 #include "isc/sampling.h"
@@ -121,7 +123,7 @@ PolarChart descriptor_chart(const TriMesh& mesh, int vertex, const DescriptorOpt
                        options.angular_bins);
 }
 
-Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options) {
+Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options, int threads) {
   options.validate();
   const auto n = static_cast<int>(mesh.V.rows());
   if (n < options.samples)
@@ -140,12 +142,35 @@ Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options) {
   const PolarChartBuilder builder(mesh);
   const int cols = static_cast<int>(radii.size()) * options.angular_bins * static_cast<int>(fields.cols());
   cv::Mat matrix(options.samples, cols, CV_32FC1);
-  for (int j = 0; j < options.samples; ++j) {
-    const PolarChart chart =
-        builder.chart(samples.vertices[j], samples.distances.col(j), key, radii, options.angular_bins);
-    const std::vector<float> row =
-        ring_spectra(chart.bin_means(fields), static_cast<int>(radii.size()), options.angular_bins);
-    std::copy(row.begin(), row.end(), matrix.ptr<float>(j));
+  // Rows are independent: each thread fills rows j ≡ t (mod workers), so the
+  // result does not depend on the thread count.
+  auto fill_rows = [&](int first, int step) {
+    for (int j = first; j < options.samples; j += step) {
+      const PolarChart chart =
+          builder.chart(samples.vertices[j], samples.distances.col(j), key, radii, options.angular_bins);
+      const std::vector<float> row =
+          ring_spectra(chart.bin_means(fields), static_cast<int>(radii.size()), options.angular_bins);
+      std::copy(row.begin(), row.end(), matrix.ptr<float>(j));
+    }
+  };
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min(threads, options.samples);
+  if (threads == 1) {
+    fill_rows(0, 1);
+  } else {
+    std::vector<std::thread> workers;
+    std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
+    for (int t = 0; t < threads; ++t)
+      workers.emplace_back([&, t] {
+        try {
+          fill_rows(t, threads);
+        } catch (...) {
+          errors[static_cast<std::size_t>(t)] = std::current_exception();
+        }
+      });
+    for (auto& w : workers) w.join();
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
   }
 
   Descriptor d;

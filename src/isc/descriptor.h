@@ -75,10 +75,11 @@ struct Descriptor {
 };
 
 /// Describes a (resampled, repaired) mesh. Deterministic: same mesh and
-/// options give the same bytes. Throws InvalidInput for bad options, fewer
-/// vertices than samples, or radii larger than the shape; SolverError when
-/// the spectrum fails.
-Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options = {});
+/// options give the same bytes, whatever `threads` (the charts are built on
+/// that many threads; 0: one per core). Throws InvalidInput for bad options,
+/// fewer vertices than samples, or radii larger than the shape; SolverError
+/// when the spectrum fails.
+Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options = {}, int threads = 1);
 
 /// The per-vertex fields the charts average (#V by T), as describe() uses
 /// them: the HKS with the options' times, reduced by the options' FieldMode.

@@ -118,7 +118,9 @@ Spectrum spectrum(const Laplacian& laplacian, const SpectrumOptions& options) {
   } else {
     if (options.tolerance <= 0.0 || options.max_iterations < 1)
       throw InvalidInput("spectrum: tolerance must be > 0 and max_iterations >= 1");
-    Eigen::Index ncv = options.ncv > 0 ? options.ncv : std::max<Eigen::Index>(2 * k + 1, k + 32);
+    // 1.5 k measured fastest on 2000-vertex meshes with k = 300 (BENCHMARKS.md):
+    // fewer restarts than k + 100, less orthogonalization than 2 k + 1.
+    Eigen::Index ncv = options.ncv > 0 ? options.ncv : std::max<Eigen::Index>(k + k / 2, k + 32);
     ncv = std::min(ncv, n);
     if (ncv <= k)
       throw InvalidInput("spectrum: ncv = " + std::to_string(ncv) + " must exceed k = " + std::to_string(k));

@@ -26,7 +26,7 @@ struct SpectrumOptions {
   /// most #V for dense (Kokkinos et al. use 300).
   int k = 300;
   EigenSolverKind solver = EigenSolverKind::Spectra;
-  /// Spectra: Krylov subspace size; 0 picks min(#V, max(2k + 1, k + 32)).
+  /// Spectra: Krylov subspace size; 0 picks min(#V, max(1.5 k, k + 32)).
   int ncv = 0;
   /// Spectra: relative tolerance on the Ritz values.
   double tolerance = 1e-10;
