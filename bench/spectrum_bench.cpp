@@ -82,9 +82,9 @@ int main(int argc, char** argv) {
       double tol;
     };
     const Variant variants[] = {
-        {"isc default (ncv auto, tol 1e-10)", 0, 1e-10},
+        {"isc default (ncv 1.5k, tol 1e-10)", 0, 1e-10},
         {"ncv = k + 100", k + 100, 1e-10},
-        {"ncv = 1.5 k", k + k / 2, 1e-10},
+        {"ncv = 2 k + 1", 2 * k + 1, 1e-10},
         {"ncv = 3 k", 3 * k, 1e-10},
         {"tol 1e-8", 0, 1e-8},
     };

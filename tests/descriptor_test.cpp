@@ -55,6 +55,7 @@ TEST(Descriptor, DefaultShapeIs500By12AndDeterministic) {
   const Descriptor b = describe(mesh);
   EXPECT_TRUE(same_bytes(a.matrix, b.matrix));
   EXPECT_EQ(a.samples, b.samples);
+  for (int threads : {2, 3, 0}) EXPECT_TRUE(same_bytes(a.matrix, describe(mesh, {}, threads).matrix)) << threads;
 }
 
 TEST(Descriptor, InvariantUnderRigidMotionScalingAndRenumbering) {
