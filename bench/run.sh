@@ -27,7 +27,7 @@ measure() {
 }
 
 mesh10k="$data/shrec07-dev/meshes/394.off"   # SHREC 2007 bird, 9009 vertices
-echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+echo "== machine: $(getconf _NPROCESSORS_ONLN) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 echo "== spectrum: 2000-vertex cotangent problem from $mesh10k, k = 300, one core"
 $one_core ./build/bench/spectrum_bench "$mesh10k" --vertices 2000 -k 300 --laplacian cotan --repeat "$repeat" --export "$out"
 $one_core /usr/bin/python3 bench/scipy_eigsh.py "$out" -k 300 --repeat "$repeat"

@@ -136,7 +136,9 @@ Spectrum spectrum_for_hks(const Laplacian& laplacian, double t_min, SpectrumOpti
   const double lambda_needed = -std::log(tol) / t_min;
   const bool cotan =
       laplacian.kind == LaplacianKind::Cotan || laplacian.kind == LaplacianKind::IntrinsicCotan;
-  int k = options.k;
+  // First guess: Weyl's law for the cotangent operators; for the graph ones,
+  // whose eigenvalues have no such scale, a small start that doubles.
+  int k = 32;
   if (cotan) k = static_cast<int>(std::ceil(1.2 * lambda_needed * laplacian.M.sum() / (4.0 * M_PI))) + 8;
   k = std::clamp(k, std::min(16, n - 1), n - 1);
   for (;;) {
