@@ -1,5 +1,6 @@
 #include "isc/descriptor_io.h"
 
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -63,6 +64,8 @@ void write_descriptor(const std::string& path, const DescriptorRecord& record) {
 
 DescriptorRecord read_descriptor(const std::string& path) {
   DescriptorRecord r;
+  // Checked first: OpenCV logs its own line on stderr for a file it cannot open.
+  if (!std::ifstream(path)) throw IoError(path + ": cannot open descriptor file");
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) throw IoError(path + ": cannot open descriptor file");
@@ -101,8 +104,13 @@ DescriptorRecord read_descriptor(const std::string& path) {
 void write_descriptor_png(const std::string& path, const cv::Mat& matrix, int cell_width, int cell_height) {
   if (matrix.empty() || matrix.channels() != 1) throw InvalidInput(path + ": cannot draw an empty descriptor");
   if (cell_width < 1 || cell_height < 1) throw InvalidInput(path + ": cell size must be positive");
-  cv::Mat scaled, gray, colour, big;
-  cv::normalize(matrix, scaled, 0.0, 255.0, cv::NORM_MINMAX, CV_32F);
+  // Each column on its own scale: the |DFT| harmonics are far smaller than
+  // the mean (k = 0) columns and would all look alike on one shared scale.
+  cv::Mat scaled(matrix.size(), CV_32F), gray, colour, big;
+  for (int c = 0; c < matrix.cols; ++c) {
+    cv::Mat column = scaled.col(c);
+    cv::normalize(matrix.col(c), column, 0.0, 255.0, cv::NORM_MINMAX, CV_32F);
+  }
   scaled.convertTo(gray, CV_8U);
   cv::applyColorMap(gray, colour, cv::COLORMAP_JET);
   cv::resize(colour, big, cv::Size(matrix.cols * cell_width, matrix.rows * cell_height), 0, 0, cv::INTER_NEAREST);

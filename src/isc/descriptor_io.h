@@ -27,8 +27,9 @@ void write_descriptor(const std::string& path, const DescriptorRecord& record);
 /// missing, unreadable, truncated or malformed file.
 DescriptorRecord read_descriptor(const std::string& path);
 
-/// The matrix as a picture: values scaled to [0, 255] over the matrix,
-/// colour-mapped blue → red (OpenCV's JET), each entry drawn as a
+/// The matrix as a picture: each column scaled to [0, 255] on its own (so the
+/// small harmonics stay visible beside the mean columns), colour-mapped
+/// blue → red (OpenCV's JET), each entry drawn as a
 /// cell_width × cell_height block. Atomic; throws IoError naming the path.
 void write_descriptor_png(const std::string& path, const cv::Mat& matrix, int cell_width = 16, int cell_height = 2);
 
