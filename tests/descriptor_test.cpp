@@ -169,6 +169,19 @@ TEST(DescriptorIo, RoundTripAndPicture) {
   EXPECT_EQ(image.rows, 60 * 2);
   EXPECT_EQ(image.cols, 8 * 16);
 
+  // A tampered parameter is refused, not read as something else.
+  {
+    DescriptorRecord tampered = record;
+    const std::string good = (dir / "tampered.yml").string();
+    write_descriptor(good, tampered);
+    std::ifstream in(good);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const auto at = text.find("hks_preset: explicit");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, std::string("hks_preset: explicit").size(), "hks_preset: bogus");
+    std::ofstream(good) << text;
+    EXPECT_THROW(read_descriptor(good), IoError);
+  }
   std::ofstream(dir / "bad.yml") << "%YAML:1.0\nformat: something\n";
   EXPECT_THROW(read_descriptor((dir / "bad.yml").string()), IoError);
   EXPECT_THROW(read_descriptor((dir / "missing.yml.gz").string()), IoError);

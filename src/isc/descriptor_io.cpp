@@ -76,8 +76,7 @@ DescriptorRecord read_descriptor(const std::string& path) {
     DescriptorOptions& o = r.options;
     o.laplacian = laplacian_kind_from_string(read_node<std::string>(fs["laplacian"], path, "laplacian"));
     o.eigenpairs = read_node<int>(fs["eigenpairs"], path, "eigenpairs");
-    const std::string preset = read_node<std::string>(fs["hks_preset"], path, "hks_preset");
-    o.hks.preset = preset == "seed" ? HksPreset::Seed : preset == "log" ? HksPreset::Log : HksPreset::Explicit;
+    o.hks.preset = hks_preset_from_string(read_node<std::string>(fs["hks_preset"], path, "hks_preset"));
     o.hks.count = read_node<int>(fs["hks_count"], path, "hks_count");
     if (o.hks.preset == HksPreset::Explicit) o.hks.times = read_doubles(fs["hks_times"], path, "hks_times");
     o.field = field_mode_from_string(read_node<std::string>(fs["field"], path, "field"));

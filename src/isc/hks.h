@@ -26,6 +26,8 @@ enum class HksPreset {
 };
 
 std::string to_string(HksPreset preset);  ///< "seed", "log", "explicit"
+/// Inverse of to_string; throws InvalidInput listing the valid names.
+HksPreset hks_preset_from_string(const std::string& name);
 
 struct HksOptions {
   HksPreset preset = HksPreset::Seed;
