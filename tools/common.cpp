@@ -71,7 +71,7 @@ void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o) {
   app.add_option("-k,--eigenpairs", o.eigenpairs, "Eigenpairs for the HKS (capped at vertices - 1)")
       ->check(CLI::Range(2, 100000))
       ->capture_default_str();
-  app.add_option("--times", o.times, "HKS times: seed, log, or a list t1,t2,...")->capture_default_str();
+  app.add_option("--times", o.times, "HKS times: seed, log (100 log-spaced), log:N (N log-spaced), or a list t1,t2,...")->capture_default_str();
   app.add_option("--field", o.field,
                  "Field averaged over the bins: mean (normalized HKS averaged over the times), single "
                  "(one time, see --time-index), all (every time as its own columns)")

@@ -31,6 +31,18 @@ HksOptions hks_options_from_string(const std::string& spec) {
     options.preset = HksPreset::Log;
     return options;
   }
+  if (spec.rfind("log:", 0) == 0) {
+    // "log:N": the log preset with N times.
+    const char* first = spec.data() + 4;
+    const char* last = spec.data() + spec.size();
+    int count = 0;
+    const auto [ptr, ec] = std::from_chars(first, last, count);
+    if (first == last || ec != std::errc() || ptr != last || count < 1 || count > 10000)
+      throw InvalidInput("bad HKS times '" + spec + "' (log:N needs a count N between 1 and 10000)");
+    options.preset = HksPreset::Log;
+    options.count = count;
+    return options;
+  }
   options.preset = HksPreset::Explicit;
   std::stringstream in(spec);
   std::string item;
@@ -41,11 +53,11 @@ HksOptions hks_options_from_string(const std::string& spec) {
     const auto [ptr, ec] = std::from_chars(first, last, t);
     if (item.empty() || ec != std::errc() || ptr != last || !(t > 0.0) || !std::isfinite(t))
       throw InvalidInput("bad HKS times '" + spec +
-                         "' (expected seed, log, or a comma-separated list of positive numbers)");
+                         "' (expected seed, log, log:N, or a comma-separated list of positive numbers)");
     options.times.push_back(t);
   }
   if (options.times.empty())
-    throw InvalidInput("bad HKS times '" + spec + "' (expected seed, log, or a list of positive numbers)");
+    throw InvalidInput("bad HKS times '" + spec + "' (expected seed, log, log:N, or a list of positive numbers)");
   return options;
 }
 

@@ -37,7 +37,8 @@ struct HksOptions {
   std::vector<double> times;
 };
 
-/// Parses "seed", "log" or a comma-separated list of positive times
+/// Parses "seed", "log", "log:N" (the log preset with N times) or a
+/// comma-separated list of positive times
 /// ("10,20.5,1e3"); throws InvalidInput otherwise.
 HksOptions hks_options_from_string(const std::string& spec);
 
