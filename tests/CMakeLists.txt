@@ -30,3 +30,4 @@ isc_test(test_geodesic SOURCES geodesic_test.cpp DEPS isc_geodesic isc_mesh isc_
 isc_test(test_sampling SOURCES sampling_test.cpp DEPS isc_geodesic isc_mesh isc_mesh_io)
 isc_test(test_chart SOURCES chart_test.cpp DEPS isc_descriptor)
 isc_test(test_descriptor SOURCES descriptor_test.cpp DEPS isc_descriptor isc_mesh isc_mesh_io)
+isc_test(test_plot SOURCES plot_test.cpp DEPS isc_report)

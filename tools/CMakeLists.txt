@@ -8,7 +8,12 @@ add_executable(isc
   cmd_simplify.cpp
   cmd_spectrum.cpp
   cmd_hks.cpp
-  cmd_describe.cpp)
+  cmd_describe.cpp
+  batch.cpp
+  cmd_build_bank.cpp
+  cmd_classify.cpp
+  cmd_compare_metrics.cpp)
 target_link_libraries(isc PRIVATE isc::isc CLI11::CLI11 nlohmann_json::nlohmann_json isc_warnings)
-target_compile_definitions(isc PRIVATE ISC_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(isc PRIVATE ISC_VERSION="${PROJECT_VERSION}"
+                                   ISC_SOURCE_TEMPLATES_DIR="${PROJECT_SOURCE_DIR}/templates")
 set_target_properties(isc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -66,7 +66,7 @@ void add_laplacian_option(CLI::App& app, std::string& laplacian) {
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
-void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o) {
+void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o, bool chart_threads) {
   add_laplacian_option(app, o.laplacian);
   app.add_option("-k,--eigenpairs", o.eigenpairs, "Eigenpairs for the HKS (capped at vertices - 1)")
       ->check(CLI::Range(2, 100000))
@@ -100,9 +100,10 @@ void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o) {
                  "sample), sorted (each column sorted on its own)")
       ->check(CLI::IsMember({"sampling", "canonical", "sorted"}))
       ->capture_default_str();
-  app.add_option("--threads", o.threads, "Threads for the charts (0: one per core); the output is the same for any")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  if (chart_threads)
+    app.add_option("--threads", o.threads, "Threads for the charts (0: one per core); the output is the same for any")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
 }
 
 DescriptorOptions to_descriptor_options(const DescriptorCliOptions& c) {

@@ -27,6 +27,9 @@ Command make_simplify_command(CLI::App& parent);
 Command make_spectrum_command(CLI::App& parent);
 Command make_hks_command(CLI::App& parent);
 Command make_describe_command(CLI::App& parent);
+Command make_build_bank_command(CLI::App& parent);
+Command make_classify_command(CLI::App& parent);
+Command make_compare_metrics_command(CLI::App& parent);
 
 /// Read → check/repair → resample.
 struct MeshOptions {
@@ -74,7 +77,9 @@ struct DescriptorCliOptions {
   std::string order = "sorted";
   int threads = 0;  ///< chart threads (0: one per core); not a descriptor parameter
 };
-void add_descriptor_options(CLI::App& app, DescriptorCliOptions& options);
+/// chart_threads: also offer --threads for the charts of one mesh (batch
+/// commands have their own --threads across meshes).
+void add_descriptor_options(CLI::App& app, DescriptorCliOptions& options, bool chart_threads = true);
 /// Parses and validates; throws UsageError for a bad value.
 DescriptorOptions to_descriptor_options(const DescriptorCliOptions& options);
 

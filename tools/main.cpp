@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
       isc::cli::make_spectrum_command(app),
       isc::cli::make_hks_command(app),
       isc::cli::make_describe_command(app),
+      isc::cli::make_build_bank_command(app),
+      isc::cli::make_classify_command(app),
+      isc::cli::make_compare_metrics_command(app),
   };
   try {
     app.parse(argc, argv);

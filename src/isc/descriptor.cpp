@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <charconv>
 #include <numeric>
 #include <exception>
 #include <opencv2/core.hpp>
@@ -52,6 +53,67 @@ void DescriptorOptions::validate() const {
     if (!(radii[i] > 0.0) || !std::isfinite(radii[i]) || (i > 0 && !(radii[i] > radii[i - 1])))
       throw InvalidInput("descriptor: radii must be positive and increasing");
   if (field == FieldMode::Single && time_index < 0) throw InvalidInput("descriptor: time index must be >= 0");
+}
+
+namespace {
+
+std::string join_numbers(const std::vector<double>& values) {
+  std::string out;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    // Shortest text that reads back as the same double.
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, values[i]);
+    out += (i ? "," : "") + std::string(buffer, result.ptr);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> option_items(const DescriptorOptions& o) {
+  std::string times;
+  switch (o.hks.preset) {
+    case HksPreset::Seed: times = "seed"; break;
+    case HksPreset::Log: times = "log:" + std::to_string(o.hks.count); break;
+    case HksPreset::Explicit: times = join_numbers(o.hks.times); break;
+  }
+  std::vector<std::pair<std::string, std::string>> items = {
+      {"laplacian", to_string(o.laplacian)},
+      {"eigenpairs", std::to_string(o.eigenpairs)},
+      {"times", times},
+      {"field", to_string(o.field)},
+  };
+  if (o.field == FieldMode::Single) items.emplace_back("time-index", std::to_string(o.time_index));
+  items.emplace_back("geodesic", to_string(o.geodesic));
+  items.emplace_back("samples", std::to_string(o.samples));
+  items.emplace_back("radii", join_numbers(o.radii));
+  items.emplace_back("absolute-radii", o.absolute_radii ? "yes" : "no");
+  items.emplace_back("angular-bins", std::to_string(o.angular_bins));
+  items.emplace_back("order", to_string(o.order));
+  return items;
+}
+
+std::string to_string(const DescriptorOptions& options) {
+  std::string out;
+  for (const auto& [name, value] : option_items(options)) out += (out.empty() ? "" : " ") + name + "=" + value;
+  return out;
+}
+
+std::string option_differences(const DescriptorOptions& a, const DescriptorOptions& b) {
+  auto ia = option_items(a), ib = option_items(b);
+  std::string out;
+  for (const auto& [name, value] : ia) {
+    std::string other = "(unset)";
+    for (const auto& [n2, v2] : ib)
+      if (n2 == name) other = v2;
+    if (other != value) out += (out.empty() ? "" : ", ") + name + " " + value + " vs " + other;
+  }
+  for (const auto& [name, value] : ib) {
+    bool found = false;
+    for (const auto& item : ia) found = found || item.first == name;
+    if (!found) out += (out.empty() ? "" : ", ") + name + " (unset) vs " + value;
+  }
+  return out;
 }
 
 namespace {

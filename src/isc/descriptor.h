@@ -7,6 +7,7 @@
 
 #include <opencv2/core.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "isc/chart.h"
@@ -68,6 +69,19 @@ struct DescriptorOptions {
   /// Throws InvalidInput naming the first bad field.
   void validate() const;
 };
+
+/// Every parameter as (name, value), names as the command line spells its
+/// options ("laplacian", "times", "angular-bins", ...), values without spaces.
+std::vector<std::pair<std::string, std::string>> option_items(const DescriptorOptions& options);
+
+/// Every parameter on one line in the command line's spelling
+/// ("laplacian=idt eigenpairs=300 times=log:100 field=mean ..."); equal
+/// strings mean equal descriptors. Used as a cache key and in messages.
+std::string to_string(const DescriptorOptions& options);
+
+/// The parameters in which a and b differ, as "name A vs B, ..."; empty when
+/// they describe alike.
+std::string option_differences(const DescriptorOptions& a, const DescriptorOptions& b);
 
 struct Descriptor {
   cv::Mat matrix;            ///< samples × (R·A·T), CV_32FC1

@@ -6,6 +6,7 @@
 
 #include "isc/atomic_file.h"
 #include "isc/exceptions.h"
+#include "isc/hash.h"
 
 namespace isc {
 
@@ -13,14 +14,14 @@ namespace {
 
 template <typename T>
 T read_node(const cv::FileNode& node, const std::string& path, const char* name) {
-  if (node.empty() || node.isNone()) throw IoError(path + ": descriptor file has no '" + name + "'");
+  if (node.empty() || node.isNone()) throw IoError(path + ": missing entry '" + std::string(name) + "'");
   T value{};
   node >> value;
   return value;
 }
 
 std::vector<double> read_doubles(const cv::FileNode& node, const std::string& path, const char* name) {
-  if (!node.isSeq()) throw IoError(path + ": descriptor file has no list '" + name + "'");
+  if (!node.isSeq()) throw IoError(path + ": missing list '" + std::string(name) + "'");
   std::vector<double> values;
   for (const auto& item : node) {
     if (!item.isReal() && !item.isInt()) throw IoError(path + ": '" + name + "' holds a non-number");
@@ -29,7 +30,61 @@ std::vector<double> read_doubles(const cv::FileNode& node, const std::string& pa
   return values;
 }
 
+/// Checksum of what a descriptor file carries besides its parameters.
+std::string descriptor_checksum(const DescriptorRecord& r) {
+  Fnv1a64 h;
+  h.add(to_string(r.options));
+  h.add(std::to_string(r.vertices));
+  h.add(r.source);
+  const auto& samples = r.descriptor.samples;
+  h.add(samples.data(), samples.size() * sizeof(int));
+  const cv::Mat& m = r.descriptor.matrix;
+  h.add(std::to_string(m.rows) + "x" + std::to_string(m.cols) + ":" + std::to_string(m.type()));
+  if (m.type() == CV_32FC1)
+    for (int row = 0; row < m.rows; ++row) h.add(m.ptr<float>(row), sizeof(float) * static_cast<std::size_t>(m.cols));
+  return h.hex();
+}
+
 }  // namespace
+
+void write_descriptor_options(cv::FileStorage& fs, const DescriptorOptions& o) {
+  fs << "laplacian" << to_string(o.laplacian);
+  fs << "eigenpairs" << o.eigenpairs;
+  fs << "hks_preset" << to_string(o.hks.preset);
+  fs << "hks_count" << o.hks.count;
+  fs << "hks_times" << o.hks.times;
+  fs << "field" << to_string(o.field);
+  fs << "time_index" << o.time_index;
+  fs << "geodesic" << to_string(o.geodesic);
+  fs << "samples_count" << o.samples;
+  fs << "radii" << o.radii;
+  fs << "absolute_radii" << static_cast<int>(o.absolute_radii);
+  fs << "angular_bins" << o.angular_bins;
+  fs << "row_order" << to_string(o.order);
+}
+
+DescriptorOptions read_descriptor_options(const cv::FileNode& root, const std::string& path) {
+  DescriptorOptions o;
+  try {
+    o.laplacian = laplacian_kind_from_string(read_node<std::string>(root["laplacian"], path, "laplacian"));
+    o.eigenpairs = read_node<int>(root["eigenpairs"], path, "eigenpairs");
+    o.hks.preset = hks_preset_from_string(read_node<std::string>(root["hks_preset"], path, "hks_preset"));
+    o.hks.count = read_node<int>(root["hks_count"], path, "hks_count");
+    if (o.hks.preset == HksPreset::Explicit) o.hks.times = read_doubles(root["hks_times"], path, "hks_times");
+    o.field = field_mode_from_string(read_node<std::string>(root["field"], path, "field"));
+    o.time_index = read_node<int>(root["time_index"], path, "time_index");
+    o.geodesic = geodesic_method_from_string(read_node<std::string>(root["geodesic"], path, "geodesic"));
+    o.samples = read_node<int>(root["samples_count"], path, "samples_count");
+    o.radii = read_doubles(root["radii"], path, "radii");
+    o.absolute_radii = read_node<int>(root["absolute_radii"], path, "absolute_radii") != 0;
+    o.angular_bins = read_node<int>(root["angular_bins"], path, "angular_bins");
+    o.order = row_order_from_string(read_node<std::string>(root["row_order"], path, "row_order"));
+    o.validate();
+  } catch (const InvalidInput& e) {
+    throw IoError(path + ": malformed parameters (" + e.what() + ")");
+  }
+  return o;
+}
 
 void write_descriptor(const std::string& path, const DescriptorRecord& record) {
   const DescriptorOptions& o = record.options;
@@ -40,21 +95,10 @@ void write_descriptor(const std::string& path, const DescriptorRecord& record) {
     fs << "format" << "isc-descriptor-1";
     fs << "source" << record.source;
     fs << "vertices" << static_cast<int>(record.vertices);
-    fs << "laplacian" << to_string(o.laplacian);
-    fs << "eigenpairs" << o.eigenpairs;
-    fs << "hks_preset" << to_string(o.hks.preset);
-    fs << "hks_count" << o.hks.count;
-    fs << "hks_times" << o.hks.times;
-    fs << "field" << to_string(o.field);
-    fs << "time_index" << o.time_index;
-    fs << "geodesic" << to_string(o.geodesic);
-    fs << "samples_count" << o.samples;
-    fs << "radii" << o.radii;
-    fs << "absolute_radii" << static_cast<int>(o.absolute_radii);
-    fs << "angular_bins" << o.angular_bins;
-    fs << "row_order" << to_string(o.order);
+    write_descriptor_options(fs, o);
     fs << "samples" << record.descriptor.samples;
     fs << "descriptor" << record.descriptor.matrix;
+    fs << "checksum" << descriptor_checksum(record);
     fs.release();
   } catch (const cv::Exception& e) {
     throw IoError(path + ": cannot write descriptor (" + e.msg + ")");
@@ -64,6 +108,7 @@ void write_descriptor(const std::string& path, const DescriptorRecord& record) {
 
 DescriptorRecord read_descriptor(const std::string& path) {
   DescriptorRecord r;
+  std::string checksum;
   // Checked first: OpenCV logs its own line on stderr for a file it cannot open.
   if (!std::ifstream(path)) throw IoError(path + ": cannot open descriptor file");
   try {
@@ -73,22 +118,12 @@ DescriptorRecord read_descriptor(const std::string& path) {
       throw IoError(path + ": not an isc descriptor file");
     r.source = read_node<std::string>(fs["source"], path, "source");
     r.vertices = static_cast<std::size_t>(read_node<int>(fs["vertices"], path, "vertices"));
-    DescriptorOptions& o = r.options;
-    o.laplacian = laplacian_kind_from_string(read_node<std::string>(fs["laplacian"], path, "laplacian"));
-    o.eigenpairs = read_node<int>(fs["eigenpairs"], path, "eigenpairs");
-    o.hks.preset = hks_preset_from_string(read_node<std::string>(fs["hks_preset"], path, "hks_preset"));
-    o.hks.count = read_node<int>(fs["hks_count"], path, "hks_count");
-    if (o.hks.preset == HksPreset::Explicit) o.hks.times = read_doubles(fs["hks_times"], path, "hks_times");
-    o.field = field_mode_from_string(read_node<std::string>(fs["field"], path, "field"));
-    o.time_index = read_node<int>(fs["time_index"], path, "time_index");
-    o.geodesic = geodesic_method_from_string(read_node<std::string>(fs["geodesic"], path, "geodesic"));
-    o.samples = read_node<int>(fs["samples_count"], path, "samples_count");
-    o.radii = read_doubles(fs["radii"], path, "radii");
-    o.absolute_radii = read_node<int>(fs["absolute_radii"], path, "absolute_radii") != 0;
-    o.angular_bins = read_node<int>(fs["angular_bins"], path, "angular_bins");
-    o.order = row_order_from_string(read_node<std::string>(fs["row_order"], path, "row_order"));
+    r.options = read_descriptor_options(fs.root(), path);
     fs["samples"] >> r.descriptor.samples;
     fs["descriptor"] >> r.descriptor.matrix;
+    const cv::FileNode sum = fs["checksum"];
+    if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated or an old format)");
+    checksum = sum.string();
   } catch (const cv::Exception& e) {
     throw IoError(path + ": malformed descriptor file (" + e.msg + ")");
   } catch (const InvalidInput& e) {
@@ -97,6 +132,11 @@ DescriptorRecord read_descriptor(const std::string& path) {
   const cv::Mat& m = r.descriptor.matrix;
   if (m.empty() || m.type() != CV_32FC1 || m.rows != r.options.samples)
     throw IoError(path + ": descriptor matrix is missing or has the wrong shape or type");
+  if (r.descriptor.samples.size() != static_cast<std::size_t>(m.rows))
+    throw IoError(path + ": descriptor file has " + std::to_string(r.descriptor.samples.size()) +
+                  " sample vertices for " + std::to_string(m.rows) + " rows");
+  if (checksum != descriptor_checksum(r))
+    throw IoError(path + ": checksum mismatch (the file was modified or damaged)");
   return r;
 }
 

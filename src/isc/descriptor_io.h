@@ -27,6 +27,14 @@ void write_descriptor(const std::string& path, const DescriptorRecord& record);
 /// missing, unreadable, truncated or malformed file.
 DescriptorRecord read_descriptor(const std::string& path);
 
+/// Writes every DescriptorOptions field as a top-level node of an open
+/// FileStorage (shared by descriptor files and template banks).
+void write_descriptor_options(cv::FileStorage& fs, const DescriptorOptions& options);
+
+/// Reads what write_descriptor_options wrote from `root`; throws IoError
+/// naming `path` for a missing or invalid entry.
+DescriptorOptions read_descriptor_options(const cv::FileNode& root, const std::string& path);
+
 /// The matrix as a picture: each column scaled to [0, 255] on its own (so the
 /// small harmonics stay visible beside the mean columns), colour-mapped
 /// blue → red (OpenCV's JET), each entry drawn as a

@@ -1,0 +1,123 @@
+#include "isc/classify.h"
+
+#include <limits>
+
+#include "isc/exceptions.h"
+
+namespace isc {
+
+namespace {
+
+double worst_score(MatchMetric metric) {
+  return lower_is_better(metric) ? std::numeric_limits<double>::infinity()
+                                 : -std::numeric_limits<double>::infinity();
+}
+
+/// The query already normalized with the bank's normalization.
+Prediction classify_normalized(const TemplateBank& bank, const cv::Mat& query, MatchMetric metric) {
+  Prediction p;
+  p.class_scores.assign(bank.classes.size(), worst_score(metric));
+  for (const auto& t : bank.templates) {
+    const double s = match_score(query, t.matrix, metric);
+    double& best = p.class_scores[static_cast<std::size_t>(t.label)];
+    if (better_score(metric, s, best)) best = s;
+  }
+  p.label = 0;
+  for (std::size_t c = 1; c < p.class_scores.size(); ++c)
+    if (better_score(metric, p.class_scores[c], p.class_scores[static_cast<std::size_t>(p.label)]))
+      p.label = static_cast<int>(c);
+  p.score = p.class_scores[static_cast<std::size_t>(p.label)];
+  return p;
+}
+
+std::vector<Prediction> classify_all_normalized(const TemplateBank& bank, const cv::Mat& query) {
+  std::vector<Prediction> out;
+  for (auto metric : all_metrics()) out.push_back(classify_normalized(bank, query, metric));
+  return out;
+}
+
+cv::Mat checked_query(const TemplateBank& bank, const cv::Mat& descriptor) {
+  if (bank.templates.empty()) throw InvalidInput("classify: the bank has no templates");
+  const cv::Mat& t = bank.templates.front().matrix;
+  if (descriptor.type() != CV_32FC1 || descriptor.size() != t.size())
+    throw InvalidInput("classify: the descriptor is " + std::to_string(descriptor.rows) + "x" +
+                       std::to_string(descriptor.cols) + ", the bank's templates are " + std::to_string(t.rows) +
+                       "x" + std::to_string(t.cols));
+  return normalize_columns(descriptor, bank.settings.normalization);
+}
+
+MetricResult empty_result(MatchMetric metric, std::size_t classes) {
+  MetricResult r;
+  r.metric = metric;
+  r.confusion.assign(classes, std::vector<int>(classes, 0));
+  return r;
+}
+
+void finish(Evaluation& e) {
+  for (auto& m : e.metrics) m.error_rate = e.n > 0 ? static_cast<double>(m.errors) / e.n : 0.0;
+}
+
+void record(Evaluation& e, int truth, std::vector<Prediction> predictions) {
+  for (std::size_t m = 0; m < e.metrics.size(); ++m) {
+    const int guess = predictions[m].label;
+    ++e.metrics[m].confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(guess)];
+    if (guess != truth) ++e.metrics[m].errors;
+  }
+  e.predictions.push_back(std::move(predictions));
+  ++e.n;
+}
+
+Evaluation start(const std::vector<std::string>& classes) {
+  Evaluation e;
+  e.classes = classes;
+  for (auto metric : all_metrics()) e.metrics.push_back(empty_result(metric, classes.size()));
+  return e;
+}
+
+}  // namespace
+
+Prediction classify(const TemplateBank& bank, const cv::Mat& descriptor, MatchMetric metric) {
+  return classify_normalized(bank, checked_query(bank, descriptor), metric);
+}
+
+std::vector<Prediction> classify_all(const TemplateBank& bank, const cv::Mat& descriptor) {
+  return classify_all_normalized(bank, checked_query(bank, descriptor));
+}
+
+Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescriptor>& test) {
+  Evaluation e = start(bank.classes);
+  for (const auto& item : test) {
+    if (item.label < 0 || item.label >= static_cast<int>(bank.classes.size()))
+      throw InvalidInput("evaluate: label out of range for " + item.source);
+    record(e, item.label, classify_all(bank, item.matrix));
+  }
+  finish(e);
+  return e;
+}
+
+Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes,
+                                  const std::vector<LabelledDescriptor>& items, const DescriptorOptions& options,
+                                  std::size_t vertices, const BankSettings& settings) {
+  if (items.size() < 2) throw InvalidInput("leave-one-out needs at least two meshes");
+  Evaluation e = start(classes);
+  // Normalization is per descriptor: done once here, not in every bank.
+  std::vector<LabelledDescriptor> normalized = items;
+  for (auto& item : normalized) item.matrix = normalize_columns(item.matrix, settings.normalization);
+  BankSettings prenormalized = settings;
+  prenormalized.normalization = ColumnNormalization::None;
+  std::vector<LabelledDescriptor> rest;
+  rest.reserve(items.size() - 1);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    rest.clear();
+    for (std::size_t j = 0; j < items.size(); ++j)
+      if (j != i) rest.push_back(normalized[j]);  // cv::Mat copies share the data
+    TemplateBank bank = build_bank(classes, rest, options, vertices, prenormalized);
+    bank.settings = settings;
+    checked_query(bank, items[i].matrix);  // shape check
+    record(e, items[i].label, classify_all_normalized(bank, normalized[i].matrix));
+  }
+  finish(e);
+  return e;
+}
+
+}  // namespace isc

@@ -1,0 +1,46 @@
+#pragma once
+// A folder of computed descriptors, keyed by the mesh file's content, the
+// resampling target and every descriptor parameter, so that reruns and
+// leave-one-out runs do not describe a mesh twice.
+//
+// Entries are descriptor files (descriptor_io.h) named "<key>.yml.gz",
+// written atomically: two runs may share a folder (the later rename wins,
+// both wrote the same bytes). A truncated, damaged or mismatching entry is
+// ignored, removed and recomputed by the caller.
+
+#include <optional>
+#include <string>
+
+#include "isc/descriptor.h"
+#include "isc/descriptor_io.h"
+
+namespace isc {
+
+class DescriptorCache {
+ public:
+  /// The folder is created on the first store().
+  explicit DescriptorCache(std::string folder);
+  const std::string& folder() const { return folder_; }
+
+  /// 16 hex digits: FNV-1a over the entry format, the file's bytes, the
+  /// resampling target and to_string(options). Throws IoError naming the
+  /// file if it cannot be read.
+  static std::string key(const std::string& mesh_path, std::size_t vertices, const DescriptorOptions& options);
+
+  /// The entry for `key`, if there is a sound one made with exactly these
+  /// parameters; a damaged one is deleted (nullopt).
+  std::optional<Descriptor> load(const std::string& key, std::size_t vertices,
+                                 const DescriptorOptions& options) const;
+
+  /// Stores the record under `key`. Throws IoError if the folder cannot be
+  /// created or the file written.
+  void store(const std::string& key, const DescriptorRecord& record) const;
+
+  /// The entry's path (whether or not it exists).
+  std::string entry_path(const std::string& key) const;
+
+ private:
+  std::string folder_;
+};
+
+}  // namespace isc

@@ -1,0 +1,49 @@
+#pragma once
+// Comparing two descriptor images with OpenCV's template matching: the six
+// cv::matchTemplate metrics and the per-column normalization applied to both
+// images before they are compared.
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace isc {
+
+/// cv::TemplateMatchModes under OpenCV's names. The report compares five:
+/// sqdiff, sqdiff_normed, ccorr, ccoeff_normed, ccorr_normed (not ccoeff).
+enum class MatchMetric { SqDiff, SqDiffNormed, CCorr, CCorrNormed, CCoeff, CCoeffNormed };
+
+/// All six, in OpenCV's order (TM_SQDIFF = 0 … TM_CCOEFF_NORMED = 5).
+const std::vector<MatchMetric>& all_metrics();
+std::string to_string(MatchMetric metric);  ///< "sqdiff", "sqdiff_normed", "ccorr", ...
+/// Inverse of to_string; throws InvalidInput listing the valid names.
+MatchMetric match_metric_from_string(const std::string& name);
+/// True for sqdiff and sqdiff_normed: a lower score is a better match.
+bool lower_is_better(MatchMetric metric);
+/// True when `a` is a strictly better score than `b` under the metric.
+bool better_score(MatchMetric metric, double a, double b);
+
+/// cv::matchTemplate of `templ` over `image` (both CV_32FC1, the template no
+/// larger than the image in either direction), and the best score over all
+/// placements; for images of the same size that is the single score. A score
+/// that is not finite (a normed metric on a constant image) is returned as
+/// the worst possible value (+inf for sqdiff*, −inf otherwise), so it never
+/// wins. Throws InvalidInput for empty, non-float or oversized inputs.
+double match_score(const cv::Mat& image, const cv::Mat& templ, MatchMetric metric);
+
+/// What is done to each descriptor column before matching.
+enum class ColumnNormalization {
+  /// Compared as computed.
+  None,
+  /// Each column shifted to mean 0 and scaled to standard deviation 1 over
+  /// the rows (a constant column becomes 0): every bin weighs alike, whatever
+  /// the magnitude of its harmonic.
+  ZScore,
+};
+std::string to_string(ColumnNormalization normalization);  ///< "none", "zscore"
+ColumnNormalization column_normalization_from_string(const std::string& name);
+
+/// The descriptor with the normalization applied (a new CV_32FC1 matrix).
+cv::Mat normalize_columns(const cv::Mat& descriptor, ColumnNormalization normalization);
+
+}  // namespace isc

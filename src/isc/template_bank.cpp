@@ -1,0 +1,205 @@
+#include "isc/template_bank.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+
+#include "isc/atomic_file.h"
+#include "isc/descriptor_io.h"
+#include "isc/exceptions.h"
+#include "isc/hash.h"
+
+namespace isc {
+
+std::string to_string(BankMode mode) {
+  switch (mode) {
+    case BankMode::Exemplar: return "exemplar";
+    case BankMode::Mean: return "mean";
+    case BankMode::All: return "all";
+  }
+  return "?";
+}
+
+BankMode bank_mode_from_string(const std::string& name) {
+  for (auto m : {BankMode::Exemplar, BankMode::Mean, BankMode::All})
+    if (to_string(m) == name) return m;
+  throw InvalidInput("unknown bank mode '" + name + "' (expected exemplar, mean or all)");
+}
+
+namespace {
+
+/// Index (into `members`) of the medoid: smallest sum of Frobenius
+/// distances to the others; ties to the first.
+std::size_t medoid(const std::vector<const cv::Mat*>& members) {
+  const std::size_t n = members.size();
+  std::vector<double> sum(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const double d = cv::norm(*members[i], *members[j], cv::NORM_L2);
+      sum[i] += d;
+      sum[j] += d;
+    }
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < n; ++i)
+    if (sum[i] < sum[best]) best = i;
+  return best;
+}
+
+/// Checksum over what classification depends on: classes and templates.
+std::string bank_checksum(const TemplateBank& bank) {
+  Fnv1a64 h;
+  h.add(to_string(bank.options));
+  h.add(std::to_string(bank.vertices));
+  h.add(to_string(bank.settings.mode));
+  h.add(to_string(bank.settings.normalization));
+  for (const auto& c : bank.classes) h.add(c);
+  for (const auto& t : bank.templates) {
+    h.add(std::to_string(t.label));
+    h.add(t.source);
+    h.add(std::to_string(t.matrix.rows) + "x" + std::to_string(t.matrix.cols));
+    for (int r = 0; r < t.matrix.rows; ++r)
+      h.add(t.matrix.ptr<float>(r), sizeof(float) * static_cast<std::size_t>(t.matrix.cols));
+  }
+  return h.hex();
+}
+
+}  // namespace
+
+TemplateBank build_bank(const std::vector<std::string>& classes, const std::vector<LabelledDescriptor>& members,
+                        const DescriptorOptions& options, std::size_t vertices, const BankSettings& settings) {
+  if (members.empty()) throw InvalidInput("bank: no members");
+  if (classes.empty()) throw InvalidInput("bank: no classes");
+  const cv::Size shape = members.front().matrix.size();
+  std::vector<std::vector<cv::Mat>> by_class(classes.size());
+  std::vector<std::vector<std::string>> sources(classes.size());
+  for (const auto& m : members) {
+    if (m.label < 0 || m.label >= static_cast<int>(classes.size()))
+      throw InvalidInput("bank: label out of range for " + m.source);
+    if (m.matrix.type() != CV_32FC1 || m.matrix.size() != shape)
+      throw InvalidInput("bank: " + m.source + " has a descriptor of another shape or type");
+    by_class[static_cast<std::size_t>(m.label)].push_back(normalize_columns(m.matrix, settings.normalization));
+    sources[static_cast<std::size_t>(m.label)].push_back(m.source);
+  }
+  TemplateBank bank;
+  bank.options = options;
+  bank.vertices = vertices;
+  bank.settings = settings;
+  bank.classes = classes;
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    const auto& group = by_class[c];
+    if (group.empty()) continue;
+    const int label = static_cast<int>(c);
+    switch (settings.mode) {
+      case BankMode::All:
+        for (std::size_t i = 0; i < group.size(); ++i) bank.templates.push_back({label, group[i], sources[c][i]});
+        break;
+      case BankMode::Exemplar: {
+        std::vector<const cv::Mat*> pointers;
+        for (const auto& g : group) pointers.push_back(&g);
+        const std::size_t m = medoid(pointers);
+        bank.templates.push_back({label, group[m], sources[c][m]});
+        break;
+      }
+      case BankMode::Mean: {
+        cv::Mat sum = cv::Mat::zeros(shape, CV_64FC1), term;
+        for (const auto& g : group) {
+          g.convertTo(term, CV_64FC1);
+          sum += term;
+        }
+        cv::Mat mean;
+        sum.convertTo(mean, CV_32FC1, 1.0 / static_cast<double>(group.size()));
+        bank.templates.push_back({label, mean, "mean of " + std::to_string(group.size()) + " meshes"});
+        break;
+      }
+    }
+  }
+  return bank;
+}
+
+void write_bank(const std::string& path, const TemplateBank& bank) {
+  AtomicFile file(path);
+  try {
+    cv::FileStorage fs(file.temp_path(), cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
+    if (!fs.isOpened()) throw IoError(path + ": cannot create file");
+    fs << "format" << "isc-bank-1";
+    fs << "vertices" << static_cast<int>(bank.vertices);
+    write_descriptor_options(fs, bank.options);
+    fs << "mode" << to_string(bank.settings.mode);
+    fs << "normalization" << to_string(bank.settings.normalization);
+    fs << "classes" << bank.classes;
+    fs << "templates" << "[";
+    for (const auto& t : bank.templates) {
+      fs << "{";
+      fs << "class" << t.label;
+      fs << "source" << t.source;
+      fs << "matrix" << t.matrix;
+      fs << "}";
+    }
+    fs << "]";
+    fs << "checksum" << bank_checksum(bank);
+    fs.release();
+  } catch (const cv::Exception& e) {
+    throw IoError(path + ": cannot write bank (" + e.msg + ")");
+  }
+  file.commit();
+}
+
+TemplateBank read_bank(const std::string& path) {
+  if (!std::ifstream(path)) throw IoError(path + ": cannot open bank file");
+  TemplateBank bank;
+  std::string checksum;
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::READ);
+    if (!fs.isOpened()) throw IoError(path + ": cannot open bank file");
+    const cv::FileNode format = fs["format"];
+    if (!format.isString() || format.string() != "isc-bank-1") throw IoError(path + ": not an isc template bank");
+    const cv::FileNode vertices = fs["vertices"];
+    if (!vertices.isInt() || static_cast<int>(vertices) < 0) throw IoError(path + ": bad or missing 'vertices'");
+    bank.vertices = static_cast<std::size_t>(static_cast<int>(vertices));
+    bank.options = read_descriptor_options(fs.root(), path);
+    const cv::FileNode mode = fs["mode"], normalization = fs["normalization"];
+    if (!mode.isString() || !normalization.isString()) throw IoError(path + ": missing 'mode' or 'normalization'");
+    bank.settings.mode = bank_mode_from_string(mode.string());
+    bank.settings.normalization = column_normalization_from_string(normalization.string());
+    const cv::FileNode classes = fs["classes"];
+    if (!classes.isSeq() || classes.size() == 0) throw IoError(path + ": the bank lists no classes");
+    for (const auto& c : classes) {
+      if (!c.isString() || c.string().empty()) throw IoError(path + ": a class name is not a string");
+      bank.classes.push_back(c.string());
+    }
+    const cv::FileNode templates = fs["templates"];
+    if (!templates.isSeq() || templates.size() == 0) throw IoError(path + ": the bank holds no templates");
+    for (const auto& node : templates) {
+      Template t;
+      const cv::FileNode label = node["class"], source = node["source"];
+      if (!label.isInt() || !source.isString()) throw IoError(path + ": a template lacks 'class' or 'source'");
+      t.label = static_cast<int>(label);
+      t.source = source.string();
+      node["matrix"] >> t.matrix;
+      bank.templates.push_back(std::move(t));
+    }
+    const cv::FileNode sum = fs["checksum"];
+    if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated?)");
+    checksum = sum.string();
+  } catch (const cv::Exception& e) {
+    throw IoError(path + ": malformed bank file (" + e.msg + ")");
+  } catch (const InvalidInput& e) {
+    throw IoError(path + ": malformed bank file (" + e.what() + ")");
+  }
+  std::set<std::string> names(bank.classes.begin(), bank.classes.end());
+  if (names.size() != bank.classes.size()) throw IoError(path + ": a class is listed twice");
+  const auto& first = bank.templates.front().matrix;
+  for (const auto& t : bank.templates) {
+    if (t.label < 0 || t.label >= static_cast<int>(bank.classes.size()))
+      throw IoError(path + ": a template's class is out of range");
+    if (t.matrix.empty() || t.matrix.type() != CV_32FC1 || t.matrix.size() != first.size() ||
+        t.matrix.rows != bank.options.samples)
+      throw IoError(path + ": a template has the wrong shape or type");
+    if (!cv::checkRange(t.matrix)) throw IoError(path + ": a template holds a non-finite value");
+  }
+  if (checksum != bank_checksum(bank)) throw IoError(path + ": checksum mismatch (the file was modified or damaged)");
+  return bank;
+}
+
+}  // namespace isc

@@ -1,0 +1,73 @@
+#pragma once
+// A bank of class templates for classification by template matching: per
+// class one or more descriptor images, with every parameter that produced
+// them so that queries are described alike.
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "isc/descriptor.h"
+#include "isc/matching.h"
+
+namespace isc {
+
+enum class BankMode {
+  /// One template per class: its medoid, the member whose descriptor has the
+  /// smallest sum of Euclidean (Frobenius) distances to the other members'
+  /// (after column normalization; ties: the first in input order). The
+  /// report's one exemplar per class, chosen by a rule instead of by hand.
+  Exemplar,
+  /// One template per class: the element-wise mean of its members'
+  /// (normalized) descriptors.
+  Mean,
+  /// Every member is a template; a class scores as its best-matching member
+  /// (nearest exemplar).
+  All,
+};
+std::string to_string(BankMode mode);  ///< "exemplar", "mean", "all"
+BankMode bank_mode_from_string(const std::string& name);
+
+struct BankSettings {
+  BankMode mode = BankMode::Mean;
+  ColumnNormalization normalization = ColumnNormalization::ZScore;
+};
+
+/// One labelled descriptor: a bank member or a test item.
+struct LabelledDescriptor {
+  cv::Mat matrix;      ///< CV_32FC1, as describe() returns it (not normalized)
+  int label = 0;       ///< index into the class list
+  std::string source;  ///< mesh file, for reports
+};
+
+struct Template {
+  int label = 0;       ///< index into TemplateBank::classes
+  cv::Mat matrix;      ///< CV_32FC1, already column-normalized
+  std::string source;  ///< member mesh (exemplar, all) or "mean of N meshes"
+};
+
+struct TemplateBank {
+  DescriptorOptions options;  ///< how every template (and every query) is described
+  std::size_t vertices = 2000;  ///< resampling target of the meshes (0: kept as is)
+  BankSettings settings;
+  std::vector<std::string> classes;  ///< class names; Template::label indexes this
+  std::vector<Template> templates;   ///< grouped by class, classes in order
+};
+
+/// Builds a bank from labelled descriptors (all of one shape). A class
+/// without members gets no template (it can never be predicted). Throws
+/// InvalidInput for no members, a label out of range or differing shapes.
+TemplateBank build_bank(const std::vector<std::string>& classes, const std::vector<LabelledDescriptor>& members,
+                        const DescriptorOptions& options, std::size_t vertices, const BankSettings& settings);
+
+/// Writes the bank as OpenCV FileStorage (YAML, gzip when the name ends in
+/// .gz): format "isc-bank-1", the parameters, the class names and the
+/// templates. Atomic; throws IoError naming the path.
+void write_bank(const std::string& path, const TemplateBank& bank);
+
+/// Reads what write_bank wrote and checks it (shapes, labels, parameters).
+/// Throws IoError naming the path for a missing, truncated, tampered or
+/// otherwise malformed file.
+TemplateBank read_bank(const std::string& path);
+
+}  // namespace isc

@@ -1,0 +1,188 @@
+#include "batch.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "isc/descriptor_cache.h"
+#include "isc/exceptions.h"
+
+namespace isc::cli {
+
+namespace fs = std::filesystem;
+
+void add_batch_options(CLI::App& app, BatchOptions& o) {
+  app.add_option("--cache", o.cache, "Descriptor cache folder (default: $ISC_CACHE_DIR or ~/.cache/isc)");
+  app.add_flag("--no-cache", o.no_cache, "Describe every mesh afresh and store nothing");
+  app.add_option("--threads", o.threads, "Meshes described at once (0: one per core); results are the same for any")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+}
+
+std::string default_cache_folder() {
+  if (const char* dir = std::getenv("ISC_CACHE_DIR"); dir && *dir) return dir;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return (fs::path(xdg) / "isc").string();
+  if (const char* home = std::getenv("HOME"); home && *home) return (fs::path(home) / ".cache" / "isc").string();
+  return ".isc-cache";
+}
+
+namespace {
+
+/// The cache holds sampling-order descriptors: the column-sorted form is
+/// cv::sort of it (describe() does exactly that), so both orders share one
+/// entry. Canonical keeps its own.
+DescriptorOptions cached_form(const DescriptorOptions& options) {
+  DescriptorOptions base = options;
+  if (base.order == RowOrder::ColumnSorted) base.order = RowOrder::Sampling;
+  return base;
+}
+
+cv::Mat finish(const cv::Mat& cached, const DescriptorOptions& options) {
+  if (options.order != RowOrder::ColumnSorted) return cached;
+  cv::Mat sorted;
+  cv::sort(cached, sorted, cv::SORT_EVERY_COLUMN | cv::SORT_ASCENDING);
+  return sorted;
+}
+
+}  // namespace
+
+BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOptions& intake,
+                            const DescriptorOptions& options, const BatchOptions& batch) {
+  const std::size_t n = paths.size();
+  BatchResult result;
+  result.descriptors.resize(n);
+  result.errors.resize(n);
+  const DescriptorOptions base = cached_form(options);
+  const DescriptorCache cache(batch.cache.empty() ? default_cache_folder() : batch.cache);
+
+  int threads = batch.threads > 0 ? batch.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(n, 1)));
+  // Threads left over when there are fewer meshes than threads go to the charts.
+  const int chart_threads = std::max(1, threads / std::max(1, workers));
+
+  const bool progress = stderr_is_terminal() && n > 1;
+  std::mutex lock;  // guards stderr, `done`, `failed`
+  std::size_t done = 0;
+  std::atomic<std::size_t> next{0};
+  auto show = [&] {
+    if (progress)
+      std::cerr << "\r\033[Kisc: described " << done << "/" << n << (result.failed ? ", " : "")
+                << (result.failed ? std::to_string(result.failed) + " failed" : "") << std::flush;
+  };
+  auto work = [&] {
+    for (std::size_t i = next++; i < n; i = next++) {
+      const std::string& path = paths[i];
+      std::optional<cv::Mat> matrix;
+      std::string error;
+      try {
+        std::string key;
+        if (!batch.no_cache) {
+          key = DescriptorCache::key(path, intake.vertices, base);
+          if (auto hit = cache.load(key, intake.vertices, base)) matrix = finish(hit->matrix, options);
+        }
+        if (!matrix) {
+          DescriptorRecord record;
+          const TriMesh mesh = prepare_mesh(path, intake);
+          with_file(path, [&] { record.descriptor = describe(mesh, base, chart_threads); });
+          record.options = base;
+          record.vertices = intake.vertices;
+          record.source = path;
+          if (!batch.no_cache) {
+            try {
+              cache.store(key, record);
+            } catch (const IoError& e) {
+              std::lock_guard<std::mutex> guard(lock);
+              if (progress) std::cerr << "\r\033[K";
+              warn(std::string("cache not written: ") + e.what());
+            }
+          }
+          matrix = finish(record.descriptor.matrix, options);
+        }
+      } catch (const Error& e) {
+        error = e.what();
+      } catch (const std::bad_alloc&) {
+        error = path + ": out of memory";
+      }
+      std::lock_guard<std::mutex> guard(lock);
+      if (matrix) {
+        result.descriptors[i] = std::move(*matrix);
+      } else {
+        result.errors[i] = error;
+        ++result.failed;
+        if (progress) std::cerr << "\r\033[K";
+        std::cerr << "isc: " << error << '\n';
+      }
+      ++done;
+      show();
+    }
+  };
+  if (workers <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < workers; ++t) pool.emplace_back(work);
+    for (auto& t : pool) t.join();
+  }
+  if (progress) std::cerr << "\r\033[K" << std::flush;
+  return result;
+}
+
+std::string default_bank_path() {
+  const std::string name = "shrec07-20class.yml.gz";
+  if (const char* dir = std::getenv("ISC_TEMPLATES_DIR"); dir && *dir) return (fs::path(dir) / name).string();
+  const fs::path source = fs::path(ISC_SOURCE_TEMPLATES_DIR) / name;
+  std::error_code ec;
+  if (fs::is_regular_file(source, ec)) return source.string();
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "isc" / "templates" / name;
+    if (fs::is_regular_file(installed, ec)) return installed.string();
+  }
+  return source.string();
+}
+
+std::vector<std::string> given_descriptor_options(const CLI::App& app) {
+  std::vector<std::string> given;
+  for (const char* name : {"laplacian", "eigenpairs", "times", "field", "time-index", "geodesic", "samples", "radii",
+                           "absolute-radii", "angular-bins", "order"}) {
+    const CLI::Option* option = app.get_option_no_throw(std::string("--") + name);
+    if (option && option->count() > 0) given.emplace_back(name);
+  }
+  return given;
+}
+
+void check_bank_options(const std::string& bank_path, const TemplateBank& bank, const DescriptorOptions& requested,
+                        const std::vector<std::string>& given) {
+  const auto have = option_items(bank.options), want = option_items(requested);
+  std::string differences;
+  for (const auto& name : given) {
+    std::string a, b;
+    for (const auto& [n, v] : have)
+      if (n == name) a = v;
+    for (const auto& [n, v] : want)
+      if (n == name) b = v;
+    if (a != b) differences += (differences.empty() ? "" : ", ") + ("--" + name + " " + b + " (bank: " + a + ")");
+  }
+  if (!differences.empty())
+    throw UsageError(bank_path + ": the bank's templates were described with other parameters: " + differences +
+                     "; drop the option or build a bank with it");
+}
+
+std::vector<int> labels_in(const std::vector<std::string>& classes, const std::vector<std::string>& names,
+                           const std::vector<std::string>& where) {
+  std::vector<int> labels;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto it = std::find(classes.begin(), classes.end(), names[i]);
+    if (it == classes.end()) throw InvalidInput(where[i] + ": class '" + names[i] + "' is not in the bank");
+    labels.push_back(static_cast<int>(it - classes.begin()));
+  }
+  return labels;
+}
+
+}  // namespace isc::cli

@@ -1,0 +1,64 @@
+#pragma once
+// What build-bank, classify and compare-metrics share: describing many
+// meshes (descriptor cache, threads across meshes, a progress line on a
+// terminal, per-mesh failures that do not stop the run) and finding and
+// checking template banks.
+
+#include <CLI/CLI.hpp>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common.h"
+#include "isc/descriptor.h"
+#include "isc/template_bank.h"
+
+namespace isc::cli {
+
+struct BatchOptions {
+  std::string cache;      ///< cache folder; empty: default_cache_folder()
+  bool no_cache = false;  ///< describe everything afresh, store nothing
+  int threads = 0;        ///< meshes described at once (0: one per core)
+};
+void add_batch_options(CLI::App& app, BatchOptions& options);
+
+/// $ISC_CACHE_DIR, else $XDG_CACHE_HOME/isc, else $HOME/.cache/isc, else
+/// ./.isc-cache.
+std::string default_cache_folder();
+
+struct BatchResult {
+  std::vector<std::optional<cv::Mat>> descriptors;  ///< per input; empty where it failed
+  std::vector<std::string> errors;                  ///< per input; the one-line reason where it failed
+  std::size_t failed = 0;
+};
+
+/// Describes every mesh (read, repair, resample, describe), taking what the
+/// cache holds and storing what it computes. Results do not depend on the
+/// thread count. Failures are collected, not thrown, and each is printed on
+/// stderr ("isc: <file>: <reason>") as it happens.
+BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOptions& intake,
+                            const DescriptorOptions& options, const BatchOptions& batch);
+
+/// The 20-class bank shipped in templates/ (used when --bank is not given):
+/// $ISC_TEMPLATES_DIR/shrec07-20class.yml.gz if that variable is set, else
+/// the source tree's templates/ this binary was built from, else
+/// <executable>/../share/isc/templates/.
+std::string default_bank_path();
+
+/// The descriptor options the user set explicitly on the command line
+/// (CLI11 options of add_descriptor_options that were given).
+std::vector<std::string> given_descriptor_options(const CLI::App& app);
+
+/// Refuses (UsageError) when an explicitly given descriptor option differs
+/// from what the bank was built with: the templates and the query would be
+/// described differently.
+void check_bank_options(const std::string& bank_path, const TemplateBank& bank, const DescriptorOptions& requested,
+                        const std::vector<std::string>& given);
+
+/// Indices of `names` in `classes`; throws InvalidInput naming `where` and
+/// the first unknown class.
+std::vector<int> labels_in(const std::vector<std::string>& classes, const std::vector<std::string>& names,
+                           const std::vector<std::string>& where);
+
+}  // namespace isc::cli

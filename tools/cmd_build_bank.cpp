@@ -1,0 +1,111 @@
+// isc build-bank MANIFEST.csv -o BANK.yml.gz: class templates from labelled
+// meshes, with every descriptor parameter, for classify and compare-metrics.
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+#include "batch.h"
+#include "isc/descriptor_io.h"
+#include "isc/manifest.h"
+#include "isc/template_bank.h"
+
+namespace isc::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BuildBankOptions {
+  std::string manifest;
+  std::string output;
+  std::string mode = "mean";
+  std::string normalization = "zscore";
+  std::string png_dir;
+  MeshOptions intake;
+  DescriptorCliOptions descriptor;
+  BatchOptions batch;
+};
+
+/// "teddy" → "teddy.png"; with several templates per class "teddy-03.png".
+std::string png_name(const TemplateBank& bank, std::size_t t) {
+  const Template& tpl = bank.templates[t];
+  std::size_t index = 0, count = 0;
+  for (std::size_t i = 0; i < bank.templates.size(); ++i)
+    if (bank.templates[i].label == tpl.label) {
+      if (i < t) ++index;
+      ++count;
+    }
+  std::string name = bank.classes[static_cast<std::size_t>(tpl.label)];
+  for (char& c : name)
+    if (c == '/' || c == '\\' || c == ' ' || c == ':') c = '_';
+  if (count > 1) {
+    const std::string digits = std::to_string(index + 1);
+    name += "-" + std::string(digits.size() < 2 ? 2 - digits.size() : 0, '0') + digits;
+  }
+  return name + ".png";
+}
+
+}  // namespace
+
+Command make_build_bank_command(CLI::App& parent) {
+  auto options = std::make_shared<BuildBankOptions>();
+  CLI::App* app = parent.add_subcommand("build-bank", "Build a template bank from a labelled manifest (CSV: file,class)");
+  app->add_option("manifest", options->manifest, "CSV with header file,class; paths relative to it")->required();
+  app->add_option("-o,--output", options->output, "Bank file to write (.yml.gz)")->required();
+  app->add_option("--mode", options->mode,
+                  "Templates per class: exemplar (the class medoid), mean (element-wise mean), all (every member; "
+                  "nearest exemplar wins)")
+      ->check(CLI::IsMember({"exemplar", "mean", "all"}))
+      ->capture_default_str();
+  app->add_option("--normalization", options->normalization,
+                  "Per-column normalization before matching: zscore (mean 0, deviation 1) or none")
+      ->check(CLI::IsMember({"zscore", "none"}))
+      ->capture_default_str();
+  app->add_option("--png", options->png_dir, "Also write each template as a picture into this folder");
+  add_mesh_options(*app, options->intake);
+  add_descriptor_options(*app, options->descriptor, false);
+  add_batch_options(*app, options->batch);
+  return {app, [options] {
+            const BuildBankOptions& o = *options;
+            const DescriptorOptions descriptor = to_descriptor_options(o.descriptor);
+            BankSettings settings;
+            settings.mode = bank_mode_from_string(o.mode);
+            settings.normalization = column_normalization_from_string(o.normalization);
+            const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
+            const std::vector<std::string> classes = manifest_classes(entries);
+
+            std::vector<std::string> paths;
+            for (const auto& e : entries) paths.push_back(e.file);
+            const BatchResult described = describe_meshes(paths, o.intake, descriptor, o.batch);
+            std::vector<LabelledDescriptor> members;
+            for (std::size_t i = 0; i < entries.size(); ++i) {
+              if (!described.descriptors[i]) continue;
+              const int label = static_cast<int>(std::find(classes.begin(), classes.end(), entries[i].label) -
+                                                 classes.begin());
+              members.push_back({*described.descriptors[i], label, entries[i].file});
+            }
+            if (members.empty()) throw Error(o.manifest + ": every mesh failed; no bank written");
+            const TemplateBank bank = build_bank(classes, members, descriptor, o.intake.vertices, settings);
+            for (std::size_t c = 0; c < classes.size(); ++c) {
+              bool has = false;
+              for (const auto& t : bank.templates) has = has || t.label == static_cast<int>(c);
+              if (!has) warn("class '" + classes[c] + "' has no template: all its meshes failed");
+            }
+            write_bank(o.output, bank);
+            if (!o.png_dir.empty()) {
+              std::error_code ec;
+              fs::create_directories(o.png_dir, ec);
+              if (!fs::is_directory(o.png_dir, ec)) throw IoError(o.png_dir + ": cannot create folder");
+              for (std::size_t t = 0; t < bank.templates.size(); ++t)
+                write_descriptor_png((fs::path(o.png_dir) / png_name(bank, t)).string(), bank.templates[t].matrix);
+            }
+            std::cerr << "isc: wrote " << o.output << " (" << classes.size() << " classes, " << bank.templates.size()
+                      << " templates, mode " << o.mode << ", from " << members.size() << " meshes)\n";
+            if (described.failed > 0)
+              throw Error(std::to_string(described.failed) + " of " + std::to_string(entries.size()) +
+                          " meshes failed; the bank was built from the others");
+          }};
+}
+
+}  // namespace isc::cli

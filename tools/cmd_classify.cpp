@@ -1,0 +1,97 @@
+// isc classify MESH... [--bank BANK] [--metric NAME|all] [--json]: the class
+// of each mesh by cv::matchTemplate against a template bank.
+
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "batch.h"
+#include "isc/classify.h"
+#include "isc/template_bank.h"
+
+namespace isc::cli {
+
+namespace {
+
+struct ClassifyOptions {
+  std::vector<std::string> meshes;
+  std::string bank;
+  std::string metric = "ccoeff_normed";
+  bool json = false;
+  MeshOptions intake;
+  DescriptorCliOptions descriptor;
+  BatchOptions batch;
+};
+
+std::string format_score(double score) {
+  std::ostringstream out;
+  out << std::setprecision(6) << score;
+  return out.str();
+}
+
+}  // namespace
+
+Command make_classify_command(CLI::App& parent) {
+  auto options = std::make_shared<ClassifyOptions>();
+  CLI::App* app = parent.add_subcommand("classify", "Classify meshes by template matching against a bank");
+  app->add_option("meshes", options->meshes, "Mesh files (.off, .ply, .obj, .stl)")->required();
+  app->add_option("--bank", options->bank, "Template bank (default: the shipped 20-class SHREC 2007 bank)");
+  app->add_option("--metric", options->metric,
+                  "cv::matchTemplate metric: sqdiff, sqdiff_normed, ccorr, ccorr_normed, ccoeff, ccoeff_normed, "
+                  "or all")
+      ->check(CLI::IsMember({"sqdiff", "sqdiff_normed", "ccorr", "ccorr_normed", "ccoeff", "ccoeff_normed", "all"}))
+      ->capture_default_str();
+  app->add_flag("--json", options->json,
+                "Print [{\"file\", \"predictions\": {\"<metric>\": {\"class\", \"score\"}}}] as JSON");
+  add_mesh_options(*app, options->intake);
+  add_descriptor_options(*app, options->descriptor, false);
+  add_batch_options(*app, options->batch);
+  return {app, [options, app] {
+            ClassifyOptions o = *options;
+            const std::string bank_path = o.bank.empty() ? default_bank_path() : o.bank;
+            const TemplateBank bank = read_bank(bank_path);
+            // Descriptors are computed with the bank's parameters; an explicit
+            // option that disagrees is refused rather than silently ignored.
+            check_bank_options(bank_path, bank, to_descriptor_options(o.descriptor), given_descriptor_options(*app));
+            const CLI::Option* vertices = app->get_option("--vertices");
+            if (vertices->count() > 0 && o.intake.vertices != bank.vertices)
+              throw UsageError(bank_path + ": the bank's meshes were resampled to " + std::to_string(bank.vertices) +
+                               " vertices, not " + std::to_string(o.intake.vertices));
+            o.intake.vertices = bank.vertices;
+
+            std::vector<MatchMetric> metrics;
+            if (o.metric == "all") metrics = all_metrics();
+            else metrics.push_back(match_metric_from_string(o.metric));
+
+            const BatchResult described = describe_meshes(o.meshes, o.intake, bank.options, o.batch);
+            nlohmann::json report = nlohmann::json::array();
+            for (std::size_t i = 0; i < o.meshes.size(); ++i) {
+              if (!described.descriptors[i]) {
+                report.push_back({{"file", o.meshes[i]}, {"error", described.errors[i]}});
+                continue;
+              }
+              const std::vector<Prediction> all = classify_all(bank, *described.descriptors[i]);
+              nlohmann::json predictions = nlohmann::json::object();
+              for (MatchMetric m : metrics) {
+                const Prediction& p = all[static_cast<std::size_t>(m)];
+                const std::string& name = bank.classes[static_cast<std::size_t>(p.label)];
+                predictions[to_string(m)] = {{"class", name}, {"score", p.score}};
+                if (o.json) continue;
+                if (metrics.size() == 1)
+                  std::cout << o.meshes[i] << ": " << name << " (" << to_string(m) << " " << format_score(p.score)
+                            << ")\n";
+                else
+                  std::cout << o.meshes[i] << "  " << std::left << std::setw(14) << to_string(m) << std::setw(12)
+                            << name << format_score(p.score) << '\n';
+              }
+              report.push_back({{"file", o.meshes[i]}, {"predictions", predictions}});
+            }
+            if (o.json) std::cout << report.dump(2) << '\n';
+            if (described.failed > 0)
+              throw Error(std::to_string(described.failed) + " of " + std::to_string(o.meshes.size()) +
+                          " meshes failed");
+          }};
+}
+
+}  // namespace isc::cli

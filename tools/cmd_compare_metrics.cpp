@@ -1,0 +1,275 @@
+// isc compare-metrics --bank BANK --test MANIFEST | --loo MANIFEST: the
+// report's Table I (error rate per cv::matchTemplate metric), a confusion
+// matrix per metric and the per-mesh predictions; text, Markdown or JSON,
+// and pictures with --plot.
+
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "batch.h"
+#include "isc/atomic_file.h"
+#include "isc/classify.h"
+#include "isc/manifest.h"
+#include "isc/plot.h"
+#include "isc/template_bank.h"
+
+namespace isc::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CompareOptions {
+  std::string bank;
+  std::string test;
+  std::string loo;
+  std::string mode = "mean";
+  std::string normalization = "zscore";
+  bool markdown = false;
+  bool json = false;
+  std::string plot_dir;
+  std::string predictions_csv;
+  MeshOptions intake;
+  DescriptorCliOptions descriptor;
+  BatchOptions batch;
+};
+
+std::string percent(double rate) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.1f%%", 100.0 * rate);
+  return buffer;
+}
+
+/// A CSV field, quoted when it needs to be.
+std::string csv(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+struct Run {
+  Evaluation evaluation;
+  std::vector<std::string> files;   ///< per evaluated item
+  std::vector<std::string> truths;  ///< per evaluated item
+  std::string description;          ///< "leave-one-out on X" / "bank B on X"
+  std::size_t listed = 0, failed = 0;
+};
+
+std::string predictions_csv(const Run& run) {
+  std::ostringstream out;
+  out << "file,class";
+  for (const auto& m : run.evaluation.metrics) out << ',' << to_string(m.metric);
+  out << '\n';
+  for (std::size_t i = 0; i < run.files.size(); ++i) {
+    out << csv(run.files[i]) << ',' << csv(run.truths[i]);
+    for (const auto& p : run.evaluation.predictions[i])
+      out << ',' << csv(run.evaluation.classes[static_cast<std::size_t>(p.label)]);
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::size_t best_metric(const Evaluation& e) {
+  std::size_t best = 0;
+  for (std::size_t m = 1; m < e.metrics.size(); ++m)
+    if (e.metrics[m].errors < e.metrics[best].errors) best = m;
+  return best;
+}
+
+void print_text(const Run& run) {
+  const Evaluation& e = run.evaluation;
+  std::cout << "Table I: error rate per metric, " << run.description << " (n = " << e.n << ", " << e.classes.size()
+            << " classes" << (run.failed ? ", " + std::to_string(run.failed) + " failed" : "") << ")\n\n";
+  std::cout << std::left << std::setw(16) << "metric" << std::setw(10) << "errors" << "error rate\n";
+  for (const auto& m : e.metrics)
+    std::cout << std::left << std::setw(16) << to_string(m.metric) << std::setw(10)
+              << (std::to_string(m.errors) + "/" + std::to_string(e.n)) << percent(m.error_rate) << '\n';
+  const auto& best = e.metrics[best_metric(e)];
+  std::cout << "best: " << to_string(best.metric) << " (" << percent(best.error_rate) << ")\n";
+  std::size_t width = 9;
+  for (const auto& c : e.classes) width = std::max(width, c.size() + 2);
+  for (const auto& m : e.metrics) {
+    std::cout << "\nConfusion matrix, " << to_string(m.metric) << " (rows: true class, columns: predicted)\n";
+    std::cout << std::setw(static_cast<int>(width)) << "";
+    for (const auto& c : e.classes) std::cout << std::right << std::setw(static_cast<int>(width)) << c;
+    std::cout << '\n';
+    for (std::size_t i = 0; i < e.classes.size(); ++i) {
+      std::cout << std::left << std::setw(static_cast<int>(width)) << e.classes[i];
+      for (int count : m.confusion[i]) std::cout << std::right << std::setw(static_cast<int>(width)) << count;
+      std::cout << '\n';
+    }
+  }
+  std::cout << "\nPer-mesh predictions (CSV)\n" << predictions_csv(run);
+}
+
+void print_markdown(const Run& run) {
+  const Evaluation& e = run.evaluation;
+  std::cout << "## Table I: error rate per metric\n\n" << run.description << ", n = " << e.n << ", "
+            << e.classes.size() << " classes" << (run.failed ? ", " + std::to_string(run.failed) + " failed" : "")
+            << "\n\n| metric | errors | error rate |\n|---|---|---|\n";
+  const std::size_t best = best_metric(e);
+  for (std::size_t k = 0; k < e.metrics.size(); ++k) {
+    const auto& m = e.metrics[k];
+    const std::string name = k == best ? "**" + to_string(m.metric) + "**" : to_string(m.metric);
+    std::cout << "| " << name << " | " << m.errors << "/" << e.n << " | " << percent(m.error_rate) << " |\n";
+  }
+  for (const auto& m : e.metrics) {
+    std::cout << "\n### Confusion matrix, " << to_string(m.metric) << "\n\nrows: true class, columns: predicted\n\n|  |";
+    for (const auto& c : e.classes) std::cout << ' ' << c << " |";
+    std::cout << "\n|---|";
+    for (std::size_t c = 0; c < e.classes.size(); ++c) std::cout << "---|";
+    std::cout << '\n';
+    for (std::size_t i = 0; i < e.classes.size(); ++i) {
+      std::cout << "| " << e.classes[i] << " |";
+      for (int count : m.confusion[i]) std::cout << ' ' << count << " |";
+      std::cout << '\n';
+    }
+  }
+  std::cout << "\n### Per-mesh predictions\n\n```csv\n" << predictions_csv(run) << "```\n";
+}
+
+void print_json(const Run& run) {
+  const Evaluation& e = run.evaluation;
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const auto& m : e.metrics)
+    metrics[to_string(m.metric)] = {{"error_rate", m.error_rate}, {"errors", m.errors}, {"confusion", m.confusion}};
+  nlohmann::json predictions = nlohmann::json::array();
+  for (std::size_t i = 0; i < run.files.size(); ++i) {
+    nlohmann::json per = nlohmann::json::object();
+    for (const auto& p : e.predictions[i]) {
+      const std::size_t m = static_cast<std::size_t>(&p - e.predictions[i].data());
+      per[to_string(e.metrics[m].metric)] = {{"class", e.classes[static_cast<std::size_t>(p.label)]},
+                                             {"score", p.score}};
+    }
+    predictions.push_back({{"file", run.files[i]}, {"class", run.truths[i]}, {"predictions", per}});
+  }
+  const nlohmann::json out = {{"n", e.n},           {"classes", e.classes}, {"failed", run.failed},
+                              {"run", run.description}, {"metrics", metrics}, {"predictions", predictions}};
+  std::cout << out.dump(2) << '\n';
+}
+
+void write_plots(const Run& run, const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir, ec)) throw IoError(dir + ": cannot create folder");
+  const Evaluation& e = run.evaluation;
+  std::vector<std::string> names;
+  std::vector<double> rates;
+  for (const auto& m : e.metrics) {
+    names.push_back(to_string(m.metric));
+    rates.push_back(m.error_rate);
+  }
+  write_png((fs::path(dir) / "error_rates.png").string(),
+            bar_chart(names, rates, "Error rate per metric, " + run.description + " (n = " + std::to_string(e.n) + ")"));
+  for (const auto& m : e.metrics)
+    write_png((fs::path(dir) / ("confusion_" + to_string(m.metric) + ".png")).string(),
+              confusion_heatmap(e.classes, m.confusion,
+                                to_string(m.metric) + ": error " + percent(m.error_rate) + " (n = " +
+                                    std::to_string(e.n) + ")"));
+}
+
+}  // namespace
+
+Command make_compare_metrics_command(CLI::App& parent) {
+  auto options = std::make_shared<CompareOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "compare-metrics", "Table I: error rate and confusion matrix per metric, on a test set or leave-one-out");
+  CLI::Option* bank = app->add_option("--bank", options->bank, "Template bank to test");
+  CLI::Option* test = app->add_option("--test", options->test, "Labelled test manifest (CSV: file,class)");
+  CLI::Option* loo = app->add_option("--loo", options->loo,
+                                     "Leave-one-out on this manifest: each mesh classified by a bank built "
+                                     "without it");
+  bank->needs(test);
+  test->needs(bank);
+  loo->excludes(bank)->excludes(test);
+  app->add_option("--mode", options->mode, "With --loo: bank mode (exemplar, mean, all)")
+      ->check(CLI::IsMember({"exemplar", "mean", "all"}))
+      ->capture_default_str();
+  app->add_option("--normalization", options->normalization, "With --loo: column normalization (zscore, none)")
+      ->check(CLI::IsMember({"zscore", "none"}))
+      ->capture_default_str();
+  CLI::Option* markdown = app->add_flag("--markdown", options->markdown, "Print Markdown tables");
+  CLI::Option* json = app->add_flag("--json", options->json,
+                                    "Print {\"n\", \"metrics\": {\"<metric>\": {\"error_rate\", \"confusion\"}}, ...}");
+  markdown->excludes(json);
+  app->add_option("--plot", options->plot_dir,
+                  "Write error_rates.png and confusion_<metric>.png into this folder");
+  app->add_option("--predictions", options->predictions_csv, "Also write the per-mesh predictions to this CSV file");
+  add_mesh_options(*app, options->intake);
+  add_descriptor_options(*app, options->descriptor, false);
+  add_batch_options(*app, options->batch);
+  return {app, [options, app] {
+            CompareOptions o = *options;
+            if (o.loo.empty() && o.test.empty()) throw UsageError("compare-metrics needs --loo MANIFEST or --bank BANK --test MANIFEST");
+            Run run;
+            TemplateBank bank_file;
+            DescriptorOptions descriptor;
+            BankSettings settings;
+            if (!o.loo.empty()) {
+              descriptor = to_descriptor_options(o.descriptor);
+              settings.mode = bank_mode_from_string(o.mode);
+              settings.normalization = column_normalization_from_string(o.normalization);
+            } else {
+              if (app->get_option("--mode")->count() || app->get_option("--normalization")->count())
+                throw UsageError("--mode and --normalization go with --loo (a bank has its own)");
+              bank_file = read_bank(o.bank);
+              check_bank_options(o.bank, bank_file, to_descriptor_options(o.descriptor), given_descriptor_options(*app));
+              if (app->get_option("--vertices")->count() > 0 && o.intake.vertices != bank_file.vertices)
+                throw UsageError(o.bank + ": the bank's meshes were resampled to " +
+                                 std::to_string(bank_file.vertices) + " vertices, not " +
+                                 std::to_string(o.intake.vertices));
+              o.intake.vertices = bank_file.vertices;
+              descriptor = bank_file.options;
+            }
+            const std::string manifest = o.loo.empty() ? o.test : o.loo;
+            const std::vector<ManifestEntry> entries = read_manifest(manifest);
+            std::vector<std::string> classes = o.loo.empty() ? bank_file.classes : manifest_classes(entries);
+            std::vector<std::string> names, where;
+            for (const auto& e : entries) {
+              names.push_back(e.label);
+              where.push_back(manifest + ":" + std::to_string(e.line));
+            }
+            const std::vector<int> labels = labels_in(classes, names, where);
+
+            std::vector<std::string> paths;
+            for (const auto& e : entries) paths.push_back(e.file);
+            const BatchResult described = describe_meshes(paths, o.intake, descriptor, o.batch);
+            std::vector<LabelledDescriptor> items;
+            for (std::size_t i = 0; i < entries.size(); ++i) {
+              if (!described.descriptors[i]) continue;
+              items.push_back({*described.descriptors[i], labels[i], entries[i].file});
+              run.files.push_back(entries[i].file);
+              run.truths.push_back(entries[i].label);
+            }
+            run.listed = entries.size();
+            run.failed = described.failed;
+            if (items.empty()) throw Error(manifest + ": every mesh failed");
+            if (!o.loo.empty()) {
+              if (items.size() < 2) throw Error(manifest + ": leave-one-out needs at least two meshes that work");
+              run.evaluation = evaluate_leave_one_out(classes, items, descriptor, o.intake.vertices, settings);
+              run.description = "leave-one-out, bank mode " + o.mode + ", " + o.normalization;
+            } else {
+              run.evaluation = evaluate(bank_file, items);
+              run.description = "bank " + fs::path(o.bank).filename().string() + " (" +
+                                to_string(bank_file.settings.mode) + ")";
+            }
+            if (o.json) print_json(run);
+            else if (o.markdown) print_markdown(run);
+            else print_text(run);
+            if (!o.predictions_csv.empty()) {
+              const std::string text = predictions_csv(run);
+              write_atomically(o.predictions_csv, [&](std::ostream& out) { out << text; });
+            }
+            if (!o.plot_dir.empty()) write_plots(run, o.plot_dir);
+            if (run.failed > 0)
+              throw Error(std::to_string(run.failed) + " of " + std::to_string(run.listed) +
+                          " meshes failed; the table covers the others");
+          }};
+}
+
+}  // namespace isc::cli
