@@ -29,8 +29,23 @@ measure() {
 mesh10k="$data/shrec07-dev/meshes/394.off"   # SHREC 2007 bird, 9009 vertices
 echo "== machine: $(getconf _NPROCESSORS_ONLN) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 echo "== spectrum: 2000-vertex cotangent problem from $mesh10k, k = 300, one core"
-$one_core ./build/bench/spectrum_bench "$mesh10k" --vertices 2000 -k 300 --laplacian cotan --repeat "$repeat" --export "$out"
-$one_core /usr/bin/python3 bench/scipy_eigsh.py "$out" -k 300 --repeat "$repeat"
+$one_core ./build/bench/spectrum_bench "$mesh10k" --vertices 2000 -k 300 --laplacian cotan --repeat "$repeat" --export "$out" | tee "$out/isc.txt"
+$one_core /usr/bin/python3 bench/scipy_eigsh.py "$out" -k 300 --repeat "$repeat" | tee "$out/scipy.txt"
+t_isc=$(awk '/^isc default/ {print $(NF-1)}' "$out/isc.txt")
+t_scipy=$(awk '/^scipy eigsh/ {print $5}' "$out/scipy.txt")
+echo "isc default against SciPy in this run: ${t_isc} s vs ${t_scipy} s, $(awk -v a="$t_scipy" -v b="$t_isc" 'BEGIN{printf "%.2f", a/b}')x"
+# The two runs above are a minute apart; on a shared machine the load can
+# change in between, so also alternate the two solvers round by round.
+echo "== spectrum: isc default and SciPy alternating, $repeat rounds of 3 runs each (median of rounds)"
+for _ in $(seq "$repeat"); do
+  $one_core ./build/bench/spectrum_bench "$mesh10k" --vertices 2000 -k 300 --laplacian cotan --repeat 3 --no-dense \
+    --default-only | awk '/^isc default/ {print $(NF-1)}' >>"$out/isc_rounds"
+  $one_core /usr/bin/python3 bench/scipy_eigsh.py "$out" -k 300 --repeat 3 | awk '{print $5}' >>"$out/scipy_rounds"
+done
+t_isc=$(median <"$out/isc_rounds")
+t_scipy=$(median <"$out/scipy_rounds")
+echo "isc ${t_isc} s, SciPy ${t_scipy} s: $(awk -v a="$t_scipy" -v b="$t_isc" 'BEGIN{printf "%.2f", a/b}')x" \
+  "(rounds: $(paste -d' ' "$out/isc_rounds" "$out/scipy_rounds" | awk '{printf "%s%.2f", (NR > 1 ? " " : ""), $2 / $1}')x)"
 
 echo "== isc hks end to end (read + resample + Laplacian + spectrum + HKS), one core, median of $repeat"
 for lap in idt cotan graph; do

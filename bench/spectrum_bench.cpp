@@ -4,7 +4,7 @@
 // bench/scipy_eigsh.py can time SciPy's ARPACK on exactly the same problem.
 //
 //   spectrum_bench MESH [--vertices 2000] [-k 300] [--laplacian cotan]
-//                  [--repeat 5] [--export DIR] [--no-dense]
+//                  [--repeat 5] [--export DIR] [--no-dense] [--default-only]
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   std::string path, export_dir, kind = "cotan";
   std::size_t vertices = 2000;
   int k = 300, repeat = 5;
-  bool no_dense = false;
+  bool no_dense = false, default_only = false;
   app.add_option("mesh", path)->required();
   app.add_option("--vertices", vertices);
   app.add_option("-k", k);
@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   app.add_option("--repeat", repeat);
   app.add_option("--export", export_dir);
   app.add_flag("--no-dense", no_dense);
+  app.add_flag("--default-only", default_only, "time only isc's default settings (for interleaved runs against SciPy)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -83,9 +84,9 @@ int main(int argc, char** argv) {
     };
     const Variant variants[] = {
         {"isc default (ncv 1.5k, tol 1e-10)", 0, 1e-10},
-        {"ncv = k + 100", k + 100, 1e-10},
+        {"ncv = 1.3 k", k + 3 * k / 10, 1e-10},
+        {"ncv = 1.7 k", k + 7 * k / 10, 1e-10},
         {"ncv = 2 k + 1", 2 * k + 1, 1e-10},
-        {"ncv = 3 k", 3 * k, 1e-10},
         {"tol 1e-8", 0, 1e-8},
     };
     std::printf("%-36s %10s %14s\n", "solver", "median s", "max |dλ|/λmax");
@@ -96,6 +97,7 @@ int main(int argc, char** argv) {
       std::printf("%-36s %10.3f %14s\n", "dense (Eigen SelfAdjointEigenSolver)", t, "reference");
     }
     for (const auto& v : variants) {
+      if (default_only && &v != &variants[0]) break;
       isc::SpectrumOptions o = base;
       o.ncv = std::min<int>(v.ncv, static_cast<int>(mesh.V.rows()));
       o.tolerance = v.tol;

@@ -62,15 +62,18 @@ TEST(Hks, FollowsAVertexRenumbering) {
 }
 
 TEST(Hks, SeedPresetScalesEachColumnToUnitRange) {
-  const TriMesh mesh = test::torus(30, 12);
+  // Not a grid torus: it is vertex-transitive under the graph Laplacian, so
+  // its HKS is constant and only round-off varies. A 30 × 30 grid has a
+  // boundary and λ_2 ≈ (π/30)², so even at t = 1000 the heat has not fully
+  // diffused (e^−11 relative variation).
+  const TriMesh mesh = test::grid(30);
   SpectrumOptions options;
   options.k = 40;
   const Spectrum s = spectrum(laplacian(mesh, LaplacianKind::Graph), options);
   const Eigen::MatrixXd h = heat_kernel_signature(s, HksOptions{});
   ASSERT_EQ(h.cols(), 10);
   for (Eigen::Index j = 0; j < h.cols(); ++j) {
-    // The torus is not homogeneous under the graph Laplacian either, so every
-    // column varies and spans exactly [0, 1].
+    // Every column varies, so it spans exactly [0, 1].
     EXPECT_DOUBLE_EQ(h.col(j).minCoeff(), 0.0);
     EXPECT_DOUBLE_EQ(h.col(j).maxCoeff(), 1.0);
   }

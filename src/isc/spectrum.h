@@ -10,8 +10,10 @@
 namespace isc {
 
 enum class EigenSolverKind {
-  /// Spectra's Lanczos in shift-invert mode around a small negative shift,
-  /// on the symmetric form M^−1/2 W M^−1/2 (same eigenvalues; φ = M^−1/2 ψ).
+  /// Spectra's Lanczos on the 4th power of the shift-invert operator,
+  /// ((A − σI) / u)⁻⁴ with u a Weyl-law estimate of λ_k and σ = −u / 20,
+  /// for the symmetric form A = M^−1/2 W M^−1/2 (same eigenvalues;
+  /// φ = M^−1/2 ψ); the eigenvalues are the Rayleigh quotients ψᵀAψ.
   Spectra,
   /// Eigen's dense self-adjoint decomposition of the full matrix (the
   /// report's approach; O(n³), for validation).
@@ -28,7 +30,7 @@ struct SpectrumOptions {
   EigenSolverKind solver = EigenSolverKind::Spectra;
   /// Spectra: Krylov subspace size; 0 picks min(#V, max(1.5 k, k + 32)).
   int ncv = 0;
-  /// Spectra: relative tolerance on the Ritz values.
+  /// Spectra: relative tolerance on the Ritz values (of the operator above).
   double tolerance = 1e-10;
   /// Spectra: restarts before the solve is declared failed.
   int max_iterations = 1000;
