@@ -58,7 +58,7 @@ std::vector<ManifestEntry> read_manifest(const std::string& path) {
 
   std::string line;
   std::vector<std::string> fields;
-  int number = 0, file_column = -1, class_column = -1;
+  int number = 0, file_column = -1, class_column = -1, header_line = 0;
   std::size_t columns = 0;
   std::vector<ManifestEntry> entries;
   std::map<std::string, int> seen;  // normalized path → line
@@ -79,6 +79,7 @@ std::vector<ManifestEntry> read_manifest(const std::string& path) {
         fail(number, std::string("the header must name the columns 'file' and 'class' (missing '") +
                          (file_column < 0 ? "file" : "class") + "')");
       columns = fields.size();
+      header_line = number;
       continue;
     }
     if (fields.size() < columns)
@@ -99,8 +100,8 @@ std::vector<ManifestEntry> read_manifest(const std::string& path) {
     entries.push_back(std::move(e));
   }
   if (in.bad()) throw IoError(path + ": read error");
-  if (file_column < 0) throw IoError(path + ": empty manifest (expected the header 'file,class')");
-  if (entries.empty()) throw IoError(path + ": the manifest lists no meshes");
+  if (file_column < 0) fail(1, "empty manifest (expected the header 'file,class')");
+  if (entries.empty()) fail(header_line, "the manifest lists no meshes");
   return entries;
 }
 

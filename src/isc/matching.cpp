@@ -54,6 +54,23 @@ int opencv_method(MatchMetric metric) {
   throw InvalidInput("unknown metric");
 }
 
+/// True when a normed metric has no value for this block: a constant one
+/// under ccoeff_normed, an all-zero one under sqdiff_normed and ccorr_normed.
+/// OpenCV returns a number regardless (1 everywhere for a constant template
+/// under TM_CCOEFF_NORMED, 0 or 1 otherwise), never NaN.
+bool degenerate(const cv::Mat& block, MatchMetric metric) {
+  switch (metric) {
+    case MatchMetric::CCoeffNormed: {
+      double lo = 0.0, hi = 0.0;
+      cv::minMaxLoc(block, &lo, &hi);
+      return lo == hi;
+    }
+    case MatchMetric::SqDiffNormed:
+    case MatchMetric::CCorrNormed: return cv::countNonZero(block) == 0;
+    default: return false;
+  }
+}
+
 }  // namespace
 
 double match_score(const cv::Mat& image, const cv::Mat& templ, MatchMetric metric) {
@@ -65,13 +82,16 @@ double match_score(const cv::Mat& image, const cv::Mat& templ, MatchMetric metri
                        std::to_string(image.cols) + ")");
   const bool lower = lower_is_better(metric);
   const double worst = lower ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+  if (degenerate(templ, metric)) return worst;
   cv::Mat result;
   cv::matchTemplate(image, templ, result, opencv_method(metric));
   double best = worst;
   for (int r = 0; r < result.rows; ++r)
     for (int c = 0; c < result.cols; ++c) {
       const double s = result.at<float>(r, c);
-      if (std::isfinite(s) && better_score(metric, s, best)) best = s;
+      if (std::isfinite(s) && better_score(metric, s, best) &&
+          !degenerate(image(cv::Rect(c, r, templ.cols, templ.rows)), metric))
+        best = s;
     }
   return best;
 }

@@ -25,10 +25,11 @@ bool better_score(MatchMetric metric, double a, double b);
 
 /// cv::matchTemplate of `templ` over `image` (both CV_32FC1, the template no
 /// larger than the image in either direction), and the best score over all
-/// placements; for images of the same size that is the single score. A score
-/// that is not finite (a normed metric on a constant image) is returned as
-/// the worst possible value (+inf for sqdiff*, −inf otherwise), so it never
-/// wins. Throws InvalidInput for empty, non-float or oversized inputs.
+/// placements; for images of the same size that is the single score. A
+/// placement a normed metric has no value for (a constant template or window
+/// under ccoeff_normed, an all-zero one under sqdiff_normed or ccorr_normed,
+/// or a score that is not finite) scores the worst possible value (+inf for
+/// sqdiff*, −inf otherwise), so it never wins. Throws InvalidInput for empty, non-float or oversized inputs.
 double match_score(const cv::Mat& image, const cv::Mat& templ, MatchMetric metric);
 
 /// What is done to each descriptor column before matching.

@@ -1,0 +1,256 @@
+#include "isc/descriptor_cache.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "isc/exceptions.h"
+
+namespace isc {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && a.isContinuous() && b.isContinuous() &&
+         std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void write_text(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+class DescriptorCacheTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(ISC_TEST_TMP_DIR) / (std::string("cache_") + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    mesh_ = (dir_ / "tiny.off").string();
+    write_text(mesh_, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");  // the key only hashes bytes
+  }
+
+  static DescriptorOptions options() {
+    DescriptorOptions o;
+    o.samples = 50;
+    return o;
+  }
+
+  /// A 50 × 12 descriptor of random floats in [−1, 1), full precision.
+  static DescriptorRecord record(std::uint64_t seed) {
+    DescriptorRecord r;
+    r.options = options();
+    r.vertices = 2000;
+    r.source = "tiny.off";
+    r.descriptor.matrix.create(50, 12, CV_32FC1);
+    cv::RNG rng(seed);
+    rng.fill(r.descriptor.matrix, cv::RNG::UNIFORM, -1.0f, 1.0f);
+    for (int i = 0; i < 50; ++i) r.descriptor.samples.push_back((i * 37 + static_cast<int>(seed)) % 997);
+    return r;
+  }
+
+  fs::path dir_;
+  std::string mesh_;
+};
+
+TEST_F(DescriptorCacheTest, StoreThenLoadIsByteIdentical) {
+  const DescriptorCache cache((dir_ / "cache" / "nested").string());  // created on the first store
+  EXPECT_FALSE(fs::exists(cache.folder()));
+  const std::string key = DescriptorCache::key(mesh_, 2000, options());
+  EXPECT_EQ(key.size(), 16u);
+  EXPECT_EQ(key.find_first_not_of("0123456789abcdef"), std::string::npos) << key;
+  EXPECT_FALSE(cache.load(key, 2000, options()).has_value());  // nothing stored yet
+
+  const DescriptorRecord r = record(1);
+  cache.store(key, r);
+  EXPECT_TRUE(fs::is_regular_file(cache.entry_path(key)));
+  EXPECT_EQ(fs::path(cache.entry_path(key)).filename().string(), key + ".yml.gz");
+  const auto back = cache.load(key, 2000, options());
+  ASSERT_TRUE(back.has_value());
+  EXPECT_TRUE(same_bytes(back->matrix, r.descriptor.matrix));
+  EXPECT_EQ(back->samples, r.descriptor.samples);
+  // Loading does not consume it.
+  EXPECT_TRUE(cache.load(key, 2000, options()).has_value());
+  // Another key is another entry.
+  const DescriptorRecord other = record(2);
+  cache.store("0123456789abcdef", other);
+  EXPECT_TRUE(same_bytes(cache.load("0123456789abcdef", 2000, options())->matrix, other.descriptor.matrix));
+  EXPECT_TRUE(same_bytes(cache.load(key, 2000, options())->matrix, r.descriptor.matrix));
+}
+
+TEST_F(DescriptorCacheTest, KeyDependsOnBytesVerticesAndEveryOption) {
+  const DescriptorOptions base = options();
+  const std::string key = DescriptorCache::key(mesh_, 2000, base);
+  EXPECT_EQ(DescriptorCache::key(mesh_, 2000, base), key);  // stable
+  // The same bytes under another name: the same key (content, not path).
+  const std::string copy = (dir_ / "copy.off").string();
+  fs::copy_file(mesh_, copy);
+  EXPECT_EQ(DescriptorCache::key(copy, 2000, base), key);
+
+  std::set<std::string> keys = {key};
+  auto expect_new = [&](const std::string& k, const std::string& what) {
+    EXPECT_TRUE(keys.insert(k).second) << what << " did not change the key";
+  };
+  // One changed byte, one added byte.
+  std::string text = read_text(mesh_);
+  text[text.size() - 2] = '3';
+  write_text(copy, text);
+  expect_new(DescriptorCache::key(copy, 2000, base), "a changed byte");
+  write_text(copy, read_text(mesh_) + " ");
+  expect_new(DescriptorCache::key(copy, 2000, base), "an added byte");
+  write_text(copy, "");
+  expect_new(DescriptorCache::key(copy, 2000, base), "an empty file");
+
+  expect_new(DescriptorCache::key(mesh_, 2001, base), "vertices");
+  expect_new(DescriptorCache::key(mesh_, 0, base), "vertices 0");
+
+  std::vector<std::pair<std::string, DescriptorOptions>> variants;
+  auto vary = [&](const std::string& name, auto change) {
+    DescriptorOptions o = base;
+    change(o);
+    variants.emplace_back(name, o);
+  };
+  vary("laplacian", [](DescriptorOptions& o) { o.laplacian = LaplacianKind::Cotan; });
+  vary("eigenpairs", [](DescriptorOptions& o) { o.eigenpairs = 299; });
+  vary("times", [](DescriptorOptions& o) { o.hks = hks_options_from_string("log:99"); });
+  vary("explicit times", [](DescriptorOptions& o) { o.hks = hks_options_from_string("1,2,3"); });
+  vary("field", [](DescriptorOptions& o) { o.field = FieldMode::AllTimes; });
+  vary("geodesic", [](DescriptorOptions& o) { o.geodesic = GeodesicMethod::Exact; });
+  vary("samples", [](DescriptorOptions& o) { o.samples = 51; });
+  vary("radii", [](DescriptorOptions& o) { o.radii = {0.1, 0.2, 0.30000000000000004}; });
+  vary("fewer radii", [](DescriptorOptions& o) { o.radii = {0.1, 0.2}; });
+  vary("absolute radii", [](DescriptorOptions& o) { o.absolute_radii = true; });
+  vary("angular bins", [](DescriptorOptions& o) { o.angular_bins = 8; });
+  vary("row order", [](DescriptorOptions& o) { o.order = RowOrder::Canonical; });
+  for (const auto& [name, o] : variants) expect_new(DescriptorCache::key(mesh_, 2000, o), name);
+
+  try {
+    DescriptorCache::key((dir_ / "absent.off").string(), 2000, base);
+    FAIL() << "no exception";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("absent.off"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(DescriptorCacheTest, OtherParametersThanStoredAreAMiss) {
+  const DescriptorCache cache((dir_ / "cache").string());
+  const std::string key = DescriptorCache::key(mesh_, 2000, options());
+  const DescriptorRecord r = record(3);
+
+  DescriptorOptions other = options();
+  other.laplacian = LaplacianKind::Graph;
+  cache.store(key, r);
+  EXPECT_FALSE(cache.load(key, 2000, other).has_value());
+  EXPECT_FALSE(fs::exists(cache.entry_path(key)));  // a mismatching entry is removed
+
+  other = options();
+  other.radii = {0.1, 0.2, 0.4};
+  cache.store(key, r);
+  EXPECT_FALSE(cache.load(key, 2000, other).has_value());
+
+  cache.store(key, r);
+  EXPECT_FALSE(cache.load(key, 1999, options()).has_value());
+  cache.store(key, r);
+  EXPECT_FALSE(cache.load(key, 0, options()).has_value());
+
+  cache.store(key, r);
+  EXPECT_TRUE(cache.load(key, 2000, options()).has_value());
+}
+
+TEST_F(DescriptorCacheTest, DamagedEntriesAreAMissAndRemoved) {
+  const DescriptorCache cache((dir_ / "cache").string());
+  const std::string key = DescriptorCache::key(mesh_, 2000, options());
+  const DescriptorRecord r = record(4);
+  cache.store(key, r);
+  const std::string path = cache.entry_path(key);
+  const std::string good = read_text(path);
+  ASSERT_GT(good.size(), 100u);
+
+  // Cut anywhere: a miss (and the entry gone), or, when only the gzip
+  // trailer was lost and every byte of the contents survived, exactly what was
+  // stored; never something else.
+  int hits = 0;
+  for (std::size_t length = 0; length < good.size(); ++length) {
+    write_text(path, good.substr(0, length));
+    const auto loaded = cache.load(key, 2000, options());
+    if (loaded) {
+      ++hits;
+      EXPECT_GE(length, good.size() - 16) << "truncated to " << length;
+      EXPECT_TRUE(same_bytes(loaded->matrix, r.descriptor.matrix)) << "truncated to " << length;
+      EXPECT_EQ(loaded->samples, r.descriptor.samples) << "truncated to " << length;
+    } else {
+      EXPECT_FALSE(fs::exists(path)) << "truncated to " << length;
+    }
+  }
+  EXPECT_LE(hits, 16);
+  for (const std::string& garbage :
+       {std::string("garbage"), std::string("%YAML:1.0\n---\nformat: isc-descriptor-1\n"),
+        std::string("\x1f\x8b\x08\x00 not really gzip", 21)}) {
+    write_text(path, garbage);
+    EXPECT_FALSE(cache.load(key, 2000, options()).has_value());
+    EXPECT_FALSE(fs::exists(path));
+  }
+  // One flipped byte in the compressed stream (past the gzip header).
+  std::string flipped = good;
+  flipped[good.size() / 2] = static_cast<char>(flipped[good.size() / 2] ^ 0x10);
+  write_text(path, flipped);
+  EXPECT_FALSE(cache.load(key, 2000, options()).has_value());
+  EXPECT_FALSE(fs::exists(path));
+  // And a sound entry written again is found again.
+  cache.store(key, r);
+  EXPECT_TRUE(cache.load(key, 2000, options()).has_value());
+}
+
+TEST_F(DescriptorCacheTest, ReadDescriptorRejectsEditedNumbers) {
+  const DescriptorRecord r = record(5);
+  const fs::path path = dir_ / "d.yml";
+  write_descriptor(path.string(), r);
+  const DescriptorRecord back = read_descriptor(path.string());
+  ASSERT_TRUE(same_bytes(back.descriptor.matrix, r.descriptor.matrix));
+  const std::string text = read_text(path);
+
+  auto expect_rejected = [&](const std::string& edited, const std::string& what) {
+    const fs::path p = dir_ / "edited.yml";
+    write_text(p, edited);
+    try {
+      read_descriptor(p.string());
+      ADD_FAILURE() << what << ": no exception";
+    } catch (const IoError& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find(p.string()), std::string::npos) << message;
+      EXPECT_NE(message.find("checksum"), std::string::npos) << what << ": " << message;
+    }
+  };
+  auto bump_digit = [](std::string s, std::size_t from) {
+    const std::size_t at = s.find_first_of("0123456789", from);
+    s[at] = s[at] == '9' ? '8' : static_cast<char>(s[at] + 1);
+    return s;
+  };
+  // A matrix entry, at the start and deep inside the data.
+  const std::size_t data = text.find("data: [", text.find("descriptor:"));
+  ASSERT_NE(data, std::string::npos);
+  expect_rejected(bump_digit(text, data + 7), "first matrix entry");
+  expect_rejected(bump_digit(text, text.find(',', data + text.size() / 8) + 1), "a later matrix entry");
+  // A sample vertex index.
+  const std::size_t samples = text.find("samples:");
+  ASSERT_NE(samples, std::string::npos);
+  expect_rejected(bump_digit(text, samples + 8), "a sample index");
+  // The resampling target.
+  const std::size_t vertices = text.find("vertices: 2000");
+  ASSERT_NE(vertices, std::string::npos);
+  expect_rejected(bump_digit(text, vertices + 10), "vertices");
+  // The unedited text still reads.
+  write_text(dir_ / "edited.yml", text);
+  EXPECT_NO_THROW(read_descriptor((dir_ / "edited.yml").string()));
+}
+
+}  // namespace
+}  // namespace isc

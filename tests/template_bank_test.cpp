@@ -1,0 +1,513 @@
+#include "isc/template_bank.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "isc/classify.h"
+#include "isc/descriptor_io.h"
+#include "isc/exceptions.h"
+
+namespace isc {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kRows = 50, kCols = 12;
+
+bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
+  if (a.size() != b.size() || a.type() != b.type()) return false;
+  const cv::Mat ca = a.isContinuous() ? a : a.clone(), cb = b.isContinuous() ? b : b.clone();
+  return std::memcmp(ca.data, cb.data, ca.total() * ca.elemSize()) == 0;
+}
+
+/// The class's base pattern: uniform in [0, 1], a seed per class, so any two
+/// classes are unrelated.
+cv::Mat pattern(int cls) {
+  cv::Mat m(kRows, kCols, CV_32FC1);
+  cv::RNG rng(1000 + static_cast<std::uint64_t>(cls));
+  rng.fill(m, cv::RNG::UNIFORM, 0.0f, 1.0f);
+  return m;
+}
+
+cv::Mat noisy(const cv::Mat& base, std::uint64_t seed, double sigma) {
+  cv::Mat noise(base.size(), CV_32FC1);
+  cv::RNG rng(seed);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, sigma);
+  return base + noise;
+}
+
+/// `per_class` members of each of `classes` well separated classes, in
+/// interleaved order (class 0, 1, 2, 0, 1, 2, ...).
+std::vector<LabelledDescriptor> members(int classes, int per_class, std::uint64_t seed, double sigma = 0.05) {
+  std::vector<LabelledDescriptor> out;
+  for (int i = 0; i < per_class; ++i)
+    for (int c = 0; c < classes; ++c)
+      out.push_back({noisy(pattern(c), seed + static_cast<std::uint64_t>(100 * c + i), sigma), c,
+                     "c" + std::to_string(c) + "_" + std::to_string(i) + ".off"});
+  return out;
+}
+
+const std::vector<std::string> kClasses = {"cat", "horse", "centaur"};
+
+DescriptorOptions options_for_50_rows() {
+  DescriptorOptions o;
+  o.samples = kRows;  // read_bank checks the rows against it
+  return o;
+}
+
+TemplateBank bank_of(BankMode mode, const std::vector<LabelledDescriptor>& items,
+                     ColumnNormalization normalization = ColumnNormalization::ZScore) {
+  return build_bank(kClasses, items, options_for_50_rows(), 2000, {mode, normalization});
+}
+
+const std::vector<BankMode> kModes = {BankMode::Exemplar, BankMode::Mean, BankMode::All};
+
+TEST(TemplateBank, ModeNamesRoundTrip) {
+  for (auto mode : kModes) EXPECT_EQ(bank_mode_from_string(to_string(mode)), mode);
+  EXPECT_EQ(to_string(BankMode::Exemplar), "exemplar");
+  EXPECT_THROW(bank_mode_from_string("median"), InvalidInput);
+}
+
+TEST(TemplateBank, ClassifiesItsOwnMembersUnderEveryMetricAndMode) {
+  const auto items = members(3, 4, 1);
+  for (auto mode : kModes) {
+    const TemplateBank bank = bank_of(mode, items);
+    EXPECT_EQ(bank.templates.size(), mode == BankMode::All ? items.size() : 3u) << to_string(mode);
+    for (const auto& item : items) {
+      const auto all = classify_all(bank, item.matrix);
+      ASSERT_EQ(all.size(), all_metrics().size());
+      for (std::size_t m = 0; m < all_metrics().size(); ++m) {
+        const MatchMetric metric = all_metrics()[m];
+        const Prediction p = classify(bank, item.matrix, metric);
+        EXPECT_EQ(p.label, item.label) << to_string(mode) << " " << to_string(metric) << " " << item.source;
+        ASSERT_EQ(p.class_scores.size(), 3u);
+        EXPECT_EQ(p.score, p.class_scores[static_cast<std::size_t>(p.label)]);
+        for (double s : p.class_scores) EXPECT_FALSE(better_score(metric, s, p.score));
+        EXPECT_EQ(all[m].label, p.label);
+        EXPECT_EQ(all[m].score, p.score);
+        EXPECT_EQ(all[m].class_scores, p.class_scores);
+      }
+    }
+  }
+}
+
+TEST(TemplateBank, MeanTemplateIsTheMeanOfTheNormalizedMembers) {
+  const auto items = members(3, 5, 2);
+  for (auto normalization : {ColumnNormalization::ZScore, ColumnNormalization::None}) {
+    const TemplateBank bank = bank_of(BankMode::Mean, items, normalization);
+    ASSERT_EQ(bank.templates.size(), 3u);
+    for (int c = 0; c < 3; ++c) {
+      const Template& t = bank.templates[static_cast<std::size_t>(c)];
+      EXPECT_EQ(t.label, c);
+      EXPECT_EQ(t.source, "mean of 5 meshes");
+      cv::Mat sum = cv::Mat::zeros(kRows, kCols, CV_64FC1), term;
+      for (const auto& item : items)
+        if (item.label == c) {
+          normalize_columns(item.matrix, normalization).convertTo(term, CV_64FC1);
+          sum += term;
+        }
+      cv::Mat actual;
+      t.matrix.convertTo(actual, CV_64FC1);
+      EXPECT_EQ(t.matrix.type(), CV_32FC1);
+      EXPECT_LT(cv::norm(actual, sum / 5.0, cv::NORM_INF), 1e-6) << to_string(normalization) << " class " << c;
+    }
+  }
+  // The normalization matters: a zscore mean differs from the raw mean.
+  EXPECT_GT(cv::norm(bank_of(BankMode::Mean, items).templates[0].matrix,
+                     bank_of(BankMode::Mean, items, ColumnNormalization::None).templates[0].matrix, cv::NORM_INF),
+            0.5);
+}
+
+TEST(TemplateBank, ExemplarIsTheMedoid) {
+  // Five points on a line b + t·d, in shuffled order: the medoid is t = 2.
+  const cv::Mat b = pattern(0), d = pattern(1) - 0.5;
+  const std::vector<double> ts = {3, 0, 4, 2, 1};
+  std::vector<LabelledDescriptor> line;
+  for (double t : ts) line.push_back({b + t * d, 0, "t" + std::to_string(static_cast<int>(t))});
+  line.push_back({pattern(2), 1, "other"});  // a class of one: its only member
+  const TemplateBank bank = bank_of(BankMode::Exemplar, line, ColumnNormalization::None);
+  ASSERT_EQ(bank.templates.size(), 2u);
+  EXPECT_EQ(bank.templates[0].source, "t2");
+  EXPECT_TRUE(same_bytes(bank.templates[0].matrix, line[3].matrix));
+  EXPECT_EQ(bank.templates[1].source, "other");
+
+  // After zscore: the member with the smallest summed distance to the
+  // others' normalized descriptors, found by brute force.
+  const auto items = members(3, 5, 3, 0.2);
+  const TemplateBank z = bank_of(BankMode::Exemplar, items);
+  ASSERT_EQ(z.templates.size(), 3u);
+  for (int c = 0; c < 3; ++c) {
+    std::vector<const LabelledDescriptor*> group;
+    for (const auto& item : items)
+      if (item.label == c) group.push_back(&item);
+    std::size_t best = 0;
+    double best_sum = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < group.size(); ++i) {
+      double sum = 0.0;
+      for (const auto* other : group)
+        sum += cv::norm(normalize_columns(group[i]->matrix, ColumnNormalization::ZScore),
+                        normalize_columns(other->matrix, ColumnNormalization::ZScore), cv::NORM_L2);
+      if (sum < best_sum) best_sum = sum, best = i;
+    }
+    const Template& t = z.templates[static_cast<std::size_t>(c)];
+    EXPECT_EQ(t.source, group[best]->source);
+    EXPECT_TRUE(same_bytes(t.matrix, normalize_columns(group[best]->matrix, ColumnNormalization::ZScore)));
+  }
+
+  // Two members are each other's medoid: the first in input order wins.
+  const std::vector<LabelledDescriptor> two = {{pattern(4), 0, "first"}, {pattern(5), 0, "second"}};
+  EXPECT_EQ(bank_of(BankMode::Exemplar, two).templates.at(0).source, "first");
+}
+
+TEST(TemplateBank, AllModeKeepsEveryMemberGroupedByClass) {
+  const auto items = members(3, 3, 4);  // interleaved classes
+  const TemplateBank bank = bank_of(BankMode::All, items);
+  ASSERT_EQ(bank.templates.size(), items.size());
+  std::size_t k = 0;
+  for (int c = 0; c < 3; ++c)
+    for (const auto& item : items) {
+      if (item.label != c) continue;
+      const Template& t = bank.templates[k++];
+      EXPECT_EQ(t.label, c);
+      EXPECT_EQ(t.source, item.source);
+      EXPECT_TRUE(same_bytes(t.matrix, normalize_columns(item.matrix, ColumnNormalization::ZScore))) << item.source;
+    }
+  // Each member is its own best template: sqdiff 0 for its class.
+  for (const auto& item : items)
+    EXPECT_NEAR(classify(bank, item.matrix, MatchMetric::SqDiff).score, 0.0, 1e-3) << item.source;
+}
+
+TEST(TemplateBank, AClassWithoutMembersIsNeverPredicted) {
+  auto items = members(3, 3, 5);
+  items.erase(std::remove_if(items.begin(), items.end(), [](const auto& i) { return i.label == 1; }), items.end());
+  for (auto mode : kModes) {
+    const TemplateBank bank = bank_of(mode, items);
+    EXPECT_EQ(bank.classes, kClasses);
+    for (const auto& t : bank.templates) EXPECT_NE(t.label, 1);
+    // Even a member of the missing class is given another label.
+    for (auto metric : all_metrics()) {
+      const Prediction p = classify(bank, noisy(pattern(1), 77, 0.05), metric);
+      EXPECT_NE(p.label, 1) << to_string(mode) << " " << to_string(metric);
+      EXPECT_EQ(p.class_scores[1], lower_is_better(metric) ? std::numeric_limits<double>::infinity()
+                                                           : -std::numeric_limits<double>::infinity());
+    }
+  }
+}
+
+TEST(TemplateBank, QueriesAreNormalizedLikeTheTemplates) {
+  const auto items = members(3, 4, 6);
+  const TemplateBank bank = bank_of(BankMode::Mean, items);
+  // An increasing affine map of every column changes nothing after zscore.
+  const cv::Mat query = noisy(pattern(2), 99, 0.05);
+  const cv::Mat mapped = query * 7.0 + 3.0;
+  for (auto metric : all_metrics()) {
+    const Prediction a = classify(bank, query, metric), b = classify(bank, mapped, metric);
+    EXPECT_EQ(a.label, 2) << to_string(metric);
+    EXPECT_EQ(b.label, 2) << to_string(metric);
+    EXPECT_NEAR(a.score, b.score, 1e-3 * std::max(1.0, std::abs(a.score))) << to_string(metric);
+  }
+}
+
+TEST(TemplateBank, BuildRefusesBadMembers) {
+  const auto items = members(3, 2, 7);
+  const auto opts = options_for_50_rows();
+  EXPECT_THROW(build_bank(kClasses, {}, opts, 0, {}), InvalidInput);
+  EXPECT_THROW(build_bank({}, items, opts, 0, {}), InvalidInput);
+  auto bad = items;
+  bad[3].label = 3;
+  EXPECT_THROW(build_bank(kClasses, bad, opts, 0, {}), InvalidInput);
+  bad = items;
+  bad[2].label = -1;
+  EXPECT_THROW(build_bank(kClasses, bad, opts, 0, {}), InvalidInput);
+  bad = items;
+  bad[4].matrix = bad[4].matrix.rowRange(0, 49).clone();
+  EXPECT_THROW(build_bank(kClasses, bad, opts, 0, {}), InvalidInput);
+  bad = items;
+  bad[1].matrix.convertTo(bad[1].matrix, CV_64FC1);
+  EXPECT_THROW(build_bank(kClasses, bad, opts, 0, {}), InvalidInput);
+}
+
+TEST(TemplateBank, ClassifyRefusesADescriptorOfAnotherShape) {
+  const TemplateBank bank = bank_of(BankMode::Mean, members(3, 2, 8));
+  const cv::Mat good = pattern(0);
+  try {
+    classify(bank, good.colRange(0, 11).clone(), MatchMetric::CCoeffNormed);
+    FAIL() << "no exception";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("50x11"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(classify(bank, good.rowRange(0, 49).clone(), MatchMetric::SqDiff), InvalidInput);
+  cv::Mat bigger;
+  cv::vconcat(good, good, bigger);  // a larger image would slide: still refused
+  EXPECT_THROW(classify(bank, bigger, MatchMetric::SqDiff), InvalidInput);
+  cv::Mat doubles;
+  good.convertTo(doubles, CV_64FC1);
+  EXPECT_THROW(classify(bank, doubles, MatchMetric::SqDiff), InvalidInput);
+  EXPECT_THROW(classify_all(bank, doubles), InvalidInput);
+  TemplateBank empty = bank;
+  empty.templates.clear();
+  EXPECT_THROW(classify(empty, good, MatchMetric::SqDiff), InvalidInput);
+}
+
+// ---- files ----------------------------------------------------------------
+
+class BankFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(ISC_TEST_TMP_DIR) / (std::string("bank_") + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  static TemplateBank sample_bank() {
+    DescriptorOptions o = options_for_50_rows();
+    o.laplacian = LaplacianKind::Graph;
+    o.eigenpairs = 77;
+    o.hks = hks_options_from_string("0.1,2.5,1e3");
+    o.field = FieldMode::Single;
+    o.time_index = 1;
+    o.geodesic = GeodesicMethod::Exact;
+    o.radii = {0.1, 0.2, 0.3000000000000001};
+    o.absolute_radii = true;
+    o.order = RowOrder::Canonical;
+    return build_bank(kClasses, members(3, 2, 9), o, 1234, {BankMode::All, ColumnNormalization::ZScore});
+  }
+
+  static std::string read_text(const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  static void write_text(const std::string& p, const std::string& text) {
+    std::ofstream(p, std::ios::binary) << text;
+  }
+
+  /// read_bank(p) throws IoError whose message names p (and contains `part`).
+  static void expect_refused(const std::string& p, const std::string& part = "") {
+    try {
+      read_bank(p);
+      ADD_FAILURE() << "no exception for " << p;
+    } catch (const IoError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(p), std::string::npos) << what;
+      EXPECT_NE(what.find(part), std::string::npos) << "'" << part << "' not in: " << what;
+    }
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(BankFile, RoundTripIsExact) {
+  const TemplateBank bank = sample_bank();
+  for (const std::string name : {"bank.yml", "bank.yml.gz"}) {
+    write_bank(path(name), bank);
+    const TemplateBank back = read_bank(path(name));
+    EXPECT_EQ(back.classes, bank.classes) << name;
+    EXPECT_EQ(back.vertices, 1234u);
+    EXPECT_EQ(back.settings.mode, BankMode::All);
+    EXPECT_EQ(back.settings.normalization, ColumnNormalization::ZScore);
+    EXPECT_EQ(to_string(back.options), to_string(bank.options));
+    EXPECT_EQ(back.options.radii, bank.options.radii);  // bit for bit
+    EXPECT_EQ(back.options.hks.times, bank.options.hks.times);
+    EXPECT_EQ(back.options.laplacian, LaplacianKind::Graph);
+    EXPECT_EQ(back.options.geodesic, GeodesicMethod::Exact);
+    EXPECT_TRUE(back.options.absolute_radii);
+    EXPECT_EQ(back.options.order, RowOrder::Canonical);
+    ASSERT_EQ(back.templates.size(), bank.templates.size());
+    for (std::size_t i = 0; i < bank.templates.size(); ++i) {
+      EXPECT_EQ(back.templates[i].label, bank.templates[i].label);
+      EXPECT_EQ(back.templates[i].source, bank.templates[i].source);
+      EXPECT_TRUE(same_bytes(back.templates[i].matrix, bank.templates[i].matrix)) << name << " template " << i;
+    }
+  }
+  // Same bank, same bytes.
+  write_bank(path("again.yml"), bank);
+  EXPECT_EQ(read_text(path("again.yml")), read_text(path("bank.yml")));
+  // Other settings survive too.
+  TemplateBank mean = build_bank(kClasses, members(3, 2, 10), options_for_50_rows(), 0,
+                                 {BankMode::Exemplar, ColumnNormalization::None});
+  write_bank(path("exemplar.yml.gz"), mean);
+  const TemplateBank back = read_bank(path("exemplar.yml.gz"));
+  EXPECT_EQ(back.settings.mode, BankMode::Exemplar);
+  EXPECT_EQ(back.settings.normalization, ColumnNormalization::None);
+  EXPECT_EQ(back.vertices, 0u);
+}
+
+TEST_F(BankFile, TruncatedFilesAreRefused) {
+  const TemplateBank bank = sample_bank();
+  for (const std::string name : {"bank.yml", "bank.yml.gz"}) {
+    write_bank(path(name), bank);
+    const std::string full = read_text(path(name));
+    for (double fraction : {0.0, 0.1, 0.5, 0.9, 0.999}) {
+      const std::string cut = path("cut_" + std::to_string(static_cast<int>(fraction * 1000)) + "_" + name);
+      write_text(cut, full.substr(0, static_cast<std::size_t>(fraction * static_cast<double>(full.size()))));
+      expect_refused(cut);
+    }
+  }
+}
+
+TEST_F(BankFile, OneChangedNumberIsRefused) {
+  write_bank(path("bank.yml"), sample_bank());
+  const std::string text = read_text(path("bank.yml"));
+  ASSERT_NO_THROW(read_bank(path("bank.yml")));
+  // One digit of the third template's matrix.
+  std::size_t at = 0;
+  for (int i = 0; i < 3; ++i) at = text.find("data: [", at + 1);
+  ASSERT_NE(at, std::string::npos);
+  at = text.find_first_of("0123456789", at + 7);
+  std::string tampered = text;
+  tampered[at] = tampered[at] == '9' ? '8' : static_cast<char>(tampered[at] + 1);
+  write_text(path("tampered.yml"), tampered);
+  expect_refused(path("tampered.yml"), "checksum");
+
+  // A parameter: the resampling target.
+  const auto v = text.find("vertices: 1234");
+  ASSERT_NE(v, std::string::npos);
+  tampered = text;
+  tampered.replace(v, 14, "vertices: 1235");
+  write_text(path("vertices.yml"), tampered);
+  expect_refused(path("vertices.yml"), "checksum");
+
+  // A template's source.
+  const auto src = text.find("c2_1.off");
+  ASSERT_NE(src, std::string::npos);
+  tampered = text;
+  tampered.replace(src, 8, "c2_7.off");
+  write_text(path("source.yml"), tampered);
+  expect_refused(path("source.yml"), "checksum");
+
+  // A class name.
+  const auto c = text.find("horse");
+  ASSERT_NE(c, std::string::npos);
+  tampered = text;
+  tampered.replace(c, 5, "house");
+  write_text(path("class.yml"), tampered);
+  expect_refused(path("class.yml"), "checksum");
+}
+
+TEST_F(BankFile, MissingAndForeignFilesAreRefused) {
+  expect_refused(path("absent.yml.gz"));
+  write_text(path("text.yml"), "just some words, not a bank\n");
+  expect_refused(path("text.yml"));
+  write_text(path("binary.yml.gz"), std::string("\x01\x02\x00\xff garbage", 12));
+  expect_refused(path("binary.yml.gz"));
+  write_text(path("other.yml"), "%YAML:1.0\n---\nformat: isc-bank-2\n");
+  expect_refused(path("other.yml"), "not an isc template bank");
+  // A descriptor file is not a bank.
+  DescriptorRecord record;
+  record.options = options_for_50_rows();
+  record.descriptor.matrix = pattern(0);
+  record.descriptor.samples.assign(kRows, 0);
+  write_descriptor(path("descriptor.yml.gz"), record);
+  expect_refused(path("descriptor.yml.gz"), "not an isc template bank");
+}
+
+// ---- evaluation -----------------------------------------------------------
+
+void expect_consistent(const Evaluation& e, const std::vector<LabelledDescriptor>& items) {
+  ASSERT_EQ(e.n, static_cast<int>(items.size()));
+  ASSERT_EQ(e.metrics.size(), all_metrics().size());
+  ASSERT_EQ(e.predictions.size(), items.size());
+  std::vector<int> counts(e.classes.size(), 0);
+  for (const auto& item : items) ++counts[static_cast<std::size_t>(item.label)];
+  for (std::size_t m = 0; m < e.metrics.size(); ++m) {
+    const MetricResult& r = e.metrics[m];
+    EXPECT_EQ(r.metric, all_metrics()[m]);
+    ASSERT_EQ(r.confusion.size(), e.classes.size());
+    int diagonal = 0;
+    for (std::size_t i = 0; i < r.confusion.size(); ++i) {
+      int row = 0;
+      for (int x : r.confusion[i]) row += x;
+      EXPECT_EQ(row, counts[i]) << to_string(r.metric) << " class " << i;
+      diagonal += r.confusion[i][i];
+    }
+    EXPECT_EQ(r.errors, e.n - diagonal);
+    EXPECT_DOUBLE_EQ(r.error_rate, static_cast<double>(r.errors) / e.n);
+    // The confusion matrix is the tally of the predictions.
+    std::vector<std::vector<int>> tally(e.classes.size(), std::vector<int>(e.classes.size(), 0));
+    for (std::size_t i = 0; i < items.size(); ++i)
+      ++tally[static_cast<std::size_t>(items[i].label)][static_cast<std::size_t>(e.predictions[i][m].label)];
+    EXPECT_EQ(tally, r.confusion) << to_string(r.metric);
+  }
+}
+
+void expect_identical(const Evaluation& a, const Evaluation& b) {
+  ASSERT_EQ(a.n, b.n);
+  for (std::size_t m = 0; m < a.metrics.size(); ++m) {
+    EXPECT_EQ(a.metrics[m].confusion, b.metrics[m].confusion);
+    EXPECT_EQ(a.metrics[m].errors, b.metrics[m].errors);
+  }
+  for (std::size_t i = 0; i < a.predictions.size(); ++i)
+    for (std::size_t m = 0; m < a.predictions[i].size(); ++m) {
+      EXPECT_EQ(a.predictions[i][m].label, b.predictions[i][m].label);
+      EXPECT_EQ(a.predictions[i][m].score, b.predictions[i][m].score);
+      EXPECT_EQ(a.predictions[i][m].class_scores, b.predictions[i][m].class_scores);
+    }
+}
+
+TEST(Evaluate, ConfusionCountsTheMislabelledItems) {
+  const TemplateBank bank = bank_of(BankMode::Mean, members(3, 4, 11));
+  auto test = members(3, 3, 500);
+  // Two deliberate labelling errors: a class-0 shape labelled centaur, a
+  // class-1 shape labelled cat.
+  test.push_back({noisy(pattern(0), 901, 0.05), 2, "wrong0.off"});
+  test.push_back({noisy(pattern(1), 902, 0.05), 0, "wrong1.off"});
+  const Evaluation e = evaluate(bank, test);
+  EXPECT_EQ(e.classes, kClasses);
+  expect_consistent(e, test);
+  for (const auto& r : e.metrics) {
+    EXPECT_EQ(r.errors, 2) << to_string(r.metric);
+    EXPECT_DOUBLE_EQ(r.error_rate, 2.0 / 11.0) << to_string(r.metric);
+    EXPECT_EQ(r.confusion[2][0], 1) << to_string(r.metric);
+    EXPECT_EQ(r.confusion[0][1], 1) << to_string(r.metric);
+    EXPECT_EQ(r.confusion[1][1], 3) << to_string(r.metric);
+  }
+  expect_identical(e, evaluate(bank, test));
+  auto bad = test;
+  bad[0].label = 5;
+  EXPECT_THROW(evaluate(bank, bad), InvalidInput);
+  EXPECT_EQ(evaluate(bank, {}).n, 0);
+}
+
+TEST(Evaluate, LeaveOneOutCountsExactlyTheMislabelledItem) {
+  auto items = members(3, 4, 21, 0.02);
+  // A class-0 shape (noisier than the rest) labelled horse, in the middle.
+  const std::size_t wrong = 5;
+  items.insert(items.begin() + static_cast<std::ptrdiff_t>(wrong), {noisy(pattern(0), 999, 0.3), 1, "wrong.off"});
+  for (auto mode : kModes) {
+    const BankSettings settings{mode, ColumnNormalization::ZScore};
+    const Evaluation e = evaluate_leave_one_out(kClasses, items, options_for_50_rows(), 2000, settings);
+    expect_consistent(e, items);
+    for (std::size_t m = 0; m < e.metrics.size(); ++m) {
+      const MetricResult& r = e.metrics[m];
+      EXPECT_EQ(r.errors, 1) << to_string(mode) << " " << to_string(r.metric);
+      EXPECT_EQ(r.confusion[1][0], 1) << to_string(mode) << " " << to_string(r.metric);
+      EXPECT_EQ(e.predictions[wrong][m].label, 0) << to_string(mode) << " " << to_string(r.metric);
+    }
+    expect_identical(e, evaluate_leave_one_out(kClasses, items, options_for_50_rows(), 2000, settings));
+
+    // Each prediction is that of a bank built without the item.
+    for (std::size_t i = 0; i < items.size(); i += 4) {
+      std::vector<LabelledDescriptor> rest = items;
+      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
+      const TemplateBank bank = build_bank(kClasses, rest, options_for_50_rows(), 2000, settings);
+      const auto expected = classify_all(bank, items[i].matrix);
+      for (std::size_t m = 0; m < expected.size(); ++m) {
+        EXPECT_EQ(e.predictions[i][m].label, expected[m].label) << to_string(mode) << " item " << i;
+        EXPECT_NEAR(e.predictions[i][m].score, expected[m].score, 1e-6 * std::max(1.0, std::abs(expected[m].score)))
+            << to_string(mode) << " item " << i;
+      }
+    }
+  }
+  EXPECT_THROW(evaluate_leave_one_out(kClasses, {items[0]}, options_for_50_rows(), 2000, {}), InvalidInput);
+}
+
+}  // namespace
+}  // namespace isc
