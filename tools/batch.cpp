@@ -35,11 +35,15 @@ std::string default_cache_folder() {
 namespace {
 
 /// The cache holds sampling-order descriptors: the column-sorted form is
-/// cv::sort of it (describe() does exactly that), so both orders share one
-/// entry. Canonical keeps its own.
+/// cv::sort of it, then column_quantiles (describe() does exactly that), so
+/// both orders and every quantile count share one entry. Canonical keeps its
+/// own.
 DescriptorOptions cached_form(const DescriptorOptions& options) {
   DescriptorOptions base = options;
-  if (base.order == RowOrder::ColumnSorted) base.order = RowOrder::Sampling;
+  if (base.order == RowOrder::ColumnSorted) {
+    base.order = RowOrder::Sampling;
+    base.quantiles = 0;
+  }
   return base;
 }
 
@@ -47,7 +51,7 @@ cv::Mat finish(const cv::Mat& cached, const DescriptorOptions& options) {
   if (options.order != RowOrder::ColumnSorted) return cached;
   cv::Mat sorted;
   cv::sort(cached, sorted, cv::SORT_EVERY_COLUMN | cv::SORT_ASCENDING);
-  return sorted;
+  return options.quantiles != 0 ? column_quantiles(sorted, options.quantiles) : sorted;
 }
 
 }  // namespace
@@ -150,7 +154,7 @@ std::string default_bank_path() {
 std::vector<std::string> given_descriptor_options(const CLI::App& app) {
   std::vector<std::string> given;
   for (const char* name : {"laplacian", "eigenpairs", "times", "field", "time-index", "geodesic", "samples", "radii",
-                           "absolute-radii", "angular-bins", "order"}) {
+                           "absolute-radii", "angular-bins", "order", "quantiles"}) {
     const CLI::Option* option = app.get_option_no_throw(std::string("--") + name);
     if (option && option->count() > 0) given.emplace_back(name);
   }

@@ -100,6 +100,11 @@ void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o, bool chart_t
                  "sample), sorted (each column sorted on its own)")
       ->check(CLI::IsMember({"sampling", "canonical", "sorted"}))
       ->capture_default_str();
+  app.add_option("--quantiles", o.quantiles,
+                 "With --order sorted: keep this many rows, each column's quantiles at evenly spaced ranks "
+                 "(0: one row per sample)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   if (chart_threads)
     app.add_option("--threads", o.threads, "Threads for the charts (0: one per core); the output is the same for any")
         ->check(CLI::NonNegativeNumber)
@@ -120,6 +125,7 @@ DescriptorOptions to_descriptor_options(const DescriptorCliOptions& c) {
     o.absolute_radii = c.absolute_radii;
     o.angular_bins = c.angular_bins;
     o.order = row_order_from_string(c.order);
+    o.quantiles = c.quantiles;
     o.validate();
   } catch (const InvalidInput& e) {
     throw UsageError(e.what());

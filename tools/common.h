@@ -75,6 +75,7 @@ struct DescriptorCliOptions {
   bool absolute_radii = false;
   int angular_bins = 4;
   std::string order = "sorted";
+  int quantiles = 0;
   int threads = 0;  ///< chart threads (0: one per core); not a descriptor parameter
 };
 /// chart_threads: also offer --threads for the charts of one mesh (batch

@@ -53,6 +53,11 @@ void DescriptorOptions::validate() const {
     if (!(radii[i] > 0.0) || !std::isfinite(radii[i]) || (i > 0 && !(radii[i] > radii[i - 1])))
       throw InvalidInput("descriptor: radii must be positive and increasing");
   if (field == FieldMode::Single && time_index < 0) throw InvalidInput("descriptor: time index must be >= 0");
+  if (quantiles != 0 && order != RowOrder::ColumnSorted)
+    throw InvalidInput("descriptor: quantiles go with the column-sorted row order");
+  if (quantiles != 0 && (quantiles < 2 || quantiles > samples))
+    throw InvalidInput("descriptor: quantiles must be between 2 and the number of samples (" +
+                       std::to_string(samples) + "), or 0");
 }
 
 namespace {
@@ -90,6 +95,7 @@ std::vector<std::pair<std::string, std::string>> option_items(const DescriptorOp
   items.emplace_back("absolute-radii", o.absolute_radii ? "yes" : "no");
   items.emplace_back("angular-bins", std::to_string(o.angular_bins));
   items.emplace_back("order", to_string(o.order));
+  if (o.quantiles != 0) items.emplace_back("quantiles", std::to_string(o.quantiles));
   return items;
 }
 
@@ -174,6 +180,22 @@ std::vector<float> ring_spectra(const Eigen::MatrixXd& bin_means, int rings, int
   return row;
 }
 
+cv::Mat column_quantiles(const cv::Mat& sorted, int q) {
+  if (q < 2) throw InvalidInput("quantiles: need at least 2");
+  if (sorted.type() != CV_32FC1 || sorted.rows < 1) throw InvalidInput("quantiles: expected a CV_32FC1 matrix");
+  cv::Mat out(q, sorted.cols, CV_32FC1);
+  for (int i = 0; i < q; ++i) {
+    const double position = static_cast<double>(i) * (sorted.rows - 1) / (q - 1);
+    const int lo = static_cast<int>(std::floor(position));
+    const int hi = std::min(lo + 1, sorted.rows - 1);
+    const double w = position - lo;
+    for (int c = 0; c < sorted.cols; ++c)
+      out.at<float>(i, c) =
+          static_cast<float>((1.0 - w) * sorted.at<float>(lo, c) + w * sorted.at<float>(hi, c));
+  }
+  return out;
+}
+
 PolarChart descriptor_chart(const TriMesh& mesh, int vertex, const DescriptorOptions& options) {
   if (vertex < 0 || vertex >= mesh.V.rows())
     throw InvalidInput("chart vertex " + std::to_string(vertex) + " out of range (" +
@@ -253,6 +275,7 @@ Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options, int t
     }
     case RowOrder::ColumnSorted:
       cv::sort(matrix, d.matrix, cv::SORT_EVERY_COLUMN | cv::SORT_ASCENDING);
+      if (options.quantiles != 0) d.matrix = column_quantiles(d.matrix, options.quantiles);
       break;
   }
   return d;

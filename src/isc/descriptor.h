@@ -1,6 +1,7 @@
 #pragma once
 // The ISC-HKS descriptor of a mesh: a matrix with one row per geodesic
-// farthest-point sample and, per diffusion-time field, R·A columns — the
+// farthest-point sample (or per quantile, see DescriptorOptions::quantiles)
+// and, per diffusion-time field, R·A columns — the
 // |DFT| over the A angular bins of each of the R rings of the sample's
 // polar chart (chart.h), so rows do not depend on which border point became
 // landmark N. Stored as a CV_32FC1 cv::Mat: samples × (R·A·T).
@@ -65,6 +66,11 @@ struct DescriptorOptions {
   /// classes) it made every mesh's nearest neighbour one of its own class
   /// under TM_CCOEFF_NORMED, against 11 of 12 for Canonical.
   RowOrder order = RowOrder::ColumnSorted;
+  /// ColumnSorted only: keep this many rows, each column's quantile function
+  /// read (linearly interpolated) at evenly spaced ranks from the smallest to
+  /// the largest value; 0 keeps one row per sample. A shorter matrix for
+  /// template banks with many templates (2 ≤ quantiles ≤ samples).
+  int quantiles = 0;
 
   /// Throws InvalidInput naming the first bad field.
   void validate() const;
@@ -85,7 +91,7 @@ std::string option_differences(const DescriptorOptions& a, const DescriptorOptio
 
 struct Descriptor {
   cv::Mat matrix;            ///< samples × (R·A·T), CV_32FC1
-  std::vector<int> samples;  ///< sample vertex of each row (for ColumnSorted: sampling order)
+  std::vector<int> samples;  ///< the sample vertices: of each row, or for ColumnSorted in sampling order
 };
 
 /// Describes a (resampled, repaired) mesh. Deterministic: same mesh and
@@ -94,6 +100,11 @@ struct Descriptor {
 /// fewer vertices than samples, or radii larger than the shape; SolverError
 /// when the spectrum fails.
 Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options = {}, int threads = 1);
+
+/// Each column of a column-sorted matrix (rows ascending) read at q evenly
+/// spaced ranks, linearly interpolated: row i is rank i·(rows − 1)/(q − 1).
+/// Throws InvalidInput unless 2 ≤ q.
+cv::Mat column_quantiles(const cv::Mat& sorted, int q);
 
 /// The per-vertex fields the charts average (#V by T), as describe() uses
 /// them: the HKS with the options' times, reduced by the options' FieldMode.

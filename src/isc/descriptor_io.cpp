@@ -6,6 +6,7 @@
 
 #include "isc/atomic_file.h"
 #include "isc/exceptions.h"
+#include "isc/opencv_error.h"
 #include "isc/hash.h"
 
 namespace isc {
@@ -61,6 +62,7 @@ void write_descriptor_options(cv::FileStorage& fs, const DescriptorOptions& o) {
   fs << "absolute_radii" << static_cast<int>(o.absolute_radii);
   fs << "angular_bins" << o.angular_bins;
   fs << "row_order" << to_string(o.order);
+  fs << "quantiles" << o.quantiles;
 }
 
 DescriptorOptions read_descriptor_options(const cv::FileNode& root, const std::string& path) {
@@ -79,6 +81,7 @@ DescriptorOptions read_descriptor_options(const cv::FileNode& root, const std::s
     o.absolute_radii = read_node<int>(root["absolute_radii"], path, "absolute_radii") != 0;
     o.angular_bins = read_node<int>(root["angular_bins"], path, "angular_bins");
     o.order = row_order_from_string(read_node<std::string>(root["row_order"], path, "row_order"));
+    o.quantiles = read_node<int>(root["quantiles"], path, "quantiles");
     o.validate();
   } catch (const InvalidInput& e) {
     throw IoError(path + ": malformed parameters (" + e.what() + ")");
@@ -101,7 +104,7 @@ void write_descriptor(const std::string& path, const DescriptorRecord& record) {
     fs << "checksum" << descriptor_checksum(record);
     fs.release();
   } catch (const cv::Exception& e) {
-    throw IoError(path + ": cannot write descriptor (" + e.msg + ")");
+    throw IoError(path + ": cannot write descriptor (" + detail::opencv_error_text(e) + ")");
   }
   file.commit();
 }
@@ -125,16 +128,17 @@ DescriptorRecord read_descriptor(const std::string& path) {
     if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated or an old format)");
     checksum = sum.string();
   } catch (const cv::Exception& e) {
-    throw IoError(path + ": malformed descriptor file (" + e.msg + ")");
+    throw IoError(path + ": malformed descriptor file (" + detail::opencv_error_text(e) + ")");
   } catch (const InvalidInput& e) {
     throw IoError(path + ": malformed descriptor file (" + e.what() + ")");
   }
   const cv::Mat& m = r.descriptor.matrix;
-  if (m.empty() || m.type() != CV_32FC1 || m.rows != r.options.samples)
+  const int rows = r.options.quantiles != 0 ? r.options.quantiles : r.options.samples;
+  if (m.empty() || m.type() != CV_32FC1 || m.rows != rows)
     throw IoError(path + ": descriptor matrix is missing or has the wrong shape or type");
-  if (r.descriptor.samples.size() != static_cast<std::size_t>(m.rows))
+  if (r.descriptor.samples.size() != static_cast<std::size_t>(r.options.samples))
     throw IoError(path + ": descriptor file has " + std::to_string(r.descriptor.samples.size()) +
-                  " sample vertices for " + std::to_string(m.rows) + " rows");
+                  " sample vertices for " + std::to_string(r.options.samples) + " samples");
   if (checksum != descriptor_checksum(r))
     throw IoError(path + ": checksum mismatch (the file was modified or damaged)");
   return r;
@@ -158,7 +162,7 @@ void write_descriptor_png(const std::string& path, const cv::Mat& matrix, int ce
   try {
     ok = cv::imwrite(file.temp_path(), big);
   } catch (const cv::Exception& e) {
-    throw IoError(path + ": cannot write image (" + e.msg + ")");
+    throw IoError(path + ": cannot write image (" + detail::opencv_error_text(e) + ")");
   }
   if (!ok) throw IoError(path + ": cannot write image");
   file.commit();

@@ -9,6 +9,7 @@
 
 #include "isc/atomic_file.h"
 #include "isc/exceptions.h"
+#include "isc/opencv_error.h"
 
 namespace isc {
 
@@ -278,7 +279,7 @@ void write_png(const std::string& path, const cv::Mat& image) {
   try {
     if (!cv::imencode(".png", image, bytes)) throw IoError(path + ": cannot encode image as PNG");
   } catch (const cv::Exception& e) {
-    throw IoError(path + ": cannot encode image as PNG (" + e.msg + ")");
+    throw IoError(path + ": cannot encode image as PNG (" + detail::opencv_error_text(e) + ")");
   }
   const auto write = [&](std::ostream& out) {
     out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));

@@ -8,6 +8,7 @@
 #include "isc/atomic_file.h"
 #include "isc/descriptor_io.h"
 #include "isc/exceptions.h"
+#include "isc/opencv_error.h"
 #include "isc/hash.h"
 
 namespace isc {
@@ -140,7 +141,7 @@ void write_bank(const std::string& path, const TemplateBank& bank) {
     fs << "checksum" << bank_checksum(bank);
     fs.release();
   } catch (const cv::Exception& e) {
-    throw IoError(path + ": cannot write bank (" + e.msg + ")");
+    throw IoError(path + ": cannot write bank (" + detail::opencv_error_text(e) + ")");
   }
   file.commit();
 }
@@ -183,7 +184,7 @@ TemplateBank read_bank(const std::string& path) {
     if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated?)");
     checksum = sum.string();
   } catch (const cv::Exception& e) {
-    throw IoError(path + ": malformed bank file (" + e.msg + ")");
+    throw IoError(path + ": malformed bank file (" + detail::opencv_error_text(e) + ")");
   } catch (const InvalidInput& e) {
     throw IoError(path + ": malformed bank file (" + e.what() + ")");
   }
@@ -194,7 +195,7 @@ TemplateBank read_bank(const std::string& path) {
     if (t.label < 0 || t.label >= static_cast<int>(bank.classes.size()))
       throw IoError(path + ": a template's class is out of range");
     if (t.matrix.empty() || t.matrix.type() != CV_32FC1 || t.matrix.size() != first.size() ||
-        t.matrix.rows != bank.options.samples)
+        t.matrix.rows != (bank.options.quantiles != 0 ? bank.options.quantiles : bank.options.samples))
       throw IoError(path + ": a template has the wrong shape or type");
     if (!cv::checkRange(t.matrix)) throw IoError(path + ": a template holds a non-finite value");
   }

@@ -1,0 +1,217 @@
+// End-to-end tests of build-bank, classify and compare-metrics: a bank
+// classifies its own members, malformed manifests and banks give one line
+// with the file (and line), failed meshes do not stop a run, options that
+// disagree with a bank are refused, outputs do not depend on --threads.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "isc/mesh_io.h"
+#include "support/cli_fixture.h"
+#include "support/shapes.h"
+
+namespace isc {
+namespace {
+
+/// Small, fast descriptor parameters for synthetic shapes.
+const std::string kFast = " --vertices 0 --samples 60 -k 40 --times log:4 --field all ";
+
+class BankCli : public Cli {
+ protected:
+  /// Two well separated classes: spheres and tori, each in 3 poses/scales.
+  void write_two_classes() const {
+    for (int i = 0; i < 3; ++i) {
+      write_mesh(file("sphere" + std::to_string(i) + ".off").string(),
+                 test::rigid_motion(test::icosphere(3), 10u + static_cast<unsigned>(i), 1.0 + 0.5 * i));
+      write_mesh(file("torus" + std::to_string(i) + ".off").string(),
+                 test::rigid_motion(test::torus(36 + 2 * i, 18, 1.0, 0.35), 20u + static_cast<unsigned>(i),
+                                    1.0 + 0.3 * i));
+    }
+    write_text("train.csv",
+               "file,class\nsphere0.off,sphere\nsphere1.off,sphere\nsphere2.off,sphere\n"
+               "torus0.off,torus\ntorus1.off,torus\ntorus2.off,torus\n");
+  }
+  std::string cache() const { return " --cache '" + file("cache").string() + "' "; }
+};
+
+TEST_F(BankCli, BankClassifiesItsOwnMembersUnderEveryMetric) {
+  write_two_classes();
+  for (const char* mode : {"exemplar", "mean", "all"}) {
+    RunResult r = isc("build-bank train.csv -o bank.yml.gz --mode " + std::string(mode) + kFast + cache());
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = isc("classify sphere0.off sphere2.off torus1.off --bank bank.yml.gz --metric all --json" + cache());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j.size(), 3u);
+    const char* truth[] = {"sphere", "sphere", "torus"};
+    for (std::size_t i = 0; i < 3; ++i) {
+      ASSERT_EQ(j[i]["predictions"].size(), 6u) << mode;
+      for (const auto& [metric, p] : j[i]["predictions"].items())
+        EXPECT_EQ(p["class"], truth[i]) << mode << " " << metric << " " << j[i]["file"];
+    }
+  }
+}
+
+TEST_F(BankCli, ClassifyTextNamesTheClassAndMetric) {
+  write_two_classes();
+  ASSERT_EQ(isc("build-bank train.csv -o bank.yml.gz" + kFast + cache()).status, 0);
+  const RunResult r = isc("classify torus2.off --bank bank.yml.gz --metric sqdiff" + cache());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("torus2.off: torus (sqdiff ", 0), 0u) << r.out;
+  EXPECT_EQ(lines(r.out), 1);
+}
+
+TEST_F(BankCli, BuildBankWritesTemplatePictures) {
+  write_two_classes();
+  const RunResult r = isc("build-bank train.csv -o bank.yml.gz --mode all --png pics" + kFast + cache());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name : {"sphere-01.png", "sphere-03.png", "torus-02.png"})
+    EXPECT_TRUE(fs::exists(file("pics") / name)) << name;
+}
+
+TEST_F(BankCli, MalformedManifestsNameTheLine) {
+  write_two_classes();
+  const struct {
+    std::string text, expected;
+  } cases[] = {
+      {"file,class\nsphere0.off,sphere\nnope.off,sphere\n", "train.csv:3: mesh file 'nope.off' does not exist"},
+      {"file,label\nsphere0.off,sphere\n", "train.csv:1: the header must name the columns 'file' and 'class'"},
+      {"file,class\nsphere0.off,\n", "train.csv:2: empty class"},
+      {"file,class\nsphere0.off,sphere\ntorus0.off,torus\nsphere0.off,sphere\n",
+       "train.csv:4: 'sphere0.off' is listed twice (also on line 2)"},
+      {"file,class\nsphere0.off\n", "train.csv:2: expected 2 fields, found 1"},
+      {"", "train.csv:1: empty manifest"},
+  };
+  for (const auto& c : cases) {
+    write_text("train.csv", c.text);
+    for (const std::string command : {"build-bank train.csv -o bank.yml.gz", "compare-metrics --loo train.csv"}) {
+      const RunResult r = isc(command + kFast + cache());
+      EXPECT_EQ(r.status, 1) << command << "\n" << c.text;
+      EXPECT_EQ(lines(r.err), 1) << r.err;
+      EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+      EXPECT_FALSE(fs::exists(file("bank.yml.gz")));
+    }
+  }
+}
+
+TEST_F(BankCli, OptionsThatDisagreeWithTheBankAreRefused) {
+  write_two_classes();
+  ASSERT_EQ(isc("build-bank train.csv -o bank.yml.gz" + kFast + cache()).status, 0);
+  RunResult r = isc("classify sphere0.off --bank bank.yml.gz --laplacian graph" + cache());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("bank.yml.gz: the bank's templates were described with other parameters: --laplacian graph "
+                       "(bank: idt)"),
+            std::string::npos)
+      << r.err;
+  r = isc("classify sphere0.off --bank bank.yml.gz --vertices 500" + cache());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("resampled to 0 vertices, not 500"), std::string::npos) << r.err;
+  // Restating the bank's own value is fine.
+  r = isc("classify sphere0.off --bank bank.yml.gz --samples 60" + cache());
+  EXPECT_EQ(r.status, 0) << r.err;
+}
+
+TEST_F(BankCli, DamagedBanksAreRefusedWithOneLine) {
+  write_two_classes();
+  ASSERT_EQ(isc("build-bank train.csv -o bank.yml" + kFast + cache()).status, 0);
+  const std::string text = slurp(file("bank.yml"));
+  write_text("truncated.yml", text.substr(0, text.size() / 2));
+  std::string tampered = text;
+  const auto data = tampered.find("data: [");
+  ASSERT_NE(data, std::string::npos);
+  const auto digit = tampered.find_first_of("123456789", data + 8);
+  tampered[digit] = tampered[digit] == '9' ? '8' : static_cast<char>(tampered[digit] + 1);
+  write_text("tampered.yml", tampered);
+  write_text("garbage.yml.gz", "not a bank at all\n");
+  for (const std::string bank : {"truncated.yml", "tampered.yml", "garbage.yml.gz", "missing.yml.gz"}) {
+    const RunResult r = isc("classify sphere0.off --bank " + bank + cache());
+    EXPECT_EQ(r.status, 1) << bank;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("isc: " + bank + ": ", 0), 0u) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+}
+
+TEST_F(BankCli, CompareMetricsReportsEveryMetricAndGoesOnAfterAFailure) {
+  write_two_classes();
+  write_text("broken.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n");  // truncated
+  write_text("loo.csv", slurp(file("train.csv")) + "broken.off,torus\n");
+  RunResult r = isc("compare-metrics --loo loo.csv --json --plot plots --predictions p.csv" + kFast + cache());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("broken.off"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 of 7 meshes failed"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["n"], 6);
+  EXPECT_EQ(j["failed"], 1);
+  ASSERT_EQ(j["metrics"].size(), 6u);
+  for (const char* m : {"sqdiff", "sqdiff_normed", "ccorr", "ccorr_normed", "ccoeff", "ccoeff_normed"}) {
+    ASSERT_TRUE(j["metrics"].contains(m)) << m;
+    const auto& confusion = j["metrics"][m]["confusion"];
+    int total = 0, diagonal = 0;
+    for (std::size_t a = 0; a < confusion.size(); ++a)
+      for (std::size_t b = 0; b < confusion[a].size(); ++b) {
+        total += confusion[a][b].get<int>();
+        if (a == b) diagonal += confusion[a][b].get<int>();
+      }
+    EXPECT_EQ(total, 6);
+    EXPECT_DOUBLE_EQ(j["metrics"][m]["error_rate"].get<double>(), (6 - diagonal) / 6.0);
+  }
+  EXPECT_TRUE(fs::exists(file("plots") / "error_rates.png"));
+  EXPECT_TRUE(fs::exists(file("plots") / "confusion_ccoeff_normed.png"));
+  const std::string csv = slurp(file("p.csv"));
+  EXPECT_EQ(csv.rfind("file,class,sqdiff,sqdiff_normed,ccorr,ccorr_normed,ccoeff,ccoeff_normed\n", 0), 0u) << csv;
+  EXPECT_EQ(lines(csv), 7);
+
+  r = isc("compare-metrics --loo train.csv --markdown" + kFast + cache());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("| metric | errors | error rate |"), std::string::npos) << r.out;
+}
+
+TEST_F(BankCli, TestSetRunAgainstABank) {
+  write_two_classes();
+  ASSERT_EQ(isc("build-bank train.csv -o bank.yml.gz --mode all" + kFast + cache()).status, 0);
+  write_text("test.csv", "file,class\nsphere1.off,sphere\ntorus0.off,torus\n");
+  RunResult r = isc("compare-metrics --bank bank.yml.gz --test test.csv --json" + cache());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["n"], 2);
+  for (const auto& [metric, m] : j["metrics"].items()) EXPECT_EQ(m["errors"], 0) << metric;
+  write_text("test.csv", "file,class\nsphere1.off,cube\n");
+  r = isc("compare-metrics --bank bank.yml.gz --test test.csv" + cache());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("test.csv:2: class 'cube' is not in the bank"), std::string::npos) << r.err;
+  r = isc("compare-metrics --bank bank.yml.gz --test test.csv --mode all");
+  EXPECT_EQ(r.status, 2);
+}
+
+TEST_F(BankCli, ResultsDoNotDependOnThreadsOrTheCache) {
+  write_two_classes();
+  const std::string args = "compare-metrics --loo train.csv --json --mode all" + kFast;
+  const RunResult cold = isc(args + " --no-cache --threads 1");
+  const RunResult warm1 = isc(args + cache() + " --threads 2");
+  const RunResult warm2 = isc(args + cache() + " --threads 1");
+  ASSERT_EQ(cold.status, 0) << cold.err;
+  EXPECT_EQ(cold.out, warm1.out);
+  EXPECT_EQ(cold.out, warm2.out);
+  ASSERT_TRUE(fs::is_directory(file("cache")));
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(file("cache"))) entries += e.path().extension() == ".gz";
+  EXPECT_EQ(entries, 6);
+}
+
+TEST_F(BankCli, DefaultBankClassifiesTheCgalManAndBear) {
+  if (!fs::exists(cgal_mesh("man.off")) || !fs::exists(cgal_mesh("bear.off")))
+    GTEST_SKIP() << "libcgal-demo's man.off / bear.off not unpacked in " ISC_DATA_DIR;
+  const RunResult r = isc("classify '" + cgal_mesh("man.off") + "' '" + cgal_mesh("bear.off") + "' --json" + cache());
+  if (r.status == 1 && r.err.find("cannot open bank file") != std::string::npos)
+    GTEST_SKIP() << "the shipped bank is not built: " << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["predictions"].begin().value()["class"], "human") << r.out;
+  EXPECT_EQ(j[1]["predictions"].begin().value()["class"], "teddy") << r.out;
+}
+
+}  // namespace
+}  // namespace isc
