@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 struct BuildBankOptions {
   std::string manifest;
   std::string output;
-  std::string mode = "mean";
+  std::string mode = "all";
   std::string normalization = "zscore";
   std::string png_dir;
   MeshOptions intake;

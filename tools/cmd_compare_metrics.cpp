@@ -27,7 +27,7 @@ struct CompareOptions {
   std::string bank;
   std::string test;
   std::string loo;
-  std::string mode = "mean";
+  std::string mode = "all";
   std::string normalization = "zscore";
   bool markdown = false;
   bool json = false;
@@ -251,10 +251,11 @@ Command make_compare_metrics_command(CLI::App& parent) {
             if (items.empty()) throw Error(manifest + ": every mesh failed");
             if (!o.loo.empty()) {
               if (items.size() < 2) throw Error(manifest + ": leave-one-out needs at least two meshes that work");
-              run.evaluation = evaluate_leave_one_out(classes, items, descriptor, o.intake.vertices, settings);
+              run.evaluation = evaluate_leave_one_out(classes, items, descriptor, o.intake.vertices, settings,
+                                                      o.batch.threads);
               run.description = "leave-one-out, bank mode " + o.mode + ", " + o.normalization;
             } else {
-              run.evaluation = evaluate(bank_file, items);
+              run.evaluation = evaluate(bank_file, items, o.batch.threads);
               run.description = "bank " + fs::path(o.bank).filename().string() + " (" +
                                 to_string(bank_file.settings.mode) + ")";
             }

@@ -1,6 +1,10 @@
 #include "isc/classify.h"
 
+#include <algorithm>
+#include <exception>
+#include <functional>
 #include <limits>
+#include <thread>
 
 #include "isc/exceptions.h"
 
@@ -67,6 +71,32 @@ void record(Evaluation& e, int truth, std::vector<Prediction> predictions) {
   ++e.n;
 }
 
+/// Runs f(i) for i in [0, n) on `threads` threads (0: one per core), item i
+/// on thread i mod threads; rethrows the first error by item order.
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& f) {
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(n, 1)));
+  std::vector<std::exception_ptr> errors(n);
+  auto run = [&](std::size_t first) {
+    for (std::size_t i = first; i < n; i += static_cast<std::size_t>(threads)) {
+      try {
+        f(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  if (threads == 1) {
+    run(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(run, static_cast<std::size_t>(t));
+    for (auto& t : pool) t.join();
+  }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
 Evaluation start(const std::vector<std::string>& classes) {
   Evaluation e;
   e.classes = classes;
@@ -84,20 +114,21 @@ std::vector<Prediction> classify_all(const TemplateBank& bank, const cv::Mat& de
   return classify_all_normalized(bank, checked_query(bank, descriptor));
 }
 
-Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescriptor>& test) {
+Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescriptor>& test, int threads) {
   Evaluation e = start(bank.classes);
-  for (const auto& item : test) {
+  for (const auto& item : test)
     if (item.label < 0 || item.label >= static_cast<int>(bank.classes.size()))
       throw InvalidInput("evaluate: label out of range for " + item.source);
-    record(e, item.label, classify_all(bank, item.matrix));
-  }
+  std::vector<std::vector<Prediction>> predictions(test.size());
+  parallel_for(test.size(), threads, [&](std::size_t i) { predictions[i] = classify_all(bank, test[i].matrix); });
+  for (std::size_t i = 0; i < test.size(); ++i) record(e, test[i].label, std::move(predictions[i]));
   finish(e);
   return e;
 }
 
 Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes,
                                   const std::vector<LabelledDescriptor>& items, const DescriptorOptions& options,
-                                  std::size_t vertices, const BankSettings& settings) {
+                                  std::size_t vertices, const BankSettings& settings, int threads) {
   if (items.size() < 2) throw InvalidInput("leave-one-out needs at least two meshes");
   Evaluation e = start(classes);
   // Normalization is per descriptor: done once here, not in every bank.
@@ -105,17 +136,18 @@ Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes,
   for (auto& item : normalized) item.matrix = normalize_columns(item.matrix, settings.normalization);
   BankSettings prenormalized = settings;
   prenormalized.normalization = ColumnNormalization::None;
-  std::vector<LabelledDescriptor> rest;
-  rest.reserve(items.size() - 1);
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    rest.clear();
+  std::vector<std::vector<Prediction>> predictions(items.size());
+  parallel_for(items.size(), threads, [&](std::size_t i) {
+    std::vector<LabelledDescriptor> rest;
+    rest.reserve(items.size() - 1);
     for (std::size_t j = 0; j < items.size(); ++j)
       if (j != i) rest.push_back(normalized[j]);  // cv::Mat copies share the data
     TemplateBank bank = build_bank(classes, rest, options, vertices, prenormalized);
     bank.settings = settings;
     checked_query(bank, items[i].matrix);  // shape check
-    record(e, items[i].label, classify_all_normalized(bank, normalized[i].matrix));
-  }
+    predictions[i] = classify_all_normalized(bank, normalized[i].matrix);
+  });
+  for (std::size_t i = 0; i < items.size(); ++i) record(e, items[i].label, std::move(predictions[i]));
   finish(e);
   return e;
 }

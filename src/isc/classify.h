@@ -48,14 +48,15 @@ struct Evaluation {
 };
 
 /// Classifies every test item with the bank under every metric. Labels of
-/// the items index the bank's classes.
-Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescriptor>& test);
+/// the items index the bank's classes. Items are spread over `threads`
+/// threads (0: one per core); the result does not depend on the count.
+Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescriptor>& test, int threads = 1);
 
 /// Leave-one-out: item i is classified by the bank built (with `settings`)
 /// from all items but i. Deterministic; the order of the items does not
 /// change any single prediction beyond exemplar tie-breaking.
 Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes,
                                   const std::vector<LabelledDescriptor>& items, const DescriptorOptions& options,
-                                  std::size_t vertices, const BankSettings& settings);
+                                  std::size_t vertices, const BankSettings& settings, int threads = 1);
 
 }  // namespace isc

@@ -28,8 +28,11 @@ enum class BankMode {
 std::string to_string(BankMode mode);  ///< "exemplar", "mean", "all"
 BankMode bank_mode_from_string(const std::string& name);
 
+/// Defaults from leave-one-out runs on the shared SHREC 2007 set
+/// (docs/RESULTS.md): every exemplar and z-scored columns gave the lowest
+/// error; with z-scored columns the six metrics rank templates alike.
 struct BankSettings {
-  BankMode mode = BankMode::Mean;
+  BankMode mode = BankMode::All;
   ColumnNormalization normalization = ColumnNormalization::ZScore;
 };
 
