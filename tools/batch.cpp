@@ -161,9 +161,10 @@ std::vector<std::string> given_descriptor_options(const CLI::App& app) {
   return given;
 }
 
-void check_bank_options(const std::string& bank_path, const TemplateBank& bank, const DescriptorOptions& requested,
-                        const std::vector<std::string>& given) {
-  const auto have = option_items(bank.options), want = option_items(requested);
+void conform_to_bank(const std::string& bank_path, const TemplateBank& bank, const CLI::App& app,
+                     const DescriptorCliOptions& descriptor, MeshOptions& intake) {
+  const std::vector<std::string> given = given_descriptor_options(app);
+  const auto have = option_items(bank.options), want = option_items(to_descriptor_options(descriptor));
   std::string differences;
   for (const auto& name : given) {
     std::string a, b;
@@ -176,6 +177,11 @@ void check_bank_options(const std::string& bank_path, const TemplateBank& bank, 
   if (!differences.empty())
     throw UsageError(bank_path + ": the bank's templates were described with other parameters: " + differences +
                      "; drop the option or build a bank with it");
+  const CLI::Option* vertices = app.get_option_no_throw("--vertices");
+  if (vertices && vertices->count() > 0 && intake.vertices != bank.vertices)
+    throw UsageError(bank_path + ": the bank's meshes were resampled to " + std::to_string(bank.vertices) +
+                     " vertices, not " + std::to_string(intake.vertices));
+  intake.vertices = bank.vertices;
 }
 
 std::vector<int> labels_in(const std::vector<std::string>& classes, const std::vector<std::string>& names,

@@ -50,11 +50,12 @@ std::string default_bank_path();
 /// (CLI11 options of add_descriptor_options that were given).
 std::vector<std::string> given_descriptor_options(const CLI::App& app);
 
-/// Refuses (UsageError) when an explicitly given descriptor option differs
-/// from what the bank was built with: the templates and the query would be
-/// described differently.
-void check_bank_options(const std::string& bank_path, const TemplateBank& bank, const DescriptorOptions& requested,
-                        const std::vector<std::string>& given);
+/// Makes queries be prepared like the bank's templates: refuses
+/// (UsageError) an explicitly given descriptor option or --vertices that
+/// differs from what the bank was built with, then sets intake.vertices to
+/// the bank's.
+void conform_to_bank(const std::string& bank_path, const TemplateBank& bank, const CLI::App& app,
+                     const DescriptorCliOptions& descriptor, MeshOptions& intake);
 
 /// Indices of `names` in `classes`; throws InvalidInput naming `where` and
 /// the first unknown class.

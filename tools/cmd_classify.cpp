@@ -53,12 +53,7 @@ Command make_classify_command(CLI::App& parent) {
             const TemplateBank bank = read_bank(bank_path);
             // Descriptors are computed with the bank's parameters; an explicit
             // option that disagrees is refused rather than silently ignored.
-            check_bank_options(bank_path, bank, to_descriptor_options(o.descriptor), given_descriptor_options(*app));
-            const CLI::Option* vertices = app->get_option("--vertices");
-            if (vertices->count() > 0 && o.intake.vertices != bank.vertices)
-              throw UsageError(bank_path + ": the bank's meshes were resampled to " + std::to_string(bank.vertices) +
-                               " vertices, not " + std::to_string(o.intake.vertices));
-            o.intake.vertices = bank.vertices;
+            conform_to_bank(bank_path, bank, *app, o.descriptor, o.intake);
 
             std::vector<MatchMetric> metrics;
             if (o.metric == "all") metrics = all_metrics();

@@ -218,12 +218,7 @@ Command make_compare_metrics_command(CLI::App& parent) {
               if (app->get_option("--mode")->count() || app->get_option("--normalization")->count())
                 throw UsageError("--mode and --normalization go with --loo (a bank has its own)");
               bank_file = read_bank(o.bank);
-              check_bank_options(o.bank, bank_file, to_descriptor_options(o.descriptor), given_descriptor_options(*app));
-              if (app->get_option("--vertices")->count() > 0 && o.intake.vertices != bank_file.vertices)
-                throw UsageError(o.bank + ": the bank's meshes were resampled to " +
-                                 std::to_string(bank_file.vertices) + " vertices, not " +
-                                 std::to_string(o.intake.vertices));
-              o.intake.vertices = bank_file.vertices;
+              conform_to_bank(o.bank, bank_file, *app, o.descriptor, o.intake);
               descriptor = bank_file.options;
             }
             const std::string manifest = o.loo.empty() ? o.test : o.loo;

@@ -12,11 +12,6 @@ namespace isc {
 
 namespace {
 
-double worst_score(MatchMetric metric) {
-  return lower_is_better(metric) ? std::numeric_limits<double>::infinity()
-                                 : -std::numeric_limits<double>::infinity();
-}
-
 /// The query already normalized with the bank's normalization.
 Prediction classify_normalized(const TemplateBank& bank, const cv::Mat& query, MatchMetric metric) {
   Prediction p;
@@ -40,13 +35,17 @@ std::vector<Prediction> classify_all_normalized(const TemplateBank& bank, const 
   return out;
 }
 
-cv::Mat checked_query(const TemplateBank& bank, const cv::Mat& descriptor) {
+void check_query_shape(const TemplateBank& bank, const cv::Mat& descriptor) {
   if (bank.templates.empty()) throw InvalidInput("classify: the bank has no templates");
   const cv::Mat& t = bank.templates.front().matrix;
   if (descriptor.type() != CV_32FC1 || descriptor.size() != t.size())
     throw InvalidInput("classify: the descriptor is " + std::to_string(descriptor.rows) + "x" +
                        std::to_string(descriptor.cols) + ", the bank's templates are " + std::to_string(t.rows) +
                        "x" + std::to_string(t.cols));
+}
+
+cv::Mat checked_query(const TemplateBank& bank, const cv::Mat& descriptor) {
+  check_query_shape(bank, descriptor);
   return normalize_columns(descriptor, bank.settings.normalization);
 }
 
@@ -144,7 +143,7 @@ Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes,
       if (j != i) rest.push_back(normalized[j]);  // cv::Mat copies share the data
     TemplateBank bank = build_bank(classes, rest, options, vertices, prenormalized);
     bank.settings = settings;
-    checked_query(bank, items[i].matrix);  // shape check
+    check_query_shape(bank, items[i].matrix);
     predictions[i] = classify_all_normalized(bank, normalized[i].matrix);
   });
   for (std::size_t i = 0; i < items.size(); ++i) record(e, items[i].label, std::move(predictions[i]));

@@ -72,6 +72,9 @@ struct DescriptorOptions {
   /// template banks with many templates (2 ≤ quantiles ≤ samples).
   int quantiles = 0;
 
+  /// Rows of the descriptor: quantiles if set, else samples.
+  int rows() const { return quantiles != 0 ? quantiles : samples; }
+
   /// Throws InvalidInput naming the first bad field.
   void validate() const;
 };

@@ -133,8 +133,7 @@ DescriptorRecord read_descriptor(const std::string& path) {
     throw IoError(path + ": malformed descriptor file (" + e.what() + ")");
   }
   const cv::Mat& m = r.descriptor.matrix;
-  const int rows = r.options.quantiles != 0 ? r.options.quantiles : r.options.samples;
-  if (m.empty() || m.type() != CV_32FC1 || m.rows != rows)
+  if (m.empty() || m.type() != CV_32FC1 || m.rows != r.options.rows())
     throw IoError(path + ": descriptor matrix is missing or has the wrong shape or type");
   if (r.descriptor.samples.size() != static_cast<std::size_t>(r.options.samples))
     throw IoError(path + ": descriptor file has " + std::to_string(r.descriptor.samples.size()) +

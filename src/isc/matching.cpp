@@ -38,6 +38,11 @@ bool lower_is_better(MatchMetric metric) {
   return metric == MatchMetric::SqDiff || metric == MatchMetric::SqDiffNormed;
 }
 
+double worst_score(MatchMetric metric) {
+  return lower_is_better(metric) ? std::numeric_limits<double>::infinity()
+                                 : -std::numeric_limits<double>::infinity();
+}
+
 bool better_score(MatchMetric metric, double a, double b) { return lower_is_better(metric) ? a < b : a > b; }
 
 namespace {
@@ -80,8 +85,7 @@ double match_score(const cv::Mat& image, const cv::Mat& templ, MatchMetric metri
     throw InvalidInput("match: the template (" + std::to_string(templ.rows) + "x" + std::to_string(templ.cols) +
                        ") is larger than the descriptor (" + std::to_string(image.rows) + "x" +
                        std::to_string(image.cols) + ")");
-  const bool lower = lower_is_better(metric);
-  const double worst = lower ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+  const double worst = worst_score(metric);
   if (degenerate(templ, metric)) return worst;
   cv::Mat result;
   cv::matchTemplate(image, templ, result, opencv_method(metric));

@@ -20,6 +20,8 @@ std::string to_string(MatchMetric metric);  ///< "sqdiff", "sqdiff_normed", "cco
 MatchMetric match_metric_from_string(const std::string& name);
 /// True for sqdiff and sqdiff_normed: a lower score is a better match.
 bool lower_is_better(MatchMetric metric);
+/// The score no match can be worse than: +inf for sqdiff*, −inf otherwise.
+double worst_score(MatchMetric metric);
 /// True when `a` is a strictly better score than `b` under the metric.
 bool better_score(MatchMetric metric, double a, double b);
 

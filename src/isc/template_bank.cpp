@@ -195,7 +195,7 @@ TemplateBank read_bank(const std::string& path) {
     if (t.label < 0 || t.label >= static_cast<int>(bank.classes.size()))
       throw IoError(path + ": a template's class is out of range");
     if (t.matrix.empty() || t.matrix.type() != CV_32FC1 || t.matrix.size() != first.size() ||
-        t.matrix.rows != (bank.options.quantiles != 0 ? bank.options.quantiles : bank.options.samples))
+        t.matrix.rows != bank.options.rows())
       throw IoError(path + ": a template has the wrong shape or type");
     if (!cv::checkRange(t.matrix)) throw IoError(path + ": a template holds a non-finite value");
   }
