@@ -492,6 +492,7 @@ TEST(Evaluate, LeaveOneOutCountsExactlyTheMislabelledItem) {
       EXPECT_EQ(e.predictions[wrong][m].label, 0) << to_string(mode) << " " << to_string(r.metric);
     }
     expect_identical(e, evaluate_leave_one_out(kClasses, items, options_for_50_rows(), 2000, settings));
+    expect_identical(e, evaluate_leave_one_out(kClasses, items, options_for_50_rows(), 2000, settings, 3));
 
     // Each prediction is that of a bank built without the item.
     for (std::size_t i = 0; i < items.size(); i += 4) {
