@@ -196,7 +196,7 @@ TEST_F(BankCli, ResultsDoNotDependOnThreadsOrTheCache) {
   EXPECT_EQ(cold.out, warm2.out);
   ASSERT_TRUE(fs::is_directory(file("cache")));
   int entries = 0;
-  for (const auto& e : fs::directory_iterator(file("cache"))) entries += e.path().extension() == ".gz";
+  for (const auto& e : fs::directory_iterator(file("cache"))) entries += e.path().extension() == ".isc";
   EXPECT_EQ(entries, 6);
 }
 

@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <thread>
 
 #include "isc/exceptions.h"
 
@@ -72,7 +74,7 @@ TEST_F(DescriptorCacheTest, StoreThenLoadIsByteIdentical) {
   const DescriptorRecord r = record(1);
   cache.store(key, r);
   EXPECT_TRUE(fs::is_regular_file(cache.entry_path(key)));
-  EXPECT_EQ(fs::path(cache.entry_path(key)).filename().string(), key + ".yml.gz");
+  EXPECT_EQ(fs::path(cache.entry_path(key)).filename().string(), key + ".isc");
   const auto back = cache.load(key, 2000, options());
   ASSERT_TRUE(back.has_value());
   EXPECT_TRUE(same_bytes(back->matrix, r.descriptor.matrix));
@@ -174,39 +176,57 @@ TEST_F(DescriptorCacheTest, DamagedEntriesAreAMissAndRemoved) {
   const std::string good = read_text(path);
   ASSERT_GT(good.size(), 100u);
 
-  // Cut anywhere: a miss (and the entry gone), or, when only the gzip
-  // trailer was lost and every byte of the contents survived, exactly what was
-  // stored; never something else.
-  int hits = 0;
+  // Cut anywhere: a miss, and the entry gone.
   for (std::size_t length = 0; length < good.size(); ++length) {
     write_text(path, good.substr(0, length));
-    const auto loaded = cache.load(key, 2000, options());
-    if (loaded) {
-      ++hits;
-      EXPECT_GE(length, good.size() - 16) << "truncated to " << length;
-      EXPECT_TRUE(same_bytes(loaded->matrix, r.descriptor.matrix)) << "truncated to " << length;
-      EXPECT_EQ(loaded->samples, r.descriptor.samples) << "truncated to " << length;
-    } else {
-      EXPECT_FALSE(fs::exists(path)) << "truncated to " << length;
-    }
+    EXPECT_FALSE(cache.load(key, 2000, options()).has_value()) << "truncated to " << length;
+    EXPECT_FALSE(fs::exists(path)) << "truncated to " << length;
   }
-  EXPECT_LE(hits, 16);
-  for (const std::string& garbage :
-       {std::string("garbage"), std::string("%YAML:1.0\n---\nformat: isc-descriptor-1\n"),
-        std::string("\x1f\x8b\x08\x00 not really gzip", 21)}) {
+  for (const std::string& garbage : {std::string("garbage"), std::string("isc-cache-2\n"), good + "x"}) {
     write_text(path, garbage);
     EXPECT_FALSE(cache.load(key, 2000, options()).has_value());
     EXPECT_FALSE(fs::exists(path));
   }
-  // One flipped byte in the compressed stream (past the gzip header).
-  std::string flipped = good;
-  flipped[good.size() / 2] = static_cast<char>(flipped[good.size() / 2] ^ 0x10);
-  write_text(path, flipped);
-  EXPECT_FALSE(cache.load(key, 2000, options()).has_value());
-  EXPECT_FALSE(fs::exists(path));
+  // Any one flipped bit: in the header, the matrix, the samples, the checksum.
+  for (std::size_t at : {std::size_t{0}, std::size_t{13}, std::size_t{20}, good.size() / 2, good.size() - 40,
+                         good.size() - 1}) {
+    std::string flipped = good;
+    flipped[at] = static_cast<char>(flipped[at] ^ 0x10);
+    write_text(path, flipped);
+    EXPECT_FALSE(cache.load(key, 2000, options()).has_value()) << "flipped byte " << at;
+    EXPECT_FALSE(fs::exists(path));
+  }
   // And a sound entry written again is found again.
   cache.store(key, r);
   EXPECT_TRUE(cache.load(key, 2000, options()).has_value());
+}
+
+TEST_F(DescriptorCacheTest, TwoWritersAndAReaderAtOnceSeeWholeEntriesOnly) {
+  const DescriptorCache cache((dir_ / "cache").string());
+  const std::string key = DescriptorCache::key(mesh_, 2000, options());
+  const DescriptorRecord r = record(6);
+  std::atomic<int> torn{0};
+  auto writer = [&] {
+    for (int i = 0; i < 40; ++i) cache.store(key, r);
+  };
+  auto reader = [&] {
+    for (int i = 0; i < 200; ++i)
+      if (auto d = cache.load(key, 2000, options()))
+        if (!same_bytes(d->matrix, r.descriptor.matrix) || d->samples != r.descriptor.samples) ++torn;
+  };
+  std::thread a(writer), b(writer), c(reader);
+  a.join();
+  b.join();
+  c.join();
+  EXPECT_EQ(torn.load(), 0);
+  // Whatever the interleaving, a sound entry is left and no temporary file.
+  EXPECT_TRUE(cache.load(key, 2000, options()).has_value());
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir_ / "cache")) {
+    ++files;
+    EXPECT_EQ(e.path().filename().string(), key + ".isc");
+  }
+  EXPECT_EQ(files, 1);
 }
 
 TEST_F(DescriptorCacheTest, ReadDescriptorRejectsEditedNumbers) {

@@ -1,9 +1,12 @@
 #include "isc/descriptor_cache.h"
 
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <vector>
 
+#include "isc/atomic_file.h"
 #include "isc/exceptions.h"
 #include "isc/hash.h"
 
@@ -11,10 +14,80 @@ namespace isc {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// Entry layout (native byte order; the byte-order mark makes a file from a
+// machine of the other order a miss, not garbage):
+//   "isc-cache-2\n"                       12 bytes
+//   uint32 0x01020304                     byte-order mark
+//   uint64 vertices
+//   uint32 length, then that many bytes   to_string(options)
+//   uint32 length, then that many bytes   source
+//   int32 rows, int32 cols                the matrix, CV_32FC1
+//   float  rows·cols                      row-major
+//   int32 count, then count int32         sample vertices
+//   uint64 FNV-1a of every byte before it
+constexpr char kMagic[] = "isc-cache-2\n";
+constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
+constexpr std::uint32_t kByteOrder = 0x01020304u;
+// No descriptor comes near this (500 × 1200 floats is 2.4 MB); a larger
+// file is not one of ours and is not read into memory.
+constexpr std::uintmax_t kMaxEntryBytes = std::uintmax_t{1} << 30;
+
+class Writer {
+ public:
+  template <typename T>
+  void put(const T& value) {
+    bytes(&value, sizeof(T));
+  }
+  void bytes(const void* data, std::size_t size) {
+    const auto* p = static_cast<const char*>(data);
+    buffer_.insert(buffer_.end(), p, p + size);
+  }
+  void text(const std::string& s) {
+    put(static_cast<std::uint32_t>(s.size()));
+    bytes(s.data(), s.size());
+  }
+  std::vector<char>& buffer() { return buffer_; }
+
+ private:
+  std::vector<char> buffer_;
+};
+
+/// Reads from a checked buffer; any read past its end throws.
+class Reader {
+ public:
+  Reader(const char* data, std::size_t size) : data_(data), size_(size) {}
+  template <typename T>
+  T get() {
+    T value;
+    std::memcpy(&value, take(sizeof(T)), sizeof(T));
+    return value;
+  }
+  const char* take(std::size_t n) {
+    if (n > size_ - at_) throw IoError("truncated");
+    const char* p = data_ + at_;
+    at_ += n;
+    return p;
+  }
+  std::string text() {
+    const auto n = get<std::uint32_t>();
+    return std::string(take(n), n);
+  }
+  bool done() const { return at_ == size_; }
+
+ private:
+  const char* data_;
+  std::size_t size_;
+  std::size_t at_ = 0;
+};
+
+}  // namespace
+
 DescriptorCache::DescriptorCache(std::string folder) : folder_(std::move(folder)) {}
 
 std::string DescriptorCache::entry_path(const std::string& key) const {
-  return (fs::path(folder_) / (key + ".yml.gz")).string();
+  return (fs::path(folder_) / (key + ".isc")).string();
 }
 
 std::string DescriptorCache::key(const std::string& mesh_path, std::size_t vertices,
@@ -42,8 +115,37 @@ std::optional<Descriptor> DescriptorCache::load(const std::string& key, std::siz
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return std::nullopt;
   try {
-    DescriptorRecord r = read_descriptor(path);
-    if (r.vertices == vertices && to_string(r.options) == to_string(options)) return std::move(r.descriptor);
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (ec || size > kMaxEntryBytes || size < kMagicSize + sizeof(std::uint64_t)) throw IoError("bad size");
+    std::vector<char> bytes(static_cast<std::size_t>(size));
+    std::ifstream in(path, std::ios::binary);
+    if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())) ||
+        in.peek() != std::ifstream::traits_type::eof())
+      throw IoError("short read");
+    const std::size_t body = bytes.size() - sizeof(std::uint64_t);
+    std::uint64_t stored = 0;
+    std::memcpy(&stored, bytes.data() + body, sizeof(stored));
+    if (Fnv1a64().add(bytes.data(), body).value() != stored) throw IoError("checksum");
+
+    Reader r(bytes.data(), body);
+    if (std::memcmp(r.take(kMagicSize), kMagic, kMagicSize) != 0) throw IoError("magic");
+    if (r.get<std::uint32_t>() != kByteOrder) throw IoError("byte order");
+    const auto stored_vertices = r.get<std::uint64_t>();
+    const std::string stored_options = r.text();
+    r.text();  // source: not needed to use the entry
+    const auto rows = r.get<std::int32_t>(), cols = r.get<std::int32_t>();
+    if (rows <= 0 || cols <= 0 || static_cast<std::uint64_t>(rows) * static_cast<std::uint64_t>(cols) > body)
+      throw IoError("shape");
+    Descriptor d;
+    d.matrix.create(rows, cols, CV_32FC1);
+    const std::size_t data_bytes = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols) * sizeof(float);
+    std::memcpy(d.matrix.data, r.take(data_bytes), data_bytes);
+    const auto count = r.get<std::int32_t>();
+    if (count < 0 || static_cast<std::uint64_t>(count) > body) throw IoError("samples");
+    d.samples.resize(static_cast<std::size_t>(count));
+    if (count > 0) std::memcpy(d.samples.data(), r.take(d.samples.size() * sizeof(int)), d.samples.size() * sizeof(int));
+    if (!r.done()) throw IoError("trailing bytes");
+    if (stored_vertices == vertices && stored_options == to_string(options)) return d;
   } catch (const Error&) {
     // Damaged: fall through, remove it and let the caller recompute.
   }
@@ -52,10 +154,30 @@ std::optional<Descriptor> DescriptorCache::load(const std::string& key, std::siz
 }
 
 void DescriptorCache::store(const std::string& key, const DescriptorRecord& record) const {
+  const cv::Mat& m = record.descriptor.matrix;
+  if (m.type() != CV_32FC1 || m.empty()) throw InvalidInput("descriptor cache: the matrix must be non-empty CV_32FC1");
   std::error_code ec;
   fs::create_directories(folder_, ec);
   if (!fs::is_directory(folder_, ec)) throw IoError(folder_ + ": cannot create cache folder");
-  write_descriptor(entry_path(key), record);
+
+  static_assert(sizeof(int) == sizeof(std::int32_t), "sample vertices are stored as int32");
+  Writer w;
+  w.bytes(kMagic, kMagicSize);
+  w.put(kByteOrder);
+  w.put(static_cast<std::uint64_t>(record.vertices));
+  w.text(to_string(record.options));
+  w.text(record.source);
+  w.put(static_cast<std::int32_t>(m.rows));
+  w.put(static_cast<std::int32_t>(m.cols));
+  for (int r = 0; r < m.rows; ++r) w.bytes(m.ptr<float>(r), sizeof(float) * static_cast<std::size_t>(m.cols));
+  w.put(static_cast<std::int32_t>(record.descriptor.samples.size()));
+  w.bytes(record.descriptor.samples.data(), record.descriptor.samples.size() * sizeof(int));
+  const std::uint64_t checksum = Fnv1a64().add(w.buffer().data(), w.buffer().size()).value();
+  w.put(checksum);
+  const std::string path = entry_path(key);
+  write_atomically(
+      path, [&](std::ostream& out) { out.write(w.buffer().data(), static_cast<std::streamsize>(w.buffer().size())); },
+      true);
 }
 
 }  // namespace isc

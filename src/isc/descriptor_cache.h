@@ -3,10 +3,12 @@
 // resampling target and every descriptor parameter, so that reruns and
 // leave-one-out runs do not describe a mesh twice.
 //
-// Entries are descriptor files (descriptor_io.h) named "<key>.yml.gz",
-// written atomically: two runs may share a folder (the later rename wins,
-// both wrote the same bytes). A truncated, damaged or mismatching entry is
-// ignored, removed and recomputed by the caller.
+// Entries are binary files "<key>.isc" (layout in descriptor_cache.cpp:
+// the parameters, the matrix, the sample vertices and an FNV-1a checksum of
+// all of it), written under a temporary name and renamed into place: two runs
+// may share a folder (the later rename wins; both wrote the same bytes), and
+// a reader sees a whole entry or none. A truncated, damaged or mismatching
+// entry is a miss: it is removed and the caller recomputes it.
 
 #include <optional>
 #include <string>
