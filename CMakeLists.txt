@@ -18,7 +18,8 @@ set(ISC_SANITIZE "" CACHE STRING "Sanitizers for every isc target, e.g. address,
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Spectra REQUIRED)
 find_package(CGAL REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)  # imgcodecs: tests only (src/isc/png.h)
+find_package(PNG REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 

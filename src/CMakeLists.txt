@@ -9,7 +9,8 @@ function(isc_library name)
   target_link_libraries(${name} PUBLIC Eigen3::Eigen ${ARG_DEPS} PRIVATE isc_warnings)
 endfunction()
 
-isc_library(isc_core SOURCES isc/atomic_file.cpp isc/colormap.cpp isc/mesh.cpp)
+isc_library(isc_core SOURCES isc/atomic_file.cpp isc/colormap.cpp isc/mesh.cpp isc/png.cpp DEPS opencv_core)
+target_link_libraries(isc_core PRIVATE PNG::PNG)
 isc_library(isc_mesh_io SOURCES isc/mesh_io.cpp isc/mesh_io_detail.cpp isc/mesh_io_readers.cpp DEPS isc_core)
 isc_library(isc_mesh SOURCES isc/mesh_check.cpp isc/resample.cpp DEPS isc_core)
 target_link_libraries(isc_mesh PRIVATE CGAL::CGAL)
@@ -18,11 +19,11 @@ target_link_libraries(isc_spectral PRIVATE Spectra::Spectra)
 
 isc_library(isc_geodesic SOURCES isc/geodesic.cpp isc/sampling.cpp DEPS isc_core)
 isc_library(isc_descriptor SOURCES isc/chart.cpp isc/descriptor.cpp isc/descriptor_io.cpp
-            DEPS isc_core isc_spectral isc_geodesic opencv_core opencv_imgproc opencv_imgcodecs)
+            DEPS isc_core isc_spectral isc_geodesic opencv_core opencv_imgproc)
 target_link_libraries(isc_geodesic PRIVATE CGAL::CGAL)
 isc_library(isc_classify SOURCES isc/manifest.cpp isc/matching.cpp isc/template_bank.cpp isc/classify.cpp
             isc/descriptor_cache.cpp DEPS isc_core isc_descriptor opencv_core opencv_imgproc)
-isc_library(isc_report SOURCES isc/plot.cpp DEPS isc_core opencv_core opencv_imgproc opencv_imgcodecs)
+isc_library(isc_report SOURCES isc/plot.cpp DEPS isc_core opencv_core opencv_imgproc)
 
 add_library(isc_all INTERFACE)
 target_link_libraries(isc_all INTERFACE isc_core isc_mesh_io isc_mesh isc_spectral isc_geodesic isc_descriptor isc_classify isc_report)

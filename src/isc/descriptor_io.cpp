@@ -1,13 +1,13 @@
 #include "isc/descriptor_io.h"
 
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "isc/atomic_file.h"
 #include "isc/exceptions.h"
 #include "isc/opencv_error.h"
 #include "isc/hash.h"
+#include "isc/png.h"
 
 namespace isc {
 
@@ -156,15 +156,7 @@ void write_descriptor_png(const std::string& path, const cv::Mat& matrix, int ce
   scaled.convertTo(gray, CV_8U);
   cv::applyColorMap(gray, colour, cv::COLORMAP_JET);
   cv::resize(colour, big, cv::Size(matrix.cols * cell_width, matrix.rows * cell_height), 0, 0, cv::INTER_NEAREST);
-  AtomicFile file(path);
-  bool ok = false;
-  try {
-    ok = cv::imwrite(file.temp_path(), big);
-  } catch (const cv::Exception& e) {
-    throw IoError(path + ": cannot write image (" + detail::opencv_error_text(e) + ")");
-  }
-  if (!ok) throw IoError(path + ": cannot write image");
-  file.commit();
+  write_png(path, big);
 }
 
 }  // namespace isc

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <ostream>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "isc/atomic_file.h"
@@ -270,21 +269,6 @@ cv::Mat confusion_heatmap(const std::vector<std::string>& classes, const std::ve
   put_centered(image, "predicted", (x0 + x1) / 2, caption_baseline, kCaptionFont, kText);
   put_centered(image, title, width / 2, kMargin + title_extent.ascent, kTitleFont, kBlack);
   return image;
-}
-
-void write_png(const std::string& path, const cv::Mat& image) {
-  if (image.empty()) throw InvalidInput(path + ": cannot write an empty image");
-  // Encoded in memory so the file is PNG whatever the extension of `path`.
-  std::vector<uchar> bytes;
-  try {
-    if (!cv::imencode(".png", image, bytes)) throw IoError(path + ": cannot encode image as PNG");
-  } catch (const cv::Exception& e) {
-    throw IoError(path + ": cannot encode image as PNG (" + detail::opencv_error_text(e) + ")");
-  }
-  const auto write = [&](std::ostream& out) {
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  };
-  write_atomically(path, write, /*binary=*/true);
 }
 
 }  // namespace isc

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "isc/png.h"  // write_png, for the pictures made here
+
 namespace isc {
 
 /// Bar chart of one value per label (e.g. error rate per metric), values in [0, 1]
@@ -35,10 +37,5 @@ cv::Mat bar_chart(const std::vector<std::string>& labels, const std::vector<doub
 /// written vertically unless every name fits in a cell.
 cv::Mat confusion_heatmap(const std::vector<std::string>& classes,
                           const std::vector<std::vector<int>>& counts, const std::string& title);
-
-/// Writes an image as PNG atomically (AtomicFile); throws IoError naming the path.
-/// PNG whatever the extension of `path` (encoded in memory, then written with
-/// write_atomically). Throws InvalidInput (naming the path) for an empty image.
-void write_png(const std::string& path, const cv::Mat& image);
 
 }  // namespace isc
