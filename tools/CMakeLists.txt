@@ -12,7 +12,10 @@ add_executable(isc
   batch.cpp
   cmd_build_bank.cpp
   cmd_classify.cpp
-  cmd_compare_metrics.cpp)
+  cmd_compare_metrics.cpp
+  match_common.cpp
+  cmd_match.cpp
+  cmd_evaluate_matches.cpp)
 target_link_libraries(isc PRIVATE isc::isc CLI11::CLI11 nlohmann_json::nlohmann_json isc_warnings)
 target_compile_definitions(isc PRIVATE ISC_VERSION="${PROJECT_VERSION}"
                                    ISC_SOURCE_TEMPLATES_DIR="${PROJECT_SOURCE_DIR}/templates")

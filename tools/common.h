@@ -30,6 +30,8 @@ Command make_describe_command(CLI::App& parent);
 Command make_build_bank_command(CLI::App& parent);
 Command make_classify_command(CLI::App& parent);
 Command make_compare_metrics_command(CLI::App& parent);
+Command make_match_command(CLI::App& parent);
+Command make_evaluate_matches_command(CLI::App& parent);
 
 /// Read → check/repair → resample.
 struct MeshOptions {

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
       isc::cli::make_build_bank_command(app),
       isc::cli::make_classify_command(app),
       isc::cli::make_compare_metrics_command(app),
+      isc::cli::make_match_command(app),
+      isc::cli::make_evaluate_matches_command(app),
   };
   try {
     app.parse(argc, argv);

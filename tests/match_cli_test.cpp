@@ -1,0 +1,186 @@
+// End-to-end tests of `isc match` and `isc evaluate-matches`: output
+// formats, vertex ids valid in both inputs, one-line errors with the right
+// exit status, no output left behind on failure.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "isc/mesh_io.h"
+#include "support/cli_fixture.h"
+#include "support/shapes.h"
+
+namespace isc {
+namespace {
+
+/// A 600-vertex torus with bumps, so that it has no symmetry.
+TriMesh bumpy_torus() {
+  TriMesh mesh = test::torus(30, 20);
+  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) {
+    const double x = mesh.V(i, 0), y = mesh.V(i, 1);
+    mesh.V.row(i) *= 1.0 + 0.08 * std::sin(3.0 * std::atan2(y, x)) + 0.03 * std::cos(5.0 * x);
+  }
+  return mesh;
+}
+
+// Small and quick: the meshes as they are, 100 samples, 60 eigenpairs.
+const std::string kQuick = " --vertices 0 --samples 100 -k 60 --threads 2";
+
+struct Row {
+  int a, b;
+  double cost;
+};
+
+std::vector<Row> read_csv(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "a,b,cost");
+  std::vector<Row> rows;
+  while (std::getline(in, line)) {
+    Row r{};
+    char c1 = 0, c2 = 0;
+    std::istringstream l(line);
+    l >> r.a >> c1 >> r.b >> c2 >> r.cost;
+    EXPECT_TRUE(l && c1 == ',' && c2 == ',') << line;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+class MatchCli : public Cli {
+ protected:
+  void SetUp() override {
+    Cli::SetUp();
+    mesh_ = bumpy_torus();
+    write_mesh(file("a.off").string(), mesh_);
+    write_mesh(file("b.off").string(), test::renumber(mesh_, 3, &perm_));
+  }
+  TriMesh mesh_;
+  std::vector<int> perm_;  // perm_[id in a] = id in b
+};
+
+TEST_F(MatchCli, CsvPairsAreValidIdsCheapestFirstAndMostlyTrue) {
+  // --dense: every vertex a row, so every true partner is among B's rows.
+  const RunResult r = isc("match a.off b.off -o m.csv --ply both.ply --dense" + kQuick);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  const std::vector<Row> rows = read_csv(slurp(file("m.csv")));
+  ASSERT_EQ(rows.size(), 600u);
+  std::set<int> as, bs;
+  int truth = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_GE(rows[k].a, 0);
+    EXPECT_LT(rows[k].a, mesh_.V.rows());
+    EXPECT_GE(rows[k].b, 0);
+    EXPECT_LT(rows[k].b, mesh_.V.rows());
+    EXPECT_TRUE(as.insert(rows[k].a).second);
+    EXPECT_TRUE(bs.insert(rows[k].b).second);
+    EXPECT_GE(rows[k].cost, 0.0);
+    EXPECT_LE(rows[k].cost, 1.0);
+    if (k > 0) {
+      EXPECT_LE(rows[k - 1].cost, rows[k].cost);
+    }
+    truth += perm_[static_cast<std::size_t>(rows[k].a)] == rows[k].b;
+  }
+  EXPECT_GE(truth, 400) << "of 600 pairs on the true partner";
+  // Both meshes side by side, one vertex colour each.
+  const TriMesh both = read_mesh(file("both.ply").string());
+  EXPECT_EQ(both.V.rows(), 2 * mesh_.V.rows());
+  EXPECT_EQ(both.F.rows(), 2 * mesh_.F.rows());
+}
+
+TEST_F(MatchCli, TopAndJson) {
+  const RunResult csv = isc("match a.off b.off --top 7" + kQuick);
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  const std::vector<Row> rows = read_csv(csv.out);
+  ASSERT_EQ(rows.size(), 7u);
+  const RunResult r = isc("match a.off b.off --top 7 --json" + kQuick);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["a"], "a.off");
+  EXPECT_EQ(j["b"], "b.off");
+  EXPECT_EQ(j["pairs"], 100);
+  ASSERT_EQ(j["matches"].size(), 7u);
+  double sum = 0.0;
+  for (std::size_t k = 0; k < 7; ++k) {
+    EXPECT_EQ(j["matches"][k]["a"], rows[k].a);
+    EXPECT_EQ(j["matches"][k]["b"], rows[k].b);
+    sum += j["matches"][k]["cost"].get<double>();
+  }
+  EXPECT_GE(j["total_cost"].get<double>(), sum);
+}
+
+TEST_F(MatchCli, BadInputIsOneLineWithStatusOneAndLeavesNoOutput) {
+  write_text("bad.off", "OFF\n10 1 0\n0 0 0\n");
+  for (const std::string args : {"match a.off bad.off -o m.csv --ply p.ply", "match missing.off a.off -o m.csv"}) {
+    const RunResult r = isc(args + kQuick);
+    EXPECT_EQ(r.status, 1) << args;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("isc: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(".off"), std::string::npos) << r.err;
+  }
+  // More samples than the mesh has vertices.
+  const RunResult r = isc("match a.off b.off -o m.csv --vertices 0 --samples 5000 -k 20");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(outputs_besides({"a.off", "b.off", "bad.off"}), std::vector<std::string>{});
+}
+
+TEST_F(MatchCli, UsageErrorsExitWithStatusTwo) {
+  for (const char* args : {"match a.off", "match a.off b.off --order sorted", "match a.off b.off --top 0",
+                           "match a.off b.off --ply out.off", "match a.off b.off --quantiles 10",
+                           "evaluate-matches", "evaluate-matches m.csv --order sorted"}) {
+    const RunResult r = isc(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+  }
+  EXPECT_EQ(outputs_besides({"a.off", "b.off"}), std::vector<std::string>{});
+}
+
+TEST_F(MatchCli, EvaluateReportsTheCurveAgainstChance) {
+  write_text("m.csv", "file,class\na.off,torus\nb.off,torus\n");
+  // b.off is renumbered, so give evaluate-matches copies sharing a's numbering.
+  write_mesh(file("c.off").string(), test::rigid_motion(mesh_, 5, 2.0));
+  write_text("m.csv", "file,class\na.off,torus\nc.off,torus\n");
+  const RunResult r = isc("evaluate-matches m.csv --json --plot curve.png" + kQuick);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["thresholds"].size(), 26u);
+  ASSERT_EQ(j["curve"].size(), 26u);
+  ASSERT_EQ(j["chance"].size(), 26u);
+  EXPECT_EQ(j["matches"], 100);
+  ASSERT_EQ(j["pairs"].size(), 1u);
+  EXPECT_EQ(j["pairs"][0]["a"].get<std::string>().find("a.off") != std::string::npos, true);
+  for (std::size_t k = 1; k < 26; ++k) EXPECT_GE(j["curve"][k].get<double>(), j["curve"][k - 1].get<double>());
+  // A rigid copy at twice the size: far above chance (measured: 37% exact,
+  // curve mean 0.49 against 0.08; the torus's near-symmetries take the rest).
+  EXPECT_GE(j["curve"][0].get<double>(), 0.25);
+  EXPECT_GT(j["mean"].get<double>(), 3.0 * j["chance_mean"].get<double>());
+  EXPECT_GT(fs::file_size(file("curve.png")), 1000u);
+  EXPECT_EQ(slurp(file("curve.png")).substr(1, 3), "PNG");
+
+  const RunResult text = isc("evaluate-matches m.csv" + kQuick);
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("0.25\t"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("chance"), std::string::npos);
+}
+
+TEST_F(MatchCli, EvaluateRefusesManifestsWithoutPairsOrSharedNumbering) {
+  write_text("single.csv", "file,class\na.off,torus\nb.off,other\n");
+  RunResult r = isc("evaluate-matches single.csv --plot p.png" + kQuick);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  write_mesh(file("small.off").string(), test::icosphere(2));  // 162 vertices: no partner for most ids
+  write_text("mixed.csv", "file,class\na.off,x\nsmall.off,x\n");
+  r = isc("evaluate-matches mixed.csv --plot p.png" + kQuick);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("vertex numbering"), std::string::npos) << r.err;
+  EXPECT_EQ(outputs_besides({"a.off", "b.off", "single.csv", "small.off", "mixed.csv"}), std::vector<std::string>{});
+}
+
+}  // namespace
+}  // namespace isc
