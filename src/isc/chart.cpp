@@ -93,10 +93,17 @@ double triangle_update(double ta, double tb, double ab, double ac, double bc) {
 }  // namespace
 
 void PolarChartBuilder::march(const std::vector<char>& allowed, const std::vector<int>& sources,
-                              std::vector<double>& dist, std::vector<int>& label) const {
+                              const std::vector<int>& needed, std::vector<double>& dist,
+                              std::vector<int>& label) const {
   std::fill(dist.begin(), dist.end(), kInf);
   std::fill(label.begin(), label.end(), -1);
-  std::vector<char> frozen(dist.size(), 0);
+  std::vector<char> frozen(dist.size(), 0), wanted(dist.size(), 0);
+  std::size_t remaining = 0;
+  for (int v : needed)
+    if (!wanted[v]) {
+      wanted[v] = 1;
+      ++remaining;
+    }
   MinHeap heap;
   for (std::size_t s = 0; s < sources.size(); ++s) {
     const int v = sources[s];
@@ -118,6 +125,9 @@ void PolarChartBuilder::march(const std::vector<char>& allowed, const std::vecto
     const int v = top.vertex;
     if (frozen[v] || top.distance > dist[v]) continue;
     frozen[v] = 1;
+    // A frozen vertex is never offered again: once the needed ones are all
+    // frozen, the rest of the march cannot change them.
+    if (wanted[v] && --remaining == 0) break;
     for (int k = face_offsets_[v]; k < face_offsets_[v + 1]; ++k) {
       const int f = incident_faces_[k];
       const int cv = F_(f, 0) == v ? 0 : F_(f, 1) == v ? 1 : 2;
@@ -195,6 +205,9 @@ PolarChart PolarChartBuilder::chart(int center, const Eigen::VectorXd& distance,
   }
   auto& outer = border.back();
   if (outer.empty()) outer.push_back(center);
+  // The landmark fields are read on the borders only.
+  std::vector<int> on_borders;
+  for (const auto& b : border) on_borders.insert(on_borders.end(), b.begin(), b.end());
 
   // Outer landmarks, farthest first, with the edge-path distance field of each.
   std::vector<int> chosen;
@@ -220,7 +233,7 @@ PolarChart PolarChartBuilder::chart(int center, const Eigen::VectorXd& distance,
       }
     }
     chosen.push_back(pick);
-    march(in_chart, {pick}, dist, label);
+    march(in_chart, {pick}, on_borders, dist, label);
     for (int v = 0; v < n; ++v) nearest[v] = std::min(nearest[v], dist[v]);
     field_of_landmark.push_back(dist);
   }
@@ -273,13 +286,14 @@ PolarChart PolarChartBuilder::chart(int center, const Eigen::VectorXd& distance,
 
   // Bins: each ring's vertices go to their nearest landmark of that ring.
   chart.bin.assign(n, -1);
+  std::vector<std::vector<int>> ring(R);
+  for (int v = 0; v < n; ++v)
+    if (in_chart[v]) ring[ring_of(distance[v])].push_back(v);
   for (int i = 0; i < R; ++i) {
     const std::vector<int> sources(chart.landmarks.begin() + i * A, chart.landmarks.begin() + (i + 1) * A);
-    march(in_chart, sources, dist, label);
-    for (int v = 0; v < n; ++v)
-      if (in_chart[v] && label[v] >= 0 &&
-          ring_of(distance[v]) == i)
-        chart.bin[v] = i * A + label[v];
+    march(in_chart, sources, ring[i], dist, label);
+    for (int v : ring[i])
+      if (label[v] >= 0) chart.bin[v] = i * A + label[v];
   }
   return chart;
 }

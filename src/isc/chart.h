@@ -77,9 +77,12 @@ class PolarChartBuilder {
   std::vector<int> incident_faces_;  //   incident_faces_[face_offsets_[v] .. face_offsets_[v+1])
 
   /// Fast marching inside `allowed` from `sources`: dist[v] the geodesic
-  /// distance to the nearest source, label[v] that source's index.
-  void march(const std::vector<char>& allowed, const std::vector<int>& sources, std::vector<double>& dist,
-             std::vector<int>& label) const;
+  /// distance to the nearest source, label[v] that source's index. Stops
+  /// once every vertex of `needed` is final (frozen): values there, and at
+  /// every vertex frozen before, are those of the full march; elsewhere they
+  /// may be tentative or unset.
+  void march(const std::vector<char>& allowed, const std::vector<int>& sources, const std::vector<int>& needed,
+             std::vector<double>& dist, std::vector<int>& label) const;
   Eigen::Matrix<double, Eigen::Dynamic, 3> normals_;
 };
 
