@@ -200,6 +200,48 @@ TEST_F(BankCli, ResultsDoNotDependOnThreadsOrTheCache) {
   EXPECT_EQ(entries, 6);
 }
 
+TEST_F(BankCli, ClassifyByMatchingCostAndItsRowInTheComparison) {
+  write_two_classes();
+  RunResult r = isc("build-bank train.csv -o bank.yml.gz --points 20" + kFast + cache());
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = isc("classify sphere1.off torus0.off --bank bank.yml.gz --by matching --json" + cache());
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 2u);
+  ASSERT_EQ(j[0]["predictions"].size(), 1u);
+  EXPECT_EQ(j[0]["predictions"]["matching"]["class"], "sphere") << r.out;
+  EXPECT_EQ(j[1]["predictions"]["matching"]["class"], "torus") << r.out;
+  // A member matched against itself costs nothing.
+  EXPECT_EQ(j[0]["predictions"]["matching"]["score"], 0.0) << r.out;
+  r = isc("classify torus0.off --bank bank.yml.gz --by matching" + cache());
+  EXPECT_EQ(r.out, "torus0.off: torus (matching 0)\n");
+
+  r = isc("compare-metrics --loo train.csv --json --points 20" + kFast + cache());
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["metrics"].size(), 7u);
+  EXPECT_EQ(j["metrics"]["matching"]["errors"], 0) << r.out;
+  r = isc("compare-metrics --bank bank.yml.gz --test train.csv" + cache());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\nmatching "), std::string::npos) << r.out;
+
+  // Usage errors: a bank without point sets, --metric with --by matching,
+  // --points with a bank of its own, more points than samples, canonical order.
+  ASSERT_EQ(isc("build-bank train.csv -o plain.yml.gz" + kFast + cache()).status, 0);
+  for (const std::string& bad : std::vector<std::string>{
+           "classify torus0.off --bank plain.yml.gz --by matching", "classify torus0.off --bank bank.yml.gz --by matching --metric sqdiff",
+        "compare-metrics --bank bank.yml.gz --test train.csv --points 5",
+        "build-bank train.csv -o more.yml.gz --points 61" + kFast,
+        "build-bank train.csv -o canonical.yml.gz --points 5 --order canonical" + kFast}) {
+    r = isc(bad + cache());
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << bad << ": " << r.err;
+  }
+  EXPECT_NE(isc("classify torus0.off --bank plain.yml.gz --by matching" + cache()).err.find("--points"), std::string::npos);
+  EXPECT_FALSE(fs::exists(file("more.yml.gz")));
+  EXPECT_FALSE(fs::exists(file("canonical.yml.gz")));
+}
+
 TEST_F(BankCli, DefaultBankClassifiesTheCgalManAndBear) {
   if (!fs::exists(cgal_mesh("man.off")) || !fs::exists(cgal_mesh("bear.off")))
     GTEST_SKIP() << "libcgal-demo's man.off / bear.off not unpacked in " ISC_DATA_DIR;

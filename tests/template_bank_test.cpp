@@ -510,5 +510,142 @@ TEST(Evaluate, LeaveOneOutCountsExactlyTheMislabelledItem) {
   EXPECT_THROW(evaluate_leave_one_out(kClasses, {items[0]}, options_for_50_rows(), 2000, {}), InvalidInput);
 }
 
+
+// ---- classification by matching cost ------------------------------------------
+
+/// 12 non-negative 8-bin point rows of class `cls` (a pattern per class plus
+/// noise), in an order shuffled by `seed`: matching does not depend on it.
+cv::Mat point_rows(int cls, std::uint64_t seed) {
+  cv::Mat base(12, 8, CV_32FC1), noise(12, 8, CV_32FC1);
+  cv::RNG pattern_rng(2000 + static_cast<std::uint64_t>(cls)), noise_rng(seed);
+  pattern_rng.fill(base, cv::RNG::UNIFORM, 0.0f, 1.0f);
+  noise_rng.fill(noise, cv::RNG::UNIFORM, 0.0f, 0.05f);
+  const cv::Mat rows = base + noise;
+  std::vector<int> order(12);
+  for (int i = 0; i < 12; ++i) order[static_cast<std::size_t>(i)] = i;
+  cv::randShuffle(order, 1.0, &noise_rng);
+  cv::Mat out(12, 8, CV_32FC1);
+  for (int i = 0; i < 12; ++i) rows.row(order[static_cast<std::size_t>(i)]).copyTo(out.row(i));
+  return out;
+}
+
+std::vector<LabelledDescriptor> with_points(std::vector<LabelledDescriptor> items, std::uint64_t seed) {
+  for (std::size_t i = 0; i < items.size(); ++i) items[i].points = point_rows(items[i].label, seed + i);
+  return items;
+}
+
+TEST(MatchingClassify, PicksTheClassOfTheCheapestPointSet) {
+  const auto items = with_points(members(3, 3, 7), 50);
+  const TemplateBank bank =
+      build_bank(kClasses, items, options_for_50_rows(), 2000, {BankMode::Mean, ColumnNormalization::ZScore, 12});
+  ASSERT_EQ(bank.point_sets.size(), items.size());  // every member, whatever the mode
+  EXPECT_EQ(bank.templates.size(), 3u);
+  for (int c = 0; c < 3; ++c) {
+    const cv::Mat query = point_rows(c, 990 + static_cast<std::uint64_t>(c));
+    const Prediction p = classify_by_matching(bank, query);
+    EXPECT_EQ(p.label, c);
+    for (int other = 0; other < 3; ++other) {
+      if (other != c) {
+        EXPECT_LT(p.class_scores[static_cast<std::size_t>(c)], p.class_scores[static_cast<std::size_t>(other)]);
+      }
+    }
+    const Prediction threaded = classify_by_matching(bank, query, 3);
+    EXPECT_EQ(threaded.label, p.label);
+    EXPECT_EQ(threaded.class_scores, p.class_scores);
+  }
+  // A member's own points, in another order, cost exactly nothing.
+  cv::Mat reversed;
+  cv::flip(items[4].points, reversed, 0);
+  const Prediction own = classify_by_matching(bank, reversed);
+  EXPECT_EQ(own.label, items[4].label);
+  EXPECT_EQ(own.score, 0.0);
+
+  EXPECT_THROW(classify_by_matching(bank, point_rows(0, 1).colRange(0, 7).clone()), InvalidInput);
+  const TemplateBank without = build_bank(kClasses, items, options_for_50_rows(), 2000, {});
+  EXPECT_TRUE(without.point_sets.empty());
+  EXPECT_THROW(classify_by_matching(without, point_rows(0, 1)), InvalidInput);
+  auto missing = items;
+  missing[2].points = cv::Mat();
+  EXPECT_THROW(build_bank(kClasses, missing, options_for_50_rows(), 2000, {BankMode::All, ColumnNormalization::ZScore, 12}),
+               InvalidInput);
+  EXPECT_THROW(build_bank(kClasses, items, options_for_50_rows(), 2000, {BankMode::All, ColumnNormalization::ZScore, 11}),
+               InvalidInput);
+}
+
+TEST_F(BankFile, PointSetsRoundTripAndAreChecksummed) {
+  const auto items = with_points(members(3, 2, 11), 70);
+  const TemplateBank bank =
+      build_bank(kClasses, items, options_for_50_rows(), 2000, {BankMode::All, ColumnNormalization::ZScore, 12});
+  write_bank(path("points.yml"), bank);
+  const TemplateBank back = read_bank(path("points.yml"));
+  EXPECT_EQ(back.settings.points, 12);
+  ASSERT_EQ(back.point_sets.size(), bank.point_sets.size());
+  for (std::size_t i = 0; i < bank.point_sets.size(); ++i) {
+    EXPECT_EQ(back.point_sets[i].label, bank.point_sets[i].label);
+    EXPECT_EQ(back.point_sets[i].source, bank.point_sets[i].source);
+    EXPECT_TRUE(same_bytes(back.point_sets[i].matrix, bank.point_sets[i].matrix)) << i;
+  }
+  // A bank without point sets writes no such nodes (older banks read alike).
+  write_bank(path("plain.yml"), build_bank(kClasses, items, options_for_50_rows(), 2000, {}));
+  EXPECT_EQ(read_text(path("plain.yml")).find("point"), std::string::npos);
+  EXPECT_EQ(read_bank(path("plain.yml")).settings.points, 0);
+  // One changed number among the point rows is refused.
+  std::string text = read_text(path("points.yml"));
+  const std::size_t sets = text.find("point_sets:");
+  ASSERT_NE(sets, std::string::npos);
+  const std::size_t digit = text.find_first_of("123456789", text.find("data:", sets) + 5);
+  text[digit] = text[digit] == '9' ? '8' : static_cast<char>(text[digit] + 1);
+  write_text(path("edited.yml"), text);
+  expect_refused(path("edited.yml"), "checksum");
+}
+
+TEST(Evaluate, LeaveOneOutByMatchingIsASeventhRow) {
+  auto items = with_points(members(3, 3, 21), 90);
+  // One item whose points look like another class's: only the matching row errs on it.
+  items[5].points = point_rows((items[5].label + 1) % 3, 777);
+  for (auto mode : {BankMode::All, BankMode::Mean}) {
+    const BankSettings settings{mode, ColumnNormalization::ZScore, 12};
+    const Evaluation e = evaluate_leave_one_out(kClasses, items, options_for_50_rows(), 2000, settings);
+    ASSERT_EQ(e.metrics.size(), all_metrics().size() + 1);
+    EXPECT_EQ(e.metrics.back().name, kMatchingName);
+    EXPECT_EQ(e.metrics.back().errors, 1) << to_string(mode);
+    EXPECT_EQ(e.predictions[5].back().label, (items[5].label + 1) % 3);
+    for (std::size_t m = 0; m < all_metrics().size(); ++m) {
+      EXPECT_EQ(e.metrics[m].name, to_string(all_metrics()[m]));
+      EXPECT_EQ(e.metrics[m].errors, 0) << to_string(mode) << " " << e.metrics[m].name;
+    }
+    // The same template-matching rows as without points.
+    const Evaluation plain =
+        evaluate_leave_one_out(kClasses, items, options_for_50_rows(), 2000, {mode, ColumnNormalization::ZScore, 0});
+    ASSERT_EQ(plain.metrics.size(), all_metrics().size());
+    for (std::size_t i = 0; i < items.size(); ++i)
+      for (std::size_t m = 0; m < all_metrics().size(); ++m)
+        EXPECT_EQ(plain.predictions[i][m].score, e.predictions[i][m].score);
+    // Each matching prediction is that of a bank of the other items.
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      auto rest = items;
+      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
+      const Prediction expected =
+          classify_by_matching(build_bank(kClasses, rest, options_for_50_rows(), 2000, settings), items[i].points);
+      EXPECT_EQ(e.predictions[i].back().label, expected.label) << i;
+      EXPECT_NEAR(e.predictions[i].back().score, expected.score, 1e-9) << i;
+    }
+    expect_identical(e, evaluate_leave_one_out(kClasses, items, options_for_50_rows(), 2000, settings, 3));
+  }
+  auto missing = items;
+  missing[0].points = cv::Mat();
+  EXPECT_THROW(evaluate_leave_one_out(kClasses, missing, options_for_50_rows(), 2000,
+                                      {BankMode::All, ColumnNormalization::ZScore, 12}),
+               InvalidInput);
+  // A bank with point sets adds the row to a test-set evaluation too.
+  const TemplateBank bank =
+      build_bank(kClasses, with_points(members(3, 2, 31), 300), options_for_50_rows(), 2000,
+                 {BankMode::All, ColumnNormalization::ZScore, 12});
+  const Evaluation test = evaluate(bank, items);
+  ASSERT_EQ(test.metrics.size(), all_metrics().size() + 1);
+  EXPECT_EQ(test.metrics.back().errors, 1);
+  EXPECT_THROW(evaluate(bank, missing), InvalidInput);
+}
+
 }  // namespace
 }  // namespace isc

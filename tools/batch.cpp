@@ -57,12 +57,17 @@ cv::Mat finish(const cv::Mat& cached, const DescriptorOptions& options) {
 }  // namespace
 
 BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOptions& intake,
-                            const DescriptorOptions& options, const BatchOptions& batch) {
+                            const DescriptorOptions& options, const BatchOptions& batch, int points) {
   const std::size_t n = paths.size();
   BatchResult result;
   result.descriptors.resize(n);
   result.errors.resize(n);
+  result.points.resize(n);
   const DescriptorOptions base = cached_form(options);
+  if (points < 0 || points > options.samples)
+    throw UsageError("--points must be between 0 and the number of samples (" + std::to_string(options.samples) + ")");
+  if (points > 0 && base.order != RowOrder::Sampling)
+    throw UsageError("--points needs the sampling or sorted row order (the canonical order reorders the samples)");
   const DescriptorCache cache(batch.cache.empty() ? default_cache_folder() : batch.cache);
 
   int threads = batch.threads > 0 ? batch.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -83,12 +88,16 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
     for (std::size_t i = next++; i < n; i = next++) {
       const std::string& path = paths[i];
       std::optional<cv::Mat> matrix;
+      cv::Mat point_rows;
       std::string error;
       try {
         std::string key;
         if (!batch.no_cache) {
           key = DescriptorCache::key(path, intake.vertices, base);
-          if (auto hit = cache.load(key, intake.vertices, base)) matrix = finish(hit->matrix, options);
+          if (auto hit = cache.load(key, intake.vertices, base)) {
+            matrix = finish(hit->matrix, options);
+            if (points > 0) point_rows = hit->matrix.rowRange(0, points).clone();
+          }
         }
         if (!matrix) {
           DescriptorRecord record;
@@ -107,6 +116,7 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
             }
           }
           matrix = finish(record.descriptor.matrix, options);
+          if (points > 0) point_rows = record.descriptor.matrix.rowRange(0, points).clone();
         }
       } catch (const Error& e) {
         error = e.what();
@@ -116,6 +126,7 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
       std::lock_guard<std::mutex> guard(lock);
       if (matrix) {
         result.descriptors[i] = std::move(*matrix);
+        result.points[i] = point_rows;
       } else {
         result.errors[i] = error;
         ++result.failed;

@@ -29,6 +29,9 @@ std::string default_cache_folder();
 
 struct BatchResult {
   std::vector<std::optional<cv::Mat>> descriptors;  ///< per input; empty where it failed
+  /// per input, when points were asked for: the first `points` rows of the
+  /// sampling-order descriptor (a `points`-point farthest-point sampling)
+  std::vector<cv::Mat> points;
   std::vector<std::string> errors;                  ///< per input; the one-line reason where it failed
   std::size_t failed = 0;
 };
@@ -36,9 +39,12 @@ struct BatchResult {
 /// Describes every mesh (read, repair, resample, describe), taking what the
 /// cache holds and storing what it computes. Results do not depend on the
 /// thread count. Failures are collected, not thrown, and each is printed on
-/// stderr ("isc: <file>: <reason>") as it happens.
+/// stderr ("isc: <file>: <reason>") as it happens. With points > 0 also the
+/// per-point rows for matching (from the same cache entry); throws
+/// UsageError for points with the canonical row order (its cache entry has
+/// no sampling order) or more points than samples.
 BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOptions& intake,
-                            const DescriptorOptions& options, const BatchOptions& batch);
+                            const DescriptorOptions& options, const BatchOptions& batch, int points = 0);
 
 /// The 20-class bank shipped in templates/ (used when --bank is not given):
 /// $ISC_TEMPLATES_DIR/shrec07-20class.yml.gz if that variable is set, else

@@ -21,6 +21,7 @@ struct BuildBankOptions {
   std::string output;
   std::string mode = "all";
   std::string normalization = "zscore";
+  int points = 0;
   std::string png_dir;
   MeshOptions intake;
   DescriptorCliOptions descriptor;
@@ -62,6 +63,11 @@ Command make_build_bank_command(CLI::App& parent) {
                   "Per-column normalization before matching: zscore (mean 0, deviation 1) or none")
       ->check(CLI::IsMember({"zscore", "none"}))
       ->capture_default_str();
+  app->add_option("--points", options->points,
+                  "Also keep this many farthest-point samples' descriptor rows per member, for classify --by "
+                  "matching (0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app->add_option("--png", options->png_dir, "Also write each template as a picture into this folder");
   add_mesh_options(*app, options->intake);
   add_descriptor_options(*app, options->descriptor, false);
@@ -72,18 +78,19 @@ Command make_build_bank_command(CLI::App& parent) {
             BankSettings settings;
             settings.mode = bank_mode_from_string(o.mode);
             settings.normalization = column_normalization_from_string(o.normalization);
+            settings.points = o.points;
             const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
             const std::vector<std::string> classes = manifest_classes(entries);
 
             std::vector<std::string> paths;
             for (const auto& e : entries) paths.push_back(e.file);
-            const BatchResult described = describe_meshes(paths, o.intake, descriptor, o.batch);
+            const BatchResult described = describe_meshes(paths, o.intake, descriptor, o.batch, o.points);
             std::vector<LabelledDescriptor> members;
             for (std::size_t i = 0; i < entries.size(); ++i) {
               if (!described.descriptors[i]) continue;
               const int label = static_cast<int>(std::find(classes.begin(), classes.end(), entries[i].label) -
                                                  classes.begin());
-              members.push_back({*described.descriptors[i], label, entries[i].file});
+              members.push_back({*described.descriptors[i], label, entries[i].file, described.points[i]});
             }
             if (members.empty()) throw Error(o.manifest + ": every mesh failed; no bank written");
             const TemplateBank bank = build_bank(classes, members, descriptor, o.intake.vertices, settings);

@@ -18,6 +18,7 @@ struct ClassifyOptions {
   std::vector<std::string> meshes;
   std::string bank;
   std::string metric = "ccoeff_normed";
+  std::string by = "template";
   bool json = false;
   MeshOptions intake;
   DescriptorCliOptions descriptor;
@@ -42,6 +43,11 @@ Command make_classify_command(CLI::App& parent) {
                   "or all")
       ->check(CLI::IsMember({"sqdiff", "sqdiff_normed", "ccorr", "ccorr_normed", "ccoeff", "ccoeff_normed", "all"}))
       ->capture_default_str();
+  app->add_option("--by", options->by,
+                  "template: cv::matchTemplate against the templates; matching: the lowest minimum-cost "
+                  "assignment (chi-squared) of the mesh's points to a member's (needs a bank built with --points)")
+      ->check(CLI::IsMember({"template", "matching"}))
+      ->capture_default_str();
   app->add_flag("--json", options->json,
                 "Print [{\"file\", \"predictions\": {\"<metric>\": {\"class\", \"score\"}}}] as JSON");
   add_mesh_options(*app, options->intake);
@@ -55,30 +61,43 @@ Command make_classify_command(CLI::App& parent) {
             // option that disagrees is refused rather than silently ignored.
             conform_to_bank(bank_path, bank, *app, o.descriptor, o.intake);
 
+            const bool by_matching = o.by == "matching";
+            if (by_matching && app->get_option("--metric")->count())
+              throw UsageError("--metric goes with --by template");
+            if (by_matching && bank.point_sets.empty())
+              throw UsageError(bank_path + ": the bank holds no per-point descriptors for --by matching (build it "
+                               "with --points N)");
             std::vector<MatchMetric> metrics;
-            if (o.metric == "all") metrics = all_metrics();
+            if (by_matching) metrics.clear();
+            else if (o.metric == "all") metrics = all_metrics();
             else metrics.push_back(match_metric_from_string(o.metric));
 
-            const BatchResult described = describe_meshes(o.meshes, o.intake, bank.options, o.batch);
+            const BatchResult described =
+                describe_meshes(o.meshes, o.intake, bank.options, o.batch, by_matching ? bank.settings.points : 0);
             nlohmann::json report = nlohmann::json::array();
             for (std::size_t i = 0; i < o.meshes.size(); ++i) {
               if (!described.descriptors[i]) {
                 report.push_back({{"file", o.meshes[i]}, {"error", described.errors[i]}});
                 continue;
               }
-              const std::vector<Prediction> all = classify_all(bank, *described.descriptors[i]);
+              std::vector<std::pair<std::string, Prediction>> results;
+              if (by_matching) {
+                results.emplace_back(kMatchingName,
+                                     classify_by_matching(bank, described.points[i], o.batch.threads));
+              } else {
+                const std::vector<Prediction> all = classify_all(bank, *described.descriptors[i]);
+                for (MatchMetric m : metrics) results.emplace_back(to_string(m), all[static_cast<std::size_t>(m)]);
+              }
               nlohmann::json predictions = nlohmann::json::object();
-              for (MatchMetric m : metrics) {
-                const Prediction& p = all[static_cast<std::size_t>(m)];
+              for (const auto& [method, p] : results) {
                 const std::string& name = bank.classes[static_cast<std::size_t>(p.label)];
-                predictions[to_string(m)] = {{"class", name}, {"score", p.score}};
+                predictions[method] = {{"class", name}, {"score", p.score}};
                 if (o.json) continue;
-                if (metrics.size() == 1)
-                  std::cout << o.meshes[i] << ": " << name << " (" << to_string(m) << " " << format_score(p.score)
-                            << ")\n";
+                if (results.size() == 1)
+                  std::cout << o.meshes[i] << ": " << name << " (" << method << " " << format_score(p.score) << ")\n";
                 else
-                  std::cout << o.meshes[i] << "  " << std::left << std::setw(14) << to_string(m) << std::setw(12)
-                            << name << format_score(p.score) << '\n';
+                  std::cout << o.meshes[i] << "  " << std::left << std::setw(14) << method << std::setw(12) << name
+                            << format_score(p.score) << '\n';
               }
               report.push_back({{"file", o.meshes[i]}, {"predictions", predictions}});
             }

@@ -29,6 +29,7 @@ struct CompareOptions {
   std::string loo;
   std::string mode = "all";
   std::string normalization = "zscore";
+  int points = 0;
   bool markdown = false;
   bool json = false;
   std::string plot_dir;
@@ -63,7 +64,7 @@ struct Run {
 std::string predictions_csv(const Run& run) {
   std::ostringstream out;
   out << "file,class";
-  for (const auto& m : run.evaluation.metrics) out << ',' << to_string(m.metric);
+  for (const auto& m : run.evaluation.metrics) out << ',' << m.name;
   out << '\n';
   for (std::size_t i = 0; i < run.files.size(); ++i) {
     out << csv(run.files[i]) << ',' << csv(run.truths[i]);
@@ -87,14 +88,14 @@ void print_text(const Run& run) {
             << " classes" << (run.failed ? ", " + std::to_string(run.failed) + " failed" : "") << ")\n\n";
   std::cout << std::left << std::setw(16) << "metric" << std::setw(10) << "errors" << "error rate\n";
   for (const auto& m : e.metrics)
-    std::cout << std::left << std::setw(16) << to_string(m.metric) << std::setw(10)
+    std::cout << std::left << std::setw(16) << m.name << std::setw(10)
               << (std::to_string(m.errors) + "/" + std::to_string(e.n)) << percent(m.error_rate) << '\n';
   const auto& best = e.metrics[best_metric(e)];
-  std::cout << "best: " << to_string(best.metric) << " (" << percent(best.error_rate) << ")\n";
+  std::cout << "best: " << best.name << " (" << percent(best.error_rate) << ")\n";
   std::size_t width = 9;
   for (const auto& c : e.classes) width = std::max(width, c.size() + 2);
   for (const auto& m : e.metrics) {
-    std::cout << "\nConfusion matrix, " << to_string(m.metric) << " (rows: true class, columns: predicted)\n";
+    std::cout << "\nConfusion matrix, " << m.name << " (rows: true class, columns: predicted)\n";
     std::cout << std::setw(static_cast<int>(width)) << "";
     for (const auto& c : e.classes) std::cout << std::right << std::setw(static_cast<int>(width)) << c;
     std::cout << '\n';
@@ -115,11 +116,11 @@ void print_markdown(const Run& run) {
   const std::size_t best = best_metric(e);
   for (std::size_t k = 0; k < e.metrics.size(); ++k) {
     const auto& m = e.metrics[k];
-    const std::string name = k == best ? "**" + to_string(m.metric) + "**" : to_string(m.metric);
+    const std::string name = k == best ? "**" + m.name + "**" : m.name;
     std::cout << "| " << name << " | " << m.errors << "/" << e.n << " | " << percent(m.error_rate) << " |\n";
   }
   for (const auto& m : e.metrics) {
-    std::cout << "\n### Confusion matrix, " << to_string(m.metric) << "\n\nrows: true class, columns: predicted\n\n|  |";
+    std::cout << "\n### Confusion matrix, " << m.name << "\n\nrows: true class, columns: predicted\n\n|  |";
     for (const auto& c : e.classes) std::cout << ' ' << c << " |";
     std::cout << "\n|---|";
     for (std::size_t c = 0; c < e.classes.size(); ++c) std::cout << "---|";
@@ -137,13 +138,13 @@ void print_json(const Run& run) {
   const Evaluation& e = run.evaluation;
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& m : e.metrics)
-    metrics[to_string(m.metric)] = {{"error_rate", m.error_rate}, {"errors", m.errors}, {"confusion", m.confusion}};
+    metrics[m.name] = {{"error_rate", m.error_rate}, {"errors", m.errors}, {"confusion", m.confusion}};
   nlohmann::json predictions = nlohmann::json::array();
   for (std::size_t i = 0; i < run.files.size(); ++i) {
     nlohmann::json per = nlohmann::json::object();
     for (const auto& p : e.predictions[i]) {
       const std::size_t m = static_cast<std::size_t>(&p - e.predictions[i].data());
-      per[to_string(e.metrics[m].metric)] = {{"class", e.classes[static_cast<std::size_t>(p.label)]},
+      per[e.metrics[m].name] = {{"class", e.classes[static_cast<std::size_t>(p.label)]},
                                              {"score", p.score}};
     }
     predictions.push_back({{"file", run.files[i]}, {"class", run.truths[i]}, {"predictions", per}});
@@ -161,15 +162,15 @@ void write_plots(const Run& run, const std::string& dir) {
   std::vector<std::string> names;
   std::vector<double> rates;
   for (const auto& m : e.metrics) {
-    names.push_back(to_string(m.metric));
+    names.push_back(m.name);
     rates.push_back(m.error_rate);
   }
   write_png((fs::path(dir) / "error_rates.png").string(),
             bar_chart(names, rates, "Error rate per metric, " + run.description + " (n = " + std::to_string(e.n) + ")"));
   for (const auto& m : e.metrics)
-    write_png((fs::path(dir) / ("confusion_" + to_string(m.metric) + ".png")).string(),
+    write_png((fs::path(dir) / ("confusion_" + m.name + ".png")).string(),
               confusion_heatmap(e.classes, m.confusion,
-                                to_string(m.metric) + ": error " + percent(m.error_rate) + " (n = " +
+                                m.name + ": error " + percent(m.error_rate) + " (n = " +
                                     std::to_string(e.n) + ")"));
 }
 
@@ -193,6 +194,11 @@ Command make_compare_metrics_command(CLI::App& parent) {
   app->add_option("--normalization", options->normalization, "With --loo: column normalization (zscore, none)")
       ->check(CLI::IsMember({"zscore", "none"}))
       ->capture_default_str();
+  app->add_option("--points", options->points,
+                  "With --loo: also classify by matching cost (a seventh row, \"matching\") on this many "
+                  "farthest-point samples per mesh (0: off; e.g. 100; costs about 1.5 ms per pair of meshes)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   CLI::Option* markdown = app->add_flag("--markdown", options->markdown, "Print Markdown tables");
   CLI::Option* json = app->add_flag("--json", options->json,
                                     "Print {\"n\", \"metrics\": {\"<metric>\": {\"error_rate\", \"confusion\"}}, ...}");
@@ -214,9 +220,11 @@ Command make_compare_metrics_command(CLI::App& parent) {
               descriptor = to_descriptor_options(o.descriptor);
               settings.mode = bank_mode_from_string(o.mode);
               settings.normalization = column_normalization_from_string(o.normalization);
+              settings.points = o.points;
             } else {
-              if (app->get_option("--mode")->count() || app->get_option("--normalization")->count())
-                throw UsageError("--mode and --normalization go with --loo (a bank has its own)");
+              if (app->get_option("--mode")->count() || app->get_option("--normalization")->count() ||
+                  app->get_option("--points")->count())
+                throw UsageError("--mode, --normalization and --points go with --loo (a bank has its own)");
               bank_file = read_bank(o.bank);
               conform_to_bank(o.bank, bank_file, *app, o.descriptor, o.intake);
               descriptor = bank_file.options;
@@ -233,11 +241,12 @@ Command make_compare_metrics_command(CLI::App& parent) {
 
             std::vector<std::string> paths;
             for (const auto& e : entries) paths.push_back(e.file);
-            const BatchResult described = describe_meshes(paths, o.intake, descriptor, o.batch);
+            const int points = o.loo.empty() ? bank_file.settings.points : settings.points;
+            const BatchResult described = describe_meshes(paths, o.intake, descriptor, o.batch, points);
             std::vector<LabelledDescriptor> items;
             for (std::size_t i = 0; i < entries.size(); ++i) {
               if (!described.descriptors[i]) continue;
-              items.push_back({*described.descriptors[i], labels[i], entries[i].file});
+              items.push_back({*described.descriptors[i], labels[i], entries[i].file, described.points[i]});
               run.files.push_back(entries[i].file);
               run.truths.push_back(entries[i].label);
             }

@@ -31,7 +31,24 @@ Prediction classify(const TemplateBank& bank, const cv::Mat& descriptor, MatchMe
 /// Under every metric (all_metrics() order); normalizes the query once.
 std::vector<Prediction> classify_all(const TemplateBank& bank, const cv::Mat& descriptor);
 
+/// Classification by matching cost (the report's point-to-point way): the
+/// class of the bank's point set (TemplateBank::point_sets) with the lowest
+/// minimum-cost assignment of the query's points to its points
+/// (correspondence.h, matching_cost; lower wins, ties: the first class).
+/// `points`: the query's per-point rows, as the bank's (the first
+/// BankSettings::points rows of its sampling-order descriptor). Point sets
+/// are matched on `threads` threads; the result does not depend on the
+/// count. Throws InvalidInput for a bank without point sets or points of
+/// another width.
+Prediction classify_by_matching(const TemplateBank& bank, const cv::Mat& points, int threads = 1);
+
+/// The name of the matching-cost row of an Evaluation.
+inline const std::string kMatchingName = "matching";
+
 struct MetricResult {
+  /// to_string(metric), or kMatchingName for classification by matching
+  /// cost (then `metric` is meaningless).
+  std::string name;
   MatchMetric metric = MatchMetric::SqDiff;
   /// confusion[i][j]: test items of true class i predicted as class j.
   std::vector<std::vector<int>> confusion;
@@ -42,19 +59,26 @@ struct MetricResult {
 struct Evaluation {
   std::vector<std::string> classes;
   int n = 0;                          ///< test items
-  std::vector<MetricResult> metrics;  ///< all_metrics() order
+  /// all_metrics() order, then (when matching was evaluated) kMatchingName.
+  std::vector<MetricResult> metrics;
   /// predictions[i][m]: item i under metric m.
   std::vector<std::vector<Prediction>> predictions;
 };
 
-/// Classifies every test item with the bank under every metric. Labels of
-/// the items index the bank's classes. Items are spread over `threads`
-/// threads (0: one per core); the result does not depend on the count.
+/// Classifies every test item with the bank under every metric and, when
+/// the bank holds point sets, by matching cost (then every item needs its
+/// point rows, LabelledDescriptor::points). Labels of the items index the
+/// bank's classes. Items are spread over `threads` threads (0: one per
+/// core); the result does not depend on the count.
 Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescriptor>& test, int threads = 1);
 
 /// Leave-one-out: item i is classified by the bank built (with `settings`)
-/// from all items but i. Deterministic; the order of the items does not
-/// change any single prediction beyond exemplar tie-breaking.
+/// from all items but i, and with settings.points > 0 also by matching cost
+/// against every other item (each needs that many point rows). In mode
+/// `all` and for matching, each pair is scored once (the earlier item
+/// first) and serves both directions. Deterministic at any thread count;
+/// the order of the items does not change any single prediction beyond
+/// exemplar tie-breaking and rounding.
 Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes,
                                   const std::vector<LabelledDescriptor>& items, const DescriptorOptions& options,
                                   std::size_t vertices, const BankSettings& settings, int threads = 1);

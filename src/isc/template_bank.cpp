@@ -55,12 +55,20 @@ std::string bank_checksum(const TemplateBank& bank) {
   h.add(to_string(bank.settings.mode));
   h.add(to_string(bank.settings.normalization));
   for (const auto& c : bank.classes) h.add(c);
-  for (const auto& t : bank.templates) {
-    h.add(std::to_string(t.label));
-    h.add(t.source);
-    h.add(std::to_string(t.matrix.rows) + "x" + std::to_string(t.matrix.cols));
-    for (int r = 0; r < t.matrix.rows; ++r)
-      h.add(t.matrix.ptr<float>(r), sizeof(float) * static_cast<std::size_t>(t.matrix.cols));
+  auto add = [&h](const std::vector<Template>& list) {
+    for (const auto& t : list) {
+      h.add(std::to_string(t.label));
+      h.add(t.source);
+      h.add(std::to_string(t.matrix.rows) + "x" + std::to_string(t.matrix.cols));
+      for (int r = 0; r < t.matrix.rows; ++r)
+        h.add(t.matrix.ptr<float>(r), sizeof(float) * static_cast<std::size_t>(t.matrix.cols));
+    }
+  };
+  add(bank.templates);
+  // Only when present, so that banks without point sets keep their checksum.
+  if (bank.settings.points > 0) {
+    h.add("points " + std::to_string(bank.settings.points));
+    add(bank.point_sets);
   }
   return h.hex();
 }
@@ -71,6 +79,7 @@ TemplateBank build_bank(const std::vector<std::string>& classes, const std::vect
                         const DescriptorOptions& options, std::size_t vertices, const BankSettings& settings) {
   if (members.empty()) throw InvalidInput("bank: no members");
   if (classes.empty()) throw InvalidInput("bank: no classes");
+  if (settings.points < 0) throw InvalidInput("bank: points must be 0 or positive");
   const cv::Size shape = members.front().matrix.size();
   std::vector<std::vector<cv::Mat>> by_class(classes.size());
   std::vector<std::vector<std::string>> sources(classes.size());
@@ -83,6 +92,15 @@ TemplateBank build_bank(const std::vector<std::string>& classes, const std::vect
     sources[static_cast<std::size_t>(m.label)].push_back(m.source);
   }
   TemplateBank bank;
+  if (settings.points > 0) {
+    const int width = members.front().points.cols;
+    for (const auto& m : members) {
+      if (m.points.type() != CV_32FC1 || m.points.rows != settings.points || m.points.cols != width || width == 0)
+        throw InvalidInput("bank: " + m.source + " lacks " + std::to_string(settings.points) +
+                           " per-point rows of the others' width");
+      bank.point_sets.push_back({m.label, m.points.clone(), m.source});
+    }
+  }
   bank.options = options;
   bank.vertices = vertices;
   bank.settings = settings;
@@ -138,6 +156,18 @@ void write_bank(const std::string& path, const TemplateBank& bank) {
       fs << "}";
     }
     fs << "]";
+    if (bank.settings.points > 0) {
+      fs << "points" << bank.settings.points;
+      fs << "point_sets" << "[";
+      for (const auto& t : bank.point_sets) {
+        fs << "{";
+        fs << "class" << t.label;
+        fs << "source" << t.source;
+        fs << "matrix" << t.matrix;
+        fs << "}";
+      }
+      fs << "]";
+    }
     fs << "checksum" << bank_checksum(bank);
     fs.release();
   } catch (const cv::Exception& e) {
@@ -169,16 +199,26 @@ TemplateBank read_bank(const std::string& path) {
       if (!c.isString() || c.string().empty()) throw IoError(path + ": a class name is not a string");
       bank.classes.push_back(c.string());
     }
+    auto read_list = [&](const cv::FileNode& list, std::vector<Template>& into) {
+      for (const auto& node : list) {
+        Template t;
+        const cv::FileNode label = node["class"], source = node["source"];
+        if (!label.isInt() || !source.isString()) throw IoError(path + ": a template lacks 'class' or 'source'");
+        t.label = static_cast<int>(label);
+        t.source = source.string();
+        node["matrix"] >> t.matrix;
+        into.push_back(std::move(t));
+      }
+    };
     const cv::FileNode templates = fs["templates"];
     if (!templates.isSeq() || templates.size() == 0) throw IoError(path + ": the bank holds no templates");
-    for (const auto& node : templates) {
-      Template t;
-      const cv::FileNode label = node["class"], source = node["source"];
-      if (!label.isInt() || !source.isString()) throw IoError(path + ": a template lacks 'class' or 'source'");
-      t.label = static_cast<int>(label);
-      t.source = source.string();
-      node["matrix"] >> t.matrix;
-      bank.templates.push_back(std::move(t));
+    read_list(templates, bank.templates);
+    if (const cv::FileNode points = fs["points"]; !points.empty()) {
+      if (!points.isInt() || static_cast<int>(points) <= 0) throw IoError(path + ": bad 'points'");
+      bank.settings.points = static_cast<int>(points);
+      const cv::FileNode sets = fs["point_sets"];
+      if (!sets.isSeq() || sets.size() == 0) throw IoError(path + ": 'points' without 'point_sets'");
+      read_list(sets, bank.point_sets);
     }
     const cv::FileNode sum = fs["checksum"];
     if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated?)");
@@ -198,6 +238,14 @@ TemplateBank read_bank(const std::string& path) {
         t.matrix.rows != bank.options.rows())
       throw IoError(path + ": a template has the wrong shape or type");
     if (!cv::checkRange(t.matrix)) throw IoError(path + ": a template holds a non-finite value");
+  }
+  for (const auto& t : bank.point_sets) {
+    if (t.label < 0 || t.label >= static_cast<int>(bank.classes.size()))
+      throw IoError(path + ": a point set's class is out of range");
+    if (t.matrix.empty() || t.matrix.type() != CV_32FC1 || t.matrix.rows != bank.settings.points ||
+        t.matrix.cols != bank.point_sets.front().matrix.cols)
+      throw IoError(path + ": a point set has the wrong shape or type");
+    if (!cv::checkRange(t.matrix)) throw IoError(path + ": a point set holds a non-finite value");
   }
   if (checksum != bank_checksum(bank)) throw IoError(path + ": checksum mismatch (the file was modified or damaged)");
   return bank;

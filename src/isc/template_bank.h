@@ -34,6 +34,12 @@ BankMode bank_mode_from_string(const std::string& name);
 struct BankSettings {
   BankMode mode = BankMode::All;
   ColumnNormalization normalization = ColumnNormalization::ZScore;
+  /// Per-point descriptors kept per member for classification by matching
+  /// cost (classify.h, classify_by_matching): the first `points` rows of
+  /// each member's sampling-order descriptor, i.e. its `points`-point
+  /// farthest-point sampling. 0 (default): none; the bank matches templates
+  /// only. Costs `points` × R·A·T floats per member in the file.
+  int points = 0;
 };
 
 /// One labelled descriptor: a bank member or a test item.
@@ -41,6 +47,9 @@ struct LabelledDescriptor {
   cv::Mat matrix;      ///< CV_32FC1, as describe() returns it (not normalized)
   int label = 0;       ///< index into the class list
   std::string source;  ///< mesh file, for reports
+  /// Per-point rows for matching (see BankSettings::points): CV_32FC1, one
+  /// row per point; empty when matching is not asked for.
+  cv::Mat points = cv::Mat();
 };
 
 struct Template {
@@ -55,17 +64,23 @@ struct TemplateBank {
   BankSettings settings;
   std::vector<std::string> classes;  ///< class names; Template::label indexes this
   std::vector<Template> templates;   ///< grouped by class, classes in order
+  /// settings.points > 0: every member's per-point rows (matrix: points ×
+  /// R·A·T, not normalized), in member order; else empty.
+  std::vector<Template> point_sets;
 };
 
 /// Builds a bank from labelled descriptors (all of one shape). A class
-/// without members gets no template (it can never be predicted). Throws
-/// InvalidInput for no members, a label out of range or differing shapes.
+/// without members gets no template (it can never be predicted). With
+/// settings.points > 0 every member must carry that many point rows (of one
+/// width). Throws InvalidInput for no members, a label out of range,
+/// differing shapes or missing point rows.
 TemplateBank build_bank(const std::vector<std::string>& classes, const std::vector<LabelledDescriptor>& members,
                         const DescriptorOptions& options, std::size_t vertices, const BankSettings& settings);
 
 /// Writes the bank as OpenCV FileStorage (YAML, gzip when the name ends in
-/// .gz): format "isc-bank-1", the parameters, the class names and the
-/// templates. Atomic; throws IoError naming the path.
+/// .gz): format "isc-bank-1", the parameters, the class names, the
+/// templates and, with settings.points > 0, nodes "points" and "point_sets".
+/// Atomic; throws IoError naming the path.
 void write_bank(const std::string& path, const TemplateBank& bank);
 
 /// Reads what write_bank wrote and checks it (shapes, labels, parameters).
