@@ -27,6 +27,8 @@ isc_test(test_cli SOURCES cli_test.cpp DEPS isc_mesh_io nlohmann_json::nlohmann_
 add_dependencies(test_cli isc)
 isc_test(test_bank_cli SOURCES bank_cli_test.cpp DEPS isc_mesh_io nlohmann_json::nlohmann_json)
 add_dependencies(test_bank_cli isc)
+isc_test(test_determinism_cli SOURCES determinism_cli_test.cpp DEPS isc_mesh_io)
+add_dependencies(test_determinism_cli isc)
 isc_test(test_pipeline SOURCES pipeline_test.cpp DEPS isc_spectral isc_mesh isc_mesh_io)
 isc_test(test_geodesic SOURCES geodesic_test.cpp DEPS isc_geodesic isc_mesh isc_mesh_io)
 isc_test(test_sampling SOURCES sampling_test.cpp DEPS isc_geodesic isc_mesh isc_mesh_io)
