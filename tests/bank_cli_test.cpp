@@ -255,5 +255,18 @@ TEST_F(BankCli, DefaultBankClassifiesTheCgalManAndBear) {
   EXPECT_EQ(j[1]["predictions"].begin().value()["class"], "teddy") << r.out;
 }
 
+TEST_F(BankCli, ShippedThreeClassBankClassifiesTheCgalManAndBearByMatching) {
+  if (!fs::exists(cgal_mesh("man.off")) || !fs::exists(cgal_mesh("bear.off")))
+    GTEST_SKIP() << "libcgal-demo's man.off / bear.off not unpacked in " ISC_DATA_DIR;
+  const std::string bank = std::string(ISC_SOURCE_DIR) + "/templates/shrec07-3class.yml.gz";
+  const RunResult r = isc("classify '" + cgal_mesh("man.off") + "' '" + cgal_mesh("bear.off") + "' --bank '" + bank +
+                          "' --by matching --json" + cache());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["predictions"]["matching"]["class"], "human") << r.out;
+  EXPECT_EQ(j[1]["predictions"]["matching"]["class"], "teddy") << r.out;
+}
+
 }  // namespace
 }  // namespace isc
