@@ -44,6 +44,11 @@ TriMesh join(const TriMesh& a, const TriMesh& b) {
   return m;
 }
 
+TriMesh scaled(TriMesh m, double factor) {
+  m.V *= factor;
+  return m;
+}
+
 TriMesh translated(TriMesh m, const Eigen::RowVector3d& by) {
   m.V.rowwise() += by;
   return m;
@@ -639,6 +644,46 @@ TEST(RepairMesh, Refusals) {
     EXPECT_STREQ(e.what(), "mesh has problems (--strict): 2 connected components; 1 degenerate face");
   }
   EXPECT_NO_THROW(repair_mesh(messy, {false}));
+}
+
+// Found by the hostile-input suite: a tetrahedron of size 1e300 (infinite
+// area) or 1e-300 (zero area) failed deep in resampling with a message about
+// edge collapses; it is now refused up front, and `info` names the problem.
+TEST(RepairMesh, RefusesMeshesTooLargeOrTooSmallForDoubleArithmetic) {
+  for (const double scale : {1e300, 1e100, 1e-100, 1e-300}) {
+    const TriMesh m = scaled(test::icosphere(1), scale);
+    const MeshReport r = check_mesh(m);
+    EXPECT_FALSE(r.size_in_range()) << scale;
+    ASSERT_FALSE(r.problems().empty()) << scale;
+    EXPECT_NE(r.problems().front().find("outside 1e-50 .. 1e+50"), std::string::npos) << r.problems().front();
+    try {
+      repair_mesh(m);
+      ADD_FAILURE() << "no exception for scale " << scale;
+    } catch (const InvalidInput& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("mesh has size ", 0), 0u) << e.what();
+    }
+  }
+  for (const double scale : {1e40, 1e-40}) {
+    const TriMesh m = scaled(test::icosphere(1), scale);
+    EXPECT_TRUE(check_mesh(m).problems().empty()) << scale;
+    EXPECT_TRUE(repair_mesh(m).notes.empty()) << scale;
+  }
+}
+
+// Found by the hostile-input suite: CGAL collapsed every face of a flat
+// tetrahedron (four collinear corners) and repair returned an empty mesh.
+TEST(RepairMesh, RefusesAMeshWhoseEveryFaceIsFlat) {
+  TriMesh flat;
+  flat.V.resize(4, 3);
+  flat.V << 0, 0, 0, 1, 0, 0, 2, 0, 0, 3, 0, 0;
+  flat.F.resize(4, 3);
+  flat.F << 0, 2, 1, 0, 1, 3, 1, 2, 3, 0, 3, 2;
+  try {
+    repair_mesh(flat);
+    ADD_FAILURE() << "no exception";
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(), "mesh has only zero-area faces");
+  }
 }
 
 TEST(RepairMesh, CgalDemoMeshesComeOutClean) {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <sstream>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -421,11 +422,19 @@ MeshReport check_mesh(const TriMesh& mesh) {
   return r;
 }
 
+std::string MeshReport::size_problem() const {
+  std::ostringstream s;
+  s << "size " << size() << " (bounding box diagonal) outside " << kMinSize << " .. " << kMaxSize
+    << ", where areas overflow or underflow; scale the mesh";
+  return s.str();
+}
+
 std::vector<std::string> MeshReport::problems() const {
   std::vector<std::string> out;
   if (faces == 0) out.push_back("no faces");
   if (nonfinite_vertices > 0)
     out.push_back(counted(nonfinite_vertices, "vertex", "vertices") + " with NaN or infinite coordinates");
+  if (!size_in_range()) out.push_back(size_problem());
   if (components > 1) out.push_back(counted(components, "connected component", "connected components"));
   if (non_manifold_edges > 0) out.push_back(counted(non_manifold_edges, "non-manifold edge", "non-manifold edges"));
   if (non_manifold_vertices > 0)
@@ -603,6 +612,7 @@ RepairResult repair_mesh(const TriMesh& mesh, const RepairOptions& options) {
   if (report.nonfinite_vertices > 0)
     throw InvalidInput("mesh has " + counted(report.nonfinite_vertices, "vertex", "vertices") +
                        " with NaN or infinite coordinates");
+  if (!report.size_in_range()) throw InvalidInput("mesh has " + report.size_problem());
   const std::vector<std::string> problems = report.problems();
   if (problems.empty()) return {mesh, {}};
   if (options.strict) throw InvalidInput("mesh has problems (--strict): " + join(problems, "; "));
@@ -697,6 +707,8 @@ RepairResult repair_mesh(const TriMesh& mesh, const RepairOptions& options) {
     if (!tried_cgal) {
       tried_cgal = true;
       if (remove_zero_area_faces(work)) {
+        // Collapsing a mesh whose every face is flat leaves nothing.
+        if (work.F.rows() == 0) throw InvalidInput("mesh has only zero-area faces");
         notes.push_back("removed " + counted(now.degenerate_faces, "zero-area face", "zero-area faces") +
                         " by collapsing or flipping edges");
         continue;

@@ -57,14 +57,27 @@ struct MeshReport {
 
   bool closed() const { return boundary_edges == 0; }
   bool manifold() const { return non_manifold_edges == 0 && non_manifold_vertices == 0; }
+  /// Diagonal of the bounding box (of the finite vertices).
+  double size() const { return (bbox_max - bbox_min).norm(); }
+  /// Whether size() is within [kMinSize, kMaxSize]: resampling's quadrics
+  /// grow as size^4 and the mass matrix as size^2, so beyond these bounds
+  /// double arithmetic overflows or underflows (a mesh of size 1e100 or
+  /// 1e-100 gives infinite or zero areas). Meshes without faces or with
+  /// non-finite coordinates are not judged by size.
+  bool size_in_range() const {
+    return faces == 0 || nonfinite_vertices > 0 || (size() >= kMinSize && size() <= kMaxSize);
+  }
+  static constexpr double kMinSize = 1e-50, kMaxSize = 1e50;
   /// One line per kind of problem found, e.g. "3 non-manifold edges"; empty
   /// for a clean, single-component mesh. Problems are what repair_mesh()
   /// would change or the pipeline cannot use: no faces, non-finite
-  /// coordinates, several components, non-manifold edges or vertices,
+  /// coordinates, a size out of range (see size_in_range()), several components, non-manifold edges or vertices,
   /// inconsistent orientation, a closed mesh whose faces point inward,
   /// degenerate or duplicate faces, duplicate or isolated vertices. A
   /// boundary is not a problem (open meshes are allowed).
   std::vector<std::string> problems() const;
+  /// The problems() line for a size out of range.
+  std::string size_problem() const;
 };
 
 /// Checks a mesh; fast (linear apart from sorting the vertex positions) and
@@ -86,7 +99,8 @@ struct RepairResult {
 };
 
 /// Repairs a mesh for the pipeline. Always throws InvalidInput for a mesh
-/// with no faces or with non-finite coordinates; with options.strict, throws
+/// with no faces, with non-finite coordinates or with a size out of range
+/// (MeshReport::size_in_range); with options.strict, throws
 /// InvalidInput "mesh has problems (--strict): <problems joined by '; '>" for
 /// any problem. Otherwise, in this order, each step adding a note when it
 /// changes something:
