@@ -85,6 +85,7 @@ Command make_build_bank_command(CLI::App& parent) {
                                                  classes.begin());
               members.push_back({*described.descriptors[i], label, entries[i].file});
             }
+            if (members.empty() && entries.size() == 1) throw AlreadyReported(described.errors.front());
             if (members.empty()) throw Error(o.manifest + ": every mesh failed; no bank written");
             const TemplateBank bank = build_bank(classes, members, descriptor, o.intake.vertices, settings);
             for (std::size_t c = 0; c < classes.size(); ++c) {

@@ -243,6 +243,7 @@ Command make_compare_metrics_command(CLI::App& parent) {
             }
             run.listed = entries.size();
             run.failed = described.failed;
+            if (items.empty() && entries.size() == 1) throw AlreadyReported(described.errors.front());
             if (items.empty()) throw Error(manifest + ": every mesh failed");
             if (!o.loo.empty()) {
               if (items.size() < 2) throw Error(manifest + ": leave-one-out needs at least two meshes that work");

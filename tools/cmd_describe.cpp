@@ -105,9 +105,19 @@ Command make_describe_command(CLI::App& parent) {
               if (!stems.insert(stem_of(m)).second)
                 throw UsageError("two meshes share the name '" + stem_of(m) + "': their outputs would collide");
             std::error_code ec;
+            const bool existed = fs::exists(o.output_dir, ec);
             fs::create_directories(o.output_dir, ec);
             if (ec || !fs::is_directory(o.output_dir))
               throw IoError(o.output_dir + ": cannot create output folder");
+            // A run that writes nothing leaves no trace, not even the folder.
+            struct RemoveIfEmpty {
+              std::string dir;
+              bool keep;
+              ~RemoveIfEmpty() {
+                std::error_code ignored;
+                if (!keep && fs::is_empty(dir, ignored)) fs::remove(dir, ignored);
+              }
+            } cleanup{o.output_dir, existed};
 
             nlohmann::json report = nlohmann::json::array();
             std::size_t failed = 0, done = 0;

@@ -47,6 +47,13 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A failure whose one line is already on stderr (a batch command given a
+/// single input prints that input's error as it happens): exit status 1
+/// without a second line repeating it.
+struct AlreadyReported : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 struct SpectralOptions {
   std::string laplacian = "idt";
   std::string solver = "spectra";

@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
   } catch (const isc::cli::UsageError& e) {
     std::cerr << "isc: " << e.what() << " (see isc --help)\n";
     return 2;
+  } catch (const isc::cli::AlreadyReported&) {
+    return 1;
   } catch (const isc::Error& e) {
     std::cerr << "isc: " << e.what() << '\n';
     return 1;
