@@ -48,6 +48,24 @@ std::string descriptor_checksum(const DescriptorRecord& r) {
 
 }  // namespace
 
+cv::Mat read_matrix(const cv::FileNode& node, const std::string& path, const std::string& what) {
+  if (node.empty() || node.isNone()) return {};
+  const auto bad = [&](const std::string& why) { return IoError(path + ": " + what + " " + why); };
+  if (!node.isMap()) throw bad("is not a matrix");
+  const cv::FileNode rows = node["rows"], cols = node["cols"], dt = node["dt"], data = node["data"];
+  if (!rows.isInt() || !cols.isInt() || !dt.isString() || !data.isSeq()) throw bad("lacks rows, cols, dt or data");
+  const long long r = static_cast<int>(rows), c = static_cast<int>(cols);
+  const std::string type = dt.string();
+  const long long channels = !type.empty() && type[0] >= '1' && type[0] <= '9' ? type[0] - '0' : 1;
+  if (r < 0 || c < 0) throw bad("has a negative size");
+  if (r * c * channels != static_cast<long long>(data.size()))
+    throw bad("claims " + std::to_string(r) + " x " + std::to_string(c) + " values but holds " +
+              std::to_string(data.size()) + " (truncated or damaged)");
+  cv::Mat m;
+  node >> m;
+  return m;
+}
+
 void write_descriptor_options(cv::FileStorage& fs, const DescriptorOptions& o) {
   fs << "laplacian" << to_string(o.laplacian);
   fs << "eigenpairs" << o.eigenpairs;
@@ -123,7 +141,7 @@ DescriptorRecord read_descriptor(const std::string& path) {
     r.vertices = static_cast<std::size_t>(read_node<int>(fs["vertices"], path, "vertices"));
     r.options = read_descriptor_options(fs.root(), path);
     fs["samples"] >> r.descriptor.samples;
-    fs["descriptor"] >> r.descriptor.matrix;
+    r.descriptor.matrix = read_matrix(fs["descriptor"], path, "descriptor matrix");
     const cv::FileNode sum = fs["checksum"];
     if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated or an old format)");
     checksum = sum.string();

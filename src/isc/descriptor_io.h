@@ -27,6 +27,13 @@ void write_descriptor(const std::string& path, const DescriptorRecord& record);
 /// missing, unreadable, truncated or malformed file.
 DescriptorRecord read_descriptor(const std::string& path);
 
+/// Reads a matrix node as cv::FileStorage writes one (rows, cols, dt, data).
+/// Before anything is allocated, checks that rows × cols × channels is the
+/// number of values the node holds, so a file cannot make the reader
+/// allocate more than its own size warrants. An absent node gives an empty
+/// matrix (the caller checks). Throws IoError "<path>: <what> ..." otherwise.
+cv::Mat read_matrix(const cv::FileNode& node, const std::string& path, const std::string& what);
+
 /// Writes every DescriptorOptions field as a top-level node of an open
 /// FileStorage (shared by descriptor files and template banks).
 void write_descriptor_options(cv::FileStorage& fs, const DescriptorOptions& options);

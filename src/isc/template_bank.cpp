@@ -177,7 +177,7 @@ TemplateBank read_bank(const std::string& path) {
       if (!label.isInt() || !source.isString()) throw IoError(path + ": a template lacks 'class' or 'source'");
       t.label = static_cast<int>(label);
       t.source = source.string();
-      node["matrix"] >> t.matrix;
+      t.matrix = read_matrix(node["matrix"], path, "a template's matrix");
       bank.templates.push_back(std::move(t));
     }
     const cv::FileNode sum = fs["checksum"];
