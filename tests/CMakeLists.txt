@@ -11,7 +11,9 @@ function(isc_test name)
   target_compile_definitions(${name} PRIVATE
     ISC_DATA_DIR="${ISC_DATA_DIR}"
     ISC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
-    ISC_TOOL="$<TARGET_FILE:isc>")
+    ISC_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    ISC_TOOL="$<TARGET_FILE:isc>"
+    $<$<BOOL:${ISC_SANITIZE}>:ISC_TEST_SANITIZED=1>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
@@ -27,6 +29,8 @@ isc_test(test_cli SOURCES cli_test.cpp DEPS isc_mesh_io nlohmann_json::nlohmann_
 add_dependencies(test_cli isc)
 isc_test(test_bank_cli SOURCES bank_cli_test.cpp DEPS isc_mesh_io nlohmann_json::nlohmann_json)
 add_dependencies(test_bank_cli isc)
+isc_test(test_hostile_input SOURCES hostile_input_test.cpp DEPS isc_mesh_io)
+add_dependencies(test_hostile_input isc)
 isc_test(test_pipeline SOURCES pipeline_test.cpp DEPS isc_spectral isc_mesh isc_mesh_io)
 isc_test(test_geodesic SOURCES geodesic_test.cpp DEPS isc_geodesic isc_mesh isc_mesh_io)
 isc_test(test_sampling SOURCES sampling_test.cpp DEPS isc_geodesic isc_mesh isc_mesh_io)

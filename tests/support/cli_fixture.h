@@ -31,6 +31,14 @@ inline std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+/// Limits for Cli::isc_bounded(): far above what a normal run of the hostile
+/// suite's small inputs needs, so that only a hang or a runaway allocation
+/// (a header's count believed) trips them.
+struct Bounds {
+  int seconds = 20;                  ///< wall time; then `timeout` kills it (status 124 or a signal)
+  long long memory_kib = 2LL << 20;  ///< address space (`ulimit -v`), 2 GiB
+};
+
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -41,21 +49,32 @@ class Cli : public ::testing::Test {
   }
 
   /// Runs `isc <args>` in the test's folder.
-  RunResult isc(const std::string& args) const {
-    RunResult r;
-    const fs::path out = dir_ / ".stdout", err = dir_ / ".stderr";
-    const std::string cmd = "cd '" + dir_.string() + "' && '" + std::string(ISC_TOOL) + "' " + args + " >'" +
-                            out.string() + "' 2>'" + err.string() + "' </dev/null";
-    const int raw = std::system(cmd.c_str());
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    fs::remove(out);
-    fs::remove(err);
-    return r;
+  RunResult isc(const std::string& args) const { return run("", args); }
+
+  /// Runs `isc <args>` under `timeout` and `ulimit -v`: a hang or an
+  /// allocation beyond the bound makes the status something other than 0,
+  /// 1 or 2 (124 for the timeout, -1 for a signal).
+  /// Under AddressSanitizer, which reserves terabytes of address space for
+  /// its shadow memory, `ulimit -v` cannot be used: ASan's own allocation
+  /// limit stands in for it (a failed allocation throws bad_alloc as usual).
+  RunResult isc_bounded(const std::string& args, Bounds bounds = {}) const {
+    const std::string limit_mb = std::to_string(bounds.memory_kib / 1024);
+#ifdef ISC_TEST_SANITIZED
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    const std::string memory = "ASAN_OPTIONS='" + std::string(asan ? asan : "") + ":max_allocation_size_mb=" +
+                               limit_mb + ":allocator_may_return_null=1' ";
+#else
+    const std::string memory = "ulimit -v " + std::to_string(bounds.memory_kib) + " && ";
+#endif
+    return run(memory + "timeout -k 5 " + std::to_string(bounds.seconds) + " ", args);
   }
 
   fs::path file(const std::string& name) const { return dir_ / name; }
+
+  void write_bytes(const std::string& name, const std::string& bytes) const {
+    std::ofstream(file(name), std::ios::binary | std::ios::trunc).write(bytes.data(),
+                                                                        static_cast<std::streamsize>(bytes.size()));
+  }
 
   void write_text(const std::string& name, const std::string& text) const {
     std::ofstream(file(name), std::ios::binary) << text;
@@ -72,6 +91,21 @@ class Cli : public ::testing::Test {
   }
 
   fs::path dir_;
+
+ private:
+  RunResult run(const std::string& prefix, const std::string& args) const {
+    RunResult r;
+    const fs::path out = dir_ / ".stdout", err = dir_ / ".stderr";
+    const std::string cmd = "cd '" + dir_.string() + "' && " + prefix + "'" + std::string(ISC_TOOL) + "' " + args +
+                            " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+    const int raw = std::system(cmd.c_str());
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+  }
 };
 
 inline int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }

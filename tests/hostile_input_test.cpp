@@ -1,0 +1,455 @@
+// Hostile inputs through every subcommand that takes them: meshes through
+// info, simplify, spectrum, hks, describe and classify; manifests through
+// build-bank and compare-metrics; banks through classify and compare-metrics.
+//
+// Each run is bounded (tests/support/cli_fixture.h, isc_bounded): 20 s of
+// wall time and 2 GiB of address space, far above what these small inputs
+// need, so a hang or a header whose count is believed fails the test instead
+// of blocking CI or swapping. Per input the test states what is right:
+//   Refused   every subcommand exits 1 with one stderr line "isc: <file>: ..."
+//             and leaves no output (not even a temporary file or an empty folder);
+//   Repaired  the mesh is usable after repair: status 0, and a warning naming
+//             the file says what was changed;
+//   Clean     status 0 and no warning.
+// `info` reads a file without repairing it, so it succeeds on every file
+// that parses (it reports the problems) and refuses the others.
+//
+// The inputs are generated here; the crash inputs fuzzing found are kept
+// here too (search for "fuzz").
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "isc/mesh_io.h"
+#include "support/cli_fixture.h"
+#include "support/shapes.h"
+
+namespace isc {
+namespace {
+
+/// A tiny bank (2 classes, 8 samples, 200 vertices) made with build-bank; it
+/// is also the fuzz_bank seed, so classify here costs little per mesh.
+const std::string kTinyBank = std::string(ISC_TEST_SOURCE_DIR) + "/fuzz/corpus/fuzz_bank/tiny.yml";
+
+/// Small computation for the subcommands that compute.
+const std::string kSmall = " --vertices 200 ";
+const std::string kDescribe = " --vertices 200 --samples 20 -k 20 --times log:4 ";
+
+enum class Expect { Refused, Repaired, Clean };
+
+struct MeshCase {
+  std::string name;   ///< file name (its extension picks the reader); also the test's name
+  std::string bytes;  ///< file content
+  bool parses;        ///< `info` succeeds (the file reads; problems are only reported)
+  Expect pipeline;    ///< what the computing subcommands must do
+  std::string why;    ///< expected substring of the refusal (empty: any)
+};
+
+// Names the case in gtest's messages instead of dumping its bytes.
+void PrintTo(const MeshCase& c, std::ostream* os) { *os << c.name; }
+
+// --- generators ---------------------------------------------------------------
+
+/// Deterministic pseudo-random bytes (a 64-bit LCG), NUL bytes included.
+std::string garbage(std::size_t n, std::uint64_t seed) {
+  std::string s(n, '\0');
+  for (char& c : s) {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    c = static_cast<char>(seed >> 56);
+  }
+  return s;
+}
+
+template <class T>
+std::string le(T value) {
+  std::string s(sizeof(T), '\0');
+  std::memcpy(s.data(), &value, sizeof(T));  // x86-64 and every CI machine here are little-endian
+  return s;
+}
+
+std::string off_of(const TriMesh& m) {
+  std::string s = "OFF\n" + std::to_string(m.V.rows()) + " " + std::to_string(m.F.rows()) + " 0\n";
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v)
+    s += std::to_string(m.V(v, 0)) + " " + std::to_string(m.V(v, 1)) + " " + std::to_string(m.V(v, 2)) + "\n";
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    s += "3 " + std::to_string(m.F(f, 0)) + " " + std::to_string(m.F(f, 1)) + " " + std::to_string(m.F(f, 2)) + "\n";
+  return s;
+}
+
+const char* const kTetraVertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+const char* const kTetraFaces = "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+std::string tetra_with(const std::string& vertices, const std::string& faces = kTetraFaces) {
+  return "OFF\n4 4 0\n" + vertices + faces;
+}
+
+/// A closed n-gonal prism (two n-gon caps, n quads), shifted along x; its
+/// vertices numbered from `base` (for several in one file).
+void prism(int n, double x, int base, std::string& vertices, std::string& faces, int& nv, int& nf) {
+  for (int ring = 0; ring < 2; ++ring)
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * 3.14159265358979 * i / n;
+      vertices += std::to_string(x + std::cos(a)) + " " + std::to_string(std::sin(a)) + " " +
+                  std::to_string(ring * 1.5) + "\n";
+    }
+  std::string bottom = std::to_string(n), top = std::to_string(n);
+  for (int i = 0; i < n; ++i) {
+    bottom += " " + std::to_string(base + n - 1 - i);  // outward: clockwise seen from above
+    top += " " + std::to_string(base + n + i);
+    faces += "4 " + std::to_string(base + i) + " " + std::to_string(base + (i + 1) % n) + " " +
+             std::to_string(base + n + (i + 1) % n) + " " + std::to_string(base + n + i) + "\n";
+  }
+  faces += bottom + "\n" + top + "\n";
+  nv += 2 * n;
+  nf += n + 2;
+}
+
+std::string prisms_off(int from, int to) {
+  std::string vertices, faces;
+  int nv = 0, nf = 0;
+  for (int n = from; n <= to; ++n) prism(n, 3.0 * (n - from), nv, vertices, faces, nv, nf);
+  return "OFF\n" + std::to_string(nv) + " " + std::to_string(nf) + " 0\n" + vertices + faces;
+}
+
+std::string ply_header(const std::string& format, long long vertices, long long faces,
+                       const std::string& list = "uchar int") {
+  return "ply\nformat " + format + " 1.0\nelement vertex " + std::to_string(vertices) +
+         "\nproperty float x\nproperty float y\nproperty float z\nelement face " + std::to_string(faces) +
+         "\nproperty list " + list + " vertex_indices\nend_header\n";
+}
+
+/// A binary little-endian PLY tetrahedron, with `face3` as its last face's
+/// bytes (count and indices) so that a case can corrupt it.
+std::string binary_ply_tetra(const std::string& face3, const std::string& list = "uchar int") {
+  std::string s = ply_header("binary_little_endian", 4, 4, list);
+  const float v[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (const auto& p : v)
+    for (float c : p) s += le(c);
+  const int f[3][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}};
+  for (const auto& t : f) {
+    s += le<std::uint8_t>(3);
+    for (int i : t) s += le<std::int32_t>(i);
+  }
+  return s + face3;
+}
+
+std::string binary_stl(std::uint32_t claimed, const std::vector<std::array<float, 9>>& triangles) {
+  std::string s = std::string(80, ' ') + le(claimed);
+  for (const auto& t : triangles) {
+    s += std::string(12, '\0');
+    for (float c : t) s += le(c);
+    s += std::string(2, '\0');
+  }
+  return s;
+}
+
+/// A valid binary PLY sphere (as isc writes it) with bytes in the middle of
+/// its face list overwritten by 0xFF: counts of 255 and indices of -1.
+std::string corrupted_binary_ply(const fs::path& scratch) {
+  write_mesh(scratch.string(), test::icosphere(2));
+  std::string s = slurp(scratch);
+  fs::remove(scratch);
+  const std::size_t body = s.find("end_header\n") + 11;
+  const std::size_t faces = body + 3 * 8 * 162;  // after 162 vertices of 3 float64
+  for (std::size_t i = faces + (s.size() - faces) / 2; i < faces + (s.size() - faces) / 2 + 40; ++i) s[i] = '\xFF';
+  return s;
+}
+
+std::vector<MeshCase> mesh_cases() {
+  const auto R = Expect::Refused;
+  std::vector<MeshCase> c;
+  // Nothing, or too little.
+  c.push_back({"empty.off", "", false, R, "empty file"});
+  c.push_back({"blank.obj", "\n  \n# only a comment\n", false, R, "no vertices"});
+  c.push_back({"header_only.ply", "ply\nformat ascii 1.0\nend_header\n", false, R, "no vertex element"});
+  c.push_back({"truncated_vertices.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n", false, R, "truncated"});
+  c.push_back({"truncated_faces.ply", ply_header("ascii", 4, 4) + kTetraVertices + "3 0 2 1\n3 0 1", false, R,
+               "truncated"});
+  c.push_back({"truncated_binary.ply", binary_ply_tetra("").substr(0, 120), false, R, "truncated"});
+  c.push_back({"truncated.stl", binary_stl(4, {{0, 0, 0, 1, 0, 0, 0, 1, 0}}), false, R, "truncated"});
+  // Binary garbage under each extension.
+  for (const char* ext : {"off", "ply", "obj", "stl"})
+    c.push_back({std::string("garbage.") + ext, garbage(4096, 7), false, R, ""});
+  c.push_back({"garbage_text.obj", "v 1 2\nf 1 2 3\n", false, R, "coordinate"});
+  // Headers that lie about the size: refused before anything is reserved.
+  c.push_back({"billion_vertices.off", "OFF\n1000000000 1 0\n0 0 0\n", false, R, "header claims"});
+  c.push_back({"billion_faces.off", "OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", false, R,
+               "header claims"});
+  c.push_back({"billion_vertices.ply", ply_header("ascii", 1000000000, 1) + kTetraVertices, false, R,
+               "header claims"});
+  c.push_back({"billion_faces_binary.ply", ply_header("binary_little_endian", 3, 1000000000) + std::string(64, '\0'),
+               false, R, "header claims"});
+  c.push_back({"billion_triangles.stl", binary_stl(1000000000, {{0, 0, 0, 1, 0, 0, 0, 1, 0}}), false, R,
+               "truncated"});
+  c.push_back({"billion_corners.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1000000000 0 1 2\n", false, R, "corners"});
+  c.push_back({"count_overflow.off", "OFF\n99999999999999999999 1 0\n", false, R, "out of range"});
+  c.push_back({"negative_count.off", "OFF\n-3 1 0\n", false, R, "negative"});
+  c.push_back({"negative_list.ply", binary_ply_tetra("\xFF" + le<std::int32_t>(0), "char int"), false, R,
+               "negative list length"});
+  // Indices: negative, past the end, past int and past 64 bits.
+  c.push_back({"negative_index.off", tetra_with(kTetraVertices, "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 -1 2\n"), false, R,
+               "out of range"});
+  c.push_back({"index_past_end.off", tetra_with(kTetraVertices, "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 4 2\n"), false, R,
+               "out of range"});
+  c.push_back({"index_past_int.off", tetra_with(kTetraVertices, "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 4294967296 2\n"),
+               false, R, "out of range"});
+  c.push_back({"index_overflow.off",
+               tetra_with(kTetraVertices, "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 99999999999999999999 2\n"), false, R,
+               "out of range"});
+  c.push_back({"index_uint_max.ply",
+               binary_ply_tetra(le<std::uint8_t>(3) + le<std::uint32_t>(0) + le<std::uint32_t>(0xFFFFFFFFu) +
+                                    le<std::uint32_t>(2),
+                                "uchar uint"),
+               false, R, "out of range"});
+  c.push_back({"relative_before_first.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -9\n", false, R, "before the first"});
+  c.push_back({"zero_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", false, R, "index 0"});
+  c.push_back({"forward_index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n", false, R, "out of range"});
+  c.push_back({"corrupted_binary.ply", std::string(), false, R, ""});  // filled in by the test (needs a file)
+  // Coordinates.
+  c.push_back({"nan.off", tetra_with("0 0 0\n1 0 0\nnan 1 0\n0 0 1\n"), true, R, "NaN"});
+  const float kInf = std::numeric_limits<float>::infinity();  // what 1e39 becomes in float32
+  c.push_back({"inf.stl",
+               binary_stl(4, {{0, 0, 0, 0, 1, 0, 1, 0, 0},
+                              {0, 0, 0, 1, 0, 0, 0, 0, kInf},
+                              {1, 0, 0, 0, 1, 0, 0, 0, kInf},
+                              {0, 0, 0, 0, 0, kInf, 0, 1, 0}}),
+               true, R, "infinite"});
+  c.push_back({"huge.off", tetra_with("0 0 0\n1e300 0 0\n0 1e300 0\n0 0 1e300\n"), true, R, "outside"});
+  c.push_back({"overflowing.off", tetra_with("0 0 0\n1e999 0 0\n0 1 0\n0 0 1\n"), true, R, "infinite"});
+  c.push_back({"tiny.off", tetra_with("0 0 0\n1e-300 0 0\n0 1e-300 0\n0 0 1e-300\n"), true, R, "outside"});
+  // Degenerate faces only.
+  c.push_back({"all_repeated.off", tetra_with(kTetraVertices, "3 0 0 1\n3 1 2 2\n3 3 3 3\n3 0 1 0\n"), true, R,
+               "no faces"});
+  c.push_back({"all_collinear.off", tetra_with("0 0 0\n1 0 0\n2 0 0\n3 0 0\n"), true, R, "zero-area"});
+  // Small but valid, or repairable.
+  c.push_back({"single_triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", true, Expect::Clean, ""});
+  {  // five tetrahedra sharing vertex 0: a non-manifold fan, split by repair (the largest piece kept)
+    std::string v = "0 0 0\n", f;
+    for (int t = 0; t < 5; ++t) {
+      const double a = 2 * 3.14159265358979 * t / 5;
+      const int b = 1 + 3 * t;
+      v += std::to_string(2 * std::cos(a)) + " " + std::to_string(2 * std::sin(a)) + " 0\n";
+      v += std::to_string(2 * std::cos(a + 0.4)) + " " + std::to_string(2 * std::sin(a + 0.4)) + " 0\n";
+      v += std::to_string(1.5 * std::cos(a + 0.2)) + " " + std::to_string(1.5 * std::sin(a + 0.2)) + " 1\n";
+      const std::string p = std::to_string(b), q = std::to_string(b + 1), r = std::to_string(b + 2);
+      f += "3 0 " + q + " " + p + "\n3 0 " + p + " " + r + "\n3 0 " + r + " " + q + "\n3 " + p + " " + q + " " + r +
+           "\n";
+    }
+    c.push_back({"nonmanifold_fan.off", "OFF\n16 20 0\n" + v + f, true, Expect::Repaired, ""});
+  }
+  {  // two spheres apart: the larger kept
+    TriMesh big = test::icosphere(2), small = test::icosphere(1, 0.3);
+    TriMesh both;
+    both.V.resize(big.V.rows() + small.V.rows(), 3);
+    both.V << big.V, (small.V.rowwise() + Eigen::RowVector3d(5, 0, 0));
+    both.F.resize(big.F.rows() + small.F.rows(), 3);
+    both.F << big.F, (small.F.array() + static_cast<int>(big.V.rows())).matrix();
+    c.push_back({"disconnected.off", off_of(both), true, Expect::Repaired, ""});
+  }
+  c.push_back({"polygons_3_to_12.off", prisms_off(3, 12), true, Expect::Repaired, ""});  // ten prisms, apart
+  c.push_back({"dodecagon_prism.off", prisms_off(12, 12), true, Expect::Clean, ""});
+  return c;
+}
+
+// --- the mesh subcommands -------------------------------------------------------
+
+/// Every subcommand that takes a mesh, with small settings; `M` stands for
+/// the mesh. Outputs go into the test's folder.
+std::vector<std::string> mesh_commands() {
+  return {"info M",
+          "simplify M -n 200 -o out.ply",
+          "spectrum M" + kSmall + "-k 8",
+          "hks M" + kSmall + "-k 8 -o hks.ply --csv hks.csv",
+          "describe M" + kDescribe + "-o desc",
+          "classify M --no-cache --bank '" + kTinyBank + "'"};
+}
+
+std::string with_mesh(std::string command, const std::string& mesh) {
+  command.replace(command.find(" M"), 2, " " + mesh);
+  return command;
+}
+
+std::string name_of(const ::testing::TestParamInfo<MeshCase>& info) {
+  std::string s = info.param.name;
+  for (char& ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return s;
+}
+
+class HostileMesh : public Cli, public ::testing::WithParamInterface<MeshCase> {};
+
+/// One stderr line "isc: <file>: ..." or "isc: <file>:<line>: ..." (the file named first).
+void expect_one_line_naming(const RunResult& r, const std::string& file, const std::string& command) {
+  EXPECT_EQ(lines(r.err), 1) << command << ":\n" << r.err;
+  EXPECT_EQ(r.err.rfind("isc: " + file + ":", 0), 0u) << command << ":\n" << r.err;
+}
+
+TEST_P(HostileMesh, EverySubcommandRefusesOrCopesWithinBounds) {
+  MeshCase c = GetParam();
+  if (c.name == "corrupted_binary.ply") c.bytes = corrupted_binary_ply(file("scratch.ply"));
+  write_bytes(c.name, c.bytes);
+  for (const std::string& command : mesh_commands()) {
+    const std::string args = with_mesh(command, c.name);
+    const bool info = command.rfind("info", 0) == 0;
+    const RunResult r = isc_bounded(args);
+    const bool refuse = info ? !c.parses : c.pipeline == Expect::Refused;
+    if (refuse) {
+      EXPECT_EQ(r.status, 1) << args << ":\n" << r.err;
+      expect_one_line_naming(r, c.name, args);
+      if (!c.why.empty()) {
+        EXPECT_NE(r.err.find(c.why), std::string::npos) << args << ":\n" << r.err;
+      }
+      EXPECT_EQ(outputs_besides({c.name}), std::vector<std::string>{}) << args;
+      continue;
+    }
+    EXPECT_EQ(r.status, 0) << args << ":\n" << r.err;
+    const bool warned = r.err.find("isc: warning: " + c.name + ": ") != std::string::npos;
+    if (!info) {
+      EXPECT_EQ(warned, c.pipeline == Expect::Repaired) << args << ":\n" << r.err;
+    }
+    for (const auto& out : outputs_besides({c.name})) fs::remove_all(file(out));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, HostileMesh, ::testing::ValuesIn(mesh_cases()), name_of);
+
+// --- manifests -------------------------------------------------------------------
+
+class HostileManifest : public Cli {
+ protected:
+  void SetUp() override {
+    Cli::SetUp();
+    write_mesh(file("a.off").string(), test::icosphere(2));
+    write_mesh(file("b.off").string(), test::torus(24, 12));
+    write_bytes("junk.off", garbage(2048, 11));
+  }
+  /// Every subcommand that takes a manifest (`M`).
+  static std::vector<std::string> commands() {
+    return {"build-bank M -o bank.yml.gz" + kDescribe + "--no-cache",
+            "compare-metrics --loo M" + kDescribe + "--no-cache",
+            "compare-metrics --bank '" + kTinyBank + "' --test M --no-cache"};
+  }
+  static std::string with(std::string command, const std::string& manifest) {
+    command.replace(command.find(" M"), 2, " " + manifest);
+    return command;
+  }
+};
+
+TEST_F(HostileManifest, MalformedManifestsAreRefusedWithOneLineAndNoOutput) {
+  const struct {
+    std::string name, text, why;
+  } cases[] = {
+      {"empty.csv", "", "empty manifest"},
+      {"garbage.csv", garbage(3000, 5), ""},
+      {"header_only.csv", "file,class\n", "lists no meshes"},
+      {"missing.csv", "file,class\na.off,sphere\nnope.off,torus\n", "does not exist"},
+      {"duplicated.csv", "file,class\na.off,sphere\nb.off,torus\n./a.off,sphere\n", "listed twice"},
+      {"folder.csv", "file,class\na.off,sphere\n.,torus\n", "does not exist"},
+      {"dangling.csv", "file,class\na.off,sphere\nlink.off,torus\n", "does not exist"},
+      {"quote.csv", "file,class\n\"a.off,sphere\n", "unterminated quote"},
+      {"short_row.csv", "file,class,pose\na.off,sphere\n", "expected 3 fields"},
+  };
+  fs::create_symlink("nowhere.off", file("link.off"));
+  for (const auto& c : cases) {
+    write_bytes(c.name, c.text);
+    for (const auto& command : commands()) {
+      const std::string args = with(command, c.name);
+      const RunResult r = isc_bounded(args);
+      EXPECT_EQ(r.status, 1) << args << ":\n" << r.err;
+      expect_one_line_naming(r, c.name, args);
+      if (!c.why.empty()) {
+        EXPECT_NE(r.err.find(c.why), std::string::npos) << args << ":\n" << r.err;
+      }
+      EXPECT_FALSE(fs::exists(file("bank.yml.gz"))) << args;
+    }
+  }
+}
+
+TEST_F(HostileManifest, AnUnreadableMeshFailsAloneAndTheRunEndsWithStatusOne) {
+  // Batch semantics: the others are used, the run says how many failed.
+  write_bytes("some.csv", "file,class\na.off,sphere\njunk.off,torus\nb.off,torus\n");
+  for (const auto& command : commands()) {
+    const std::string args = with(command, "some.csv");
+    const RunResult r = isc_bounded(args);
+    EXPECT_EQ(r.status, 1) << args << ":\n" << r.err;
+    EXPECT_NE(r.err.find("isc: junk.off: "), std::string::npos) << args << ":\n" << r.err;
+    EXPECT_NE(r.err.find("1 of 3 meshes failed"), std::string::npos) << args << ":\n" << r.err;
+  }
+  EXPECT_TRUE(fs::exists(file("bank.yml.gz")));  // built from the two that work
+}
+
+TEST_F(HostileManifest, WhenEveryMeshFailsNothingIsWrittenAndOneLineSaysWhy) {
+  write_bytes("only_junk.csv", "file,class\njunk.off,torus\n");
+  for (const auto& command : commands()) {
+    const std::string args = with(command, "only_junk.csv");
+    const RunResult r = isc_bounded(args);
+    EXPECT_EQ(r.status, 1) << args << ":\n" << r.err;
+    EXPECT_EQ(lines(r.err), 1) << args << ":\n" << r.err;
+    EXPECT_NE(r.err.find("isc: junk.off: "), std::string::npos) << args << ":\n" << r.err;
+    EXPECT_FALSE(fs::exists(file("bank.yml.gz"))) << args;
+  }
+}
+
+// --- banks ------------------------------------------------------------------------
+
+TEST_F(Cli, HostileBanksAreRefusedWithOneLineWithinBounds) {
+  write_mesh(file("a.off").string(), test::icosphere(2));
+  write_bytes("test.csv", "file,class\na.off,sphere\n");
+  const std::string text = slurp(kTinyBank);
+  ASSERT_FALSE(text.empty()) << kTinyBank;
+  std::vector<std::pair<std::string, std::string>> banks = {
+      {"empty.yml", ""},
+      {"garbage.yml", garbage(4096, 3)},
+      {"garbage.yml.gz", garbage(4096, 4)},
+      {"not_a_bank.yml", "%YAML:1.0\n---\nformat: isc-descriptor-1\n"},
+  };
+  for (const double cut : {0.05, 0.3, 0.6, 0.95, 0.999})
+    banks.emplace_back("cut" + std::to_string(static_cast<int>(cut * 1000)) + ".yml",
+                       text.substr(0, static_cast<std::size_t>(static_cast<double>(text.size()) * cut)));
+  {  // one value changed: the checksum no longer matches
+    std::string tampered = text;
+    const auto digit = tampered.find_first_of("123456789", tampered.find("data: ["));
+    tampered[digit] = tampered[digit] == '9' ? '8' : static_cast<char>(tampered[digit] + 1);
+    banks.emplace_back("tampered.yml", tampered);
+  }
+  {  // a template that claims to be 100000 × 100000 (40 GB): refused without allocating it
+    std::string huge = text;
+    const auto rows = huge.find("rows: ", huge.find("matrix:"));
+    const auto cols = huge.find("cols: ", rows);
+    huge.replace(cols + 6, huge.find('\n', cols) - cols - 6, "100000");
+    huge.replace(rows + 6, huge.find('\n', rows) - rows - 6, "100000");
+    banks.emplace_back("huge_matrix.yml", huge);
+  }
+  {  // a bank written as gzip, then cut short
+    const fs::path gz = file("whole.yml.gz");
+    // OpenCV compresses by extension; build-bank is not needed for that:
+    // copying the text through `gzip` keeps the test free of zlib code.
+    ASSERT_EQ(std::system(("gzip -c '" + kTinyBank + "' > '" + gz.string() + "'").c_str()), 0);
+    const std::string bytes = slurp(gz);
+    fs::remove(gz);
+    banks.emplace_back("cut.yml.gz", bytes.substr(0, bytes.size() / 2));
+  }
+  for (const auto& [name, bytes] : banks) {
+    write_bytes(name, bytes);
+    for (const std::string& args :
+         {"classify a.off --no-cache --bank " + name, "compare-metrics --no-cache --bank " + name + " --test test.csv"}) {
+      const RunResult r = isc_bounded(args);
+      EXPECT_EQ(r.status, 1) << args << ":\n" << r.err;
+      expect_one_line_naming(r, name, args);
+      EXPECT_TRUE(r.out.empty()) << args;
+    }
+    fs::remove(file(name));
+    EXPECT_EQ(outputs_besides({"a.off", "test.csv"}), std::vector<std::string>{}) << name;
+  }
+}
+
+}  // namespace
+}  // namespace isc
