@@ -18,6 +18,7 @@
 // here too (search for "fuzz").
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <array>
 #include <cctype>
@@ -320,6 +321,31 @@ TEST_P(HostileMesh, EverySubcommandRefusesOrCopesWithinBounds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, HostileMesh, ::testing::ValuesIn(mesh_cases()), name_of);
+
+// A named pipe nobody writes to used to block read_mesh and read_bank in
+// open() forever; a folder named like a mesh or a bank is no file either.
+TEST_F(Cli, NamedPipesAndFoldersAreRefusedWithoutHanging) {
+  ASSERT_EQ(::mkfifo(file("pipe.off").c_str(), 0600), 0);
+  ASSERT_EQ(::mkfifo(file("pipe.yml").c_str(), 0600), 0);
+  fs::create_directory(file("folder.off"));
+  fs::create_directory(file("folder.yml"));
+  write_mesh(file("a.off").string(), test::icosphere(2));
+  for (const std::string mesh : {"pipe.off", "folder.off"})
+    for (const std::string& command : mesh_commands()) {
+      const std::string args = with_mesh(command, mesh);
+      const RunResult r = isc_bounded(args, {10});
+      EXPECT_EQ(r.status, 1) << args << ":\n" << r.err;
+      expect_one_line_naming(r, mesh, args);
+    }
+  for (const std::string bank : {"pipe.yml", "folder.yml"}) {
+    const std::string args = "classify a.off --no-cache --bank " + bank;
+    const RunResult r = isc_bounded(args, {10});
+    EXPECT_EQ(r.status, 1) << args << ":\n" << r.err;
+    expect_one_line_naming(r, bank, args);
+  }
+  EXPECT_EQ(outputs_besides({"pipe.off", "pipe.yml", "folder.off", "folder.yml", "a.off"}),
+            std::vector<std::string>{});
+}
 
 // --- manifests -------------------------------------------------------------------
 

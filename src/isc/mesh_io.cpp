@@ -1,6 +1,8 @@
 #include "isc/mesh_io.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cctype>
 #include <cerrno>
@@ -24,8 +26,16 @@ namespace detail = mesh_io_detail;
 /// The whole file in memory: the readers then parse without stream overhead
 /// and can check header counts against the file size.
 std::string read_file(const std::string& path) {
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) detail::fail(path, std::string("cannot open file (") + std::strerror(errno) + ")");
+  // O_NONBLOCK: opening a named pipe nobody writes to would otherwise wait
+  // forever; without a writer it then reads as empty. Reads block again.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) detail::fail(path, std::string("cannot open file (") + std::strerror(errno) + ")");
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(::fdopen(fd, "rb"), &std::fclose);
+  if (!file) {
+    ::close(fd);
+    detail::fail(path, std::string("cannot open file (") + std::strerror(errno) + ")");
+  }
   std::string data;
   struct stat info {};
   if (::fstat(::fileno(file.get()), &info) == 0) {

@@ -1,6 +1,7 @@
 #include "isc/template_bank.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -147,6 +148,10 @@ void write_bank(const std::string& path, const TemplateBank& bank) {
 }
 
 TemplateBank read_bank(const std::string& path) {
+  // Only regular files: opening a named pipe nobody writes to would hang.
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw IoError(path + ": not a regular file");
   if (!std::ifstream(path)) throw IoError(path + ": cannot open bank file");
   TemplateBank bank;
   std::string checksum;
