@@ -1,0 +1,37 @@
+// libFuzzer target for one mesh reader: the file's bytes go straight to the
+// in-memory reader (what read_mesh does after reading the file), then to
+// check_mesh, which every subcommand runs first. Any isc::Error is a proper
+// refusal; a crash, a sanitizer report, a hang or an allocation beyond
+// -rss_limit_mb is a bug. ISC_FUZZ_FORMAT picks the reader (0 OFF, 1 PLY,
+// 2 OBJ, 3 STL), so each format gets its own binary and seed corpus.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "isc/exceptions.h"
+#include "isc/mesh_check.h"
+#include "isc/mesh_io_detail.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  namespace d = isc::mesh_io_detail;
+  if (size == 0) return 0;  // read_mesh refuses an empty file before any reader runs
+  const std::string path = "fuzz";
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  try {
+    isc::TriMesh mesh;
+#if ISC_FUZZ_FORMAT == 0
+    mesh = d::read_off(path, bytes);
+#elif ISC_FUZZ_FORMAT == 1
+    mesh = d::read_ply(path, bytes);
+#elif ISC_FUZZ_FORMAT == 2
+    mesh = d::read_obj(path, bytes);
+#else
+    mesh = d::read_stl(path, bytes);
+#endif
+    isc::check_mesh(mesh);
+  } catch (const isc::Error&) {
+  }
+  return 0;
+}
