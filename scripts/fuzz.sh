@@ -4,8 +4,9 @@
 # corpus in tests/fuzz/corpus/<target>/. Exits non-zero if any target finds a
 # crash, a leak, a sanitizer report, a hang (-timeout) or an allocation past
 # -rss_limit_mb; the input that did it is kept in build-fuzz/fuzz/artifacts/.
-# Keep each such input as a regression test (tests/hostile_input_test.cpp
-# or a reader's unit test) once it is fixed.
+# Once it is fixed, keep each such input in tests/fuzz/regressions/<target>/:
+# the fuzzer starts from them, and tests/hostile_input_test.cpp runs the
+# bank ones through the command line.
 #   scripts/fuzz.sh [SECONDS] [TARGET...]   (default: every target)
 #   ISC_FUZZ_BUILD_DIR  build folder (default: build-fuzz)
 #   ISC_FUZZ_JOBS       build parallelism (default: 2)
@@ -36,11 +37,14 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 failed=()
 for target in "${targets[@]}"; do
   seeds="tests/fuzz/corpus/$target"
+  # Inputs that once crashed it (fixed since) start every run too.
+  regressions=()
+  if [ -d "tests/fuzz/regressions/$target" ]; then regressions=("tests/fuzz/regressions/$target"); fi
   # New inputs go to a scratch corpus so that the committed seeds stay small.
   work="$build_dir/fuzz/corpus/$target"
   mkdir -p "$work"
   echo "fuzz: $target for ${seconds}s (seeds: $seeds)"
-  if ! "$build_dir/fuzz/$target" "$work" "$seeds" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if ! "$build_dir/fuzz/$target" "$work" "$seeds" "${regressions[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       -malloc_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/$target-" \
       >"$build_dir/fuzz/$target.log" 2>&1; then
     failed+=("$target")

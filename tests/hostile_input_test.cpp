@@ -410,6 +410,18 @@ TEST_F(HostileManifest, AnUnreadableMeshFailsAloneAndTheRunEndsWithStatusOne) {
     EXPECT_NE(r.err.find("1 of 3 meshes failed"), std::string::npos) << args << ":\n" << r.err;
   }
   EXPECT_TRUE(fs::exists(file("bank.yml.gz")));  // built from the two that work
+  // The same for meshes given on the command line.
+  RunResult r = isc_bounded("classify a.off junk.off b.off --no-cache --bank '" + kTinyBank + "'");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.out.find("a.off: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("b.off: "), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("isc: junk.off: "), std::string::npos) << r.err;
+  r = isc_bounded("describe a.off junk.off b.off -o desc" + kDescribe);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("isc: junk.off: "), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(file("desc/a.yml.gz")));
+  EXPECT_TRUE(fs::exists(file("desc/b.yml.gz")));
+  EXPECT_FALSE(fs::exists(file("desc/junk.yml.gz")));
 }
 
 TEST_F(HostileManifest, WhenEveryMeshFailsNothingIsWrittenAndOneLineSaysWhy) {
@@ -463,6 +475,10 @@ TEST_F(Cli, HostileBanksAreRefusedWithOneLineWithinBounds) {
     fs::remove(gz);
     banks.emplace_back("cut.yml.gz", bytes.substr(0, bytes.size() / 2));
   }
+  // Inputs the bank fuzzer crashed on (a standard exception out of OpenCV's
+  // parser, once reported as "internal error" without the file's name).
+  for (const auto& e : fs::directory_iterator(fs::path(ISC_TEST_SOURCE_DIR) / "fuzz/regressions/fuzz_bank"))
+    banks.emplace_back("fuzz_" + e.path().filename().string(), slurp(e.path()));
   for (const auto& [name, bytes] : banks) {
     write_bytes(name, bytes);
     for (const std::string& args :

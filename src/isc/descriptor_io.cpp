@@ -149,6 +149,10 @@ DescriptorRecord read_descriptor(const std::string& path) {
     throw IoError(path + ": malformed descriptor file (" + detail::opencv_error_text(e) + ")");
   } catch (const InvalidInput& e) {
     throw IoError(path + ": malformed descriptor file (" + e.what() + ")");
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {  // OpenCV's parser lets some out (see read_bank)
+    throw IoError(path + ": malformed descriptor file (" + e.what() + ")");
   }
   const cv::Mat& m = r.descriptor.matrix;
   if (m.empty() || m.type() != CV_32FC1 || m.rows != r.options.rows())

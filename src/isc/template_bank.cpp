@@ -192,6 +192,12 @@ TemplateBank read_bank(const std::string& path) {
     throw IoError(path + ": malformed bank file (" + detail::opencv_error_text(e) + ")");
   } catch (const InvalidInput& e) {
     throw IoError(path + ": malformed bank file (" + e.what() + ")");
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    // OpenCV's parser lets some standard exceptions out on malformed text
+    // (found by fuzzing: std::length_error from a mangled key).
+    throw IoError(path + ": malformed bank file (" + e.what() + ")");
   }
   std::set<std::string> names(bank.classes.begin(), bank.classes.end());
   if (names.size() != bank.classes.size()) throw IoError(path + ": a class is listed twice");
