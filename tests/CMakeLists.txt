@@ -12,8 +12,10 @@ function(isc_test name)
     ISC_DATA_DIR="${ISC_DATA_DIR}"
     ISC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
     ISC_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-    ISC_TOOL="$<TARGET_FILE:isc>"
-    $<$<BOOL:${ISC_SANITIZE}>:ISC_TEST_SANITIZED=1>)
+    ISC_TOOL="$<TARGET_FILE:isc>")
+  if(ISC_SANITIZE)  # the CLI fixture bounds memory differently under ASan
+    target_compile_definitions(${name} PRIVATE ISC_TEST_SANITIZED=1)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
