@@ -13,7 +13,11 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libtbb-dev
   python3-scipy
+  clang-14 libclang-rt-14-dev
 )
+# clang-14 and libclang-rt-14-dev (libFuzzer, clang's sanitizer runtimes) are
+# for scripts/fuzz.sh only; gcc's ASan/UBSan runtimes (scripts/sanitize.sh)
+# come with build-essential.
 
 missing=()
 for p in "${packages[@]}"; do
