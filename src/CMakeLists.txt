@@ -17,6 +17,14 @@ isc_library(isc_spectral SOURCES isc/laplacian.cpp isc/spectrum.cpp isc/hks.cpp 
 target_link_libraries(isc_spectral PRIVATE Spectra::Spectra)
 
 isc_library(isc_geodesic SOURCES isc/geodesic.cpp isc/sampling.cpp DEPS isc_core)
+if(ISC_SANITIZE MATCHES "undefined")
+  # CGAL 5.5's Eigen_sparse_matrix() leaves m_is_symmetric uninitialized and
+  # Heat_method_3 swaps such a member with a fresh matrix: UBSan's "load of a
+  # value not valid for bool" inside std::swap, where the garbage only goes to
+  # the temporary being destroyed. Runtime suppressions match the innermost
+  # (inlined std::swap) frame, so the bool check is left out of this one file.
+  set_source_files_properties(isc/geodesic.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=bool)
+endif()
 isc_library(isc_descriptor SOURCES isc/chart.cpp isc/descriptor.cpp isc/descriptor_io.cpp
             DEPS isc_core isc_spectral isc_geodesic opencv_core opencv_imgproc opencv_imgcodecs)
 target_link_libraries(isc_geodesic PRIVATE CGAL::CGAL)
