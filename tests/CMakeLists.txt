@@ -11,8 +11,12 @@ function(isc_test name)
   target_compile_definitions(${name} PRIVATE
     ISC_DATA_DIR="${ISC_DATA_DIR}"
     ISC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+    ISC_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     ISC_TOOL="$<TARGET_FILE:isc>"
     ISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(ISC_SANITIZE)  # the CLI fixture bounds memory differently under ASan
+    target_compile_definitions(${name} PRIVATE ISC_TEST_SANITIZED=1)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
@@ -30,6 +34,8 @@ isc_test(test_bank_cli SOURCES bank_cli_test.cpp DEPS isc_mesh_io nlohmann_json:
 add_dependencies(test_bank_cli isc)
 isc_test(test_determinism_cli SOURCES determinism_cli_test.cpp DEPS isc_mesh_io)
 add_dependencies(test_determinism_cli isc)
+isc_test(test_hostile_input SOURCES hostile_input_test.cpp DEPS isc_mesh_io)
+add_dependencies(test_hostile_input isc)
 isc_test(test_pipeline SOURCES pipeline_test.cpp DEPS isc_spectral isc_mesh isc_mesh_io)
 isc_test(test_geodesic SOURCES geodesic_test.cpp DEPS isc_geodesic isc_mesh isc_mesh_io)
 isc_test(test_sampling SOURCES sampling_test.cpp DEPS isc_geodesic isc_mesh isc_mesh_io)

@@ -1,6 +1,7 @@
 #include "isc/template_bank.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -177,6 +178,10 @@ void write_bank(const std::string& path, const TemplateBank& bank) {
 }
 
 TemplateBank read_bank(const std::string& path) {
+  // Only regular files: opening a named pipe nobody writes to would hang.
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw IoError(path + ": not a regular file");
   if (!std::ifstream(path)) throw IoError(path + ": cannot open bank file");
   TemplateBank bank;
   std::string checksum;
@@ -206,7 +211,7 @@ TemplateBank read_bank(const std::string& path) {
         if (!label.isInt() || !source.isString()) throw IoError(path + ": a template lacks 'class' or 'source'");
         t.label = static_cast<int>(label);
         t.source = source.string();
-        node["matrix"] >> t.matrix;
+        t.matrix = read_matrix(node["matrix"], path, "a template's matrix");
         into.push_back(std::move(t));
       }
     };
@@ -226,6 +231,12 @@ TemplateBank read_bank(const std::string& path) {
   } catch (const cv::Exception& e) {
     throw IoError(path + ": malformed bank file (" + detail::opencv_error_text(e) + ")");
   } catch (const InvalidInput& e) {
+    throw IoError(path + ": malformed bank file (" + e.what() + ")");
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    // OpenCV's parser lets some standard exceptions out on malformed text
+    // (found by fuzzing: std::length_error from a mangled key).
     throw IoError(path + ": malformed bank file (" + e.what() + ")");
   }
   std::set<std::string> names(bank.classes.begin(), bank.classes.end());
