@@ -93,6 +93,23 @@ TEST_F(Cli, NonFiniteCoordinatesAreRefused) {
   EXPECT_NE(r.err.find("NaN"), std::string::npos) << r.err;
 }
 
+TEST_F(Cli, InputsAboveTheMaximumSizeAreRefusedBeforeComputing) {
+  write_mesh(file("sphere.off").string(), test::icosphere(2));  // 162 vertices
+  for (const std::string command :
+       {"spectrum sphere.off -k 4 --vertices 0", "hks sphere.off -o h.ply -k 40 --vertices 0",
+        "describe sphere.off -o d -k 40 --samples 50 --vertices 0", "simplify sphere.off -n 100 -o s.off"}) {
+    RunResult r = isc(command + " --max-input-vertices 161");
+    EXPECT_EQ(r.status, 1) << command;
+    EXPECT_EQ(r.err, "isc: sphere.off: 162 vertices, more than the maximum of 161 (--max-input-vertices)\n")
+        << command;
+    EXPECT_FALSE(fs::exists(file("h.ply")) || fs::exists(file("d")) || fs::exists(file("s.off"))) << command;
+    r = isc(command + " --max-input-vertices 162");
+    EXPECT_EQ(r.status, 0) << command << ": " << r.err;
+    for (const char* output : {"h.ply", "d", "s.off"}) fs::remove_all(file(output));
+  }
+  EXPECT_EQ(isc("info sphere.off --max-input-vertices 1").status, 2);  // info reads any size: no such option
+}
+
 TEST_F(Cli, SeveralComponentsKeepTheLargestOrAreRefusedWithStrict) {
   TriMesh big = test::icosphere(2), small = test::icosphere(1, 0.3);
   TriMesh both;

@@ -24,6 +24,9 @@ Command make_simplify_command(CLI::App& parent) {
       ->capture_default_str();
   app->add_option("-o,--output", options->output, "Output mesh (.ply, .off or .obj)")->required();
   app->add_flag("--strict", options->intake.strict, "Refuse a mesh with problems instead of repairing it");
+  app->add_option("--max-input-vertices", options->intake.max_input_vertices,
+                  "Refuse an input mesh with more vertices than this (0: no limit)")
+      ->capture_default_str();
   return {app, [options] {
             mesh_format_from_path(options->output);  // refuse a bad extension before any work
             const TriMesh mesh = prepare_mesh(options->mesh, options->intake);

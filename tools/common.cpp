@@ -36,12 +36,20 @@ void add_mesh_options(CLI::App& app, MeshOptions& options) {
   app.add_flag("--strict", options.strict,
                "Refuse a mesh with problems (several components, non-manifold, degenerate faces, ...) "
                "instead of repairing it");
+  app.add_option("--max-input-vertices", options.max_input_vertices,
+                 "Refuse an input mesh with more vertices than this (peak memory is about 0.5 KB per input "
+                 "vertex; 0: no limit)")
+      ->capture_default_str();
 }
 
 TriMesh prepare_mesh(const std::string& path, const MeshOptions& options) {
   TriMesh mesh;
   with_file(path, [&] {
     const TriMesh raw = read_mesh(path);
+    const auto n = static_cast<std::size_t>(raw.V.rows());
+    if (options.max_input_vertices != 0 && n > options.max_input_vertices)
+      throw InvalidInput(std::to_string(n) + " vertices, more than the maximum of " +
+                         std::to_string(options.max_input_vertices) + " (--max-input-vertices)");
     RepairOptions repair_options;
     repair_options.strict = options.strict;
     RepairResult repaired = repair_mesh(raw, repair_options);

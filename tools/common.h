@@ -37,6 +37,11 @@ Command make_evaluate_matches_command(CLI::App& parent);
 struct MeshOptions {
   std::size_t vertices = 2000;  ///< resampling target; 0 keeps the mesh
   bool strict = false;          ///< refuse meshes with problems instead of repairing
+  /// Inputs with more vertices are refused before any computation: the
+  /// documented maximum (README, "Mesh intake"). Peak memory is about
+  /// 0.5 KB per input vertex (BENCHMARKS.md, "Scale"), so 10 million
+  /// vertices stay near 5 GB. 0: no limit.
+  std::size_t max_input_vertices = 10'000'000;
 };
 void add_mesh_options(CLI::App& app, MeshOptions& options);
 
