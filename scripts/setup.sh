@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  libcgal-dev libcgal-demo libeigen3-dev libspectra-dev libopencv-dev libpng-dev
+  libcgal-dev libcgal-demo libeigen3-dev libspectra-dev libopencv-dev libpng-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libtbb-dev
   python3-scipy

@@ -29,6 +29,7 @@ endif()
 isc_library(isc_descriptor SOURCES isc/chart.cpp isc/descriptor.cpp isc/descriptor_io.cpp
             DEPS isc_core isc_spectral isc_geodesic opencv_core opencv_imgproc)
 target_link_libraries(isc_geodesic PRIVATE CGAL::CGAL)
+target_link_libraries(isc_descriptor PRIVATE ZLIB::ZLIB)
 isc_library(isc_classify SOURCES isc/manifest.cpp isc/matching.cpp isc/template_bank.cpp isc/classify.cpp
             isc/descriptor_cache.cpp DEPS isc_core isc_descriptor isc_correspondence opencv_core opencv_imgproc)
 # Point-to-point correspondence (assignment, chi-squared costs, geodesic error).

@@ -44,7 +44,7 @@ isc_test(test_descriptor SOURCES descriptor_test.cpp DEPS isc_descriptor isc_mes
 isc_test(test_plot SOURCES plot_test.cpp DEPS isc_report opencv_imgcodecs)
 isc_test(test_manifest SOURCES manifest_test.cpp DEPS isc_classify)
 isc_test(test_matching SOURCES matching_test.cpp DEPS isc_classify)
-isc_test(test_template_bank SOURCES template_bank_test.cpp DEPS isc_classify)
+isc_test(test_template_bank SOURCES template_bank_test.cpp DEPS isc_classify ZLIB::ZLIB)
 isc_test(test_descriptor_cache SOURCES descriptor_cache_test.cpp DEPS isc_classify)
 isc_test(test_assignment SOURCES assignment_test.cpp DEPS isc_correspondence)
 isc_test(test_correspondence SOURCES correspondence_test.cpp DEPS isc_correspondence isc_mesh isc_mesh_io)

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <zlib.h>
 
 #include "isc/classify.h"
 #include "isc/descriptor_io.h"
@@ -570,6 +571,30 @@ TEST(MatchingClassify, PicksTheClassOfTheCheapestPointSet) {
                InvalidInput);
   EXPECT_THROW(build_bank(kClasses, items, options_for_50_rows(), 2000, {BankMode::All, ColumnNormalization::ZScore, 11}),
                InvalidInput);
+}
+
+TEST_F(BankFile, FilesThatInflateBeyondTheLimitAreRefusedBeforeParsing) {
+  // 4 MiB of one byte: a few kB of gzip.
+  const std::string gz = path("bomb.yml.gz");
+  gzFile out = gzopen(gz.c_str(), "wb9");
+  ASSERT_NE(out, nullptr);
+  const std::string block(1 << 16, ' ');
+  for (int i = 0; i < 64; ++i) ASSERT_EQ(gzwrite(out, block.data(), static_cast<unsigned>(block.size())), 1 << 16);
+  gzclose(out);
+  ASSERT_LT(fs::file_size(gz), 64u * 1024u);
+  EXPECT_NO_THROW(check_storage_size(gz, 4u << 20));
+  try {
+    check_storage_size(gz, (4u << 20) - 1);
+    ADD_FAILURE() << "no exception";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(gz + ": decompresses to more than", 0), 0u) << e.what();
+  }
+  // Plain files count as they are; a sound bank is far below the default limit.
+  write_text(path("plain.yml"), std::string(1000, ' '));
+  EXPECT_THROW(check_storage_size(path("plain.yml"), 999), IoError);
+  EXPECT_NO_THROW(check_storage_size(path("plain.yml"), 1000));
+  write_bank(path("bank.yml.gz"), sample_bank());
+  EXPECT_NO_THROW(read_bank(path("bank.yml.gz")));
 }
 
 TEST_F(BankFile, PointSetsRoundTripAndAreChecksummed) {

@@ -1,6 +1,9 @@
 #include "isc/descriptor_io.h"
 
+#include <filesystem>
 #include <fstream>
+#include <vector>
+#include <zlib.h>
 #include <opencv2/imgproc.hpp>
 
 #include "isc/atomic_file.h"
@@ -127,11 +130,39 @@ void write_descriptor(const std::string& path, const DescriptorRecord& record) {
   file.commit();
 }
 
+void check_storage_size(const std::string& path, std::uint64_t limit) {
+  const bool gz = path.size() >= 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
+  std::error_code ec;
+  if (!gz) {
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > limit)
+      throw IoError(path + ": holds " + std::to_string(size) + " bytes, more than the " + std::to_string(limit) +
+                    " an isc file may hold");
+    return;
+  }
+  gzFile in = gzopen(path.c_str(), "rb");
+  if (in == nullptr) throw IoError(path + ": cannot open file");
+  std::vector<char> buffer(1 << 16);
+  std::uint64_t total = 0;
+  int got = 0;
+  while ((got = gzread(in, buffer.data(), static_cast<unsigned>(buffer.size()))) > 0) {
+    total += static_cast<std::uint64_t>(got);
+    if (total > limit) {
+      gzclose(in);
+      throw IoError(path + ": decompresses to more than the " + std::to_string(limit) +
+                    " bytes an isc file may hold");
+    }
+  }
+  gzclose(in);
+  // A read error (a damaged stream) is left to the parser, which names it.
+}
+
 DescriptorRecord read_descriptor(const std::string& path) {
   DescriptorRecord r;
   std::string checksum;
   // Checked first: OpenCV logs its own line on stderr for a file it cannot open.
   if (!std::ifstream(path)) throw IoError(path + ": cannot open descriptor file");
+  check_storage_size(path);
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) throw IoError(path + ": cannot open descriptor file");

@@ -2,6 +2,7 @@
 // Descriptor files: OpenCV FileStorage (.yml.gz) with the matrix and every
 // parameter that produced it, and a colour-mapped PNG picture of it.
 
+#include <cstdint>
 #include <opencv2/core.hpp>
 #include <string>
 
@@ -33,6 +34,17 @@ DescriptorRecord read_descriptor(const std::string& path);
 /// allocate more than its own size warrants. An absent node gives an empty
 /// matrix (the caller checks). Throws IoError "<path>: <what> ..." otherwise.
 cv::Mat read_matrix(const cv::FileNode& node, const std::string& path, const std::string& what);
+
+/// Largest text a descriptor or bank file may hold, after decompression:
+/// OpenCV's FileStorage reads a whole file into memory, so a small .gz that
+/// inflates to gigabytes (a "gzip bomb") must be refused before it is
+/// parsed. The shipped 20-class bank holds about 25 MB.
+constexpr std::uint64_t kMaxStorageBytes = std::uint64_t{1} << 30;
+
+/// Throws IoError naming `path` if the file holds more than `limit` bytes,
+/// counted after gzip decompression when the name ends in ".gz" (streamed,
+/// so the count itself needs little memory).
+void check_storage_size(const std::string& path, std::uint64_t limit = kMaxStorageBytes);
 
 /// Writes every DescriptorOptions field as a top-level node of an open
 /// FileStorage (shared by descriptor files and template banks).

@@ -183,6 +183,7 @@ TemplateBank read_bank(const std::string& path) {
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
     throw IoError(path + ": not a regular file");
   if (!std::ifstream(path)) throw IoError(path + ": cannot open bank file");
+  check_storage_size(path);
   TemplateBank bank;
   std::string checksum;
   try {
