@@ -148,19 +148,9 @@ void write_bank(const std::string& path, const TemplateBank& bank) {
     fs << "mode" << to_string(bank.settings.mode);
     fs << "normalization" << to_string(bank.settings.normalization);
     fs << "classes" << bank.classes;
-    fs << "templates" << "[";
-    for (const auto& t : bank.templates) {
-      fs << "{";
-      fs << "class" << t.label;
-      fs << "source" << t.source;
-      fs << "matrix" << t.matrix;
-      fs << "}";
-    }
-    fs << "]";
-    if (bank.settings.points > 0) {
-      fs << "points" << bank.settings.points;
-      fs << "point_sets" << "[";
-      for (const auto& t : bank.point_sets) {
+    auto write_list = [&fs](const std::string& name, const std::vector<Template>& list) {
+      fs << name << "[";
+      for (const auto& t : list) {
         fs << "{";
         fs << "class" << t.label;
         fs << "source" << t.source;
@@ -168,6 +158,11 @@ void write_bank(const std::string& path, const TemplateBank& bank) {
         fs << "}";
       }
       fs << "]";
+    };
+    write_list("templates", bank.templates);
+    if (bank.settings.points > 0) {
+      fs << "points" << bank.settings.points;
+      write_list("point_sets", bank.point_sets);
     }
     fs << "checksum" << bank_checksum(bank);
     fs.release();
