@@ -44,7 +44,7 @@ for target in "${targets[@]}"; do
   work="$build_dir/fuzz/corpus/$target"
   mkdir -p "$work"
   echo "fuzz: $target for ${seconds}s (seeds: $seeds)"
-  if ! "$build_dir/fuzz/$target" "$work" "$seeds" "${regressions[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if ! "$build_dir/fuzz/$target" "$work" "$seeds" "${regressions[@]}" -max_total_time="$seconds" -seed="${ISC_FUZZ_SEED:-1}" -timeout=10 -rss_limit_mb=2048 \
       -malloc_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/$target-" \
       >"$build_dir/fuzz/$target.log" 2>&1; then
     failed+=("$target")

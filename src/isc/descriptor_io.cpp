@@ -157,12 +157,22 @@ void check_storage_size(const std::string& path, std::uint64_t limit) {
   // A read error (a damaged stream) is left to the parser, which names it.
 }
 
+void check_storage_prefix(const std::string& path, const std::string& prefix, const std::string& what) {
+  gzFile in = gzopen(path.c_str(), "rb");
+  if (in == nullptr) throw IoError(path + ": cannot open file");
+  std::string head(prefix.size(), '\0');
+  const int got = gzread(in, head.data(), static_cast<unsigned>(head.size()));
+  gzclose(in);
+  if (got != static_cast<int>(prefix.size()) || head != prefix) throw IoError(path + ": not " + what);
+}
+
 DescriptorRecord read_descriptor(const std::string& path) {
   DescriptorRecord r;
   std::string checksum;
   // Checked first: OpenCV logs its own line on stderr for a file it cannot open.
   if (!std::ifstream(path)) throw IoError(path + ": cannot open descriptor file");
   check_storage_size(path);
+  check_storage_prefix(path, "%YAML:1.0\n---\nformat: isc-descriptor-1\n", "an isc descriptor file");
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) throw IoError(path + ": cannot open descriptor file");

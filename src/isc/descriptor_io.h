@@ -46,6 +46,13 @@ constexpr std::uint64_t kMaxStorageBytes = std::uint64_t{1} << 30;
 /// so the count itself needs little memory).
 void check_storage_size(const std::string& path, std::uint64_t limit = kMaxStorageBytes);
 
+/// Throws IoError naming `path` unless the file's text (after gzip
+/// decompression) begins with `prefix`. isc's files begin with
+/// "%YAML:1.0\n---\nformat: <kind>\n"; anything else is refused before
+/// OpenCV's parser sees it (which can loop forever on some mangled headers:
+/// found by fuzzing).
+void check_storage_prefix(const std::string& path, const std::string& prefix, const std::string& what);
+
 /// Writes every DescriptorOptions field as a top-level node of an open
 /// FileStorage (shared by descriptor files and template banks).
 void write_descriptor_options(cv::FileStorage& fs, const DescriptorOptions& options);
