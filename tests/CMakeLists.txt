@@ -22,6 +22,7 @@ endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
 isc_test(test_atomic_file SOURCES atomic_file_test.cpp DEPS isc_core)
+isc_test(test_parallel SOURCES parallel_test.cpp DEPS isc_core)
 isc_test(test_mesh_io SOURCES mesh_io_test.cpp DEPS isc_mesh_io)
 isc_test(test_mesh_check SOURCES mesh_check_test.cpp DEPS isc_mesh isc_mesh_io)
 isc_test(test_resample SOURCES resample_test.cpp DEPS isc_mesh isc_mesh_io)

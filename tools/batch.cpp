@@ -3,15 +3,14 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
-#include <thread>
 
 #include "isc/descriptor_cache.h"
 #include "isc/exceptions.h"
+#include "isc/parallel.h"
 
 namespace isc::cli {
 
@@ -70,7 +69,7 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
     throw UsageError("--points needs the sampling or sorted row order (the canonical order reorders the samples)");
   const DescriptorCache cache(batch.cache.empty() ? default_cache_folder() : batch.cache);
 
-  int threads = batch.threads > 0 ? batch.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = resolve_threads(batch.threads);
   const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(n, 1)));
   // Threads left over when there are fewer meshes than threads go to the charts.
   const int chart_threads = std::max(1, threads / std::max(1, workers));
@@ -78,72 +77,62 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
   const bool progress = stderr_is_terminal() && n > 1;
   std::mutex lock;  // guards stderr, `done`, `failed`
   std::size_t done = 0;
-  std::atomic<std::size_t> next{0};
   auto show = [&] {
     if (progress)
       std::cerr << "\r\033[Kisc: described " << done << "/" << n << (result.failed ? ", " : "")
                 << (result.failed ? std::to_string(result.failed) + " failed" : "") << std::flush;
   };
-  auto work = [&] {
-    for (std::size_t i = next++; i < n; i = next++) {
-      const std::string& path = paths[i];
-      std::optional<cv::Mat> matrix;
-      cv::Mat point_rows;
-      std::string error;
-      try {
-        std::string key;
+  parallel_for(n, workers, [&](std::size_t i) {
+    const std::string& path = paths[i];
+    std::optional<cv::Mat> matrix;
+    cv::Mat point_rows;
+    std::string error;
+    try {
+      std::string key;
+      if (!batch.no_cache) {
+        key = DescriptorCache::key(path, intake.vertices, base);
+        if (auto hit = cache.load(key, intake.vertices, base)) {
+          matrix = finish(hit->matrix, options);
+          if (points > 0) point_rows = hit->matrix.rowRange(0, points).clone();
+        }
+      }
+      if (!matrix) {
+        DescriptorRecord record;
+        const TriMesh mesh = prepare_mesh(path, intake);
+        with_file(path, [&] { record.descriptor = describe(mesh, base, chart_threads); });
+        record.options = base;
+        record.vertices = intake.vertices;
+        record.source = path;
         if (!batch.no_cache) {
-          key = DescriptorCache::key(path, intake.vertices, base);
-          if (auto hit = cache.load(key, intake.vertices, base)) {
-            matrix = finish(hit->matrix, options);
-            if (points > 0) point_rows = hit->matrix.rowRange(0, points).clone();
+          try {
+            cache.store(key, record);
+          } catch (const IoError& e) {
+            std::lock_guard<std::mutex> guard(lock);
+            if (progress) std::cerr << "\r\033[K";
+            warn(std::string("cache not written: ") + e.what());
           }
         }
-        if (!matrix) {
-          DescriptorRecord record;
-          const TriMesh mesh = prepare_mesh(path, intake);
-          with_file(path, [&] { record.descriptor = describe(mesh, base, chart_threads); });
-          record.options = base;
-          record.vertices = intake.vertices;
-          record.source = path;
-          if (!batch.no_cache) {
-            try {
-              cache.store(key, record);
-            } catch (const IoError& e) {
-              std::lock_guard<std::mutex> guard(lock);
-              if (progress) std::cerr << "\r\033[K";
-              warn(std::string("cache not written: ") + e.what());
-            }
-          }
-          matrix = finish(record.descriptor.matrix, options);
-          if (points > 0) point_rows = record.descriptor.matrix.rowRange(0, points).clone();
-        }
-      } catch (const Error& e) {
-        error = e.what();
-      } catch (const std::bad_alloc&) {
-        error = path + ": out of memory";
+        matrix = finish(record.descriptor.matrix, options);
+        if (points > 0) point_rows = record.descriptor.matrix.rowRange(0, points).clone();
       }
-      std::lock_guard<std::mutex> guard(lock);
-      if (matrix) {
-        result.descriptors[i] = std::move(*matrix);
-        result.points[i] = point_rows;
-      } else {
-        result.errors[i] = error;
-        ++result.failed;
-        if (progress) std::cerr << "\r\033[K";
-        std::cerr << "isc: " << error << '\n';
-      }
-      ++done;
-      show();
+    } catch (const Error& e) {
+      error = e.what();
+    } catch (const std::bad_alloc&) {
+      error = path + ": out of memory";
     }
-  };
-  if (workers <= 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < workers; ++t) pool.emplace_back(work);
-    for (auto& t : pool) t.join();
-  }
+    std::lock_guard<std::mutex> guard(lock);
+    if (matrix) {
+      result.descriptors[i] = std::move(*matrix);
+      result.points[i] = point_rows;
+    } else {
+      result.errors[i] = error;
+      ++result.failed;
+      if (progress) std::cerr << "\r\033[K";
+      std::cerr << "isc: " << error << '\n';
+    }
+    ++done;
+    show();
+  });
   if (progress) std::cerr << "\r\033[K" << std::flush;
   return result;
 }

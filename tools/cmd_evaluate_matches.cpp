@@ -6,19 +6,18 @@
 // geodesic distance on B between b and a's true partner, over √area(B):
 // the standard cumulative geodesic-error curve, beside the chance level.
 
-#include <atomic>
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <thread>
 
 #include "common.h"
 #include "isc/correspondence.h"
 #include "isc/curve_plot.h"
 #include "isc/manifest.h"
+#include "isc/parallel.h"
 #include "isc/plot.h"
 #include "match_common.h"
 
@@ -42,26 +41,6 @@ struct PairResult {
   std::vector<double> errors, chance;
   std::string error;  ///< non-empty when the pair failed
 };
-
-int resolve(int threads) { return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
-
-/// Runs job(i) for i < n on `threads` threads (each i on one thread, so
-/// results stored per i do not depend on the count).
-template <class Job>
-void parallel_for(std::size_t n, int threads, const Job& job) {
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i = next++; i < n; i = next++) job(i);
-  };
-  const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(n, 1)));
-  if (workers <= 1) {
-    work();
-    return;
-  }
-  std::vector<std::thread> pool;
-  for (int t = 0; t < workers; ++t) pool.emplace_back(work);
-  for (auto& t : pool) t.join();
-}
 
 /// Scores one pair: errors of the matching and of the matching with B's
 /// partners shuffled (the chance level). Geodesics on the resampled B; the
@@ -134,7 +113,7 @@ Command make_evaluate_matches_command(CLI::App& parent) {
                   break;
                 }
 
-            const int threads = resolve(o.threads);
+            const int threads = resolve_threads(o.threads);
             const bool progress = stderr_is_terminal();
             std::mutex lock;
             std::size_t done = 0, failed_meshes = 0;

@@ -1,14 +1,13 @@
 #include "isc/classify.h"
 
 #include <algorithm>
-#include <exception>
 #include <functional>
 #include <limits>
-#include <thread>
 #include <utility>
 
 #include "isc/correspondence.h"
 #include "isc/exceptions.h"
+#include "isc/parallel.h"
 
 namespace isc {
 
@@ -81,32 +80,6 @@ void record(Evaluation& e, int truth, std::vector<Prediction> predictions) {
   ++e.n;
 }
 
-/// Runs f(i) for i in [0, n) on `threads` threads (0: one per core), item i
-/// on thread i mod threads; rethrows the first error by item order.
-void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& f) {
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(n, 1)));
-  std::vector<std::exception_ptr> errors(n);
-  auto run = [&](std::size_t first) {
-    for (std::size_t i = first; i < n; i += static_cast<std::size_t>(threads)) {
-      try {
-        f(i);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  if (threads == 1) {
-    run(0);
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(run, static_cast<std::size_t>(t));
-    for (auto& t : pool) t.join();
-  }
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
-}
-
 /// One way of scoring a pair of items, symmetric in the two.
 struct PairScorer {
   bool lower;  ///< lower scores are better
@@ -124,11 +97,11 @@ std::vector<std::vector<Prediction>> nearest_member(const std::vector<int>& labe
                                                     const std::vector<PairScorer>& scorers, int threads) {
   const std::size_t n = labels.size(), K = scorers.size();
   if (K == 0) return std::vector<std::vector<Prediction>>(n);
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const auto T = std::min<std::size_t>(static_cast<std::size_t>(threads), n);
+  const auto T = std::min<std::size_t>(static_cast<std::size_t>(resolve_threads(threads)), n);
   auto at = [&](std::size_t item, std::size_t label, std::size_t k) { return (item * C + label) * K + k; };
   std::vector<std::vector<double>> tables(T);
-  parallel_for(T, static_cast<int>(T), [&](std::size_t t) {
+  run_threads(static_cast<int>(T), [&](int thread, int) {
+    const auto t = static_cast<std::size_t>(thread);
     auto& best = tables[t];
     best.resize(n * C * K);
     for (std::size_t i = 0; i < n; ++i)

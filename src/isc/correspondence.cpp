@@ -2,14 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <map>
 #include <random>
 #include <string>
-#include <thread>
 
 #include "isc/exceptions.h"
+#include "isc/parallel.h"
 
 namespace isc {
 
@@ -50,35 +49,6 @@ double chi2_cost(const double* g, const double* h, int k) {
 
 namespace {
 
-int resolve_threads(int threads, int work) {
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return std::max(1, std::min(threads, work));
-}
-
-/// Runs body(first, step) on `threads` threads, rows first, first + step, …
-/// (each row written by one thread only, so the result does not depend on
-/// the count); rethrows the first error.
-template <class Body>
-void strided(int threads, const Body& body) {
-  if (threads == 1) {
-    body(0, 1);
-    return;
-  }
-  std::vector<std::thread> workers;
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
-  for (int t = 0; t < threads; ++t)
-    workers.emplace_back([&, t] {
-      try {
-        body(t, threads);
-      } catch (...) {
-        errors[static_cast<std::size_t>(t)] = std::current_exception();
-      }
-    });
-  for (auto& w : workers) w.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
-}
-
 void check_descriptors(const cv::Mat& a, const cv::Mat& b) {
   if (a.empty() || b.empty() || a.type() != CV_32FC1 || b.type() != CV_32FC1)
     throw InvalidInput("matching: expected two non-empty CV_32FC1 descriptors");
@@ -93,12 +63,15 @@ CostMatrix chi2_costs(const cv::Mat& ha, const cv::Mat& hb, int threads) {
   if (ha.type() != CV_64FC1 || hb.type() != CV_64FC1 || ha.cols != hb.cols)
     throw InvalidInput("chi2 costs: expected two CV_64FC1 histogram matrices with the same columns");
   CostMatrix costs(ha.rows, hb.rows);
-  strided(resolve_threads(threads, ha.rows), [&](int first, int step) {
-    for (int i = first; i < ha.rows; i += step) {
-      const double* g = ha.ptr<double>(i);
-      for (int j = 0; j < hb.rows; ++j) costs(i, j) = chi2_cost(g, hb.ptr<double>(j), ha.cols);
-    }
-  });
+  run_threads(
+      threads,
+      [&](int first, int step) {
+        for (int i = first; i < ha.rows; i += step) {
+          const double* g = ha.ptr<double>(i);
+          for (int j = 0; j < hb.rows; ++j) costs(i, j) = chi2_cost(g, hb.ptr<double>(j), ha.cols);
+        }
+      },
+      static_cast<std::size_t>(ha.rows));
   return costs;
 }
 

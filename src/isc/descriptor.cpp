@@ -4,11 +4,10 @@
 #include <cmath>
 #include <charconv>
 #include <numeric>
-#include <exception>
 #include <opencv2/core.hpp>
-#include <thread>
 
 #include "isc/exceptions.h"
+#include "isc/parallel.h"
 #include "isc/sampling.h"
 #include "isc/spectrum.h"
 
@@ -237,25 +236,7 @@ Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options, int t
       std::copy(row.begin(), row.end(), matrix.ptr<float>(j));
     }
   };
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, options.samples);
-  if (threads == 1) {
-    fill_rows(0, 1);
-  } else {
-    std::vector<std::thread> workers;
-    std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
-    for (int t = 0; t < threads; ++t)
-      workers.emplace_back([&, t] {
-        try {
-          fill_rows(t, threads);
-        } catch (...) {
-          errors[static_cast<std::size_t>(t)] = std::current_exception();
-        }
-      });
-    for (auto& w : workers) w.join();
-    for (const auto& e : errors)
-      if (e) std::rethrow_exception(e);
-  }
+  run_threads(threads, fill_rows, static_cast<std::size_t>(options.samples));
 
   Descriptor d;
   d.samples = samples.vertices;
