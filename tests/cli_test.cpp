@@ -111,19 +111,13 @@ TEST_F(Cli, InputsAboveTheMaximumSizeAreRefusedBeforeComputing) {
 }
 
 TEST_F(Cli, SeveralComponentsKeepTheLargestOrAreRefusedWithStrict) {
-  TriMesh big = test::icosphere(2), small = test::icosphere(1, 0.3);
-  TriMesh both;
-  both.V.resize(big.V.rows() + small.V.rows(), 3);
-  both.V << big.V, (small.V.rowwise() + Eigen::RowVector3d(5, 0, 0));
-  both.F.resize(big.F.rows() + small.F.rows(), 3);
-  both.F << big.F, (small.F.array() + static_cast<int>(big.V.rows())).matrix();
-  write_mesh(file("two.off").string(), both);
+  write_mesh(file("two.off").string(), test::two_spheres());
 
   RunResult r = isc("spectrum two.off --vertices 0 -k 5 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("two.off"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("component"), std::string::npos) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(r.out)["vertices"], big.V.rows());
+  EXPECT_EQ(nlohmann::json::parse(r.out)["vertices"], 162);  // the larger sphere
 
   r = isc("spectrum two.off --vertices 0 -k 5 --strict");
   EXPECT_EQ(r.status, 1);

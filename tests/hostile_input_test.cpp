@@ -246,15 +246,7 @@ std::vector<MeshCase> mesh_cases() {
     }
     c.push_back({"nonmanifold_fan.off", "OFF\n16 20 0\n" + v + f, true, Expect::Repaired, ""});
   }
-  {  // two spheres apart: the larger kept
-    TriMesh big = test::icosphere(2), small = test::icosphere(1, 0.3);
-    TriMesh both;
-    both.V.resize(big.V.rows() + small.V.rows(), 3);
-    both.V << big.V, (small.V.rowwise() + Eigen::RowVector3d(5, 0, 0));
-    both.F.resize(big.F.rows() + small.F.rows(), 3);
-    both.F << big.F, (small.F.array() + static_cast<int>(big.V.rows())).matrix();
-    c.push_back({"disconnected.off", off_of(both), true, Expect::Repaired, ""});
-  }
+  c.push_back({"disconnected.off", off_of(test::two_spheres()), true, Expect::Repaired, ""});  // the larger kept
   c.push_back({"polygons_3_to_12.off", prisms_off(3, 12), true, Expect::Repaired, ""});  // ten prisms, apart
   c.push_back({"dodecagon_prism.off", prisms_off(12, 12), true, Expect::Clean, ""});
   return c;

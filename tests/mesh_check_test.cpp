@@ -34,16 +34,6 @@ TriMesh make(const std::vector<Eigen::RowVector3d>& vertices, const std::vector<
   return m;
 }
 
-/// Both meshes in one, the second's vertices after the first's.
-TriMesh join(const TriMesh& a, const TriMesh& b) {
-  TriMesh m;
-  m.V.resize(a.V.rows() + b.V.rows(), 3);
-  m.V << a.V, b.V;
-  m.F.resize(a.F.rows() + b.F.rows(), 3);
-  m.F << a.F, (b.F.array() + static_cast<int>(a.V.rows())).matrix();
-  return m;
-}
-
 TriMesh scaled(TriMesh m, double factor) {
   m.V *= factor;
   return m;
@@ -182,7 +172,7 @@ TEST(CheckMesh, TorusIsCleanAndClosed) {
 }
 
 TEST(CheckMesh, TwoDisjointSpheres) {
-  const TriMesh m = join(test::icosphere(2), translated(test::icosphere(2), {3, 0, 0}));
+  const TriMesh m = test::join(test::icosphere(2), translated(test::icosphere(2), {3, 0, 0}));
   const MeshReport r = check_mesh(m);
   EXPECT_EQ(r.components, 2u);
   EXPECT_TRUE(r.closed());
@@ -244,7 +234,7 @@ TEST(CheckMesh, CrackIsDuplicateVertices) {
 TEST(CheckMesh, TouchingCopiesAreNotDuplicates) {
   // Two closed tetrahedra whose apexes are distinct vertices at one point:
   // merging them would make a non-manifold vertex.
-  const TriMesh m = join(tetrahedron({0, 0, 0}, -1), tetrahedron({0, 0, 0}, 1));
+  const TriMesh m = test::join(tetrahedron({0, 0, 0}, -1), tetrahedron({0, 0, 0}, 1));
   const MeshReport r = check_mesh(m);
   EXPECT_EQ(r.duplicate_vertices, 0u);
   EXPECT_EQ(r.components, 2u);
@@ -327,7 +317,7 @@ TEST(CheckMesh, BowtieOfTwoTriangles) {
 
 TEST(CheckMesh, TwoConesSharingTheirApex) {
   TriMesh lower = tetrahedron({0, 0, 0}, -1), upper = tetrahedron({0, 0, 0}, 1);
-  TriMesh m = join(lower, upper);
+  TriMesh m = test::join(lower, upper);
   for (Eigen::Index f = lower.F.rows(); f < m.F.rows(); ++f)
     for (int c = 0; c < 3; ++c)
       if (m.F(f, c) == 4) m.F(f, c) = 0;  // the upper apex is the lower one
@@ -391,7 +381,7 @@ TEST(CheckMesh, EmptyAndOutOfRange) {
 }
 
 TEST(CheckMesh, SameCountsAfterRenumberingAndMotion) {
-  const TriMesh m = join(test::torus(30, 12), with_face(test::grid(4), {0, 0, 3}));
+  const TriMesh m = test::join(test::torus(30, 12), with_face(test::grid(4), {0, 0, 3}));
   const MeshReport a = check_mesh(m);
   const MeshReport b = check_mesh(test::rigid_motion(test::renumber(m, 7), 3, 2.0));
   for (auto field : {&MeshReport::vertices, &MeshReport::faces, &MeshReport::components, &MeshReport::boundary_edges,
@@ -536,7 +526,7 @@ TEST(RepairMesh, TurnsInwardFacesOutward) {
 
 TEST(RepairMesh, KeepsTheLargestComponent) {
   const TriMesh small = test::icosphere(1), big = translated(test::icosphere(3), {4, 0, 0});
-  const RepairResult result = repair_mesh(join(small, big));
+  const RepairResult result = repair_mesh(test::join(small, big));
   EXPECT_EQ(result.notes, std::vector<std::string>{"kept the largest of 2 components (1280 of 1360 faces)"});
   EXPECT_EQ(result.mesh.V, big.V);
   EXPECT_EQ(result.mesh.F, big.F);
@@ -544,10 +534,10 @@ TEST(RepairMesh, KeepsTheLargestComponent) {
 
 TEST(RepairMesh, TiesGoToTheLowestVertexIndex) {
   const TriMesh first = test::icosphere(2), second = translated(test::icosphere(2), {3, 0, 0});
-  const RepairResult result = repair_mesh(join(first, second));
+  const RepairResult result = repair_mesh(test::join(first, second));
   EXPECT_EQ(result.mesh.V, first.V);
   EXPECT_EQ(result.mesh.F, first.F);
-  const RepairResult swapped = repair_mesh(join(second, first));
+  const RepairResult swapped = repair_mesh(test::join(second, first));
   EXPECT_EQ(swapped.mesh.V, second.V);
 }
 
@@ -566,7 +556,7 @@ TEST(RepairMesh, CutsAFinOff) {
 
 TEST(RepairMesh, SplitsTwoConesSharingTheirApex) {
   TriMesh lower = tetrahedron({0, 0, 0}, -1), upper = tetrahedron({0, 0, 0}, 1);
-  TriMesh m = join(lower, upper);
+  TriMesh m = test::join(lower, upper);
   for (Eigen::Index f = lower.F.rows(); f < m.F.rows(); ++f)
     for (int c = 0; c < 3; ++c)
       if (m.F(f, c) == 4) m.F(f, c) = 0;
@@ -607,7 +597,7 @@ TEST(RepairMesh, RemovesAZeroAreaCapKeepingTheMeshClosed) {
 }
 
 TEST(RepairMesh, ManyProblemsAtOnce) {
-  TriMesh m = join(test::icosphere(3), translated(test::icosphere(1), {5, 0, 0}));
+  TriMesh m = test::join(test::icosphere(3), translated(test::icosphere(1), {5, 0, 0}));
   m = with_face(m, {1, 1, 2});                    // repeated corner
   m = with_face(m, {m.F(3, 0), m.F(3, 1), m.F(3, 2)});  // duplicate
   std::swap(m.F(10, 1), m.F(10, 2));              // flipped
@@ -636,7 +626,7 @@ TEST(RepairMesh, Refusals) {
   } catch (const InvalidInput& e) {
     EXPECT_STREQ(e.what(), "mesh has 1 vertex with NaN or infinite coordinates");
   }
-  const TriMesh messy = with_face(join(test::icosphere(1), translated(test::icosphere(1), {3, 0, 0})), {0, 0, 1});
+  const TriMesh messy = with_face(test::join(test::icosphere(1), translated(test::icosphere(1), {3, 0, 0})), {0, 0, 1});
   try {
     repair_mesh(messy, {true});
     ADD_FAILURE() << "no exception";

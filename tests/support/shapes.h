@@ -130,4 +130,22 @@ inline TriMesh renumber(const TriMesh& mesh, unsigned seed, std::vector<int>* pe
   return out;
 }
 
+/// Both meshes in one, b's vertices after a's (its faces renumbered).
+inline TriMesh join(const TriMesh& a, const TriMesh& b) {
+  TriMesh both;
+  both.V.resize(a.V.rows() + b.V.rows(), 3);
+  both.V << a.V, b.V;
+  both.F.resize(a.F.rows() + b.F.rows(), 3);
+  both.F << a.F, (b.F.array() + static_cast<int>(a.V.rows())).matrix();
+  return both;
+}
+
+/// Two components: the unit icosphere(2) (162 vertices) and, 5 units along
+/// x, a sphere of radius 0.3 (icosphere(1), 42 vertices).
+inline TriMesh two_spheres() {
+  TriMesh small = icosphere(1, 0.3);
+  small.V.rowwise() += Eigen::RowVector3d(5, 0, 0);
+  return join(icosphere(2), small);
+}
+
 }  // namespace isc::test
