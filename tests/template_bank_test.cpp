@@ -574,27 +574,52 @@ TEST(MatchingClassify, PicksTheClassOfTheCheapestPointSet) {
 }
 
 TEST_F(BankFile, FilesThatInflateBeyondTheLimitAreRefusedBeforeParsing) {
-  // 4 MiB of one byte: a few kB of gzip.
+  // isc's header, then 4 MiB of one byte: a few kB of gzip.
+  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-1\n", what = "an isc template bank";
   const std::string gz = path("bomb.yml.gz");
   gzFile out = gzopen(gz.c_str(), "wb9");
   ASSERT_NE(out, nullptr);
+  ASSERT_EQ(gzwrite(out, header.data(), static_cast<unsigned>(header.size())), static_cast<int>(header.size()));
   const std::string block(1 << 16, ' ');
   for (int i = 0; i < 64; ++i) ASSERT_EQ(gzwrite(out, block.data(), static_cast<unsigned>(block.size())), 1 << 16);
   gzclose(out);
   ASSERT_LT(fs::file_size(gz), 64u * 1024u);
-  EXPECT_NO_THROW(check_storage_size(gz, 4u << 20));
+  const std::uint64_t inflated = header.size() + (std::uint64_t{4} << 20);
+  EXPECT_NO_THROW(check_storage(gz, header, what, inflated));
   try {
-    check_storage_size(gz, (4u << 20) - 1);
+    check_storage(gz, header, what, inflated - 1);
     ADD_FAILURE() << "no exception";
   } catch (const IoError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(gz + ": decompresses to more than", 0), 0u) << e.what();
   }
   // Plain files count as they are; a sound bank is far below the default limit.
-  write_text(path("plain.yml"), std::string(1000, ' '));
-  EXPECT_THROW(check_storage_size(path("plain.yml"), 999), IoError);
-  EXPECT_NO_THROW(check_storage_size(path("plain.yml"), 1000));
+  write_text(path("plain.yml"), header + std::string(1000, ' '));
+  EXPECT_THROW(check_storage(path("plain.yml"), header, what, header.size() + 999), IoError);
+  EXPECT_NO_THROW(check_storage(path("plain.yml"), header, what, header.size() + 1000));
   write_bank(path("bank.yml.gz"), sample_bank());
   EXPECT_NO_THROW(read_bank(path("bank.yml.gz")));
+}
+
+TEST_F(BankFile, OnlyTextThatBeginsWithTheHeaderReachesTheParser) {
+  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-1\n", what = "an isc template bank";
+  for (const std::string& text : std::vector<std::string>{std::string(), header.substr(0, header.size() - 1),
+                                                          "%YAML:1.0\n---\nformat: isc-bank-2\n",
+                                                          "%YAML:1.0\n---\nformat: isc-descriptor-1\n"}) {
+    write_text(path("head.yml"), text);
+    try {
+      check_storage(path("head.yml"), header, what);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const IoError& e) {
+      EXPECT_EQ(std::string(e.what()), path("head.yml") + ": not an isc template bank");
+    }
+  }
+  // A gzip stream is inflated only when the name says .gz, as FileStorage does.
+  const std::string gz = path("bank.yml.gz");
+  write_bank(gz, sample_bank());
+  fs::copy_file(gz, path("zipped.yml"));
+  EXPECT_NO_THROW(check_storage(gz, header, what));
+  EXPECT_THROW(check_storage(path("zipped.yml"), header, what), IoError);
+  EXPECT_THROW(check_storage(path("absent.yml"), header, what), IoError);
 }
 
 TEST_F(BankFile, PointSetsRoundTripAndAreChecksummed) {

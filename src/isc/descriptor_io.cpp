@@ -130,10 +130,17 @@ void write_descriptor(const std::string& path, const DescriptorRecord& record) {
   file.commit();
 }
 
-void check_storage_size(const std::string& path, std::uint64_t limit) {
+void check_storage(const std::string& path, const std::string& prefix, const std::string& what,
+                   std::uint64_t limit) {
   const bool gz = path.size() >= 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
-  std::error_code ec;
-  if (!gz) {
+  std::string head(prefix.size(), '\0');
+  if (!gz) {  // read as it is, like FileStorage does (gzopen would inflate a gzip stream by any name)
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw IoError(path + ": cannot open file");
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    if (in.gcount() != static_cast<std::streamsize>(prefix.size()) || head != prefix)
+      throw IoError(path + ": not " + what);
+    std::error_code ec;
     const std::uintmax_t size = std::filesystem::file_size(path, ec);
     if (!ec && size > limit)
       throw IoError(path + ": holds " + std::to_string(size) + " bytes, more than the " + std::to_string(limit) +
@@ -142,11 +149,16 @@ void check_storage_size(const std::string& path, std::uint64_t limit) {
   }
   gzFile in = gzopen(path.c_str(), "rb");
   if (in == nullptr) throw IoError(path + ": cannot open file");
+  const int got = gzread(in, head.data(), static_cast<unsigned>(head.size()));
+  if (got != static_cast<int>(prefix.size()) || head != prefix) {
+    gzclose(in);
+    throw IoError(path + ": not " + what);
+  }
   std::vector<char> buffer(1 << 16);
-  std::uint64_t total = 0;
-  int got = 0;
-  while ((got = gzread(in, buffer.data(), static_cast<unsigned>(buffer.size()))) > 0) {
-    total += static_cast<std::uint64_t>(got);
+  std::uint64_t total = prefix.size();
+  int n = 0;
+  while ((n = gzread(in, buffer.data(), static_cast<unsigned>(buffer.size()))) > 0) {
+    total += static_cast<std::uint64_t>(n);
     if (total > limit) {
       gzclose(in);
       throw IoError(path + ": decompresses to more than the " + std::to_string(limit) +
@@ -154,16 +166,6 @@ void check_storage_size(const std::string& path, std::uint64_t limit) {
     }
   }
   gzclose(in);
-  // A read error (a damaged stream) is left to the parser, which names it.
-}
-
-void check_storage_prefix(const std::string& path, const std::string& prefix, const std::string& what) {
-  gzFile in = gzopen(path.c_str(), "rb");
-  if (in == nullptr) throw IoError(path + ": cannot open file");
-  std::string head(prefix.size(), '\0');
-  const int got = gzread(in, head.data(), static_cast<unsigned>(head.size()));
-  gzclose(in);
-  if (got != static_cast<int>(prefix.size()) || head != prefix) throw IoError(path + ": not " + what);
 }
 
 DescriptorRecord read_descriptor(const std::string& path) {
@@ -171,8 +173,7 @@ DescriptorRecord read_descriptor(const std::string& path) {
   std::string checksum;
   // Checked first: OpenCV logs its own line on stderr for a file it cannot open.
   if (!std::ifstream(path)) throw IoError(path + ": cannot open descriptor file");
-  check_storage_size(path);
-  check_storage_prefix(path, "%YAML:1.0\n---\nformat: isc-descriptor-1\n", "an isc descriptor file");
+  check_storage(path, "%YAML:1.0\n---\nformat: isc-descriptor-1\n", "an isc descriptor file");
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) throw IoError(path + ": cannot open descriptor file");

@@ -41,17 +41,16 @@ cv::Mat read_matrix(const cv::FileNode& node, const std::string& path, const std
 /// parsed. The shipped 20-class bank holds about 25 MB.
 constexpr std::uint64_t kMaxStorageBytes = std::uint64_t{1} << 30;
 
-/// Throws IoError naming `path` if the file holds more than `limit` bytes,
-/// counted after gzip decompression when the name ends in ".gz" (streamed,
-/// so the count itself needs little memory).
-void check_storage_size(const std::string& path, std::uint64_t limit = kMaxStorageBytes);
-
-/// Throws IoError naming `path` unless the file's text (after gzip
-/// decompression) begins with `prefix`. isc's files begin with
-/// "%YAML:1.0\n---\nformat: <kind>\n"; anything else is refused before
-/// OpenCV's parser sees it (which can loop forever on some mangled headers:
-/// found by fuzzing).
-void check_storage_prefix(const std::string& path, const std::string& prefix, const std::string& what);
+/// Checks a descriptor or bank file before OpenCV's FileStorage parses it,
+/// in one pass: throws IoError "<path>: not <what>" unless its text (after
+/// gzip decompression for a name ending in ".gz") begins with `prefix`, and
+/// IoError naming `path` if that text is longer than `limit` bytes (counted
+/// by streaming, so the count needs little memory). isc's files begin with
+/// "%YAML:1.0\n---\nformat: <kind>\n"; the parser can loop forever on some
+/// mangled headers (found by fuzzing). A damaged gzip stream past the prefix
+/// is left to the parser, which names it.
+void check_storage(const std::string& path, const std::string& prefix, const std::string& what,
+                   std::uint64_t limit = kMaxStorageBytes);
 
 /// Writes every DescriptorOptions field as a top-level node of an open
 /// FileStorage (shared by descriptor files and template banks).

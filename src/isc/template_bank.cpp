@@ -178,8 +178,7 @@ TemplateBank read_bank(const std::string& path) {
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
     throw IoError(path + ": not a regular file");
   if (!std::ifstream(path)) throw IoError(path + ": cannot open bank file");
-  check_storage_size(path);
-  check_storage_prefix(path, "%YAML:1.0\n---\nformat: isc-bank-1\n", "an isc template bank");
+  check_storage(path, "%YAML:1.0\n---\nformat: isc-bank-1\n", "an isc template bank");
   TemplateBank bank;
   std::string checksum;
   try {
