@@ -392,7 +392,8 @@ TEST_F(HostileManifest, MalformedManifestsAreRefusedWithOneLineAndNoOutput) {
 }
 
 TEST_F(HostileManifest, AnUnreadableMeshFailsAloneAndTheRunEndsWithStatusOne) {
-  // Batch semantics: the others are used, the run says how many failed.
+  // Batch semantics: the others are described and reported on, the run says
+  // how many failed. build-bank writes no bank then, unless --skip-failed.
   write_bytes("some.csv", "file,class\na.off,sphere\njunk.off,torus\nb.off,torus\n");
   for (const auto& command : commands()) {
     const std::string args = with(command, "some.csv");
@@ -401,7 +402,15 @@ TEST_F(HostileManifest, AnUnreadableMeshFailsAloneAndTheRunEndsWithStatusOne) {
     EXPECT_NE(r.err.find("isc: junk.off: "), std::string::npos) << args << ":\n" << r.err;
     EXPECT_NE(r.err.find("1 of 3 meshes failed"), std::string::npos) << args << ":\n" << r.err;
   }
-  EXPECT_TRUE(fs::exists(file("bank.yml.gz")));  // built from the two that work
+  // A bank short of a member is only written on request.
+  EXPECT_FALSE(fs::exists(file("bank.yml.gz")));
+  const std::string skip = with(commands().front(), "some.csv") + " --skip-failed";
+  RunResult built = isc_bounded(skip);
+  EXPECT_EQ(built.status, 1) << skip << ":\n" << built.err;
+  EXPECT_NE(built.err.find("1 of 3 meshes failed; the bank was built from the others"), std::string::npos)
+      << built.err;
+  EXPECT_NE(built.err.find("from 2 meshes)"), std::string::npos) << built.err;
+  EXPECT_TRUE(fs::exists(file("bank.yml.gz")));
   // The same for meshes given on the command line.
   RunResult r = isc_bounded("classify a.off junk.off b.off --no-cache --bank '" + kTinyBank + "'");
   EXPECT_EQ(r.status, 1) << r.err;

@@ -22,6 +22,7 @@ struct BuildBankOptions {
   std::string mode = "all";
   std::string normalization = "zscore";
   int points = 0;
+  bool skip_failed = false;
   std::string png_dir;
   MeshOptions intake;
   DescriptorCliOptions descriptor;
@@ -69,6 +70,9 @@ Command make_build_bank_command(CLI::App& parent) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app->add_option("--png", options->png_dir, "Also write each template as a picture into this folder");
+  app->add_flag("--skip-failed", options->skip_failed,
+                "When some meshes fail, build the bank from the others (still exit status 1); without it, no bank "
+                "is written unless every mesh worked");
   add_mesh_options(*app, options->intake);
   add_descriptor_options(*app, options->descriptor, false);
   add_batch_options(*app, options->batch);
@@ -94,6 +98,12 @@ Command make_build_bank_command(CLI::App& parent) {
             }
             if (members.empty() && entries.size() == 1) throw AlreadyReported(described.errors.front());
             if (members.empty()) throw Error(o.manifest + ": every mesh failed; no bank written");
+            // A bank short of some members is a different bank (a class may
+            // be missing altogether): only on request. The others' descriptors
+            // are in the cache, so a second run after a fix is quick.
+            if (described.failed > 0 && !o.skip_failed)
+              throw Error(std::to_string(described.failed) + " of " + std::to_string(entries.size()) +
+                          " meshes failed; no bank written (--skip-failed builds it from the others)");
             const TemplateBank bank = build_bank(classes, members, descriptor, o.intake.vertices, settings);
             for (std::size_t c = 0; c < classes.size(); ++c) {
               bool has = false;
