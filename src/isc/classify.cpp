@@ -96,7 +96,7 @@ struct PairScorer {
 std::vector<std::vector<Prediction>> nearest_member(const std::vector<int>& labels, std::size_t C,
                                                     const std::vector<PairScorer>& scorers, int threads) {
   const std::size_t n = labels.size(), K = scorers.size();
-  if (K == 0) return std::vector<std::vector<Prediction>>(n);
+  if (K == 0 || n == 0) return std::vector<std::vector<Prediction>>(n);
   const auto T = std::min<std::size_t>(static_cast<std::size_t>(resolve_threads(threads)), n);
   auto at = [&](std::size_t item, std::size_t label, std::size_t k) { return (item * C + label) * K + k; };
   std::vector<std::vector<double>> tables(T);
