@@ -9,7 +9,7 @@ function(isc_library name)
   target_link_libraries(${name} PUBLIC Eigen3::Eigen ${ARG_DEPS} PRIVATE isc_warnings)
 endfunction()
 
-isc_library(isc_core SOURCES isc/atomic_file.cpp isc/colormap.cpp isc/mesh.cpp isc/parallel.cpp isc/png.cpp DEPS opencv_core)
+isc_library(isc_core SOURCES isc/atomic_file.cpp isc/colormap.cpp isc/input_file.cpp isc/mesh.cpp isc/parallel.cpp isc/png.cpp DEPS opencv_core)
 target_link_libraries(isc_core PRIVATE PNG::PNG PUBLIC Threads::Threads)
 isc_library(isc_mesh_io SOURCES isc/mesh_io.cpp isc/mesh_io_detail.cpp isc/mesh_io_readers.cpp DEPS isc_core)
 isc_library(isc_mesh SOURCES isc/mesh_check.cpp isc/resample.cpp DEPS isc_core)

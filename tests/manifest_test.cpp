@@ -146,6 +146,12 @@ TEST_F(Manifest, DuplicateRowNamesTheFirstLine) {
   touch("b.off");
   // The same file under another spelling is still the same file.
   expect_error("file,class\na.off,cat\nb.off,dog\n\n./a.off,horse\n", 5, {"'./a.off'", "listed twice", "line 2"});
+  // ... and so is it by its absolute path, or through a link or "..".
+  expect_error("file,class\na.off,cat\n" + in_dir("a.off") + ",dog\n", 3, {"listed twice", "line 2"});
+  fs::create_symlink("a.off", in_dir("link.off"));
+  expect_error("file,class\na.off,cat\nlink.off,dog\n", 3, {"'link.off'", "listed twice", "line 2"});
+  fs::create_directories(in_dir("sub"));
+  expect_error("file,class\nsub/../a.off,cat\na.off,dog\n", 3, {"'a.off'", "listed twice", "line 2"});
 }
 
 TEST_F(Manifest, TooFewFields) {

@@ -1,11 +1,12 @@
 #include "isc/manifest.h"
 
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <algorithm>
 #include <map>
 
 #include "isc/exceptions.h"
+#include "isc/input_file.h"
 
 namespace isc {
 
@@ -49,8 +50,9 @@ std::string trim(const std::string& s) {
 }  // namespace
 
 std::vector<ManifestEntry> read_manifest(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path + ": cannot open manifest");
+  // Read whole first: a folder, a device or a pipe nobody writes to is
+  // refused or ends instead of blocking.
+  std::istringstream in(read_input_file(path, kMaxManifestBytes));
   const fs::path folder = fs::path(path).parent_path();
   auto fail = [&](int line, const std::string& what) {
     throw IoError(path + ":" + std::to_string(line) + ": " + what);
@@ -94,12 +96,15 @@ std::vector<ManifestEntry> read_manifest(const std::string& path) {
     e.file = resolved.string();
     std::error_code ec;
     if (!fs::is_regular_file(resolved, ec)) fail(number, "mesh file '" + file + "' does not exist");
-    const std::string key = resolved.lexically_normal().string();
+    // One file by two names (absolute and relative, or through a link) is
+    // still one file.
+    fs::path same = fs::weakly_canonical(fs::absolute(resolved, ec), ec);
+    if (ec) same = resolved.lexically_normal();
+    const std::string key = same.string();
     const auto [it, inserted] = seen.emplace(key, number);
     if (!inserted) fail(number, "'" + file + "' is listed twice (also on line " + std::to_string(it->second) + ")");
     entries.push_back(std::move(e));
   }
-  if (in.bad()) throw IoError(path + ": read error");
   if (file_column < 0) fail(1, "empty manifest (expected the header 'file,class')");
   if (entries.empty()) fail(header_line, "the manifest lists no meshes");
   return entries;

@@ -1,8 +1,5 @@
 #include "isc/mesh_io.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <cctype>
 #include <cerrno>
@@ -15,6 +12,7 @@
 
 #include "isc/atomic_file.h"
 #include "isc/exceptions.h"
+#include "isc/input_file.h"
 #include "isc/mesh_io_detail.h"
 
 namespace isc {
@@ -23,32 +21,38 @@ namespace {
 
 namespace detail = mesh_io_detail;
 
+/// Refuses, from the first bytes, a file that cannot be of its format, before
+/// a huge one is read whole: NUL bytes in text (OFF, OBJ, a PLY header), a
+/// binary STL with no triangles or fewer bytes than its count needs.
+void check_head(const std::string& path, MeshFormat format, std::string_view head, std::uint64_t size) {
+  switch (format) {
+    case MeshFormat::Off:
+    case MeshFormat::Obj:
+      return detail::reject_nul(path, head);
+    case MeshFormat::Ply: {
+      const auto end = head.find("end_header");
+      return detail::reject_nul(path, head.substr(0, end));
+    }
+    case MeshFormat::Stl:
+      break;
+  }
+  // Ascii STL never holds NUL bytes; what does is binary, its size fixed by
+  // the triangle count (the reader's own checks, made early).
+  if (head.size() < 84 || head.find('\0') == std::string_view::npos || size == 0) return;
+  std::uint32_t triangles = 0;
+  for (int i = 3; i >= 0; --i) triangles = (triangles << 8) | static_cast<unsigned char>(head[80 + static_cast<std::size_t>(i)]);
+  if (triangles == 0) detail::fail(path, "no faces (binary STL with 0 triangles)");
+  const std::uint64_t whole = (size - 84) / 50;
+  if (triangles > whole)
+    detail::fail(path, "truncated: expected " + detail::count_of(triangles, "triangle", "triangles") +
+                           ", file ends after " + std::to_string(whole));
+}
+
 /// The whole file in memory: the readers then parse without stream overhead
 /// and can check header counts against the file size.
-std::string read_file(const std::string& path) {
-  // O_NONBLOCK: opening a named pipe nobody writes to would otherwise wait
-  // forever; without a writer it then reads as empty. Reads block again.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) detail::fail(path, std::string("cannot open file (") + std::strerror(errno) + ")");
-  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(::fdopen(fd, "rb"), &std::fclose);
-  if (!file) {
-    ::close(fd);
-    detail::fail(path, std::string("cannot open file (") + std::strerror(errno) + ")");
-  }
-  std::string data;
-  struct stat info {};
-  if (::fstat(::fileno(file.get()), &info) == 0) {
-    if (S_ISDIR(info.st_mode)) detail::fail(path, std::string("cannot read file (") + std::strerror(EISDIR) + ")");
-    if (S_ISREG(info.st_mode)) {
-      data.resize(static_cast<std::size_t>(info.st_size));
-      data.resize(std::fread(data.data(), 1, data.size(), file.get()));
-    }
-  }
-  // Whatever is left: all of a pipe, or a file that grew meanwhile.
-  char chunk[1 << 16];
-  for (std::size_t got; (got = std::fread(chunk, 1, sizeof chunk, file.get())) > 0;) data.append(chunk, got);
-  if (std::ferror(file.get())) detail::fail(path, std::string("cannot read file (") + std::strerror(errno) + ")");
+std::string read_file(const std::string& path, MeshFormat format) {
+  std::string data = read_input_file(
+      path, kMaxMeshFileBytes, [&](std::string_view head, std::uint64_t size) { check_head(path, format, head, size); });
   if (data.empty()) detail::fail(path, "empty file");
   return data;
 }
@@ -171,7 +175,7 @@ MeshFormat mesh_format_from_path(const std::string& path) {
 
 TriMesh read_mesh(const std::string& path) {
   const MeshFormat format = mesh_format_from_path(path);
-  const std::string data = read_file(path);
+  const std::string data = read_file(path, format);
   switch (format) {
     case MeshFormat::Off:
       return detail::read_off(path, data);

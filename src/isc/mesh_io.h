@@ -2,6 +2,7 @@
 // Reading and writing triangle meshes: OFF, PLY, OBJ, STL.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 
 #include "isc/mesh.h"
@@ -34,12 +35,18 @@ MeshFormat mesh_format_from_path(const std::string& path);
 /// the polygon's best-fit (Newell) plane. Coordinates are kept as read; NaN or
 /// infinite values are not rejected here (mesh_check reports them).
 ///
-/// Throws IoError "<path>: <problem>" on: a missing or unreadable file, an
-/// empty file, a bad or unsupported header, a truncated body, a malformed
+/// Throws IoError "<path>: <problem>" on: a missing or unreadable file, a
+/// folder or device, a file over kMaxMeshFileBytes, an empty file, a bad or
+/// unsupported header (NUL bytes in text are caught in the first 64 KiB,
+/// before the rest is read), a truncated body, a malformed
 /// number, a face index out of range, a face with fewer than 3 corners, or a
 /// count in a header larger than the file can hold (so a lying header cannot
 /// make the reader allocate more than the file's size warrants).
 TriMesh read_mesh(const std::string& path);
+
+/// The largest mesh file read_mesh takes: 8 GiB, beyond the 10 M vertices
+/// isc documents as its maximum in any of the formats.
+constexpr std::uint64_t kMaxMeshFileBytes = std::uint64_t{8} << 30;
 
 /// Writes a mesh, picking the format by extension (.ply, .off, .obj).
 /// PLY is written as binary_little_endian with float64 coordinates and, when
