@@ -73,8 +73,22 @@ TEST(AtomicFile, MissingFolderIsAnIoErrorNamingThePath) {
   } catch (const IoError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot create file", 0), 0u) << e.what();
   }
-  AtomicFile f(path);
-  EXPECT_THROW(f.commit(), IoError);  // nothing was written to the temporary
+  EXPECT_THROW(AtomicFile{path}, IoError);  // refused before anything is written
+}
+
+TEST(AtomicFile, AFolderInThePlaceOfTheFileIsRefusedBeforeWriting) {
+  const fs::path dir = fs::path(ISC_TEST_TMP_DIR) / "atomic_folder_target";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "out.csv");
+  try {
+    AtomicFile f((dir / "out.csv").string());
+    FAIL() << "no exception";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "out.csv").string() + ": is a folder, not a file to write");
+  }
+  EXPECT_THROW(write_atomically((dir / "out.csv").string(), [](std::ostream& out) { out << "x"; }), IoError);
+  EXPECT_TRUE(fs::is_directory(dir / "out.csv"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);  // no temporary left
 }
 
 }  // namespace

@@ -339,6 +339,84 @@ TEST_F(Cli, NamedPipesAndFoldersAreRefusedWithoutHanging) {
             std::vector<std::string>{});
 }
 
+// A device never ends (/dev/zero) and a huge file of NUL bytes used to be
+// read whole before its first byte was judged; a file name with a line
+// break must still give one line.
+TEST_F(Cli, DevicesHugeBinaryTextAndLineBreaksInNamesStayOneLineAndQuick) {
+  fs::create_symlink("/dev/zero", file("zero.off"));
+  fs::create_symlink("/dev/urandom", file("random.stl"));
+  {  // 3 GiB of NUL bytes, stored sparse: nothing on disk
+    std::ofstream(file("sparse.off")) << "";
+    fs::resize_file(file("sparse.off"), std::uintmax_t{3} << 30);
+    std::ofstream(file("sparse.obj")) << "";
+    fs::resize_file(file("sparse.obj"), std::uintmax_t{3} << 30);
+    std::ofstream(file("sparse.stl")) << "";
+    fs::resize_file(file("sparse.stl"), std::uintmax_t{3} << 30);
+  }
+  write_bytes("line\nbreak.off", "OFF\n3 1 0\n0 0 0\n");
+  const struct {
+    std::string mesh, why;
+  } cases[] = {{"zero.off", "not a regular file or pipe"},
+               {"random.stl", "not a regular file or pipe"},
+               {"sparse.off", "unexpected NUL byte"},
+               {"sparse.obj", "unexpected NUL byte"},
+               {"sparse.stl", "no faces (binary STL with 0 triangles)"},
+               {"line\nbreak.off", "truncated"}};
+  for (const auto& c : cases)
+    for (const std::string& command : mesh_commands()) {
+      const std::string args = with_mesh(command, "'" + c.mesh + "'");
+      const RunResult r = isc_bounded(args, {10});
+      EXPECT_EQ(r.status, 1) << args << ":\n" << r.err;
+      EXPECT_EQ(lines(r.err), 1) << args << ":\n" << r.err;
+      std::string named = c.mesh;
+      if (const auto at = named.find('\n'); at != std::string::npos) named.replace(at, 1, "\\n");  // escaped
+      EXPECT_EQ(r.err.rfind("isc: " + named + ": ", 0), 0u) << args << ":\n" << r.err;
+      EXPECT_NE(r.err.find(c.why), std::string::npos) << args << ":\n" << r.err;
+    }
+  EXPECT_EQ(outputs_besides({"zero.off", "random.stl", "sparse.off", "sparse.obj", "sparse.stl", "line\nbreak.off"}),
+            std::vector<std::string>{});
+}
+
+// A destination that cannot be written is refused before any work, so that
+// no other output of the run is left behind.
+TEST_F(Cli, BadDestinationsAreRefusedBeforeAnythingIsWritten) {
+  write_mesh(file("a.off").string(), test::icosphere(2));
+  write_mesh(file("b.off").string(), test::icosphere(2));
+  write_bytes("two.csv", "file,class\na.off,sphere\nb.off,sphere\n");
+  fs::create_directory(file("folder"));
+  write_bytes("plain", "a file where a folder should be\n");
+  const struct {
+    std::string args, named;
+  } cases[] = {
+      {"match a.off b.off -o folder --ply out.ply" + kDescribe + "--order sampling", "folder"},
+      {"match a.off b.off -o out.csv --ply folder" + kDescribe + "--order sampling", "folder"},
+      {"hks a.off -o out.ply --csv folder" + kSmall + "-k 10", "folder"},
+      {"simplify a.off -o folder" + kSmall, "folder"},
+      {"simplify a.off -o nowhere/out.ply" + kSmall, "nowhere/out.ply"},
+      {"build-bank two.csv -o out.yml.gz --png plain --no-cache" + kDescribe, "plain"},
+      {"build-bank two.csv -o folder --no-cache" + kDescribe, "folder"},
+      {"compare-metrics --loo two.csv --predictions out.csv --plot plain/sub --no-cache" + kDescribe, "plain/sub"},
+      {"compare-metrics --loo two.csv --predictions folder --plot out --no-cache" + kDescribe, "folder"},
+      {"evaluate-matches two.csv --plot folder" + kDescribe + "--order sampling", "folder"},
+  };
+  for (const auto& c : cases) {
+    const RunResult r = isc_bounded(c.args, {10});
+    EXPECT_EQ(r.status, 1) << c.args << ":\n" << r.err;
+    expect_one_line_naming(r, c.named, c.args);
+    EXPECT_EQ(outputs_besides({"a.off", "b.off", "two.csv", "folder", "plain"}), std::vector<std::string>{})
+        << c.args;
+    EXPECT_TRUE(fs::is_empty(file("folder"))) << c.args;
+  }
+  // Two options naming one file: a usage error.
+  for (const std::string& args : {"hks a.off -o out.ply --csv ./out.ply" + kSmall + "-k 10",
+                                 "match a.off b.off -o out.ply --ply out.ply" + kDescribe + "--order sampling"}) {
+    const RunResult r = isc_bounded(args, {10});
+    EXPECT_EQ(r.status, 2) << args << ":\n" << r.err;
+    EXPECT_NE(r.err.find("name the same file"), std::string::npos) << args << ":\n" << r.err;
+    EXPECT_FALSE(fs::exists(file("out.ply"))) << args;
+  }
+}
+
 // --- manifests -------------------------------------------------------------------
 
 class HostileManifest : public Cli {
@@ -376,6 +454,17 @@ TEST_F(HostileManifest, MalformedManifestsAreRefusedWithOneLineAndNoOutput) {
       {"short_row.csv", "file,class,pose\na.off,sphere\n", "expected 3 fields"},
   };
   fs::create_symlink("nowhere.off", file("link.off"));
+  fs::create_symlink("/dev/zero", file("zero.csv"));
+  ASSERT_EQ(::mkfifo(file("pipe.csv").c_str(), 0600), 0);
+  for (const auto& [name, why] : {std::pair<std::string, std::string>{"zero.csv", "not a regular file or pipe"},
+                                  {"pipe.csv", "empty manifest"}})
+    for (const auto& command : commands()) {
+      const std::string args = with(command, name);
+      const RunResult r = isc_bounded(args);
+      EXPECT_EQ(r.status, 1) << args << ":\n" << r.err;
+      expect_one_line_naming(r, name, args);
+      EXPECT_NE(r.err.find(why), std::string::npos) << args << ":\n" << r.err;
+    }
   for (const auto& c : cases) {
     write_bytes(c.name, c.text);
     for (const auto& command : commands()) {

@@ -128,7 +128,7 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
       result.errors[i] = error;
       ++result.failed;
       if (progress) std::cerr << "\r\033[K";
-      std::cerr << "isc: " << error << '\n';
+      report(error);
     }
     ++done;
     show();

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "batch.h"
+#include "isc/atomic_file.h"
 #include "isc/descriptor_io.h"
 #include "isc/manifest.h"
 #include "isc/template_bank.h"
@@ -83,6 +84,8 @@ Command make_build_bank_command(CLI::App& parent) {
             settings.mode = bank_mode_from_string(o.mode);
             settings.normalization = column_normalization_from_string(o.normalization);
             settings.points = o.points;
+            check_output_path(o.output);  // a bad destination fails before any work
+            if (!o.png_dir.empty()) check_output_folder(o.png_dir);
             const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
             const std::vector<std::string> classes = manifest_classes(entries);
 
@@ -102,27 +105,25 @@ Command make_build_bank_command(CLI::App& parent) {
             // be missing altogether): only on request. The others' descriptors
             // are in the cache, so a second run after a fix is quick.
             if (described.failed > 0 && !o.skip_failed)
-              throw Error(std::to_string(described.failed) + " of " + std::to_string(entries.size()) +
-                          " meshes failed; no bank written (--skip-failed builds it from the others)");
+              throw Error(o.manifest + ": " + std::to_string(described.failed) + " of " +
+                          std::to_string(entries.size()) + " meshes failed; no bank written (--skip-failed builds it from the others)");
             const TemplateBank bank = build_bank(classes, members, descriptor, o.intake.vertices, settings);
             for (std::size_t c = 0; c < classes.size(); ++c) {
               bool has = false;
               for (const auto& t : bank.templates) has = has || t.label == static_cast<int>(c);
               if (!has) warn("class '" + classes[c] + "' has no template: all its meshes failed");
             }
-            write_bank(o.output, bank);
-            if (!o.png_dir.empty()) {
-              std::error_code ec;
-              fs::create_directories(o.png_dir, ec);
-              if (!fs::is_directory(o.png_dir, ec)) throw IoError(o.png_dir + ": cannot create folder");
+            if (!o.png_dir.empty()) {  // pictures first: the bank is the result a failure must not leave
+              make_output_folder(o.png_dir);
               for (std::size_t t = 0; t < bank.templates.size(); ++t)
                 write_descriptor_png((fs::path(o.png_dir) / png_name(bank, t)).string(), bank.templates[t].matrix);
             }
+            write_bank(o.output, bank);
             std::cerr << "isc: wrote " << o.output << " (" << classes.size() << " classes, " << bank.templates.size()
                       << " templates, mode " << o.mode << ", from " << members.size() << " meshes)\n";
             if (described.failed > 0)
-              throw Error(std::to_string(described.failed) + " of " + std::to_string(entries.size()) +
-                          " meshes failed; the bank was built from the others");
+              throw Error(o.manifest + ": " + std::to_string(described.failed) + " of " +
+                          std::to_string(entries.size()) + " meshes failed; the bank was built from the others");
           }};
 }
 

@@ -155,9 +155,7 @@ void print_json(const Run& run) {
 }
 
 void write_plots(const Run& run, const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir, ec)) throw IoError(dir + ": cannot create folder");
+  make_output_folder(dir);
   const Evaluation& e = run.evaluation;
   std::vector<std::string> names;
   std::vector<double> rates;
@@ -229,6 +227,8 @@ Command make_compare_metrics_command(CLI::App& parent) {
               conform_to_bank(o.bank, bank_file, *app, o.descriptor, o.intake);
               descriptor = bank_file.options;
             }
+            if (!o.predictions_csv.empty()) check_output_path(o.predictions_csv);  // before any work
+            if (!o.plot_dir.empty()) check_output_folder(o.plot_dir);
             const std::string manifest = o.loo.empty() ? o.test : o.loo;
             const std::vector<ManifestEntry> entries = read_manifest(manifest);
             std::vector<std::string> classes = o.loo.empty() ? bank_file.classes : manifest_classes(entries);
@@ -267,13 +267,13 @@ Command make_compare_metrics_command(CLI::App& parent) {
             if (o.json) print_json(run);
             else if (o.markdown) print_markdown(run);
             else print_text(run);
+            if (!o.plot_dir.empty()) write_plots(run, o.plot_dir);
             if (!o.predictions_csv.empty()) {
               const std::string text = predictions_csv(run);
               write_atomically(o.predictions_csv, [&](std::ostream& out) { out << text; });
             }
-            if (!o.plot_dir.empty()) write_plots(run, o.plot_dir);
             if (run.failed > 0)
-              throw Error(std::to_string(run.failed) + " of " + std::to_string(run.listed) +
+              throw Error(manifest + ": " + std::to_string(run.failed) + " of " + std::to_string(run.listed) +
                           " meshes failed; the table covers the others");
           }};
 }

@@ -124,7 +124,7 @@ Command make_describe_command(CLI::App& parent) {
             const bool progress = stderr_is_terminal() && o.meshes.size() > 1;
             for (const auto& path : o.meshes) {
               if (progress)
-                std::cerr << "\r\033[Kisc: [" << done + 1 << "/" << o.meshes.size() << "] " << path << std::flush;
+                std::cerr << "\r\033[Kisc: [" << done + 1 << "/" << o.meshes.size() << "] " << one_line(path) << std::flush;
               try {
                 const TriMesh mesh = prepare_mesh(path, o.intake);
                 DescriptorRecord record;
@@ -146,7 +146,7 @@ Command make_describe_command(CLI::App& parent) {
               } catch (const Error& e) {
                 if (o.meshes.size() == 1) throw;
                 if (progress) std::cerr << "\r\033[K";
-                std::cerr << "isc: " << e.what() << '\n';
+                isc::cli::report(e.what());
                 ++failed;
               }
               ++done;

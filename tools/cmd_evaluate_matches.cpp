@@ -99,6 +99,7 @@ Command make_evaluate_matches_command(CLI::App& parent) {
   return {app, [options] {
             const EvaluateOptions& o = *options;
             const DescriptorOptions descriptor = to_point_descriptor_options(o.descriptor);
+            check_outputs({{"--plot", o.plot}});
             const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
             std::vector<std::pair<std::size_t, std::size_t>> pairs;
             for (std::size_t i = 0; i < entries.size(); ++i)
@@ -137,7 +138,7 @@ Command make_evaluate_matches_command(CLI::App& parent) {
               } else {
                 ++failed_meshes;
                 if (progress) std::cerr << "\r\033[K";
-                std::cerr << "isc: " << error << '\n';
+                report(error);
               }
               ++done;
               if (progress) std::cerr << "\r\033[Kisc: described " << done << "/" << used.size() << std::flush;
@@ -162,7 +163,7 @@ Command make_evaluate_matches_command(CLI::App& parent) {
               std::lock_guard<std::mutex> guard(lock);
               if (!r.error.empty() && r.error.rfind("skipped", 0) != 0) {
                 if (progress) std::cerr << "\r\033[K";
-                std::cerr << "isc: " << r.error << '\n';
+                report(r.error);
               }
               results[k] = std::move(r);
               ++done;
@@ -180,7 +181,7 @@ Command make_evaluate_matches_command(CLI::App& parent) {
               all.insert(all.end(), r.errors.begin(), r.errors.end());
               all_chance.insert(all_chance.end(), r.chance.begin(), r.chance.end());
             }
-            if (all.empty()) throw Error("every pair failed");
+            if (all.empty()) throw Error(o.manifest + ": every pair failed");
             const ErrorCurve curve = error_curve(all), chance = error_curve(all_chance);
 
             if (!o.plot.empty()) {
@@ -248,7 +249,8 @@ Command make_evaluate_matches_command(CLI::App& parent) {
               std::cout << "mean error\t" << fixed(curve.mean_error, 3) << '\t' << fixed(chance.mean_error, 3) << '\n';
             }
             if (failed_meshes > 0 || failed_pairs > 0)
-              throw Error(std::to_string(failed_pairs) + " of " + std::to_string(pairs.size()) + " pairs failed");
+              throw Error(o.manifest + ": " + std::to_string(failed_pairs) + " of " + std::to_string(pairs.size()) +
+                          " pairs failed");
           }};
 }
 

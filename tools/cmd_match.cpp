@@ -121,6 +121,7 @@ Command make_match_command(CLI::App& parent) {
             const DescriptorOptions descriptor = to_point_descriptor_options(o.descriptor);
             if (!o.ply.empty() && mesh_format_from_path(o.ply) != MeshFormat::Ply)
               throw UsageError(o.ply + ": the side-by-side picture must be written as .ply");
+            check_outputs({{"-o", o.output}, {"--ply", o.ply}});
             const PointShape a = describe_points(o.a, o.intake, descriptor, o.dense, o.descriptor.threads);
             const PointShape b = describe_points(o.b, o.intake, descriptor, o.dense, o.descriptor.threads);
             PointMatching matching;

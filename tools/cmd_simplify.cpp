@@ -28,7 +28,8 @@ Command make_simplify_command(CLI::App& parent) {
                   "Refuse an input mesh with more vertices than this (0: no limit)")
       ->capture_default_str();
   return {app, [options] {
-            mesh_format_from_path(options->output);  // refuse a bad extension before any work
+            mesh_format_from_path(options->output);  // refuse a bad extension or destination before any work
+            check_outputs({{"-o", options->output}});
             const TriMesh mesh = prepare_mesh(options->mesh, options->intake);
             write_mesh(options->output, mesh);
             std::cerr << "isc: wrote " << options->output << " (" << mesh.V.rows() << " vertices, " << mesh.F.rows()

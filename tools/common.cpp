@@ -1,15 +1,55 @@
 #include "common.h"
 
+#include <filesystem>
 #include <iostream>
 #include <unistd.h>
 
+#include "isc/atomic_file.h"
 #include "isc/mesh_check.h"
 #include "isc/mesh_io.h"
 #include "isc/resample.h"
 
 namespace isc::cli {
 
-void warn(const std::string& message) { std::cerr << "isc: warning: " << message << '\n'; }
+std::string one_line(const std::string& message) {
+  std::string out;
+  out.reserve(message.size());
+  for (const char c : message) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if ((u < 0x20 && c != '\t') || u == 0x7f) {
+      static const char digits[] = "0123456789abcdef";
+      out += "\\x";
+      out += digits[u >> 4];
+      out += digits[u & 15];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+void report(const std::string& message) { std::cerr << "isc: " << one_line(message) << '\n'; }
+
+void warn(const std::string& message) { report("warning: " + message); }
+
+void check_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  namespace fs = std::filesystem;
+  std::vector<std::pair<std::string, fs::path>> seen;
+  for (const auto& [option, path] : outputs) {
+    if (path.empty()) continue;
+    check_output_path(path);
+    std::error_code ec;
+    fs::path same = fs::weakly_canonical(fs::absolute(path, ec), ec);
+    if (ec) same = fs::path(path).lexically_normal();
+    for (const auto& [other, where] : seen)
+      if (where == same) throw UsageError(other + " and " + option + " name the same file " + path);
+    seen.emplace_back(option, same);
+  }
+}
 
 void with_file(const std::string& path, const std::function<void()>& f) {
   auto prefixed = [&](const std::exception& e) {

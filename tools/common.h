@@ -6,6 +6,8 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "isc/descriptor.h"
 #include "isc/exceptions.h"
@@ -101,8 +103,21 @@ DescriptorOptions to_descriptor_options(const DescriptorCliOptions& options);
 /// True when stderr is a terminal (progress is shown only then).
 bool stderr_is_terminal();
 
-/// Prints "isc: warning: <message>" on stderr.
+/// The message on one line: line breaks and other control characters (as in
+/// a file name, or a library's several-line text) become escapes, "\\n",
+/// "\\x1b", so that every report is exactly one line of plain text.
+std::string one_line(const std::string& message);
+
+/// Prints "isc: <message>" on stderr, on one line (one_line).
+void report(const std::string& message);
+
+/// Prints "isc: warning: <message>" on stderr, on one line.
 void warn(const std::string& message);
+
+/// Checks a command's output files before it computes: each non-empty path
+/// must be writable (check_output_path: IoError), and no two options may
+/// name one file (UsageError). `outputs`: {option name, path}.
+void check_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 
 /// Runs f; an isc::Error whose message does not already name `path` is
 /// rethrown as the same type with "<path>: " in front.

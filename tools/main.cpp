@@ -33,25 +33,25 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "isc: " << e.what() << " (see isc --help)\n";
+    isc::cli::report(std::string(e.what()) + " (see isc --help)");
     return 2;
   }
   try {
     for (const auto& command : commands)
       if (app.got_subcommand(command.app)) command.run();
   } catch (const isc::cli::UsageError& e) {
-    std::cerr << "isc: " << e.what() << " (see isc --help)\n";
+    isc::cli::report(std::string(e.what()) + " (see isc --help)");
     return 2;
   } catch (const isc::cli::AlreadyReported&) {
     return 1;
   } catch (const isc::Error& e) {
-    std::cerr << "isc: " << e.what() << '\n';
+    isc::cli::report(e.what());
     return 1;
   } catch (const std::bad_alloc&) {
-    std::cerr << "isc: out of memory\n";
+    isc::cli::report("out of memory");
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "isc: internal error: " << e.what() << '\n';
+    isc::cli::report(std::string("internal error: ") + e.what());
     return 1;
   }
   return 0;

@@ -24,7 +24,40 @@ std::string make_temp_name(const std::string& path) {
 }
 }  // namespace
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), temp_(make_temp_name(path_)) {}
+void check_output_path(const std::string& path) {
+  // A rename cannot replace a folder, and a temporary cannot be made in a
+  // folder that does not exist.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": is a folder, not a file to write");
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
+    throw IoError(path + ": cannot create file (no folder " + parent.string() + ")");
+}
+
+void check_output_folder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  // The nearest part of the path that exists must be a folder.
+  for (fs::path p = fs::path(dir).lexically_normal(); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p, ec)) {
+      if (!fs::is_directory(p, ec))
+        throw IoError(dir + ": cannot create folder (" + (p == fs::path(dir).lexically_normal() ? std::string("a file is in the way") : p.string() + " is a file") + ")");
+      return;
+    }
+    if (p == p.parent_path()) return;
+  }
+}
+
+void make_output_folder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir, ec))
+    throw IoError(dir + ": cannot create folder" + (std::filesystem::exists(dir, ec) ? " (a file is in the way)" : ""));
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), temp_(make_temp_name(path_)) {
+  check_output_path(path_);  // before anything is written: several files commit none then
+}
 
 AtomicFile::~AtomicFile() {
   if (!committed_) std::remove(temp_.c_str());

@@ -9,11 +9,26 @@
 
 namespace isc {
 
+/// Throws IoError naming `path` if a file could not be written there: it is
+/// a folder, or its folder does not exist. Commands call it for every output
+/// before they compute, so that a bad destination fails at once.
+void check_output_path(const std::string& path);
+
+/// Throws IoError naming `dir` if it could not be made by make_output_folder:
+/// it, or the nearest of its parents that exists, is a file. Creates nothing
+/// (a run that fails later leaves no empty folder).
+void check_output_folder(const std::string& dir);
+
+/// Creates the folder `dir` (and its parents) if missing; throws IoError
+/// naming it if it cannot be made or a file is in the way.
+void make_output_folder(const std::string& dir);
+
 /// A temporary file beside `path` that becomes `path` on commit().
 /// Destroying it uncommitted removes the temporary file. Use it with writers
 /// that need a file name (cv::imwrite, cv::FileStorage).
 class AtomicFile {
  public:
+  /// Throws what check_output_path throws, before anything is written.
   explicit AtomicFile(std::string path);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
