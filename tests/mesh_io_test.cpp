@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -643,6 +644,53 @@ TEST(Triangulation, DegeneratePolygonFallsBackToFan) {
   const TriMesh r = read_mesh(write_file("repeated.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n5 0 1 1 2 2\n"));
   EXPECT_EQ(r.F.rows(), 3);
   EXPECT_NEAR(total_area(r), 0.5, 1e-12);
+}
+
+/// The largest number of triangles any vertex of `m` is a corner of.
+int max_valence(const TriMesh& m) {
+  std::vector<int> count(static_cast<std::size_t>(m.V.rows()), 0);
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    for (int c = 0; c < 3; ++c) ++count[static_cast<std::size_t>(m.F(f, c))];
+  return count.empty() ? 0 : *std::max_element(count.begin(), count.end());
+}
+
+std::vector<Eigen::Vector2d> regular_polygon(int n) {
+  std::vector<Eigen::Vector2d> p;
+  for (int i = 0; i < n; ++i) p.emplace_back(std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n));
+  return p;
+}
+
+TEST(Triangulation, SmallConvexPolygonIsTheFanFromCornerZero) {
+  // Up to 12 corners the split is the one files have always had.
+  const auto p = regular_polygon(12);
+  const TriMesh m = read_polygon("dodecagon.off", p);
+  expect_exact_cover(m, p);
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    EXPECT_EQ(m.F.row(f), Eigen::RowVector3i(0, static_cast<int>(f) + 1, static_cast<int>(f) + 2)) << "face " << f;
+}
+
+TEST(Triangulation, LargeConvexPolygonHasNoHighValenceCorner) {
+  // A fan would give corner 0 all 998 triangles, and one such vertex makes
+  // the edge collapse in resample() quadratic.
+  const auto p = regular_polygon(1000);
+  const TriMesh m = read_polygon("circle1000.off", p);
+  expect_exact_cover(m, p);
+  EXPECT_LE(max_valence(m), 2 * 10 + 2);  // about 2·log2(1000) at most
+}
+
+TEST(Triangulation, LargeDegeneratePolygonFallsBackWithoutHighValenceCorner) {
+  // No plane (all corners on a line): the fallback split, not a fan, too.
+  std::ostringstream off;
+  const int n = 1000;
+  off << "OFF\n" << n << " 1 0\n";
+  for (int i = 0; i < n; ++i) off << i << " 0 0\n";
+  off << n;
+  for (int i = 0; i < n; ++i) off << " " << i;
+  off << "\n";
+  const TriMesh m = read_mesh(write_file("collinear1000.off", off.str()));
+  EXPECT_EQ(m.F.rows(), n - 2);
+  expect_indices_in_range(m);
+  EXPECT_LE(max_valence(m), 2 * 10 + 2);
 }
 
 TEST(Triangulation, HugePolygonIsFast) {

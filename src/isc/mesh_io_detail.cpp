@@ -274,8 +274,15 @@ void Triangulator::triangulate(const int* poly, std::size_t n, std::vector<int>&
   if (n == 3) return emit(poly, 0, 1, 2, tris);
   budget_ += 64 * n;
   if (!project(poly, n)) return fan(poly, n, 0, n, tris);
-  // Starting at corner 1 makes a convex polygon come out as the fan from
-  // corner 0, the split most tools make.
+  // Starting at corner 1 makes a small convex polygon come out as the fan
+  // from corner 0, the split most tools make. A large one would then give
+  // corner 0 a valence of n, which makes the edge collapse in resample()
+  // quadratic in n (CGAL re-evaluates every edge of a vertex next to each
+  // collapse); so past kMaxFanCorners the search skips the corner after each
+  // ear, clipping every other corner per lap: a convex polygon then splits
+  // like a balanced binary tree, no corner getting more than about
+  // 2·log2(n) edges.
+  const bool balanced = n > kMaxFanCorners;
   std::size_t m = n, i = 1, misses = 0;
   while (m > 3) {
     const std::size_t a = prev_[i], b = next_[i];
@@ -285,9 +292,10 @@ void Triangulator::triangulate(const int* poly, std::size_t n, std::vector<int>&
       prev_[b] = a;
       --m;
       misses = 0;
-    } else if (++misses > m || budget_ == 0) {
-      return fan(poly, n, i, m, tris);  // degenerate polygon (or budget spent)
+      i = balanced && m > 3 ? next_[b] : b;
+      continue;
     }
+    if (++misses > m || budget_ == 0) return fan(poly, n, i, m, tris);  // degenerate polygon (or budget spent)
     i = b;
   }
   emit(poly, prev_[i], i, next_[i], tris);
@@ -347,7 +355,28 @@ bool Triangulator::is_ear(std::size_t a, std::size_t i, std::size_t b) {
 
 /// Fans the m corners left, starting at `start`: around the ring once
 /// clipping has begun, else (m == n, ring maybe not set up) in order.
+/// Polygons of more than kMaxFanCorners corners get the balanced split
+/// instead: triangles (r0, r1, r2), (r2, r3, r4), ... around the ring, then the
+/// same on the ring of the corners kept, so that no corner gets more than
+/// about 2·log2(m) edges (see triangulate()).
 void Triangulator::fan(const int* poly, std::size_t n, std::size_t start, std::size_t m, std::vector<int>& tris) const {
+  if (n > kMaxFanCorners) {
+    std::vector<std::size_t> ring(m), kept;
+    ring[0] = start;
+    for (std::size_t k = 1; k < m; ++k) ring[k] = m == n ? (start + k) % n : next_[ring[k - 1]];
+    while (ring.size() > 3) {
+      kept.clear();
+      std::size_t k = 0;
+      for (; k + 2 < ring.size(); k += 2) {
+        emit(poly, ring[k], ring[k + 1], ring[k + 2], tris);
+        kept.push_back(ring[k]);
+      }
+      for (; k < ring.size(); ++k) kept.push_back(ring[k]);  // the last one or two corners go on
+      ring.swap(kept);
+    }
+    emit(poly, ring[0], ring[1], ring[2], tris);
+    return;
+  }
   if (m == n) {
     for (std::size_t k = 1; k + 1 < n; ++k) emit(poly, start, (start + k) % n, (start + k + 1) % n, tris);
     return;

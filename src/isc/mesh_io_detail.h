@@ -120,6 +120,9 @@ struct FaceRef {
 /// spent instead of stalling the reader.
 class Triangulator {
  public:
+  /// Polygons with at most this many corners split as before (a convex one
+  /// into the fan from corner 0); larger ones without a high-valence corner.
+  static constexpr std::size_t kMaxFanCorners = 12;
   /// Positions are read from `xyz` (3 per vertex) when triangulating.
   explicit Triangulator(const std::vector<double>& xyz) : xyz_(xyz) {}
   /// Appends the triangles of polygon `poly` (n >= 3 valid indices) to `tris`.
