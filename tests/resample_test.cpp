@@ -95,6 +95,34 @@ TEST(Resample, Refusals) {
   EXPECT_THROW(resample(flipped, {100}), InvalidInput);
 }
 
+/// An open cone: apex 0 above a ring of n vertices, n triangles at the apex.
+TriMesh cone(int n) {
+  TriMesh m;
+  m.V.resize(n + 1, 3);
+  m.F.resize(n, 3);
+  m.V.row(0) << 0, 0, 1;
+  for (int i = 0; i < n; ++i) {
+    m.V.row(i + 1) << std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), 0;
+    m.F.row(i) << 0, i + 1, 1 + (i + 1) % n;
+  }
+  return m;
+}
+
+TEST(Resample, RefusesAVertexOfAbsurdValence) {
+  // Edge collapse costs about the cube of the largest valence: a cone of
+  // 2000 triangles ran for minutes. Refused up front, naming the vertex.
+  try {
+    resample(cone(static_cast<int>(kMaxResampleValence) + 1), {50});
+    ADD_FAILURE() << "accepted a vertex of valence " << kMaxResampleValence + 1;
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 0 is a corner of 257 triangles"), std::string::npos) << e.what();
+  }
+  // At the limit it is still resampled.
+  const TriMesh m = cone(static_cast<int>(kMaxResampleValence));
+  const TriMesh out = resample(m, {100});
+  expect_resampled(m, out, 100, 0.05, "cone");
+}
+
 TEST(Resample, SimplifiesAnIcosphere) {
   const TriMesh in = test::icosphere(5);
   ASSERT_EQ(in.V.rows(), 10242);

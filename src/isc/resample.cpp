@@ -295,6 +295,16 @@ TriMesh resample(const TriMesh& input, const ResampleOptions& options) {
   Soup soup = compact(input);
   const std::size_t start = soup.points.size();
   if (start == target) return to_trimesh(soup);
+  {  // see kMaxResampleValence: refuse rather than run for minutes
+    std::vector<std::size_t> valence(static_cast<std::size_t>(input.V.rows()), 0);
+    for (Index f = 0; f < input.F.rows(); ++f)
+      for (int c = 0; c < 3; ++c) ++valence[static_cast<std::size_t>(input.F(f, c))];
+    const auto worst = std::max_element(valence.begin(), valence.end());
+    if (*worst > kMaxResampleValence)
+      throw InvalidInput("resample: vertex " + std::to_string(worst - valence.begin()) + " is a corner of " +
+                         std::to_string(*worst) + " triangles, more than the " + std::to_string(kMaxResampleValence) +
+                         " that edge collapse handles in reasonable time (its cost grows as the cube of that number)");
+  }
   // Small meshes: subdivide to more than the target, then simplify.
   while (soup.points.size() < target) soup = subdivide(soup);
   Mesh mesh = to_cgal(soup);

@@ -8,6 +8,15 @@
 
 namespace isc {
 
+/// The most triangles one vertex of a mesh to resample may have. After each
+/// collapse next to a vertex, CGAL's edge collapse re-evaluates every edge
+/// of that vertex, each at a cost proportional to its valence, so one vertex
+/// of valence d costs about d³ (measured on a cone, target 50 vertices:
+/// d = 250 0.5 s, 500 3.3 s, 1000 24 s). Real meshes stay far below: the
+/// largest valence in the SHREC 2007 and TOSCA sets is 27; a UV sphere's
+/// pole has one per segment.
+constexpr std::size_t kMaxResampleValence = 256;
+
 struct ResampleOptions {
   /// Target vertex count. 0 keeps the mesh as it is.
   std::size_t vertices = 2000;
@@ -32,8 +41,9 @@ struct ResampleOptions {
 /// their input order, vertices made by subdivision come after them; the
 /// whole is deterministic.
 ///
-/// Throws InvalidInput for a target below 4, an empty mesh, or one that is
-/// not a finite oriented manifold; SolverError if the count cannot be
+/// Throws InvalidInput for a target below 4, an empty mesh, one that is
+/// not a finite oriented manifold, or one with a vertex in more than
+/// kMaxResampleValence triangles; SolverError if the count cannot be
 /// reached within 1%.
 TriMesh resample(const TriMesh& mesh, const ResampleOptions& options = {});
 
