@@ -372,6 +372,46 @@ TEST(GeodesicInputTest, NonFiniteCoordinates) {
   expect_invalid(mesh, "non-finite");
 }
 
+/// The unit tetrahedron stretched along x by `stretch` and thinned in y and z
+/// by `1 / stretch`: its smallest angle is about 1 / stretch².
+TriMesh needle(double stretch) {
+  TriMesh m = tetrahedron();
+  m.V.col(0) *= stretch;
+  m.V.rightCols(2) /= stretch;
+  return m;
+}
+
+TEST(GeodesicInputTest, NearlyDegenerateTrianglesAreRefusedWithTheWorstAngle) {
+  // Angles of 1e-12 rad: CGAL's intrinsic Delaunay flips loop forever on
+  // this mesh (and exact shortest paths crash on thinner ones); refused
+  // before either starts.
+  const TriMesh thin = needle(1e6);
+  for (GeodesicMethod m : kMethods) {
+    try {
+      const GeodesicSolver solver(thin, m);
+      ADD_FAILURE() << to_string(m) << ": accepted a mesh with angles of 1e-12 rad";
+    } catch (const InvalidInput& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("nearly degenerate triangles"), std::string::npos) << what;
+      EXPECT_NE(what.find("smallest angle 1e-12 rad"), std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+  }
+  // A spike to 1e40 on a sphere: one vertex, its five triangles.
+  TriMesh spike = test::icosphere(1);
+  spike.V.row(0) *= 1e40;
+  expect_invalid(spike, "5 nearly degenerate triangles");
+}
+
+TEST(GeodesicInputTest, ThinButResolvableTrianglesAreAccepted) {
+  // Angles of 1e-6 rad (twice the limit) still work with both methods.
+  const TriMesh thin = needle(1e3);
+  for (GeodesicMethod m : kMethods) {
+    const GeodesicSolver solver(thin, m);
+    for (int s = 0; s < 4; ++s) expect_valid_field(solver.distances(s), 4, s);
+  }
+}
+
 // --- real meshes and cost ----------------------------------------------------
 
 TEST(GeodesicRealMeshTest, HeatAgreesWithExactOnElephant) {

@@ -316,6 +316,25 @@ INSTANTIATE_TEST_SUITE_P(Cases, HostileMesh, ::testing::ValuesIn(mesh_cases()), 
 
 // A named pipe nobody writes to used to block read_mesh and read_bank in
 // open() forever; a folder named like a mesh or a bank is no file either.
+TEST_F(Cli, NeedleTrianglesAreRefusedByGeodesicsWithOneLine) {
+  // A tetrahedron 1e6 long and 1e-6 thin (angles of 1e-12 rad): the
+  // spectrum works, but CGAL's heat method flipped edges forever on it and
+  // its exact shortest paths crashed on such meshes. Everything that needs
+  // geodesics must refuse it, naming the file, in one line, leaving nothing.
+  write_bytes("needle.off", tetra_with("0 0 0\n1e6 0 0\n0 1e-6 0\n0 0 1e-6\n"));
+  for (const std::string& command :
+       {std::string("describe M --vertices 0 --samples 3 -k 3 --times log:4 -o desc"),
+        "describe M" + kDescribe + "-o desc", "describe M" + kDescribe + "--geodesic exact -o desc",
+        "classify M --no-cache --bank '" + kTinyBank + "'"}) {
+    const std::string args = with_mesh(command, "needle.off");
+    const RunResult r = isc_bounded(args);
+    EXPECT_EQ(r.status, 1) << args << ":\n" << r.err;
+    expect_one_line_naming(r, "needle.off", args);
+    EXPECT_NE(r.err.find("nearly degenerate"), std::string::npos) << args << ":\n" << r.err;
+    EXPECT_EQ(outputs_besides({"needle.off"}), std::vector<std::string>{}) << args;
+  }
+}
+
 TEST_F(Cli, NamedPipesAndFoldersAreRefusedWithoutHanging) {
   ASSERT_EQ(::mkfifo(file("pipe.off").c_str(), 0600), 0);
   ASSERT_EQ(::mkfifo(file("pipe.yml").c_str(), 0600), 0);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 #include <numeric>
 #include <string>
@@ -49,6 +50,56 @@ std::size_t count_components(const TriMesh& mesh) {
       }
     }
   return components;
+}
+
+/// CGAL's messages span several lines ("CGAL ERROR: ...", "File: ...",
+/// "Line: ...", "Explanation: ..."); ours are one line.
+std::string one_line(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    if (ch == '\n' || ch == '\r') {
+      while (!out.empty() && out.back() == ' ') out.pop_back();
+      if (!out.empty() && out.back() != ';') out += ";";
+      out += ' ';
+    } else {
+      out += ch;
+    }
+  }
+  while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
+  return out;
+}
+
+/// Smallest interior angle (radians) of the triangle a, b, c, each corner's
+/// angle taken as atan2(|u x v|, u . v), accurate for any shape.
+double smallest_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  auto angle = [](const Eigen::Vector3d& u, const Eigen::Vector3d& v) { return std::atan2(u.cross(v).norm(), u.dot(v)); };
+  return std::min({angle(b - a, c - a), angle(c - b, a - b), angle(a - c, b - c)});
+}
+
+/// Refuses a mesh with triangles too thin for double precision, see
+/// kMinGeodesicAngle in geodesic.h.
+void check_angles(const TriMesh& mesh) {
+  std::size_t thin = 0;
+  double worst = kMinGeodesicAngle;
+  Eigen::Index worst_face = -1;
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    const double angle = smallest_angle(mesh.V.row(mesh.F(f, 0)).transpose(), mesh.V.row(mesh.F(f, 1)).transpose(),
+                                        mesh.V.row(mesh.F(f, 2)).transpose());
+    if (!(angle >= kMinGeodesicAngle)) {
+      ++thin;
+      if (!(angle >= worst)) {
+        worst = angle;
+        worst_face = f;
+      }
+    }
+  }
+  if (thin == 0) return;
+  char text[200];
+  std::snprintf(text, sizeof text, "smallest angle %.3g rad, at %s); geodesics need every angle >= %g rad", worst,
+                worst_face >= 0 ? face_text(mesh, worst_face).c_str() : "?", kMinGeodesicAngle);
+  throw InvalidInput("geodesic: " + std::to_string(thin) + " nearly degenerate " +
+                     (thin == 1 ? "triangle" : "triangles") + " (" + text +
+                     ", below which double-precision edge lengths no longer fix a triangle's shape");
 }
 
 // Builds the CGAL mesh with vertex i of `mesh` as Vertex_index(i), checking
@@ -100,6 +151,7 @@ SurfaceMesh to_surface_mesh(const TriMesh& mesh) {
     throw InvalidInput("geodesic: the mesh has " + std::to_string(components) +
                        " connected components, expected 1 (see repair_mesh)");
   if (!CGAL::is_valid_polygon_mesh(out)) throw InvalidInput("geodesic: the mesh is not a valid polygon mesh");
+  check_angles(mesh);
   return out;
 }
 
@@ -145,7 +197,7 @@ struct GeodesicSolver::Impl {
         exact = std::make_unique<ShortestPath>(mesh);
       }
     } catch (const CGAL::Failure_exception& e) {
-      throw SolverError(std::string("geodesic: ") + to_string(method) + " solver setup failed: " + e.what());
+      throw SolverError(std::string("geodesic: ") + to_string(method) + " solver setup failed: " + one_line(e.what()));
     }
   }
 
@@ -200,7 +252,7 @@ Eigen::VectorXd GeodesicSolver::distances(int source) const {
   try {
     return impl_->method == GeodesicMethod::Heat ? impl_->heat_distances(s) : impl_->exact_distances(s);
   } catch (const CGAL::Failure_exception& e) {
-    throw SolverError(std::string("geodesic: ") + to_string(impl_->method) + " solver failed: " + e.what());
+    throw SolverError(std::string("geodesic: ") + to_string(impl_->method) + " solver failed: " + one_line(e.what()));
   }
 }
 

@@ -23,6 +23,19 @@ enum class GeodesicMethod {
 std::string to_string(GeodesicMethod method);  ///< "heat", "exact"
 GeodesicMethod geodesic_method_from_string(const std::string& name);
 
+/// Smallest triangle angle (radians) GeodesicSolver accepts. Both CGAL
+/// solvers work from double-precision edge lengths: the heat method's
+/// intrinsic Delaunay flips recompute lengths by the law of cosines, whose
+/// relative error grows as 1e-16 / angle², and its flip loop has no
+/// iteration cap. Measured on stretched spheres and needle tetrahedra
+/// (smallest angle θ): the heat method flips forever for θ <= 5e-9 (or
+/// fails a CGAL assertion near 1e-9), exact shortest paths find "no path"
+/// for θ <= 2.1e-7 and crash (SIGSEGV) for θ <= 1e-16; both work at
+/// θ >= 3.5e-7. Real meshes are far above the limit: the smallest angle over
+/// the SHREC 2007 and TOSCA dev sets is 2.9e-4 rad, as given and after
+/// resampling to 2000 vertices (next: 3.2e-3).
+constexpr double kMinGeodesicAngle = 5e-7;
+
 /// Distance fields over one fixed mesh. Build once, query many sources: the
 /// heat method's factorization is reused for every source (measured on 2000
 /// vertices: ~0.02 s to build, ~0.6 ms per heat source, ~0.1 s per exact one).
@@ -40,9 +53,10 @@ class GeodesicSolver {
   /// coordinates, face indices in range, no degenerate faces (a repeated
   /// corner or three exactly collinear corners), edge-manifold and
   /// consistently oriented, manifold vertices, no unused vertices, one
-  /// connected component. Boundaries are allowed. Throws InvalidInput naming
-  /// the first offending face or vertex otherwise, SolverError if CGAL fails
-  /// to set up (e.g. the factorization fails).
+  /// connected component, every triangle angle at least kMinGeodesicAngle.
+  /// Boundaries are allowed. Throws InvalidInput naming the first offending
+  /// face or vertex otherwise (for thin triangles: how many, and the worst),
+  /// SolverError if CGAL fails to set up (e.g. the factorization fails).
   explicit GeodesicSolver(const TriMesh& mesh, GeodesicMethod method = GeodesicMethod::Heat);
   ~GeodesicSolver();
   GeodesicSolver(GeodesicSolver&&) noexcept;
