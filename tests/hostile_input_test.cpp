@@ -249,6 +249,17 @@ std::vector<MeshCase> mesh_cases() {
   c.push_back({"disconnected.off", off_of(test::two_spheres()), true, Expect::Repaired, ""});  // the larger kept
   c.push_back({"polygons_3_to_12.off", prisms_off(3, 12), true, Expect::Repaired, ""});  // ten prisms, apart
   c.push_back({"dodecagon_prism.off", prisms_off(12, 12), true, Expect::Clean, ""});
+  {  // an open cone of 300 triangles around one apex: edge collapse would take d³ (resample.h)
+    const int n = 300;
+    std::string v = "0 0 1\n", f;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * 3.14159265358979 * i / n;
+      v += std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0\n";
+      f += "3 0 " + std::to_string(1 + i) + " " + std::to_string(1 + (i + 1) % n) + "\n";
+    }
+    c.push_back({"cone_valence_300.off", "OFF\n" + std::to_string(n + 1) + " " + std::to_string(n) + " 0\n" + v + f,
+                 true, R, "vertex 0 is a corner of 300 triangles"});
+  }
   return c;
 }
 
