@@ -249,6 +249,17 @@ std::vector<MeshCase> mesh_cases() {
   c.push_back({"disconnected.off", off_of(test::two_spheres()), true, Expect::Repaired, ""});  // the larger kept
   c.push_back({"polygons_3_to_12.off", prisms_off(3, 12), true, Expect::Repaired, ""});  // ten prisms, apart
   c.push_back({"dodecagon_prism.off", prisms_off(12, 12), true, Expect::Clean, ""});
+  {  // an open cone of 300 triangles around one apex: edge collapse would take d³ (resample.h)
+    const int n = 300;
+    std::string v = "0 0 1\n", f;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * 3.14159265358979 * i / n;
+      v += std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0\n";
+      f += "3 0 " + std::to_string(1 + i) + " " + std::to_string(1 + (i + 1) % n) + "\n";
+    }
+    c.push_back({"cone_valence_300.off", "OFF\n" + std::to_string(n + 1) + " " + std::to_string(n) + " 0\n" + v + f,
+                 true, R, "vertex 0 is a corner of 300 triangles"});
+  }
   return c;
 }
 
@@ -316,6 +327,25 @@ INSTANTIATE_TEST_SUITE_P(Cases, HostileMesh, ::testing::ValuesIn(mesh_cases()), 
 
 // A named pipe nobody writes to used to block read_mesh and read_bank in
 // open() forever; a folder named like a mesh or a bank is no file either.
+TEST_F(Cli, NeedleTrianglesAreRefusedByGeodesicsWithOneLine) {
+  // A tetrahedron 1e6 long and 1e-6 thin (angles of 1e-12 rad): the
+  // spectrum works, but CGAL's heat method flipped edges forever on it and
+  // its exact shortest paths crashed on such meshes. Everything that needs
+  // geodesics must refuse it, naming the file, in one line, leaving nothing.
+  write_bytes("needle.off", tetra_with("0 0 0\n1e6 0 0\n0 1e-6 0\n0 0 1e-6\n"));
+  for (const std::string& command :
+       {std::string("describe M --vertices 0 --samples 3 -k 3 --times log:4 -o desc"),
+        "describe M" + kDescribe + "-o desc", "describe M" + kDescribe + "--geodesic exact -o desc",
+        "classify M --no-cache --bank '" + kTinyBank + "'"}) {
+    const std::string args = with_mesh(command, "needle.off");
+    const RunResult r = isc_bounded(args);
+    EXPECT_EQ(r.status, 1) << args << ":\n" << r.err;
+    expect_one_line_naming(r, "needle.off", args);
+    EXPECT_NE(r.err.find("nearly degenerate"), std::string::npos) << args << ":\n" << r.err;
+    EXPECT_EQ(outputs_besides({"needle.off"}), std::vector<std::string>{}) << args;
+  }
+}
+
 TEST_F(Cli, NamedPipesAndFoldersAreRefusedWithoutHanging) {
   ASSERT_EQ(::mkfifo(file("pipe.off").c_str(), 0600), 0);
   ASSERT_EQ(::mkfifo(file("pipe.yml").c_str(), 0600), 0);
