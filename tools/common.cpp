@@ -32,6 +32,7 @@ void with_file(const std::string& path, const std::function<void()>& f) {
 void add_mesh_options(CLI::App& app, MeshOptions& options) {
   app.add_option("--vertices", options.vertices,
                  "Resample to this many vertices with CGAL's quadric edge collapse (0 keeps the mesh)")
+      ->check(CLI::Range(std::size_t{0}, kMaxResampleVertices))
       ->capture_default_str();
   app.add_flag("--strict", options.strict,
                "Refuse a mesh with problems (several components, non-manifold, degenerate faces, ...) "
@@ -77,7 +78,7 @@ bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o, bool chart_threads) {
   add_laplacian_option(app, o.laplacian);
   app.add_option("-k,--eigenpairs", o.eigenpairs, "Eigenpairs for the HKS (capped at vertices - 1)")
-      ->check(CLI::Range(2, 100000))
+      ->check(CLI::Range(2, kMaxEigenpairs))
       ->capture_default_str();
   app.add_option("--times", o.times, "HKS times: seed, log (100 log-spaced), log:N (N log-spaced), or a list t1,t2,...")->capture_default_str();
   app.add_option("--field", o.field,
@@ -92,7 +93,7 @@ void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o, bool chart_t
       ->check(CLI::IsMember({"heat", "exact"}))
       ->capture_default_str();
   app.add_option("--samples", o.samples, "Farthest-point samples (descriptor rows)")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, kMaxSamples))
       ->capture_default_str();
   app.add_option("--radii", o.radii,
                  "Outer radii of the rings, increasing: fractions of sqrt(area), or mesh units with "
@@ -101,7 +102,7 @@ void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o, bool chart_t
       ->capture_default_str();
   app.add_flag("--absolute-radii", o.absolute_radii, "Radii are in mesh units (the report used 10,20,30)");
   app.add_option("--angular-bins", o.angular_bins, "Angular bins per ring")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, kMaxAngularBins))
       ->capture_default_str();
   app.add_option("--order", o.order,
                  "Row order: sampling (farthest-point order), canonical (rows sorted by the field at the "

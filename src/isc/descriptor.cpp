@@ -43,15 +43,47 @@ FieldMode field_mode_from_string(const std::string& name) {
   throw InvalidInput("unknown field '" + name + "' (expected mean, single or all)");
 }
 
+int DescriptorOptions::time_count() const {
+  switch (hks.preset) {
+    case HksPreset::Seed: return 10;
+    case HksPreset::Log: return hks.count;
+    case HksPreset::Explicit: return static_cast<int>(hks.times.size());
+  }
+  return 0;
+}
+
+long long DescriptorOptions::columns() const {
+  const long long fields = field == FieldMode::AllTimes ? time_count() : 1;
+  return static_cast<long long>(radii.size()) * angular_bins * fields;
+}
+
 void DescriptorOptions::validate() const {
-  if (eigenpairs < 2) throw InvalidInput("descriptor: eigenpairs must be at least 2");
-  if (samples < 1) throw InvalidInput("descriptor: samples must be at least 1");
-  if (angular_bins < 1) throw InvalidInput("descriptor: angular bins must be at least 1");
-  if (radii.empty()) throw InvalidInput("descriptor: needs at least one radius");
+  const auto range = [](const char* what, long long value, long long lo, long long hi) {
+    if (value < lo || value > hi)
+      throw InvalidInput(std::string("descriptor: ") + what + " must be between " + std::to_string(lo) + " and " +
+                         std::to_string(hi) + ", not " + std::to_string(value));
+  };
+  range("eigenpairs", eigenpairs, 2, kMaxEigenpairs);
+  switch (hks.preset) {
+    case HksPreset::Seed: break;
+    case HksPreset::Log: range("the number of HKS times (log:N)", hks.count, 1, kMaxHksTimes); break;
+    case HksPreset::Explicit:
+      range("the number of HKS times", static_cast<long long>(hks.times.size()), 1, kMaxHksTimes);
+      for (double t : hks.times)
+        if (!(t > 0.0) || !std::isfinite(t)) throw InvalidInput("descriptor: HKS times must be positive and finite");
+      break;
+  }
+  range("samples", samples, 1, kMaxSamples);
+  range("angular bins", angular_bins, 1, kMaxAngularBins);
+  range("the number of radii", static_cast<long long>(radii.size()), 1, kMaxRings);
+  const double largest = absolute_radii ? kMaxAbsoluteRadius : kMaxRelativeRadius;
   for (std::size_t i = 0; i < radii.size(); ++i)
-    if (!(radii[i] > 0.0) || !std::isfinite(radii[i]) || (i > 0 && !(radii[i] > radii[i - 1])))
-      throw InvalidInput("descriptor: radii must be positive and increasing");
-  if (field == FieldMode::Single && time_index < 0) throw InvalidInput("descriptor: time index must be >= 0");
+    if (!(radii[i] > 0.0) || !(radii[i] <= largest) || (i > 0 && !(radii[i] > radii[i - 1])))
+      throw InvalidInput(std::string("descriptor: radii must be positive, increasing and at most ") +
+                         (absolute_radii ? "1e50 (absolute)" : "100 (fractions of sqrt(area))"));
+  if (field == FieldMode::Single && (time_index < 0 || time_index >= time_count()))
+    throw InvalidInput("descriptor: time index " + std::to_string(time_index) + " out of range (" +
+                       std::to_string(time_count()) + " times)");
   if (quantiles != 0 && order != RowOrder::ColumnSorted)
     throw InvalidInput("descriptor: quantiles go with the column-sorted row order");
   if (quantiles != 0 && (quantiles < 2 || quantiles > samples))

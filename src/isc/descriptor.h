@@ -44,6 +44,21 @@ enum class FieldMode {
 std::string to_string(FieldMode mode);  ///< "mean", "single", "all"
 FieldMode field_mode_from_string(const std::string& name);
 
+/// Ranges DescriptorOptions::validate() enforces, far beyond any useful
+/// setting (the report: 500 samples, 3 rings, 4 bins, 300 eigenpairs, 100
+/// times), so that a bank or descriptor file cannot ask for a computation
+/// that would never end or an allocation that cannot succeed.
+constexpr int kMaxEigenpairs = 100000;
+constexpr int kMaxHksTimes = 10000;  ///< log:N and explicit lists (hks_options_from_string)
+constexpr int kMaxSamples = 1000000;
+constexpr int kMaxRings = 100;
+constexpr int kMaxAngularBins = 360;
+/// Relative radii are fractions of √(surface area): a geodesic ring of 100
+/// √area needs a tube some 60 000 times longer than wide. Absolute radii are
+/// bounded like mesh sizes (mesh_check.h, 1e50).
+constexpr double kMaxRelativeRadius = 100.0;
+constexpr double kMaxAbsoluteRadius = 1e50;
+
 struct DescriptorOptions {
   /// Laplace–Beltrami operator for the HKS (laplacian.h).
   LaplacianKind laplacian = LaplacianKind::IntrinsicCotan;
@@ -75,7 +90,22 @@ struct DescriptorOptions {
   /// Rows of the descriptor: quantiles if set, else samples.
   int rows() const { return quantiles != 0 ? quantiles : samples; }
 
-  /// Throws InvalidInput naming the first bad field.
+  /// HKS times the options give: 10 (seed), hks.count (log) or the explicit
+  /// list's length.
+  int time_count() const;
+
+  /// Columns of the descriptor, R·A·T: rings × angular bins × fields (T = 1
+  /// for FieldMode Mean and Single, time_count() for AllTimes). For valid
+  /// options; a long long, so that no product overflows.
+  long long columns() const;
+
+  /// Throws InvalidInput naming the first bad field: every range the
+  /// command line enforces (eigenpairs 2..kMaxEigenpairs, 1..kMaxHksTimes
+  /// positive finite times, 0 <= time index < time_count() for
+  /// FieldMode::Single, samples 1..kMaxSamples, 1..kMaxRings radii positive,
+  /// finite, increasing and at most kMaxRelativeRadius (kMaxAbsoluteRadius
+  /// with absolute_radii), angular bins 1..kMaxAngularBins, quantiles 0 or
+  /// 2..samples with the sorted order). Files are held to the same ranges.
   void validate() const;
 };
 

@@ -279,6 +279,9 @@ TriMesh resample(const TriMesh& input, const ResampleOptions& options) {
   const std::size_t target = options.vertices;
   if (target == 0) return input;
   if (target < 4) throw InvalidInput("resample: target vertex count " + std::to_string(target) + " is below 4");
+  if (target > kMaxResampleVertices)
+    throw InvalidInput("resample: target vertex count " + std::to_string(target) + " is above " +
+                       std::to_string(kMaxResampleVertices));
   if (input.V.rows() == 0 || input.F.rows() == 0) throw InvalidInput("resample: the mesh is empty");
 
   // Both collapses need a finite, oriented manifold; say so rather than

@@ -8,8 +8,12 @@
 
 namespace isc {
 
+/// Largest resampling target: the descriptors of a million-vertex mesh take
+/// hours, and subdividing towards a far larger target would exhaust memory.
+constexpr std::size_t kMaxResampleVertices = 1'000'000;
+
 struct ResampleOptions {
-  /// Target vertex count. 0 keeps the mesh as it is.
+  /// Target vertex count: 0 keeps the mesh as it is, else 4..kMaxResampleVertices.
   std::size_t vertices = 2000;
 };
 
@@ -32,7 +36,7 @@ struct ResampleOptions {
 /// their input order, vertices made by subdivision come after them; the
 /// whole is deterministic.
 ///
-/// Throws InvalidInput for a target below 4, an empty mesh, or one that is
+/// Throws InvalidInput for a target below 4 or above kMaxResampleVertices, an empty mesh, or one that is
 /// not a finite oriented manifold; SolverError if the count cannot be
 /// reached within 1%.
 TriMesh resample(const TriMesh& mesh, const ResampleOptions& options = {});
