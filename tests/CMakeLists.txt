@@ -35,7 +35,7 @@ isc_test(test_bank_cli SOURCES bank_cli_test.cpp DEPS isc_mesh_io nlohmann_json:
 add_dependencies(test_bank_cli isc)
 isc_test(test_determinism_cli SOURCES determinism_cli_test.cpp DEPS isc_mesh_io)
 add_dependencies(test_determinism_cli isc)
-isc_test(test_hostile_input SOURCES hostile_input_test.cpp DEPS isc_mesh_io)
+isc_test(test_hostile_input SOURCES hostile_input_test.cpp DEPS isc_mesh_io isc_classify)
 add_dependencies(test_hostile_input isc)
 isc_test(test_pipeline SOURCES pipeline_test.cpp DEPS isc_spectral isc_mesh isc_mesh_io)
 isc_test(test_geodesic SOURCES geodesic_test.cpp DEPS isc_geodesic isc_mesh isc_mesh_io)

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "isc/mesh_io.h"
+#include "isc/template_bank.h"
 #include "support/cli_fixture.h"
 #include "support/shapes.h"
 
@@ -476,8 +477,35 @@ TEST_F(Cli, HostileBanksAreRefusedWithOneLineWithinBounds) {
     fs::remove(gz);
     banks.emplace_back("cut.yml.gz", bytes.substr(0, bytes.size() / 2));
   }
-  // Inputs the bank fuzzer crashed on (a standard exception out of OpenCV's
-  // parser, once reported as "internal error" without the file's name).
+  {  // Forged banks: sound checksums (write_bank computes them), options out of
+     // the command line's ranges or not matching the templates. Each once hung,
+     // ran out of memory without naming the bank, or blamed the query mesh.
+    const TemplateBank tiny = read_bank(kTinyBank);
+    const std::vector<std::pair<std::string, void (*)(TemplateBank&)>> forgeries = {
+        {"forged_vertices_huge.yml", [](TemplateBank& b) { b.vertices = 2147483647; }},
+        {"forged_vertices_3.yml", [](TemplateBank& b) { b.vertices = 3; }},
+        {"forged_angular_bins_huge.yml", [](TemplateBank& b) { b.options.angular_bins = 100000000; }},
+        {"forged_hks_count_neg.yml", [](TemplateBank& b) { b.options.hks.count = -5; }},
+        {"forged_time_index_huge.yml",
+         [](TemplateBank& b) {
+           b.options.field = FieldMode::Single;
+           b.options.time_index = 1000;
+         }},
+        {"forged_angular_bins_5.yml", [](TemplateBank& b) { b.options.angular_bins = 5; }},
+        {"forged_field_all.yml", [](TemplateBank& b) { b.options.field = FieldMode::AllTimes; }},
+    };
+    for (const auto& [name, edit] : forgeries) {
+      TemplateBank bank = tiny;
+      edit(bank);
+      const fs::path p = file("forging.yml");
+      write_bank(p.string(), bank);
+      banks.emplace_back(name, slurp(p));
+      fs::remove(p);
+    }
+  }
+  // Inputs the bank fuzzer or the adversarial run crashed on (a standard
+  // exception out of OpenCV's parser, once reported as "internal error"
+  // without the file's name; brackets nested 50 000 deep, a stack overflow).
   for (const auto& e : fs::directory_iterator(fs::path(ISC_TEST_SOURCE_DIR) / "fuzz/regressions/fuzz_bank"))
     banks.emplace_back("fuzz_" + e.path().filename().string(), slurp(e.path()));
   for (const auto& [name, bytes] : banks) {

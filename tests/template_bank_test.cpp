@@ -514,10 +514,11 @@ TEST(Evaluate, LeaveOneOutCountsExactlyTheMislabelledItem) {
 
 // ---- classification by matching cost ------------------------------------------
 
-/// 12 non-negative 8-bin point rows of class `cls` (a pattern per class plus
-/// noise), in an order shuffled by `seed`: matching does not depend on it.
-cv::Mat point_rows(int cls, std::uint64_t seed) {
-  cv::Mat base(12, 8, CV_32FC1), noise(12, 8, CV_32FC1);
+/// 12 non-negative point rows of `cols` bins of class `cls` (a pattern per
+/// class plus noise), in an order shuffled by `seed`: matching does not
+/// depend on it. A bank file needs them as wide as its descriptors (kCols).
+cv::Mat point_rows(int cls, std::uint64_t seed, int cols = 8) {
+  cv::Mat base(12, cols, CV_32FC1), noise(12, cols, CV_32FC1);
   cv::RNG pattern_rng(2000 + static_cast<std::uint64_t>(cls)), noise_rng(seed);
   pattern_rng.fill(base, cv::RNG::UNIFORM, 0.0f, 1.0f);
   noise_rng.fill(noise, cv::RNG::UNIFORM, 0.0f, 0.05f);
@@ -525,13 +526,13 @@ cv::Mat point_rows(int cls, std::uint64_t seed) {
   std::vector<int> order(12);
   for (int i = 0; i < 12; ++i) order[static_cast<std::size_t>(i)] = i;
   cv::randShuffle(order, 1.0, &noise_rng);
-  cv::Mat out(12, 8, CV_32FC1);
+  cv::Mat out(12, cols, CV_32FC1);
   for (int i = 0; i < 12; ++i) rows.row(order[static_cast<std::size_t>(i)]).copyTo(out.row(i));
   return out;
 }
 
-std::vector<LabelledDescriptor> with_points(std::vector<LabelledDescriptor> items, std::uint64_t seed) {
-  for (std::size_t i = 0; i < items.size(); ++i) items[i].points = point_rows(items[i].label, seed + i);
+std::vector<LabelledDescriptor> with_points(std::vector<LabelledDescriptor> items, std::uint64_t seed, int cols = 8) {
+  for (std::size_t i = 0; i < items.size(); ++i) items[i].points = point_rows(items[i].label, seed + i, cols);
   return items;
 }
 
@@ -574,13 +575,13 @@ TEST(MatchingClassify, PicksTheClassOfTheCheapestPointSet) {
 }
 
 TEST_F(BankFile, FilesThatInflateBeyondTheLimitAreRefusedBeforeParsing) {
-  // isc's header, then 4 MiB of one byte: a few kB of gzip.
+  // isc's header, then 4 MiB of blank lines: a few kB of gzip.
   const std::string header = "%YAML:1.0\n---\nformat: isc-bank-1\n", what = "an isc template bank";
   const std::string gz = path("bomb.yml.gz");
   gzFile out = gzopen(gz.c_str(), "wb9");
   ASSERT_NE(out, nullptr);
   ASSERT_EQ(gzwrite(out, header.data(), static_cast<unsigned>(header.size())), static_cast<int>(header.size()));
-  const std::string block(1 << 16, ' ');
+  const std::string block = std::string((1 << 16) - 1, ' ') + "\n";
   for (int i = 0; i < 64; ++i) ASSERT_EQ(gzwrite(out, block.data(), static_cast<unsigned>(block.size())), 1 << 16);
   gzclose(out);
   ASSERT_LT(fs::file_size(gz), 64u * 1024u);
@@ -622,8 +623,127 @@ TEST_F(BankFile, OnlyTextThatBeginsWithTheHeaderReachesTheParser) {
   EXPECT_THROW(check_storage(path("absent.yml"), header, what), IoError);
 }
 
+TEST_F(BankFile, DeeplyNestedTextIsRefusedBeforeTheParser) {
+  // OpenCV 4.6's YAML parser recurses per level: 100 000 or 50 000 brackets
+  // overflow its stack (SIGSEGV; 30 000 did not, on an 8 MiB stack). 20 000
+  // make a small file, far past the limit (the crash itself is kept in
+  // tests/fuzz/regressions/fuzz_bank/deep-nesting.yml, run by the CLI test).
+  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-1\n", what = "an isc template bank";
+  const auto nested = [](std::size_t n, char open, char close) {
+    return "x: " + std::string(n, open) + std::string(n, close) + "\n";
+  };
+  const std::string deep = header + "vertices: 200\n" + nested(20000, '[', ']');
+  write_text(path("deep.yml"), deep);
+  expect_refused(path("deep.yml"), "not an isc template bank (nested more than 64 deep)");
+  gzFile out = gzopen(path("deep.yml.gz").c_str(), "wb");
+  ASSERT_NE(out, nullptr);
+  ASSERT_EQ(gzwrite(out, deep.data(), static_cast<unsigned>(deep.size())), static_cast<int>(deep.size()));
+  gzclose(out);
+  expect_refused(path("deep.yml.gz"), "nested more than 64 deep");
+  const auto verdict = [&](const std::string& body) -> std::string {
+    write_text(path("t.yml"), header + body);
+    try {
+      check_storage(path("t.yml"), header, what);
+      return "accepted";
+    } catch (const IoError& e) {
+      return e.what();
+    }
+  };
+  const std::string refused = path("t.yml") + ": not an isc template bank (nested more than 64 deep)";
+  EXPECT_EQ(verdict(nested(kMaxStorageNesting, '[', ']')), "accepted");
+  EXPECT_EQ(verdict(nested(kMaxStorageNesting + 1, '[', ']')), refused);
+  EXPECT_EQ(verdict(nested(kMaxStorageNesting + 1, '{', '}')), refused);
+  EXPECT_EQ(verdict("x: [ {\n  a: [[" + std::string(kMaxStorageNesting, '[')), refused);  // across lines
+  // Closed levels do not add up; brackets in quoted strings are text.
+  std::string many;
+  for (int i = 0; i < 1000; ++i) many += nested(10, '[', ']');
+  EXPECT_EQ(verdict(many), "accepted");
+  EXPECT_EQ(verdict("x: \"" + std::string(1000, '[') + "\"\ny: '" + std::string(1000, '{') + "''[['\n"), "accepted");
+  EXPECT_EQ(verdict("x: \"a\\\"" + std::string(1000, '[') + "\"\n"), "accepted");  // an escaped quote
+  // A quote ends at the line's end (the parser reads by lines): it hides nothing after.
+  EXPECT_EQ(verdict("x: \"open\n" + nested(kMaxStorageNesting + 1, '[', ']')), refused);
+  // Block nesting: indentation, and one-line "- - - x" sequences.
+  const std::string indented = path("t.yml") + ": not an isc template bank (indented more than 256 columns deep)";
+  EXPECT_EQ(verdict("x:\n" + std::string(kMaxStorageIndent, ' ') + "y: 1\n"), "accepted");
+  EXPECT_EQ(verdict("x:\n" + std::string(kMaxStorageIndent + 1, ' ') + "y: 1\n"), indented);
+  std::string dashes;
+  for (std::uint64_t i = 0; i < kMaxStorageIndent; ++i) dashes += "- ";
+  EXPECT_EQ(verdict("x:\n" + dashes + "1\n"), indented);
+  EXPECT_EQ(verdict("x:\n" + std::string(100000, ' ') + "\n"), "accepted");  // blanks nest nothing
+  // One line of a MiB or more (a gzip bomb of blanks); many short ones are fine.
+  EXPECT_EQ(verdict("x: 1" + std::string(kMaxStorageLine, ' ') + "\n"),
+            path("t.yml") + ": not an isc template bank (a line longer than 1048576 bytes)");
+  std::string lines;
+  for (int i = 0; i < 64; ++i) lines += "x: 1" + std::string(kMaxStorageLine / 64, ' ') + "\n";
+  EXPECT_EQ(verdict(lines), "accepted");
+  // Inside brackets indentation is layout only (OpenCV indents long lists).
+  EXPECT_EQ(verdict("x: [ 1,\n" + std::string(1000, ' ') + "2 ]\n"), "accepted");
+  // Banks as isc writes them pass, plain and gzip.
+  write_bank(path("bank.yml"), sample_bank());
+  write_bank(path("bank.yml.gz"), sample_bank());
+  EXPECT_NO_THROW(read_bank(path("bank.yml")));
+  EXPECT_NO_THROW(read_bank(path("bank.yml.gz")));
+}
+
+TEST_F(BankFile, ForgedOptionsAndShapesAreRefusedNamingTheBank) {
+  // write_bank writes whatever it is given with a sound checksum: what a
+  // forger with tools/forge.py makes. read_bank holds the options to the
+  // command line's ranges and the matrices to the shape the options imply.
+  const auto forged = [&](const std::string& part, auto&& edit) {
+    TemplateBank bank = build_bank(kClasses, members(3, 2, 12), options_for_50_rows(), 2000, {});
+    edit(bank);
+    write_bank(path("forged.yml"), bank);
+    SCOPED_TRACE(part);
+    expect_refused(path("forged.yml"), part);
+  };
+  forged("'vertices' is 2147483647", [](TemplateBank& b) { b.vertices = 2147483647; });
+  forged("'vertices' is 3", [](TemplateBank& b) { b.vertices = 3; });
+  forged("50 samples on meshes of 20 vertices", [](TemplateBank& b) { b.vertices = 20; });
+  forged("eigenpairs", [](TemplateBank& b) { b.options.eigenpairs = 2147483647; });
+  forged("angular bins", [](TemplateBank& b) { b.options.angular_bins = 100000000; });
+  for (const int count : {0, -5, 2000000000})
+    forged("HKS times (log:N)", [&](TemplateBank& b) { b.options.hks.count = count; });
+  forged("number of HKS times", [](TemplateBank& b) { b.options.hks = HksOptions{HksPreset::Explicit, 100, {}}; });
+  for (const double t : {-1.0, 0.0, std::numeric_limits<double>::quiet_NaN()})
+    forged("HKS times must be positive", [&](TemplateBank& b) { b.options.hks = HksOptions{HksPreset::Explicit, 100, {t}}; });
+  forged("time index 1000", [](TemplateBank& b) {
+    b.options.field = FieldMode::Single;
+    b.options.time_index = 1000;
+  });
+  forged("samples", [](TemplateBank& b) {
+    b.vertices = 0;
+    b.options.samples = 2000000000;
+    b.options.quantiles = 50;
+  });
+  forged("radii", [](TemplateBank& b) { b.options.radii = {1e300, 1e301, 1e302}; });
+  forged("number of radii", [](TemplateBank& b) { b.options.radii.assign(1000, 0.0); });
+  // Valid options that do not make the templates' 50 x 12.
+  forged("the bank's options make 50 x 15", [](TemplateBank& b) { b.options.angular_bins = 5; });
+  forged("the bank's options make 50 x 4", [](TemplateBank& b) { b.options.radii = {0.5}; });
+  forged("the bank's options make 50 x 48", [](TemplateBank& b) {
+    b.options.field = FieldMode::AllTimes;
+    b.options.hks = hks_options_from_string("log:4");
+  });
+  forged("the bank's options make 40 x 12", [](TemplateBank& b) {
+    b.options.order = RowOrder::ColumnSorted;
+    b.options.quantiles = 40;
+  });
+  forged("non-finite", [](TemplateBank& b) { b.templates[1].matrix.at<float>(2, 2) = std::numeric_limits<float>::infinity(); });
+  // Point sets as wide as the options make, and no more points than samples.
+  const auto items = with_points(members(3, 2, 13), 71, kCols);
+  TemplateBank points = build_bank(kClasses, items, options_for_50_rows(), 2000, {BankMode::All, ColumnNormalization::ZScore, 12});
+  points.options.samples = 10;
+  points.options.quantiles = 0;
+  write_bank(path("points.yml"), points);
+  expect_refused(path("points.yml"), "'points' is 12, more than the 10 samples");
+  points = build_bank(kClasses, items, options_for_50_rows(), 2000, {BankMode::All, ColumnNormalization::ZScore, 12});
+  points.point_sets[2].matrix = points.point_sets[2].matrix.colRange(0, 8).clone();
+  write_bank(path("points.yml"), points);
+  expect_refused(path("points.yml"), "a point set is 12 x 8");
+}
+
 TEST_F(BankFile, PointSetsRoundTripAndAreChecksummed) {
-  const auto items = with_points(members(3, 2, 11), 70);
+  const auto items = with_points(members(3, 2, 11), 70, kCols);
   const TemplateBank bank =
       build_bank(kClasses, items, options_for_50_rows(), 2000, {BankMode::All, ColumnNormalization::ZScore, 12});
   write_bank(path("points.yml"), bank);

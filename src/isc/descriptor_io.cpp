@@ -11,6 +11,7 @@
 #include "isc/opencv_error.h"
 #include "isc/hash.h"
 #include "isc/png.h"
+#include "isc/resample.h"
 
 namespace isc {
 
@@ -67,6 +68,15 @@ cv::Mat read_matrix(const cv::FileNode& node, const std::string& path, const std
   cv::Mat m;
   node >> m;
   return m;
+}
+
+void check_vertices(const std::string& path, std::size_t vertices, const DescriptorOptions& options) {
+  if (vertices != 0 && (vertices < 4 || vertices > kMaxResampleVertices))
+    throw IoError(path + ": 'vertices' is " + std::to_string(vertices) + ", not 0 or between 4 and " +
+                  std::to_string(kMaxResampleVertices));
+  if (vertices != 0 && static_cast<std::size_t>(options.samples) > vertices)
+    throw IoError(path + ": " + std::to_string(options.samples) + " samples on meshes of " + std::to_string(vertices) +
+                  " vertices");
 }
 
 void write_descriptor_options(cv::FileStorage& fs, const DescriptorOptions& o) {
@@ -130,10 +140,98 @@ void write_descriptor(const std::string& path, const DescriptorRecord& record) {
   file.commit();
 }
 
+namespace {
+
+/// Bounds the nesting and line length of YAML text fed to it in chunks.
+/// OpenCV's parser
+/// recurses once per level of nesting, so text nested some ten thousand deep
+/// overflows the stack (a crash, not an exception). Counted, outside quoted
+/// strings: flow depth ('[' and '{' not yet closed) and, outside brackets,
+/// the indentation of each line, leading "- " of one-line sequences
+/// included. Quotes open a string only where a token starts, as in YAML; the
+/// parser reads line by line, so a string ends at a newline at the latest.
+/// Comments are not recognised (isc writes none): brackets in one count,
+/// which can only refuse more, never less.
+class NestingScan {
+ public:
+  /// Scans n more bytes; false (and problem() says why) once a limit is passed.
+  bool feed(const char* p, std::size_t n) {
+    for (const char* end = p + n; p != end; ++p) {
+      const char c = *p;
+      if (c == '\n') {
+        line_ = 0;
+        quote_ = 0;
+        escape_ = false;
+        leading_ = flow_ == 0;
+        column_ = 0;
+        prev_ = c;
+        continue;
+      }
+      if (++line_ > kMaxStorageLine) {
+        problem_ = "a line longer than " + std::to_string(kMaxStorageLine) + " bytes";
+        return false;
+      }
+      if (quote_ != 0) {
+        if (escape_) escape_ = false;
+        else if (quote_ == '"' && c == '\\') escape_ = true;
+        else if (c == quote_) quote_ = 0;
+        prev_ = c;
+        continue;
+      }
+      if (leading_) {
+        if (c == ' ' || c == '\t' || c == '\r') {  // a line of blanks nests nothing
+          ++column_;
+          prev_ = c;
+          continue;
+        }
+        if (column_ > kMaxStorageIndent) {  // at the first dash or content
+          problem_ = "indented more than " + std::to_string(kMaxStorageIndent) + " columns deep";
+          return false;
+        }
+        if (c == '-') {  // "- - x": a sequence in a sequence, one column further each
+          ++column_;
+          prev_ = ' ';  // a token starts after it, as after a space
+          continue;
+        }
+        leading_ = false;
+      }
+      if ((c == '"' || c == '\'') && token_start(prev_)) {
+        quote_ = c;
+      } else if (c == '[' || c == '{') {
+        if (++flow_ > kMaxStorageNesting) {
+          problem_ = "nested more than " + std::to_string(kMaxStorageNesting) + " deep";
+          return false;
+        }
+      } else if ((c == ']' || c == '}') && flow_ > 0) {
+        --flow_;
+      }
+      prev_ = c;
+    }
+    return true;
+  }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  static bool token_start(char prev) {
+    // After a closing quote too: '' inside a single-quoted string is a quote.
+    return prev == ' ' || prev == '\t' || prev == '\r' || prev == '\n' || prev == '[' || prev == '{' ||
+           prev == ',' || prev == ':' || prev == '"' || prev == '\'';
+  }
+  std::uint64_t flow_ = 0, column_ = 0, line_ = 0;
+  bool leading_ = true, escape_ = false;
+  char quote_ = 0, prev_ = '\n';
+  std::string problem_;
+};
+
+}  // namespace
+
 void check_storage(const std::string& path, const std::string& prefix, const std::string& what,
                    std::uint64_t limit) {
   const bool gz = path.size() >= 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
   std::string head(prefix.size(), '\0');
+  NestingScan scan;
+  const auto too_deep = [&] { return IoError(path + ": not " + what + " (" + scan.problem() + ")"); };
+  std::vector<char> buffer(std::size_t{1} << 18);
   if (!gz) {  // read as it is, like FileStorage does (gzopen would inflate a gzip stream by any name)
     std::ifstream in(path, std::ios::binary);
     if (!in) throw IoError(path + ": cannot open file");
@@ -145,16 +243,25 @@ void check_storage(const std::string& path, const std::string& prefix, const std
     if (!ec && size > limit)
       throw IoError(path + ": holds " + std::to_string(size) + " bytes, more than the " + std::to_string(limit) +
                     " an isc file may hold");
+    std::uint64_t total = prefix.size();
+    while (in) {
+      in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+      const auto n = static_cast<std::size_t>(in.gcount());
+      total += n;
+      if (total > limit)  // grew since file_size, or not a regular file
+        throw IoError(path + ": holds more than the " + std::to_string(limit) + " bytes an isc file may hold");
+      if (!scan.feed(buffer.data(), n)) throw too_deep();
+    }
     return;
   }
   gzFile in = gzopen(path.c_str(), "rb");
   if (in == nullptr) throw IoError(path + ": cannot open file");
+  gzbuffer(in, 1 << 17);
   const int got = gzread(in, head.data(), static_cast<unsigned>(head.size()));
   if (got != static_cast<int>(prefix.size()) || head != prefix) {
     gzclose(in);
     throw IoError(path + ": not " + what);
   }
-  std::vector<char> buffer(1 << 16);
   std::uint64_t total = prefix.size();
   int n = 0;
   while ((n = gzread(in, buffer.data(), static_cast<unsigned>(buffer.size()))) > 0) {
@@ -163,6 +270,10 @@ void check_storage(const std::string& path, const std::string& prefix, const std
       gzclose(in);
       throw IoError(path + ": decompresses to more than the " + std::to_string(limit) +
                     " bytes an isc file may hold");
+    }
+    if (!scan.feed(buffer.data(), static_cast<std::size_t>(n))) {
+      gzclose(in);
+      throw too_deep();
     }
   }
   gzclose(in);
@@ -196,9 +307,12 @@ DescriptorRecord read_descriptor(const std::string& path) {
   } catch (const std::exception& e) {  // OpenCV's parser lets some out (see read_bank)
     throw IoError(path + ": malformed descriptor file (" + e.what() + ")");
   }
+  check_vertices(path, r.vertices, r.options);
   const cv::Mat& m = r.descriptor.matrix;
-  if (m.empty() || m.type() != CV_32FC1 || m.rows != r.options.rows())
-    throw IoError(path + ": descriptor matrix is missing or has the wrong shape or type");
+  if (m.empty() || m.type() != CV_32FC1 || m.rows != r.options.rows() || m.cols != r.options.columns())
+    throw IoError(path + ": descriptor matrix is missing, not float or not the " + std::to_string(r.options.rows()) +
+                  " x " + std::to_string(r.options.columns()) + " its options make");
+  if (!cv::checkRange(m)) throw IoError(path + ": descriptor matrix holds a non-finite value");
   if (r.descriptor.samples.size() != static_cast<std::size_t>(r.options.samples))
     throw IoError(path + ": descriptor file has " + std::to_string(r.descriptor.samples.size()) +
                   " sample vertices for " + std::to_string(r.options.samples) + " samples");

@@ -237,21 +237,31 @@ TemplateBank read_bank(const std::string& path) {
   }
   std::set<std::string> names(bank.classes.begin(), bank.classes.end());
   if (names.size() != bank.classes.size()) throw IoError(path + ": a class is listed twice");
-  const auto& first = bank.templates.front().matrix;
+  // The options were validated as the command line validates them; what
+  // remains is what they imply for the rest of the file, so that a forged
+  // bank is refused here, naming it, instead of failing on the query.
+  const DescriptorOptions& o = bank.options;
+  check_vertices(path, bank.vertices, o);
+  if (bank.settings.points > o.samples)
+    throw IoError(path + ": 'points' is " + std::to_string(bank.settings.points) + ", more than the " +
+                  std::to_string(o.samples) + " samples");
+  const std::string shape = std::to_string(o.rows()) + " x " + std::to_string(o.columns());
   for (const auto& t : bank.templates) {
     if (t.label < 0 || t.label >= static_cast<int>(bank.classes.size()))
       throw IoError(path + ": a template's class is out of range");
-    if (t.matrix.empty() || t.matrix.type() != CV_32FC1 || t.matrix.size() != first.size() ||
-        t.matrix.rows != bank.options.rows())
-      throw IoError(path + ": a template has the wrong shape or type");
+    if (t.matrix.empty() || t.matrix.type() != CV_32FC1 || t.matrix.rows != o.rows() || t.matrix.cols != o.columns())
+      throw IoError(path + ": a template is " + std::to_string(t.matrix.rows) + " x " + std::to_string(t.matrix.cols) +
+                    " or not float; the bank's options make " + shape);
     if (!cv::checkRange(t.matrix)) throw IoError(path + ": a template holds a non-finite value");
   }
   for (const auto& t : bank.point_sets) {
     if (t.label < 0 || t.label >= static_cast<int>(bank.classes.size()))
       throw IoError(path + ": a point set's class is out of range");
     if (t.matrix.empty() || t.matrix.type() != CV_32FC1 || t.matrix.rows != bank.settings.points ||
-        t.matrix.cols != bank.point_sets.front().matrix.cols)
-      throw IoError(path + ": a point set has the wrong shape or type");
+        t.matrix.cols != o.columns())
+      throw IoError(path + ": a point set is " + std::to_string(t.matrix.rows) + " x " +
+                    std::to_string(t.matrix.cols) + " or not float; 'points' and the options make " +
+                    std::to_string(bank.settings.points) + " x " + std::to_string(o.columns()));
     if (!cv::checkRange(t.matrix)) throw IoError(path + ": a point set holds a non-finite value");
   }
   if (checksum != bank_checksum(bank)) throw IoError(path + ": checksum mismatch (the file was modified or damaged)");
