@@ -7,9 +7,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <thread>
 
+#include "isc/descriptor_io.h"
 #include "isc/exceptions.h"
 
 namespace isc {
@@ -201,6 +203,24 @@ TEST_F(DescriptorCacheTest, DamagedEntriesAreAMissAndRemoved) {
   EXPECT_TRUE(cache.load(key, 2000, options()).has_value());
 }
 
+TEST_F(DescriptorCacheTest, EntriesHoldingNaNOrInfinityAreAMissAndRemoved) {
+  // Stored through the cache itself, so magic, shape and checksum are sound:
+  // only the values are impossible (describe() scales its fields to [0, 1]).
+  const DescriptorCache cache((dir_ / "cache").string());
+  const std::string key = DescriptorCache::key(mesh_, 2000, options());
+  for (const float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                          -std::numeric_limits<float>::infinity()}) {
+    DescriptorRecord r = record(7);
+    r.descriptor.matrix.at<float>(31, 5) = bad;
+    cache.store(key, r);
+    ASSERT_TRUE(fs::exists(cache.entry_path(key)));
+    EXPECT_FALSE(cache.load(key, 2000, options()).has_value()) << bad;
+    EXPECT_FALSE(fs::exists(cache.entry_path(key))) << bad;
+  }
+  cache.store(key, record(7));
+  EXPECT_TRUE(cache.load(key, 2000, options()).has_value());
+}
+
 TEST_F(DescriptorCacheTest, TwoWritersAndAReaderAtOnceSeeWholeEntriesOnly) {
   const DescriptorCache cache((dir_ / "cache").string());
   const std::string key = DescriptorCache::key(mesh_, 2000, options());
@@ -270,6 +290,46 @@ TEST_F(DescriptorCacheTest, ReadDescriptorRejectsEditedNumbers) {
   // The unedited text still reads.
   write_text(dir_ / "edited.yml", text);
   EXPECT_NO_THROW(read_descriptor((dir_ / "edited.yml").string()));
+}
+
+TEST_F(DescriptorCacheTest, ReadDescriptorHoldsFilesToTheirOwnOptions) {
+  // write_descriptor writes whatever it is given, with a sound checksum: what
+  // a forger with tools/forge.py could make. read_descriptor must refuse it,
+  // naming the file and the problem.
+  auto expect_refused = [&](const DescriptorRecord& r, const std::string& part) {
+    const fs::path p = dir_ / "forged.yml";
+    write_descriptor(p.string(), r);
+    try {
+      read_descriptor(p.string());
+      ADD_FAILURE() << part << ": no exception";
+    } catch (const IoError& e) {
+      const std::string message = e.what();
+      EXPECT_EQ(message.rfind(p.string() + ": ", 0), 0u) << message;
+      EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
+    }
+  };
+  DescriptorRecord r = record(8);
+  r.options.angular_bins = 5;  // 3 rings x 5 bins = 15 columns, the matrix has 12
+  expect_refused(r, "50 x 15");
+  r = record(8);
+  r.options.angular_bins = 100000000;
+  expect_refused(r, "angular bins");
+  r = record(8);
+  r.options.hks.count = -5;
+  expect_refused(r, "HKS times");
+  r = record(8);
+  r.vertices = 2147483647;
+  expect_refused(r, "'vertices'");
+  r = record(8);
+  r.vertices = 40;  // fewer than the 50 samples
+  expect_refused(r, "50 samples on meshes of 40 vertices");
+  r = record(8);
+  r.descriptor.matrix.at<float>(3, 3) = std::numeric_limits<float>::quiet_NaN();
+  expect_refused(r, "non-finite");
+  EXPECT_NO_THROW({
+    write_descriptor((dir_ / "sound.yml").string(), record(8));
+    read_descriptor((dir_ / "sound.yml").string());
+  });
 }
 
 }  // namespace

@@ -145,6 +145,9 @@ std::optional<Descriptor> DescriptorCache::load(const std::string& key, std::siz
     d.samples.resize(static_cast<std::size_t>(count));
     if (count > 0) std::memcpy(d.samples.data(), r.take(d.samples.size() * sizeof(int)), d.samples.size() * sizeof(int));
     if (!r.done()) throw IoError("trailing bytes");
+    // A NaN or infinity is no descriptor describe() makes (its fields are
+    // scaled to [0, 1]): treated as damage, like a bad checksum.
+    if (!cv::checkRange(d.matrix)) throw IoError("non-finite value");
     if (stored_vertices == vertices && stored_options == to_string(options)) return d;
   } catch (const Error&) {
     // Damaged: fall through, remove it and let the caller recompute.
