@@ -17,8 +17,12 @@ namespace isc {
 /// pole has one per segment.
 constexpr std::size_t kMaxResampleValence = 256;
 
+/// Largest resampling target: the descriptors of a million-vertex mesh take
+/// hours, and subdividing towards a far larger target would exhaust memory.
+constexpr std::size_t kMaxResampleVertices = 1'000'000;
+
 struct ResampleOptions {
-  /// Target vertex count. 0 keeps the mesh as it is.
+  /// Target vertex count: 0 keeps the mesh as it is, else 4..kMaxResampleVertices.
   std::size_t vertices = 2000;
 };
 
@@ -41,9 +45,9 @@ struct ResampleOptions {
 /// their input order, vertices made by subdivision come after them; the
 /// whole is deterministic.
 ///
-/// Throws InvalidInput for a target below 4, an empty mesh, one that is
-/// not a finite oriented manifold, or one with a vertex in more than
-/// kMaxResampleValence triangles; SolverError if the count cannot be
+/// Throws InvalidInput for a target below 4 or above kMaxResampleVertices,
+/// an empty mesh, one that is not a finite oriented manifold, or one with a
+/// vertex in more than kMaxResampleValence triangles; SolverError if the count cannot be
 /// reached within 1%.
 TriMesh resample(const TriMesh& mesh, const ResampleOptions& options = {});
 
