@@ -30,6 +30,8 @@ void check_head(const std::string& path, MeshFormat format, std::string_view hea
     case MeshFormat::Obj:
       return detail::reject_nul(path, head);
     case MeshFormat::Ply: {
+      if (head.substr(0, 4) != "ply\n" && head.substr(0, 5) != "ply\r\n")  // as the reader says it
+        detail::fail(path, "not a PLY file (it does not start with a 'ply' line)");
       const auto end = head.find("end_header");
       return detail::reject_nul(path, head.substr(0, end));
     }
