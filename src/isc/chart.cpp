@@ -154,10 +154,6 @@ void PolarChartBuilder::march(const std::vector<char>& allowed, const std::vecto
   }
 }
 
-namespace {
-
-}  // namespace
-
 PolarChart PolarChartBuilder::chart(int center, const Eigen::VectorXd& distance, const Eigen::VectorXd& key,
                                     const std::vector<double>& radii, int angular_bins) const {
   const auto n = static_cast<int>(V_.rows());
