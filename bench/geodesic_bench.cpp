@@ -61,8 +61,8 @@ int main(int argc, char** argv) {
     std::printf("heat:  setup %.3f s, %d sources (farthest-point sampling) %.3f s\n", heat_setup, sources, heat_time);
     std::printf("exact: %d sources %.3f s (%.1f ms each; %d sources would take %.1f s)\n", n_exact, exact_time,
                 1000.0 * exact_time / n_exact, sources, exact_time / n_exact * sources);
-    std::printf("heat vs exact: mean relative error %.2f%% over %ld vertex distances\n", 100.0 * error_sum / error_count,
-                error_count);
+    std::printf("heat vs exact: mean relative error %.2f%% over %ld vertex distances\n",
+                100.0 * error_sum / error_count, error_count);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "geodesic_bench: %s\n", e.what());
     return 1;

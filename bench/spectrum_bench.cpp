@@ -37,7 +37,8 @@ double median_seconds(int repeat, const std::function<void()>& f) {
 
 void write_mtx(const std::string& path, const Eigen::SparseMatrix<double>& A) {
   std::ofstream out(path);
-  out << "%%MatrixMarket matrix coordinate real general\n" << A.rows() << ' ' << A.cols() << ' ' << A.nonZeros() << '\n';
+  out << "%%MatrixMarket matrix coordinate real general\n"
+      << A.rows() << ' ' << A.cols() << ' ' << A.nonZeros() << '\n';
   out.precision(17);
   for (Eigen::Index k = 0; k < A.outerSize(); ++k)
     for (Eigen::SparseMatrix<double>::InnerIterator it(A, k); it; ++it)

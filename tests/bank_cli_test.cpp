@@ -24,9 +24,9 @@ class BankCli : public Cli {
     for (int i = 0; i < 3; ++i) {
       write_mesh(file("sphere" + std::to_string(i) + ".off").string(),
                  test::rigid_motion(test::icosphere(3), 10u + static_cast<unsigned>(i), 1.0 + 0.5 * i));
-      write_mesh(file("torus" + std::to_string(i) + ".off").string(),
-                 test::rigid_motion(test::torus(36 + 2 * i, 18, 1.0, 0.35), 20u + static_cast<unsigned>(i),
-                                    1.0 + 0.3 * i));
+      write_mesh(
+          file("torus" + std::to_string(i) + ".off").string(),
+          test::rigid_motion(test::torus(36 + 2 * i, 18, 1.0, 0.35), 20u + static_cast<unsigned>(i), 1.0 + 0.3 * i));
     }
     write_text("train.csv",
                "file,class\nsphere0.off,sphere\nsphere1.off,sphere\nsphere2.off,sphere\n"
@@ -228,16 +228,18 @@ TEST_F(BankCli, ClassifyByMatchingCostAndItsRowInTheComparison) {
   // Usage errors: a bank without point sets, --metric with --by matching,
   // --points with a bank of its own, more points than samples, canonical order.
   ASSERT_EQ(isc("build-bank train.csv -o plain.yml.gz" + kFast + cache()).status, 0);
-  for (const std::string& bad : std::vector<std::string>{
-           "classify torus0.off --bank plain.yml.gz --by matching", "classify torus0.off --bank bank.yml.gz --by matching --metric sqdiff",
-        "compare-metrics --bank bank.yml.gz --test train.csv --points 5",
-        "build-bank train.csv -o more.yml.gz --points 61" + kFast,
-        "build-bank train.csv -o canonical.yml.gz --points 5 --order canonical" + kFast}) {
+  for (const std::string& bad :
+       std::vector<std::string>{"classify torus0.off --bank plain.yml.gz --by matching",
+                                "classify torus0.off --bank bank.yml.gz --by matching --metric sqdiff",
+                                "compare-metrics --bank bank.yml.gz --test train.csv --points 5",
+                                "build-bank train.csv -o more.yml.gz --points 61" + kFast,
+                                "build-bank train.csv -o canonical.yml.gz --points 5 --order canonical" + kFast}) {
     r = isc(bad + cache());
     EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1) << bad << ": " << r.err;
   }
-  EXPECT_NE(isc("classify torus0.off --bank plain.yml.gz --by matching" + cache()).err.find("--points"), std::string::npos);
+  EXPECT_NE(isc("classify torus0.off --bank plain.yml.gz --by matching" + cache()).err.find("--points"),
+            std::string::npos);
   EXPECT_FALSE(fs::exists(file("more.yml.gz")));
   EXPECT_FALSE(fs::exists(file("canonical.yml.gz")));
 }

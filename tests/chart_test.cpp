@@ -111,8 +111,7 @@ TEST(PolarChart, InvariantUnderRigidMotionAndRenumbering) {
   const Eigen::VectorXd key = f.mesh.V.col(0) + 0.3 * f.mesh.V.col(1);
   const PolarChart a = PolarChartBuilder(f.mesh).chart(f.center, f.distance, key, {0.1, 0.25}, 6);
   const TriMesh moved = test::rigid_motion(f.mesh, 5, 2.0);
-  const PolarChart b =
-      PolarChartBuilder(moved).chart(f.center, 2.0 * f.distance, key, {0.2, 0.5}, 6);
+  const PolarChart b = PolarChartBuilder(moved).chart(f.center, 2.0 * f.distance, key, {0.2, 0.5}, 6);
   EXPECT_EQ(a.landmarks, b.landmarks);
   std::vector<int> identity(a.bin.size());
   std::iota(identity.begin(), identity.end(), 0);

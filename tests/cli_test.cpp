@@ -2,6 +2,7 @@
 // messages naming the file, outputs that are complete or absent.
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -9,7 +10,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 #include "isc/mesh_io.h"
 #include "support/cli_fixture.h"
@@ -17,7 +17,6 @@
 
 namespace isc {
 namespace {
-
 
 // --- usage -------------------------------------------------------------------
 
@@ -100,8 +99,7 @@ TEST_F(Cli, InputsAboveTheMaximumSizeAreRefusedBeforeComputing) {
         "describe sphere.off -o d -k 40 --samples 50 --vertices 0", "simplify sphere.off -n 100 -o s.off"}) {
     RunResult r = isc(command + " --max-input-vertices 161");
     EXPECT_EQ(r.status, 1) << command;
-    EXPECT_EQ(r.err, "isc: sphere.off: 162 vertices, more than the maximum of 161 (--max-input-vertices)\n")
-        << command;
+    EXPECT_EQ(r.err, "isc: sphere.off: 162 vertices, more than the maximum of 161 (--max-input-vertices)\n") << command;
     EXPECT_FALSE(fs::exists(file("h.ply")) || fs::exists(file("d")) || fs::exists(file("s.off"))) << command;
     r = isc(command + " --max-input-vertices 162");
     EXPECT_EQ(r.status, 0) << command << ": " << r.err;
@@ -130,21 +128,21 @@ TEST_F(Cli, SeveralComponentsKeepTheLargestOrAreRefusedWithStrict) {
 std::string tetra_off(const std::string& extra_vertices, int extra_vertex_count, const std::string& extra_faces,
                       int extra_face_count, const std::string& face0 = "3 0 2 1") {
   return "OFF\n" + std::to_string(4 + extra_vertex_count) + " " + std::to_string(4 + extra_face_count) +
-         " 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n" + extra_vertices + face0 + "\n3 0 1 3\n3 1 2 3\n3 0 3 2\n" +
-         extra_faces;
+         " 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n" + extra_vertices + face0 + "\n3 0 1 3\n3 1 2 3\n3 0 3 2\n" + extra_faces;
 }
 
 TEST_F(Cli, MeshProblemsAreRepairedWithAWarningOrRefusedWithStrict) {
   const BadInput cases[] = {
-      {"fin.off", "", "non-manifold"},      // an edge with three faces
-      {"bowtie.off", "", "non-manifold"},   // two tetrahedra sharing a vertex
-      {"degenerate.off", "", "degenerate"}, // a face with a repeated corner
-      {"duplicate.off", "", "duplicate"},   // a vertex repeated at the same position
-      {"isolated.off", "", "isolated"},     // a vertex no face uses
+      {"fin.off", "", "non-manifold"},       // an edge with three faces
+      {"bowtie.off", "", "non-manifold"},    // two tetrahedra sharing a vertex
+      {"degenerate.off", "", "degenerate"},  // a face with a repeated corner
+      {"duplicate.off", "", "duplicate"},    // a vertex repeated at the same position
+      {"isolated.off", "", "isolated"},      // a vertex no face uses
   };
   write_text("fin.off", tetra_off("0.5 -1 0.2\n", 1, "3 0 1 4\n", 1));
-  write_text("bowtie.off", "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
-                           "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 0 4 5\n3 0 6 4\n3 0 5 6\n3 4 6 5\n");
+  write_text("bowtie.off",
+             "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
+             "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 0 4 5\n3 0 6 4\n3 0 5 6\n3 4 6 5\n");
   write_text("degenerate.off", tetra_off("", 0, "3 1 1 2\n", 1));
   write_text("duplicate.off", tetra_off("0 0 0\n", 1, "", 0, "3 4 2 1"));
   write_text("isolated.off", tetra_off("5 5 5\n", 1, "", 0));
@@ -296,9 +294,9 @@ TEST_F(Cli, DescribeRefusesBadRequestsOnOneLine) {
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("larger than the shape"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(file("out/small.yml.gz")));
-  for (const char* args : {"describe small.off", "describe small.off -o out --radii 0.3,0.2",
-                           "describe small.off -o out --order random", "describe a/x.off b/x.off -o out",
-                           "describe small.off --chart-vertex 3"}) {
+  for (const char* args :
+       {"describe small.off", "describe small.off -o out --radii 0.3,0.2", "describe small.off -o out --order random",
+        "describe a/x.off b/x.off -o out", "describe small.off --chart-vertex 3"}) {
     r = isc(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;

@@ -28,7 +28,9 @@ cv::Mat random_descriptor(int rows, int cols, unsigned seed) {
   return d;
 }
 
-double chi2(const cv::Mat& h, int i, const cv::Mat& g, int j) { return chi2_cost(h.ptr<double>(i), g.ptr<double>(j), h.cols); }
+double chi2(const cv::Mat& h, int i, const cv::Mat& g, int j) {
+  return chi2_cost(h.ptr<double>(i), g.ptr<double>(j), h.cols);
+}
 
 TEST(Chi2, ZeroOnIdenticalSymmetricAndBoundedByOne) {
   const cv::Mat h = point_histograms(random_descriptor(30, 12, 1));

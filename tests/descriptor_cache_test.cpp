@@ -190,8 +190,8 @@ TEST_F(DescriptorCacheTest, DamagedEntriesAreAMissAndRemoved) {
     EXPECT_FALSE(fs::exists(path));
   }
   // Any one flipped bit: in the header, the matrix, the samples, the checksum.
-  for (std::size_t at : {std::size_t{0}, std::size_t{13}, std::size_t{20}, good.size() / 2, good.size() - 40,
-                         good.size() - 1}) {
+  for (std::size_t at :
+       {std::size_t{0}, std::size_t{13}, std::size_t{20}, good.size() / 2, good.size() - 40, good.size() - 1}) {
     std::string flipped = good;
     flipped[at] = static_cast<char>(flipped[at] ^ 0x10);
     write_text(path, flipped);

@@ -48,7 +48,8 @@ class Determinism : public Cli {
       const RunResult r = isc(args + variants[v].second);
       ASSERT_EQ(r.status, 0) << args << variants[v].second << ": " << r.err;
       std::string stdout_text = r.out;
-      for (std::size_t at; (at = stdout_text.find(out)) != std::string::npos;) stdout_text.replace(at, out.size(), "OUT");
+      for (std::size_t at; (at = stdout_text.find(out)) != std::string::npos;)
+        stdout_text.replace(at, out.size(), "OUT");
       std::vector<std::pair<std::string, std::string>> files;
       for (const auto& e : fs::recursive_directory_iterator(file(out)))
         if (e.is_regular_file()) files.emplace_back(fs::relative(e.path(), file(out)).string(), slurp(e.path()));
@@ -62,8 +63,8 @@ class Determinism : public Cli {
       ASSERT_EQ(files.size(), first_files.size()) << command << variants[v].second;
       for (std::size_t f = 0; f < files.size(); ++f) {
         EXPECT_EQ(files[f].first, first_files[f].first);
-        EXPECT_TRUE(files[f].second == first_files[f].second) << files[f].first << " differs: " << command
-                                                              << variants[v].second;
+        EXPECT_TRUE(files[f].second == first_files[f].second)
+            << files[f].first << " differs: " << command << variants[v].second;
       }
     }
   }
@@ -84,8 +85,8 @@ TEST_F(Determinism, BuildBankClassifyAndCompareMetrics) {
 }
 
 TEST_F(Determinism, Match) {
-  expect_same_everywhere("match sphere0.off sphere1.off -o OUT/m.csv --ply OUT/m.ply --json --vertices 0 --samples 60 -k 40",
-                         false);
+  expect_same_everywhere(
+      "match sphere0.off sphere1.off -o OUT/m.csv --ply OUT/m.ply --json --vertices 0 --samples 60 -k 40", false);
 }
 
 }  // namespace

@@ -121,9 +121,9 @@ TEST(GeodesicSphereTest, ExactAndHeatApproachGreatCircle) {
         }
       }
       mean_rel /= far;
-      std::cout << "[ measure  ] sphere " << to_string(m) << " source " << source << ": max |d - arc| = "
-                << max_abs / (M_PI * R) << " πR, max rel (arc > R/4) = " << max_rel << ", mean rel = " << mean_rel
-                << "\n";
+      std::cout << "[ measure  ] sphere " << to_string(m) << " source " << source
+                << ": max |d - arc| = " << max_abs / (M_PI * R) << " πR, max rel (arc > R/4) = " << max_rel
+                << ", mean rel = " << mean_rel << "\n";
       if (m == GeodesicMethod::Exact) {
         EXPECT_LT(max_rel, 0.01);
         EXPECT_LT(max_abs, 0.005 * M_PI * R);

@@ -57,7 +57,8 @@ TEST(Hks, FollowsAVertexRenumbering) {
   const Eigen::MatrixXd a = heat_kernel_signature(torus_spectrum(mesh), options);
   const Eigen::MatrixXd b = heat_kernel_signature(torus_spectrum(renumbered), options);
   double worst = 0.0;
-  for (Eigen::Index i = 0; i < a.rows(); ++i) worst = std::max(worst, (a.row(i) - b.row(perm[i])).cwiseAbs().maxCoeff());
+  for (Eigen::Index i = 0; i < a.rows(); ++i)
+    worst = std::max(worst, (a.row(i) - b.row(perm[i])).cwiseAbs().maxCoeff());
   EXPECT_LT(worst, 1e-7 * a.cwiseAbs().maxCoeff());
 }
 
@@ -116,7 +117,8 @@ TEST(Hks, ParsesTimeLists) {
   for (auto preset : {HksPreset::Seed, HksPreset::Log, HksPreset::Explicit})
     EXPECT_EQ(hks_preset_from_string(to_string(preset)), preset);
   EXPECT_THROW(hks_preset_from_string("bogus"), InvalidInput);
-  for (const char* bad : {"", "fast", "10,,20", "10,-1", "1,nan", "3x", "0", "log:", "log:0", "log:-3", "log:2.5", "log:10x"})
+  for (const char* bad :
+       {"", "fast", "10,,20", "10,-1", "1,nan", "3x", "0", "log:", "log:0", "log:-3", "log:2.5", "log:10x"})
     EXPECT_THROW(hks_options_from_string(bad), InvalidInput) << bad;
 }
 
@@ -124,8 +126,8 @@ TEST(Hks, TruncationKIsTheFirstNegligibleTerm) {
   const Eigen::VectorXd lambda = (Eigen::VectorXd(5) << 0.0, 1.0, 2.0, 10.0, 20.0).finished();
   // exp(−λ t) < 1e-6 needs λ t > 13.8: with t = 1 that is λ = 20 (k = 5).
   EXPECT_EQ(hks_truncation_k(lambda, 1.0), 5);
-  EXPECT_EQ(hks_truncation_k(lambda, 2.0), 4);   // 10·2 = 20 > 13.8
-  EXPECT_EQ(hks_truncation_k(lambda, 0.1), 5);   // none small enough: all of them
+  EXPECT_EQ(hks_truncation_k(lambda, 2.0), 4);  // 10·2 = 20 > 13.8
+  EXPECT_EQ(hks_truncation_k(lambda, 0.1), 5);  // none small enough: all of them
 }
 
 TEST(Hks, AutomaticKIsTheSmallestWithNegligibleTruncation) {

@@ -99,8 +99,8 @@ void prism(int n, double x, int base, std::string& vertices, std::string& faces,
   for (int ring = 0; ring < 2; ++ring)
     for (int i = 0; i < n; ++i) {
       const double a = 2 * 3.14159265358979 * i / n;
-      vertices += std::to_string(x + std::cos(a)) + " " + std::to_string(std::sin(a)) + " " +
-                  std::to_string(ring * 1.5) + "\n";
+      vertices +=
+          std::to_string(x + std::cos(a)) + " " + std::to_string(std::sin(a)) + " " + std::to_string(ring * 1.5) + "\n";
     }
   std::string bottom = std::to_string(n), top = std::to_string(n);
   for (int i = 0; i < n; ++i) {
@@ -173,8 +173,8 @@ std::vector<MeshCase> mesh_cases() {
   c.push_back({"blank.obj", "\n  \n# only a comment\n", false, R, "no vertices"});
   c.push_back({"header_only.ply", "ply\nformat ascii 1.0\nend_header\n", false, R, "no vertex element"});
   c.push_back({"truncated_vertices.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n", false, R, "truncated"});
-  c.push_back({"truncated_faces.ply", ply_header("ascii", 4, 4) + kTetraVertices + "3 0 2 1\n3 0 1", false, R,
-               "truncated"});
+  c.push_back(
+      {"truncated_faces.ply", ply_header("ascii", 4, 4) + kTetraVertices + "3 0 2 1\n3 0 1", false, R, "truncated"});
   c.push_back({"truncated_binary.ply", binary_ply_tetra("").substr(0, 120), false, R, "truncated"});
   c.push_back({"truncated.stl", binary_stl(4, {{0, 0, 0, 1, 0, 0, 0, 1, 0}}), false, R, "truncated"});
   // Binary garbage under each extension.
@@ -183,14 +183,11 @@ std::vector<MeshCase> mesh_cases() {
   c.push_back({"garbage_text.obj", "v 1 2\nf 1 2 3\n", false, R, "coordinate"});
   // Headers that lie about the size: refused before anything is reserved.
   c.push_back({"billion_vertices.off", "OFF\n1000000000 1 0\n0 0 0\n", false, R, "header claims"});
-  c.push_back({"billion_faces.off", "OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", false, R,
-               "header claims"});
-  c.push_back({"billion_vertices.ply", ply_header("ascii", 1000000000, 1) + kTetraVertices, false, R,
-               "header claims"});
+  c.push_back({"billion_faces.off", "OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", false, R, "header claims"});
+  c.push_back({"billion_vertices.ply", ply_header("ascii", 1000000000, 1) + kTetraVertices, false, R, "header claims"});
   c.push_back({"billion_faces_binary.ply", ply_header("binary_little_endian", 3, 1000000000) + std::string(64, '\0'),
                false, R, "header claims"});
-  c.push_back({"billion_triangles.stl", binary_stl(1000000000, {{0, 0, 0, 1, 0, 0, 0, 1, 0}}), false, R,
-               "truncated"});
+  c.push_back({"billion_triangles.stl", binary_stl(1000000000, {{0, 0, 0, 1, 0, 0, 0, 1, 0}}), false, R, "truncated"});
   c.push_back({"billion_corners.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1000000000 0 1 2\n", false, R, "corners"});
   c.push_back({"count_overflow.off", "OFF\n99999999999999999999 1 0\n", false, R, "out of range"});
   c.push_back({"negative_count.off", "OFF\n-3 1 0\n", false, R, "negative"});
@@ -201,15 +198,15 @@ std::vector<MeshCase> mesh_cases() {
                "out of range"});
   c.push_back({"index_past_end.off", tetra_with(kTetraVertices, "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 4 2\n"), false, R,
                "out of range"});
-  c.push_back({"index_past_int.off", tetra_with(kTetraVertices, "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 4294967296 2\n"),
-               false, R, "out of range"});
+  c.push_back({"index_past_int.off", tetra_with(kTetraVertices, "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 4294967296 2\n"), false,
+               R, "out of range"});
   c.push_back({"index_overflow.off",
                tetra_with(kTetraVertices, "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 99999999999999999999 2\n"), false, R,
                "out of range"});
   c.push_back({"index_uint_max.ply",
-               binary_ply_tetra(le<std::uint8_t>(3) + le<std::uint32_t>(0) + le<std::uint32_t>(0xFFFFFFFFu) +
-                                    le<std::uint32_t>(2),
-                                "uchar uint"),
+               binary_ply_tetra(
+                   le<std::uint8_t>(3) + le<std::uint32_t>(0) + le<std::uint32_t>(0xFFFFFFFFu) + le<std::uint32_t>(2),
+                   "uchar uint"),
                false, R, "out of range"});
   c.push_back({"relative_before_first.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -9\n", false, R, "before the first"});
   c.push_back({"zero_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", false, R, "index 0"});
@@ -228,8 +225,8 @@ std::vector<MeshCase> mesh_cases() {
   c.push_back({"overflowing.off", tetra_with("0 0 0\n1e999 0 0\n0 1 0\n0 0 1\n"), true, R, "infinite"});
   c.push_back({"tiny.off", tetra_with("0 0 0\n1e-300 0 0\n0 1e-300 0\n0 0 1e-300\n"), true, R, "outside"});
   // Degenerate faces only.
-  c.push_back({"all_repeated.off", tetra_with(kTetraVertices, "3 0 0 1\n3 1 2 2\n3 3 3 3\n3 0 1 0\n"), true, R,
-               "no faces"});
+  c.push_back(
+      {"all_repeated.off", tetra_with(kTetraVertices, "3 0 0 1\n3 1 2 2\n3 3 3 3\n3 0 1 0\n"), true, R, "no faces"});
   c.push_back({"all_collinear.off", tetra_with("0 0 0\n1 0 0\n2 0 0\n3 0 0\n"), true, R, "zero-area"});
   // Small but valid, or repairable.
   c.push_back({"single_triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", true, Expect::Clean, ""});
@@ -248,7 +245,7 @@ std::vector<MeshCase> mesh_cases() {
     c.push_back({"nonmanifold_fan.off", "OFF\n16 20 0\n" + v + f, true, Expect::Repaired, ""});
   }
   c.push_back({"disconnected.off", off_of(test::two_spheres()), true, Expect::Repaired, ""});  // the larger kept
-  c.push_back({"polygons_3_to_12.off", prisms_off(3, 12), true, Expect::Repaired, ""});  // ten prisms, apart
+  c.push_back({"polygons_3_to_12.off", prisms_off(3, 12), true, Expect::Repaired, ""});        // ten prisms, apart
   c.push_back({"dodecagon_prism.off", prisms_off(12, 12), true, Expect::Clean, ""});
   {  // an open cone of 300 triangles around one apex: edge collapse would take d³ (resample.h)
     const int n = 300;
@@ -366,8 +363,7 @@ TEST_F(Cli, NamedPipesAndFoldersAreRefusedWithoutHanging) {
     EXPECT_EQ(r.status, 1) << args << ":\n" << r.err;
     expect_one_line_naming(r, bank, args);
   }
-  EXPECT_EQ(outputs_besides({"pipe.off", "pipe.yml", "folder.off", "folder.yml", "a.off"}),
-            std::vector<std::string>{});
+  EXPECT_EQ(outputs_besides({"pipe.off", "pipe.yml", "folder.off", "folder.yml", "a.off"}), std::vector<std::string>{});
 }
 
 // A device never ends (/dev/zero) and a huge file of NUL bytes used to be
@@ -434,13 +430,12 @@ TEST_F(Cli, BadDestinationsAreRefusedBeforeAnythingIsWritten) {
     const RunResult r = isc_bounded(c.args, {10});
     EXPECT_EQ(r.status, 1) << c.args << ":\n" << r.err;
     expect_one_line_naming(r, c.named, c.args);
-    EXPECT_EQ(outputs_besides({"a.off", "b.off", "two.csv", "folder", "plain"}), std::vector<std::string>{})
-        << c.args;
+    EXPECT_EQ(outputs_besides({"a.off", "b.off", "two.csv", "folder", "plain"}), std::vector<std::string>{}) << c.args;
     EXPECT_TRUE(fs::is_empty(file("folder"))) << c.args;
   }
   // Two options naming one file: a usage error.
   for (const std::string& args : {"hks a.off -o out.ply --csv ./out.ply" + kSmall + "-k 10",
-                                 "match a.off b.off -o out.ply --ply out.ply" + kDescribe + "--order sampling"}) {
+                                  "match a.off b.off -o out.ply --ply out.ply" + kDescribe + "--order sampling"}) {
     const RunResult r = isc_bounded(args, {10});
     EXPECT_EQ(r.status, 2) << args << ":\n" << r.err;
     EXPECT_NE(r.err.find("name the same file"), std::string::npos) << args << ":\n" << r.err;
@@ -487,8 +482,8 @@ TEST_F(HostileManifest, MalformedManifestsAreRefusedWithOneLineAndNoOutput) {
   fs::create_symlink("nowhere.off", file("link.off"));
   fs::create_symlink("/dev/zero", file("zero.csv"));
   ASSERT_EQ(::mkfifo(file("pipe.csv").c_str(), 0600), 0);
-  for (const auto& [name, why] : {std::pair<std::string, std::string>{"zero.csv", "not a regular file or pipe"},
-                                  {"pipe.csv", "empty manifest"}})
+  for (const auto& [name, why] :
+       {std::pair<std::string, std::string>{"zero.csv", "not a regular file or pipe"}, {"pipe.csv", "empty manifest"}})
     for (const auto& command : commands()) {
       const std::string args = with(command, name);
       const RunResult r = isc_bounded(args);
@@ -527,8 +522,7 @@ TEST_F(HostileManifest, AnUnreadableMeshFailsAloneAndTheRunEndsWithStatusOne) {
   const std::string skip = with(commands().front(), "some.csv") + " --skip-failed";
   RunResult built = isc_bounded(skip);
   EXPECT_EQ(built.status, 1) << skip << ":\n" << built.err;
-  EXPECT_NE(built.err.find("1 of 3 meshes failed; the bank was built from the others"), std::string::npos)
-      << built.err;
+  EXPECT_NE(built.err.find("1 of 3 meshes failed; the bank was built from the others"), std::string::npos) << built.err;
   EXPECT_NE(built.err.find("from 2 meshes)"), std::string::npos) << built.err;
   EXPECT_TRUE(fs::exists(file("bank.yml.gz")));
   // The same for meshes given on the command line.
@@ -629,8 +623,8 @@ TEST_F(Cli, HostileBanksAreRefusedWithOneLineWithinBounds) {
     banks.emplace_back("fuzz_" + e.path().filename().string(), slurp(e.path()));
   for (const auto& [name, bytes] : banks) {
     write_bytes(name, bytes);
-    for (const std::string& args :
-         {"classify a.off --no-cache --bank " + name, "compare-metrics --no-cache --bank " + name + " --test test.csv"}) {
+    for (const std::string& args : {"classify a.off --no-cache --bank " + name,
+                                    "compare-metrics --no-cache --bank " + name + " --test test.csv"}) {
       const RunResult r = isc_bounded(args);
       EXPECT_EQ(r.status, 1) << args << ":\n" << r.err;
       expect_one_line_naming(r, name, args);

@@ -151,8 +151,8 @@ TEST(Laplacian, IntrinsicDelaunayHasNonNegativeWeights) {
         if (it.row() != it.col()) m = std::max(m, it.value());
     return m;
   };
-  EXPECT_GT(max_offdiagonal(plain.W), 0.1);      // negative cotangent weights
-  EXPECT_LE(max_offdiagonal(idt.W), 1e-12);      // all weights >= 0 after flips
+  EXPECT_GT(max_offdiagonal(plain.W), 0.1);  // negative cotangent weights
+  EXPECT_LE(max_offdiagonal(idt.W), 1e-12);  // all weights >= 0 after flips
 }
 
 TEST(Laplacian, IntrinsicDelaunayEqualsCotanOnADelaunayMesh) {
@@ -164,8 +164,8 @@ TEST(Laplacian, IntrinsicDelaunayEqualsCotanOnADelaunayMesh) {
 }
 
 TEST(Laplacian, NamesRoundTripAndUnknownNameIsRefused) {
-  for (auto kind : {LaplacianKind::Graph, LaplacianKind::Normalized, LaplacianKind::Cotan,
-                    LaplacianKind::IntrinsicCotan})
+  for (auto kind :
+       {LaplacianKind::Graph, LaplacianKind::Normalized, LaplacianKind::Cotan, LaplacianKind::IntrinsicCotan})
     EXPECT_EQ(laplacian_kind_from_string(to_string(kind)), kind);
   try {
     laplacian_kind_from_string("heat");

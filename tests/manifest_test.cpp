@@ -49,7 +49,8 @@ class Manifest : public ::testing::Test {
       const std::string what = e.what();
       const std::string prefix = path + ":" + std::to_string(line) + ": ";
       EXPECT_EQ(what.rfind(prefix, 0), 0u) << "expected prefix '" << prefix << "' in: " << what;
-      for (const auto& part : parts) EXPECT_NE(what.find(part), std::string::npos) << "'" << part << "' not in: " << what;
+      for (const auto& part : parts)
+        EXPECT_NE(what.find(part), std::string::npos) << "'" << part << "' not in: " << what;
     }
   }
 
@@ -98,7 +99,8 @@ TEST_F(Manifest, ColumnsInAnyOrderWithExtraColumns) {
   const std::string path = manifest(
       "\xEF\xBB\xBFid,class,notes,file\n"
       "1,horse,\"pose 1, left\",a.off\n"
-      "2,cat,,\"" + absolute + "\",surplus\n");
+      "2,cat,,\"" +
+      absolute + "\",surplus\n");
   const auto entries = read_manifest(path);
   ASSERT_EQ(entries.size(), 2u);
   EXPECT_EQ(entries[0].file, in_dir("a.off"));
@@ -121,13 +123,9 @@ TEST_F(Manifest, MissingMeshFile) {
   expect_error("file,class\na.off,cat\nnope.off,cat\n", 3, {"'nope.off'", "does not exist"});
 }
 
-TEST_F(Manifest, MissingClassColumn) {
-  expect_error("file,label\na.off,cat\n", 1, {"missing 'class'"});
-}
+TEST_F(Manifest, MissingClassColumn) { expect_error("file,label\na.off,cat\n", 1, {"missing 'class'"}); }
 
-TEST_F(Manifest, MissingFileColumn) {
-  expect_error("\n\npath,class\na.off,cat\n", 3, {"missing 'file'"});
-}
+TEST_F(Manifest, MissingFileColumn) { expect_error("\n\npath,class\na.off,cat\n", 3, {"missing 'file'"}); }
 
 TEST_F(Manifest, EmptyClass) {
   touch("a.off");
@@ -164,9 +162,7 @@ TEST_F(Manifest, UnterminatedQuote) {
   expect_error("file,class\na.off,cat\n\"b.off,dog\n", 3, {"unterminated quote"});
 }
 
-TEST_F(Manifest, NotAText) {
-  expect_error(std::string("file,class\na.off,c\0at\n", 22), 2, {"not a text file"});
-}
+TEST_F(Manifest, NotAText) { expect_error(std::string("file,class\na.off,c\0at\n", 22), 2, {"not a text file"}); }
 
 TEST_F(Manifest, EmptyFile) {
   expect_error("", 1, {"empty manifest"});

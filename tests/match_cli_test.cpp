@@ -132,8 +132,8 @@ TEST_F(MatchCli, BadInputIsOneLineWithStatusOneAndLeavesNoOutput) {
 
 TEST_F(MatchCli, UsageErrorsExitWithStatusTwo) {
   for (const char* args : {"match a.off", "match a.off b.off --order sorted", "match a.off b.off --top 0",
-                           "match a.off b.off --ply out.off", "match a.off b.off --quantiles 10",
-                           "evaluate-matches", "evaluate-matches m.csv --order sorted"}) {
+                           "match a.off b.off --ply out.off", "match a.off b.off --quantiles 10", "evaluate-matches",
+                           "evaluate-matches m.csv --order sorted"}) {
     const RunResult r = isc(args);
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;

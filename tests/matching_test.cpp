@@ -49,21 +49,27 @@ double naive_score(const cv::Mat& window, const cv::Mat& templ, MatchMetric metr
       cwt += (w - mw) * (t - mt);
     }
   switch (metric) {
-    case MatchMetric::SqDiff: return sq;
+    case MatchMetric::SqDiff:
+      return sq;
     // OpenCV clamps this one at 1 (an unrelated pair scores 1, not ≈ 1.4).
-    case MatchMetric::SqDiffNormed: return std::min(1.0, sq / std::sqrt(ww * tt));
-    case MatchMetric::CCorr: return wt;
-    case MatchMetric::CCorrNormed: return wt / std::sqrt(ww * tt);
-    case MatchMetric::CCoeff: return cwt;
-    case MatchMetric::CCoeffNormed: return cwt / std::sqrt(cww * ctt);
+    case MatchMetric::SqDiffNormed:
+      return std::min(1.0, sq / std::sqrt(ww * tt));
+    case MatchMetric::CCorr:
+      return wt;
+    case MatchMetric::CCorrNormed:
+      return wt / std::sqrt(ww * tt);
+    case MatchMetric::CCoeff:
+      return cwt;
+    case MatchMetric::CCoeffNormed:
+      return cwt / std::sqrt(cww * ctt);
   }
   return 0;
 }
 
 /// Best naive score over every placement of the template.
 double naive_best(const cv::Mat& image, const cv::Mat& templ, MatchMetric metric) {
-  double best = lower_is_better(metric) ? std::numeric_limits<double>::infinity()
-                                        : -std::numeric_limits<double>::infinity();
+  double best =
+      lower_is_better(metric) ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
   for (int r = 0; r + templ.rows <= image.rows; ++r)
     for (int c = 0; c + templ.cols <= image.cols; ++c) {
       const double s = naive_score(image(cv::Rect(c, r, templ.cols, templ.rows)), templ, metric);
@@ -88,8 +94,7 @@ TEST(Matching, ClosedFormsOnATinyPair) {
   // Σ(a−ā)(b−b̄) = Σab − n·ā·b̄ = 94 − 6·3.5·11/3 = 17.
   EXPECT_NEAR(match_score(a, b, MatchMetric::CCoeff), 17.0, 1e-4);
   // Pearson: 17 / sqrt(Σ(a−ā)² · Σ(b−b̄)²) = 17 / sqrt(17.5 · (100 − 6·121/9)).
-  EXPECT_NEAR(match_score(a, b, MatchMetric::CCoeffNormed), 17.0 / std::sqrt(17.5 * (100.0 - 6.0 * 121.0 / 9.0)),
-              1e-6);
+  EXPECT_NEAR(match_score(a, b, MatchMetric::CCoeffNormed), 17.0 / std::sqrt(17.5 * (100.0 - 6.0 * 121.0 / 9.0)), 1e-6);
   // A negatively correlated pair: c = [2 0 1; 3 3 -1], Σ(a−c)² = 63, Σac = 26,
   // Σc² = 24, Σ(a−ā)(c−c̄) = 26 − 6·3.5·4/3 = −2.
   const cv::Mat c = from_values(2, 3, {2, 0, 1, 3, 3, -1});
@@ -165,7 +170,8 @@ TEST(Matching, SmallerTemplateSlidesToTheExactSubImage) {
 }
 
 TEST(Matching, NamesRoundTrip) {
-  const std::vector<std::string> names = {"sqdiff", "sqdiff_normed", "ccorr", "ccorr_normed", "ccoeff", "ccoeff_normed"};
+  const std::vector<std::string> names = {"sqdiff",       "sqdiff_normed", "ccorr",
+                                          "ccorr_normed", "ccoeff",        "ccoeff_normed"};
   ASSERT_EQ(all_metrics().size(), names.size());
   for (std::size_t i = 0; i < names.size(); ++i) {
     EXPECT_EQ(to_string(all_metrics()[i]), names[i]);
@@ -222,8 +228,8 @@ TEST(Matching, ConstantImagesNeverWinUnderNormedMetrics) {
     const double worst = lower_is_better(metric) ? inf : -inf;
     EXPECT_EQ(match_score(zeros, varied, metric), worst) << to_string(metric);
     EXPECT_EQ(match_score(varied, zeros, metric), worst) << to_string(metric);
-    EXPECT_TRUE(better_score(metric, match_score(varied, random_matrix(50, 12, 6), metric),
-                             match_score(varied, zeros, metric)))
+    EXPECT_TRUE(
+        better_score(metric, match_score(varied, random_matrix(50, 12, 6), metric), match_score(varied, zeros, metric)))
         << to_string(metric);
   }
   // Sliding: a constant stretch of the image is skipped, the varied rest is not.

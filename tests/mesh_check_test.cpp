@@ -78,9 +78,18 @@ double triangle_area(const TriMesh& m, Eigen::Index f) {
 
 /// Unit cube [0,1]³, 12 outward triangles.
 TriMesh cube() {
-  return make({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
-              {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
-               {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}});
+  return make({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}, {{0, 2, 1},
+                                                                                                         {0, 3, 2},
+                                                                                                         {4, 5, 6},
+                                                                                                         {4, 6, 7},
+                                                                                                         {0, 1, 5},
+                                                                                                         {0, 5, 4},
+                                                                                                         {1, 2, 6},
+                                                                                                         {1, 6, 5},
+                                                                                                         {2, 3, 7},
+                                                                                                         {2, 7, 6},
+                                                                                                         {3, 0, 4},
+                                                                                                         {3, 4, 7}});
 }
 
 /// A regular tetrahedron-like closed cone: apex `apex`, base triangle around
@@ -115,8 +124,8 @@ bool load_off(const std::string& path, TriMesh& mesh) {
 
 std::string data(const std::string& relative) { return std::string(ISC_DATA_DIR) + "/" + relative; }
 
-#define LOAD_OR_SKIP(mesh, relative)                                                       \
-  TriMesh mesh;                                                                            \
+#define LOAD_OR_SKIP(mesh, relative) \
+  TriMesh mesh;                      \
   if (!load_off(data(relative), mesh)) GTEST_SKIP() << "test data " << data(relative) << " not found"
 
 std::vector<std::string> shrec_files() {
@@ -284,8 +293,8 @@ TEST(CheckMesh, ThinButValidSliverIsNotDegenerate) {
 }
 
 TEST(CheckMesh, ThreeFacesOnAnEdge) {
-  const TriMesh m = make({{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}, {0.5, 0, 1}},
-                         {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}});
+  const TriMesh m =
+      make({{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}, {0.5, 0, 1}}, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}});
   const MeshReport r = check_mesh(m);
   EXPECT_EQ(r.non_manifold_edges, 1u);
   EXPECT_EQ(r.non_manifold_vertices, 0u) << "documented: a non-manifold edge alone does not count at its ends";
@@ -363,7 +372,7 @@ TEST(CheckMesh, NonFiniteCoordinates) {
 TEST(CheckMesh, DuplicateFacesInEitherOrientation) {
   const TriMesh sphere = test::icosphere(2);
   TriMesh m = with_face(sphere, {sphere.F(0, 1), sphere.F(0, 2), sphere.F(0, 0)});  // same, rotated
-  m = with_face(m, {sphere.F(1, 0), sphere.F(1, 2), sphere.F(1, 1)});              // reversed
+  m = with_face(m, {sphere.F(1, 0), sphere.F(1, 2), sphere.F(1, 1)});               // reversed
   const MeshReport r = check_mesh(m);
   EXPECT_EQ(r.duplicate_faces, 2u);
   EXPECT_EQ(r.non_manifold_edges, 6u);  // faces 0 and 1 share no edge
@@ -510,8 +519,7 @@ TEST(RepairMesh, MakesOrientationConsistent) {
     TriMesh m = sphere;
     std::swap(m.F(flipped, 1), m.F(flipped, 2));
     const RepairResult result = repair_mesh(m);
-    EXPECT_EQ(result.notes, std::vector<std::string>{"reversed 1 face to make the orientation consistent"})
-        << flipped;
+    EXPECT_EQ(result.notes, std::vector<std::string>{"reversed 1 face to make the orientation consistent"}) << flipped;
     EXPECT_EQ(result.mesh.V, sphere.V);
     EXPECT_TRUE(same_oriented_faces(result.mesh.F, sphere.F)) << flipped;
   }
@@ -519,7 +527,8 @@ TEST(RepairMesh, MakesOrientationConsistent) {
 
 TEST(RepairMesh, TurnsInwardFacesOutward) {
   const RepairResult result = repair_mesh(reversed(test::icosphere(2)));
-  EXPECT_EQ(result.notes, std::vector<std::string>{"reversed all faces to point outward (the signed volume was negative)"});
+  EXPECT_EQ(result.notes,
+            std::vector<std::string>{"reversed all faces to point outward (the signed volume was negative)"});
   EXPECT_TRUE(same_oriented_faces(result.mesh.F, test::icosphere(2).F));
   EXPECT_GT(check_mesh(result.mesh).signed_volume, 0.0);
 }
@@ -575,8 +584,8 @@ TEST(RepairMesh, BowtieOfTwoTriangles) {
 }
 
 TEST(RepairMesh, ThreeFacesOnAnEdge) {
-  const TriMesh m = make({{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}, {0.5, 0, 1}},
-                         {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}});
+  const TriMesh m =
+      make({{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}, {0.5, 0, 1}}, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}});
   const RepairResult result = repair_mesh(m);
   expect_clean(result.mesh, "three faces on an edge");
   // Nothing else holds the three together, so each is cut loose: three
@@ -598,10 +607,10 @@ TEST(RepairMesh, RemovesAZeroAreaCapKeepingTheMeshClosed) {
 
 TEST(RepairMesh, ManyProblemsAtOnce) {
   TriMesh m = test::join(test::icosphere(3), translated(test::icosphere(1), {5, 0, 0}));
-  m = with_face(m, {1, 1, 2});                    // repeated corner
+  m = with_face(m, {1, 1, 2});                          // repeated corner
   m = with_face(m, {m.F(3, 0), m.F(3, 1), m.F(3, 2)});  // duplicate
-  std::swap(m.F(10, 1), m.F(10, 2));              // flipped
-  m = with_vertex(m, {9, 9, 9});                  // isolated
+  std::swap(m.F(10, 1), m.F(10, 2));                    // flipped
+  m = with_vertex(m, {9, 9, 9});                        // isolated
   const RepairResult result = repair_mesh(m);
   expect_clean(result.mesh, "many problems");
   EXPECT_EQ(result.mesh.F.rows(), 1280);

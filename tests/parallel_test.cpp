@@ -50,14 +50,17 @@ TEST(RunThreads, RunsEachShareOnceOnItsOwnThread) {
 
 TEST(RunThreads, TheLimitCapsTheCountAndZeroWorkStillRunsOnce) {
   int calls = 0, total = 0;
-  isc::run_threads(8, [&](int, int T) { ++calls, total = T; }, 1);
+  isc::run_threads(
+      8, [&](int, int T) { ++calls, total = T; }, 1);
   EXPECT_EQ(calls, 1);
   EXPECT_EQ(total, 1);
   calls = 0;
-  isc::run_threads(8, [&](int, int T) { ++calls, total = T; }, 0);  // no items: max(1, limit)
+  isc::run_threads(
+      8, [&](int, int T) { ++calls, total = T; }, 0);  // no items: max(1, limit)
   EXPECT_EQ(calls, 1);
   std::atomic<int> shares{0};
-  isc::run_threads(8, [&](int, int T) { ++shares, total = T; }, 3);
+  isc::run_threads(
+      8, [&](int, int T) { ++shares, total = T; }, 3);
   EXPECT_EQ(shares.load(), 3);
 }
 

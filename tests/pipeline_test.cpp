@@ -36,8 +36,8 @@ TriMesh prepared(const fs::path& path, std::size_t vertices = 2000) {
   return resample(repair_mesh(read_mesh(path.string())).mesh, {vertices});
 }
 
-#define REQUIRE_SHREC()                                                                        \
-  if (!fs::exists(kShrec / "manifest.csv"))                                                     \
+#define REQUIRE_SHREC()                     \
+  if (!fs::exists(kShrec / "manifest.csv")) \
   GTEST_SKIP() << "SHREC 2007 set not found in " << kShrec << " (needs ../shared/data at configure time)"
 
 TEST(Pipeline, SpectraAgreesWithDenseOnAResampledShrecMesh) {

@@ -39,9 +39,9 @@ std::vector<std::string> metric_names() {
 
 std::vector<std::string> class_names(int n) {
   // Up to 10 characters, as in the shape benchmarks.
-  const std::vector<std::string> base = {"airplane", "ant", "armadillo", "bearing", "bird", "bust", "chair",
-                                         "cup", "fish", "fourleg", "glasses", "hand", "human", "mech",
-                                         "octopus", "plier", "table", "teddy", "vase", "centaur_xy"};
+  const std::vector<std::string> base = {"airplane", "ant",   "armadillo", "bearing", "bird", "bust",      "chair",
+                                         "cup",      "fish",  "fourleg",   "glasses", "hand", "human",     "mech",
+                                         "octopus",  "plier", "table",     "teddy",   "vase", "centaur_xy"};
   std::vector<std::string> names;
   for (int i = 0; i < n; ++i) names.push_back(base[static_cast<std::size_t>(i) % base.size()]);
   return names;
@@ -72,9 +72,7 @@ std::vector<std::pair<int, int>> bar_runs(const cv::Mat& image) {
   return runs;
 }
 
-int saturation(const cv::Vec3b& p) {
-  return *std::max_element(p.val, p.val + 3) - *std::min_element(p.val, p.val + 3);
-}
+int saturation(const cv::Vec3b& p) { return *std::max_element(p.val, p.val + 3) - *std::min_element(p.val, p.val + 3); }
 
 // --- bar_chart ---------------------------------------------------------------
 
@@ -237,7 +235,7 @@ TEST(ConfusionHeatmap, SameInputGivesIdenticalBytes) {
 
 TEST(ConfusionHeatmap, RejectsBadInput) {
   EXPECT_THROW(confusion_heatmap({}, {}, "t"), InvalidInput);
-  EXPECT_THROW(confusion_heatmap({"a", "b"}, {{1, 0}}, "t"), InvalidInput);          // rows
+  EXPECT_THROW(confusion_heatmap({"a", "b"}, {{1, 0}}, "t"), InvalidInput);             // rows
   EXPECT_THROW(confusion_heatmap({"a", "b"}, {{1, 0}, {0, 1, 2}}, "t"), InvalidInput);  // not square
   EXPECT_THROW(confusion_heatmap({"a", "b"}, {{1}, {0}}, "t"), InvalidInput);
   EXPECT_THROW(confusion_heatmap({"a", "b"}, {{1, 0}, {-1, 1}}, "t"), InvalidInput);

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "isc/exceptions.h"
-#include "isc/mesh_io.h"
 #include "isc/mesh_check.h"
+#include "isc/mesh_io.h"
 #include "support/shapes.h"
 
 namespace isc {

@@ -44,8 +44,8 @@ TEST(Spectrum, SphereEigenvaluesApproachLTimesLPlusOneOverRSquared) {
 
 TEST(Spectrum, EigenpairsSatisfyTheGeneralizedProblem) {
   const TriMesh mesh = test::torus(40, 16);
-  for (auto kind : {LaplacianKind::Graph, LaplacianKind::Normalized, LaplacianKind::Cotan,
-                    LaplacianKind::IntrinsicCotan}) {
+  for (auto kind :
+       {LaplacianKind::Graph, LaplacianKind::Normalized, LaplacianKind::Cotan, LaplacianKind::IntrinsicCotan}) {
     const Laplacian L = laplacian(mesh, kind);
     SpectrumOptions options;
     options.k = 60;

@@ -1,6 +1,7 @@
 #include "isc/template_bank.h"
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -8,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <zlib.h>
 
 #include "isc/classify.h"
 #include "isc/descriptor_io.h"
@@ -286,9 +286,7 @@ class BankFile : public ::testing::Test {
     std::ifstream in(p, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
   }
-  static void write_text(const std::string& p, const std::string& text) {
-    std::ofstream(p, std::ios::binary) << text;
-  }
+  static void write_text(const std::string& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
   /// read_bank(p) throws IoError whose message names p (and contains `part`).
   static void expect_refused(const std::string& p, const std::string& part = "") {
@@ -511,7 +509,6 @@ TEST(Evaluate, LeaveOneOutCountsExactlyTheMislabelledItem) {
   EXPECT_THROW(evaluate_leave_one_out(kClasses, {items[0]}, options_for_50_rows(), 2000, {}), InvalidInput);
 }
 
-
 // ---- classification by matching cost ------------------------------------------
 
 /// 12 non-negative point rows of `cols` bins of class `cls` (a pattern per
@@ -568,10 +565,12 @@ TEST(MatchingClassify, PicksTheClassOfTheCheapestPointSet) {
   EXPECT_THROW(classify_by_matching(without, point_rows(0, 1)), InvalidInput);
   auto missing = items;
   missing[2].points = cv::Mat();
-  EXPECT_THROW(build_bank(kClasses, missing, options_for_50_rows(), 2000, {BankMode::All, ColumnNormalization::ZScore, 12}),
-               InvalidInput);
-  EXPECT_THROW(build_bank(kClasses, items, options_for_50_rows(), 2000, {BankMode::All, ColumnNormalization::ZScore, 11}),
-               InvalidInput);
+  EXPECT_THROW(
+      build_bank(kClasses, missing, options_for_50_rows(), 2000, {BankMode::All, ColumnNormalization::ZScore, 12}),
+      InvalidInput);
+  EXPECT_THROW(
+      build_bank(kClasses, items, options_for_50_rows(), 2000, {BankMode::All, ColumnNormalization::ZScore, 11}),
+      InvalidInput);
 }
 
 TEST_F(BankFile, FilesThatInflateBeyondTheLimitAreRefusedBeforeParsing) {
@@ -603,9 +602,9 @@ TEST_F(BankFile, FilesThatInflateBeyondTheLimitAreRefusedBeforeParsing) {
 
 TEST_F(BankFile, OnlyTextThatBeginsWithTheHeaderReachesTheParser) {
   const std::string header = "%YAML:1.0\n---\nformat: isc-bank-1\n", what = "an isc template bank";
-  for (const std::string& text : std::vector<std::string>{std::string(), header.substr(0, header.size() - 1),
-                                                          "%YAML:1.0\n---\nformat: isc-bank-2\n",
-                                                          "%YAML:1.0\n---\nformat: isc-descriptor-1\n"}) {
+  for (const std::string& text :
+       std::vector<std::string>{std::string(), header.substr(0, header.size() - 1),
+                                "%YAML:1.0\n---\nformat: isc-bank-2\n", "%YAML:1.0\n---\nformat: isc-descriptor-1\n"}) {
     write_text(path("head.yml"), text);
     try {
       check_storage(path("head.yml"), header, what);
@@ -705,7 +704,9 @@ TEST_F(BankFile, ForgedOptionsAndShapesAreRefusedNamingTheBank) {
     forged("HKS times (log:N)", [&](TemplateBank& b) { b.options.hks.count = count; });
   forged("number of HKS times", [](TemplateBank& b) { b.options.hks = HksOptions{HksPreset::Explicit, 100, {}}; });
   for (const double t : {-1.0, 0.0, std::numeric_limits<double>::quiet_NaN()})
-    forged("HKS times must be positive", [&](TemplateBank& b) { b.options.hks = HksOptions{HksPreset::Explicit, 100, {t}}; });
+    forged("HKS times must be positive", [&](TemplateBank& b) {
+      b.options.hks = HksOptions{HksPreset::Explicit, 100, {t}};
+    });
   forged("time index 1000", [](TemplateBank& b) {
     b.options.field = FieldMode::Single;
     b.options.time_index = 1000;
@@ -728,10 +729,12 @@ TEST_F(BankFile, ForgedOptionsAndShapesAreRefusedNamingTheBank) {
     b.options.order = RowOrder::ColumnSorted;
     b.options.quantiles = 40;
   });
-  forged("non-finite", [](TemplateBank& b) { b.templates[1].matrix.at<float>(2, 2) = std::numeric_limits<float>::infinity(); });
+  forged("non-finite",
+         [](TemplateBank& b) { b.templates[1].matrix.at<float>(2, 2) = std::numeric_limits<float>::infinity(); });
   // Point sets as wide as the options make, and no more points than samples.
   const auto items = with_points(members(3, 2, 13), 71, kCols);
-  TemplateBank points = build_bank(kClasses, items, options_for_50_rows(), 2000, {BankMode::All, ColumnNormalization::ZScore, 12});
+  TemplateBank points =
+      build_bank(kClasses, items, options_for_50_rows(), 2000, {BankMode::All, ColumnNormalization::ZScore, 12});
   points.options.samples = 10;
   points.options.quantiles = 0;
   write_bank(path("points.yml"), points);
@@ -808,9 +811,8 @@ TEST(Evaluate, LeaveOneOutByMatchingIsASeventhRow) {
                                       {BankMode::All, ColumnNormalization::ZScore, 12}),
                InvalidInput);
   // A bank with point sets adds the row to a test-set evaluation too.
-  const TemplateBank bank =
-      build_bank(kClasses, with_points(members(3, 2, 31), 300), options_for_50_rows(), 2000,
-                 {BankMode::All, ColumnNormalization::ZScore, 12});
+  const TemplateBank bank = build_bank(kClasses, with_points(members(3, 2, 31), 300), options_for_50_rows(), 2000,
+                                       {BankMode::All, ColumnNormalization::ZScore, 12});
   const Evaluation test = evaluate(bank, items);
   ASSERT_EQ(test.metrics.size(), all_metrics().size() + 1);
   EXPECT_EQ(test.metrics.back().errors, 1);

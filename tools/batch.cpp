@@ -70,7 +70,8 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
   const DescriptorCache cache(batch.cache.empty() ? default_cache_folder() : batch.cache);
 
   const int threads = resolve_threads(batch.threads);
-  const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(n, 1)));
+  const int workers =
+      static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(n, 1)));
   // Threads left over when there are fewer meshes than threads go to the charts.
   const int chart_threads = std::max(1, threads / std::max(1, workers));
 

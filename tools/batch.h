@@ -32,7 +32,7 @@ struct BatchResult {
   /// per input, when points were asked for: the first `points` rows of the
   /// sampling-order descriptor (a `points`-point farthest-point sampling)
   std::vector<cv::Mat> points;
-  std::vector<std::string> errors;                  ///< per input; the one-line reason where it failed
+  std::vector<std::string> errors;  ///< per input; the one-line reason where it failed
   std::size_t failed = 0;
 };
 

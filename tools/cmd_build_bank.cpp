@@ -53,7 +53,8 @@ std::string png_name(const TemplateBank& bank, std::size_t t) {
 
 Command make_build_bank_command(CLI::App& parent) {
   auto options = std::make_shared<BuildBankOptions>();
-  CLI::App* app = parent.add_subcommand("build-bank", "Build a template bank from a labelled manifest (CSV: file,class)");
+  CLI::App* app =
+      parent.add_subcommand("build-bank", "Build a template bank from a labelled manifest (CSV: file,class)");
   app->add_option("manifest", options->manifest, "CSV with header file,class; paths relative to it")->required();
   app->add_option("-o,--output", options->output, "Bank file to write (.yml.gz)")->required();
   app->add_option("--mode", options->mode,
@@ -95,8 +96,8 @@ Command make_build_bank_command(CLI::App& parent) {
             std::vector<LabelledDescriptor> members;
             for (std::size_t i = 0; i < entries.size(); ++i) {
               if (!described.descriptors[i]) continue;
-              const int label = static_cast<int>(std::find(classes.begin(), classes.end(), entries[i].label) -
-                                                 classes.begin());
+              const int label =
+                  static_cast<int>(std::find(classes.begin(), classes.end(), entries[i].label) - classes.begin());
               members.push_back({*described.descriptors[i], label, entries[i].file, described.points[i]});
             }
             if (members.empty() && entries.size() == 1) throw AlreadyReported(described.errors.front());
@@ -106,7 +107,8 @@ Command make_build_bank_command(CLI::App& parent) {
             // are in the cache, so a second run after a fix is quick.
             if (described.failed > 0 && !o.skip_failed)
               throw Error(o.manifest + ": " + std::to_string(described.failed) + " of " +
-                          std::to_string(entries.size()) + " meshes failed; no bank written (--skip-failed builds it from the others)");
+                          std::to_string(entries.size()) +
+                          " meshes failed; no bank written (--skip-failed builds it from the others)");
             const TemplateBank bank = build_bank(classes, members, descriptor, o.intake.vertices, settings);
             for (std::size_t c = 0; c < classes.size(); ++c) {
               bool has = false;

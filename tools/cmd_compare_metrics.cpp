@@ -86,7 +86,8 @@ void print_text(const Run& run) {
   const Evaluation& e = run.evaluation;
   std::cout << "Table I: error rate per metric, " << run.description << " (n = " << e.n << ", " << e.classes.size()
             << " classes" << (run.failed ? ", " + std::to_string(run.failed) + " failed" : "") << ")\n\n";
-  std::cout << std::left << std::setw(16) << "metric" << std::setw(10) << "errors" << "error rate\n";
+  std::cout << std::left << std::setw(16) << "metric" << std::setw(10) << "errors"
+            << "error rate\n";
   for (const auto& m : e.metrics)
     std::cout << std::left << std::setw(16) << m.name << std::setw(10)
               << (std::to_string(m.errors) + "/" + std::to_string(e.n)) << percent(m.error_rate) << '\n';
@@ -110,8 +111,9 @@ void print_text(const Run& run) {
 
 void print_markdown(const Run& run) {
   const Evaluation& e = run.evaluation;
-  std::cout << "## Table I: error rate per metric\n\n" << run.description << ", n = " << e.n << ", "
-            << e.classes.size() << " classes" << (run.failed ? ", " + std::to_string(run.failed) + " failed" : "")
+  std::cout << "## Table I: error rate per metric\n\n"
+            << run.description << ", n = " << e.n << ", " << e.classes.size() << " classes"
+            << (run.failed ? ", " + std::to_string(run.failed) + " failed" : "")
             << "\n\n| metric | errors | error rate |\n|---|---|---|\n";
   const std::size_t best = best_metric(e);
   for (std::size_t k = 0; k < e.metrics.size(); ++k) {
@@ -144,13 +146,13 @@ void print_json(const Run& run) {
     nlohmann::json per = nlohmann::json::object();
     for (const auto& p : e.predictions[i]) {
       const std::size_t m = static_cast<std::size_t>(&p - e.predictions[i].data());
-      per[e.metrics[m].name] = {{"class", e.classes[static_cast<std::size_t>(p.label)]},
-                                             {"score", p.score}};
+      per[e.metrics[m].name] = {{"class", e.classes[static_cast<std::size_t>(p.label)]}, {"score", p.score}};
     }
     predictions.push_back({{"file", run.files[i]}, {"class", run.truths[i]}, {"predictions", per}});
   }
-  const nlohmann::json out = {{"n", e.n},           {"classes", e.classes}, {"failed", run.failed},
-                              {"run", run.description}, {"metrics", metrics}, {"predictions", predictions}};
+  const nlohmann::json out = {
+      {"n", e.n},           {"classes", e.classes},      {"failed", run.failed}, {"run", run.description},
+      {"metrics", metrics}, {"predictions", predictions}};
   std::cout << out.dump(2) << '\n';
 }
 
@@ -163,13 +165,13 @@ void write_plots(const Run& run, const std::string& dir) {
     names.push_back(m.name);
     rates.push_back(m.error_rate);
   }
-  write_png((fs::path(dir) / "error_rates.png").string(),
-            bar_chart(names, rates, "Error rate per metric, " + run.description + " (n = " + std::to_string(e.n) + ")"));
+  write_png(
+      (fs::path(dir) / "error_rates.png").string(),
+      bar_chart(names, rates, "Error rate per metric, " + run.description + " (n = " + std::to_string(e.n) + ")"));
   for (const auto& m : e.metrics)
     write_png((fs::path(dir) / ("confusion_" + m.name + ".png")).string(),
               confusion_heatmap(e.classes, m.confusion,
-                                m.name + ": error " + percent(m.error_rate) + " (n = " +
-                                    std::to_string(e.n) + ")"));
+                                m.name + ": error " + percent(m.error_rate) + " (n = " + std::to_string(e.n) + ")"));
 }
 
 }  // namespace
@@ -201,15 +203,15 @@ Command make_compare_metrics_command(CLI::App& parent) {
   CLI::Option* json = app->add_flag("--json", options->json,
                                     "Print {\"n\", \"metrics\": {\"<metric>\": {\"error_rate\", \"confusion\"}}, ...}");
   markdown->excludes(json);
-  app->add_option("--plot", options->plot_dir,
-                  "Write error_rates.png and confusion_<metric>.png into this folder");
+  app->add_option("--plot", options->plot_dir, "Write error_rates.png and confusion_<metric>.png into this folder");
   app->add_option("--predictions", options->predictions_csv, "Also write the per-mesh predictions to this CSV file");
   add_mesh_options(*app, options->intake);
   add_descriptor_options(*app, options->descriptor, false);
   add_batch_options(*app, options->batch);
   return {app, [options, app] {
             CompareOptions o = *options;
-            if (o.loo.empty() && o.test.empty()) throw UsageError("compare-metrics needs --loo MANIFEST or --bank BANK --test MANIFEST");
+            if (o.loo.empty() && o.test.empty())
+              throw UsageError("compare-metrics needs --loo MANIFEST or --bank BANK --test MANIFEST");
             Run run;
             TemplateBank bank_file;
             DescriptorOptions descriptor;
@@ -256,17 +258,20 @@ Command make_compare_metrics_command(CLI::App& parent) {
             if (items.empty()) throw Error(manifest + ": every mesh failed");
             if (!o.loo.empty()) {
               if (items.size() < 2) throw Error(manifest + ": leave-one-out needs at least two meshes that work");
-              run.evaluation = evaluate_leave_one_out(classes, items, descriptor, o.intake.vertices, settings,
-                                                      o.batch.threads);
+              run.evaluation =
+                  evaluate_leave_one_out(classes, items, descriptor, o.intake.vertices, settings, o.batch.threads);
               run.description = "leave-one-out, bank mode " + o.mode + ", " + o.normalization;
             } else {
               run.evaluation = evaluate(bank_file, items, o.batch.threads);
-              run.description = "bank " + fs::path(o.bank).filename().string() + " (" +
-                                to_string(bank_file.settings.mode) + ")";
+              run.description =
+                  "bank " + fs::path(o.bank).filename().string() + " (" + to_string(bank_file.settings.mode) + ")";
             }
-            if (o.json) print_json(run);
-            else if (o.markdown) print_markdown(run);
-            else print_text(run);
+            if (o.json)
+              print_json(run);
+            else if (o.markdown)
+              print_markdown(run);
+            else
+              print_text(run);
             if (!o.plot_dir.empty()) write_plots(run, o.plot_dir);
             if (!o.predictions_csv.empty()) {
               const std::string text = predictions_csv(run);

@@ -49,12 +49,18 @@ RgbColors chart_colors(const PolarChart& chart) {
     // HSV (saturation 1) to RGB.
     const double c = value, h = hue / 60.0, x = c * (1.0 - std::abs(std::fmod(h, 2.0) - 1.0));
     double r = 0, g = 0, bl = 0;
-    if (h < 1) r = c, g = x;
-    else if (h < 2) r = x, g = c;
-    else if (h < 3) g = c, bl = x;
-    else if (h < 4) g = x, bl = c;
-    else if (h < 5) r = x, bl = c;
-    else r = c, bl = x;
+    if (h < 1)
+      r = c, g = x;
+    else if (h < 2)
+      r = x, g = c;
+    else if (h < 3)
+      g = c, bl = x;
+    else if (h < 4)
+      g = x, bl = c;
+    else if (h < 5)
+      r = x, bl = c;
+    else
+      r = c, bl = x;
     colors.row(static_cast<Eigen::Index>(v)) << static_cast<unsigned char>(255 * r),
         static_cast<unsigned char>(255 * g), static_cast<unsigned char>(255 * bl);
   }
@@ -73,7 +79,8 @@ void run_chart(const DescribeOptions& o, const DescriptorOptions& descriptor) {
   with_file(path, [&] { chart = descriptor_chart(mesh, o.chart_vertex, descriptor); });
   const RgbColors colors = chart_colors(chart);
   write_mesh(o.chart_ply, mesh, &colors);
-  std::cerr << "isc: wrote " << o.chart_ply << " (chart around vertex " << o.chart_vertex << " of the resampled mesh)\n";
+  std::cerr << "isc: wrote " << o.chart_ply << " (chart around vertex " << o.chart_vertex
+            << " of the resampled mesh)\n";
 }
 
 }  // namespace
@@ -107,8 +114,7 @@ Command make_describe_command(CLI::App& parent) {
             std::error_code ec;
             const bool existed = fs::exists(o.output_dir, ec);
             fs::create_directories(o.output_dir, ec);
-            if (ec || !fs::is_directory(o.output_dir))
-              throw IoError(o.output_dir + ": cannot create output folder");
+            if (ec || !fs::is_directory(o.output_dir)) throw IoError(o.output_dir + ": cannot create output folder");
             // A run that writes nothing leaves no trace, not even the folder.
             struct RemoveIfEmpty {
               std::string dir;
@@ -124,7 +130,8 @@ Command make_describe_command(CLI::App& parent) {
             const bool progress = stderr_is_terminal() && o.meshes.size() > 1;
             for (const auto& path : o.meshes) {
               if (progress)
-                std::cerr << "\r\033[Kisc: [" << done + 1 << "/" << o.meshes.size() << "] " << one_line(path) << std::flush;
+                std::cerr << "\r\033[Kisc: [" << done + 1 << "/" << o.meshes.size() << "] " << one_line(path)
+                          << std::flush;
               try {
                 const TriMesh mesh = prepare_mesh(path, o.intake);
                 DescriptorRecord record;

@@ -109,7 +109,8 @@ Command make_match_command(CLI::App& parent) {
   app->add_option("a", options->a, "First mesh (its points are matched to B's)")->required();
   app->add_option("b", options->b, "Second mesh")->required();
   app->add_option("-o,--output", options->output, "Write the pairs here as CSV (default: stdout, unless --json)");
-  app->add_option("--ply", options->ply, "Write both input meshes side by side, matched points in matching colours (.ply)");
+  app->add_option("--ply", options->ply,
+                  "Write both input meshes side by side, matched points in matching colours (.ply)");
   app->add_option("--top", options->top, "Keep the N cheapest pairs (default: all)")->check(CLI::PositiveNumber);
   app->add_flag("--json", options->json,
                 "Print {\"a\", \"b\", \"matches\": [{\"a\", \"b\", \"cost\"}], \"total_cost\", \"pairs\"} as JSON "
@@ -125,11 +126,13 @@ Command make_match_command(CLI::App& parent) {
             const PointShape a = describe_points(o.a, o.intake, descriptor, o.dense, o.descriptor.threads);
             const PointShape b = describe_points(o.b, o.intake, descriptor, o.dense, o.descriptor.threads);
             PointMatching matching;
-            with_file(o.a, [&] { matching = match_points(a.descriptor.matrix, b.descriptor.matrix, o.descriptor.threads); });
+            with_file(o.a,
+                      [&] { matching = match_points(a.descriptor.matrix, b.descriptor.matrix, o.descriptor.threads); });
 
             std::vector<Pair> pairs;
             for (const auto& m : matching.matches)
-              pairs.push_back({a.input_ids[static_cast<std::size_t>(m.a)], b.input_ids[static_cast<std::size_t>(m.b)], m.cost});
+              pairs.push_back(
+                  {a.input_ids[static_cast<std::size_t>(m.a)], b.input_ids[static_cast<std::size_t>(m.b)], m.cost});
             // Cheapest first; ties (also between rows that land on one input
             // vertex) by a id, then b id.
             std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
@@ -137,7 +140,8 @@ Command make_match_command(CLI::App& parent) {
               return x.a != y.a ? x.a < y.a : x.b < y.b;
             });
             const std::size_t total = pairs.size();
-            if (o.top > 0 && static_cast<std::size_t>(o.top) < pairs.size()) pairs.resize(static_cast<std::size_t>(o.top));
+            if (o.top > 0 && static_cast<std::size_t>(o.top) < pairs.size())
+              pairs.resize(static_cast<std::size_t>(o.top));
 
             // Both files appear together or not at all.
             std::unique_ptr<AtomicFile> csv, ply;
@@ -158,9 +162,8 @@ Command make_match_command(CLI::App& parent) {
             if (o.json) {
               nlohmann::json matches = nlohmann::json::array();
               for (const auto& p : pairs) matches.push_back({{"a", p.a}, {"b", p.b}, {"cost", p.cost}});
-              nlohmann::json report = {{"a", o.a},          {"b", o.b},
-                                       {"matches", matches}, {"total_cost", matching.total_cost},
-                                       {"pairs", total}};
+              nlohmann::json report = {
+                  {"a", o.a}, {"b", o.b}, {"matches", matches}, {"total_cost", matching.total_cost}, {"pairs", total}};
               std::cout << report.dump(2) << '\n';
             } else if (o.output.empty()) {
               write_csv(std::cout, pairs);

@@ -19,8 +19,8 @@ struct SpectrumCommandOptions {
 
 Command make_spectrum_command(CLI::App& parent) {
   auto options = std::make_shared<SpectrumCommandOptions>();
-  CLI::App* app = parent.add_subcommand(
-      "spectrum", "Smallest eigenvalues of the Laplace-Beltrami operator (W phi = lambda M phi)");
+  CLI::App* app =
+      parent.add_subcommand("spectrum", "Smallest eigenvalues of the Laplace-Beltrami operator (W phi = lambda M phi)");
   app->add_option("mesh", options->mesh, "Mesh file (.off, .ply, .obj, .stl)")->required();
   add_mesh_options(*app, options->intake);
   add_spectral_options(*app, options->spectral);

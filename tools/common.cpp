@@ -1,8 +1,9 @@
 #include "common.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
-#include <unistd.h>
 
 #include "isc/atomic_file.h"
 #include "isc/mesh_check.h"
@@ -120,7 +121,8 @@ void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o, bool chart_t
   app.add_option("-k,--eigenpairs", o.eigenpairs, "Eigenpairs for the HKS (capped at vertices - 1)")
       ->check(CLI::Range(2, kMaxEigenpairs))
       ->capture_default_str();
-  app.add_option("--times", o.times, "HKS times: seed, log (100 log-spaced), log:N (N log-spaced), or a list t1,t2,...")->capture_default_str();
+  app.add_option("--times", o.times, "HKS times: seed, log (100 log-spaced), log:N (N log-spaced), or a list t1,t2,...")
+      ->capture_default_str();
   app.add_option("--field", o.field,
                  "Field averaged over the bins: mean (normalized HKS averaged over the times), single "
                  "(one time, see --time-index), all (every time as its own columns)")
@@ -192,8 +194,7 @@ void add_spectral_options(CLI::App& app, SpectralOptions& options, bool allow_au
   const CLI::Validator positive_int(
       [](std::string& value) {
         int parsed = 0;
-        return CLI::detail::lexical_cast(value, parsed) && parsed > 0 ? std::string()
-                                                                       : "must be a positive integer";
+        return CLI::detail::lexical_cast(value, parsed) && parsed > 0 ? std::string() : "must be a positive integer";
       },
       "INT");
   if (allow_auto)
@@ -205,8 +206,7 @@ void add_spectral_options(CLI::App& app, SpectralOptions& options, bool allow_au
       ->capture_default_str();
 }
 
-Spectrum mesh_spectrum(const std::string& path, const TriMesh& mesh, const SpectralOptions& options,
-                       double t_min) {
+Spectrum mesh_spectrum(const std::string& path, const TriMesh& mesh, const SpectralOptions& options, double t_min) {
   Spectrum result;
   with_file(path, [&] {
     const Laplacian L = laplacian(mesh, laplacian_kind_from_string(options.laplacian));

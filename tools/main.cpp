@@ -13,16 +13,11 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("isc ") + ISC_VERSION);
   app.require_subcommand(1);
   std::vector<isc::cli::Command> commands = {
-      isc::cli::make_info_command(app),
-      isc::cli::make_simplify_command(app),
-      isc::cli::make_spectrum_command(app),
-      isc::cli::make_hks_command(app),
-      isc::cli::make_describe_command(app),
-      isc::cli::make_build_bank_command(app),
-      isc::cli::make_classify_command(app),
-      isc::cli::make_compare_metrics_command(app),
-      isc::cli::make_match_command(app),
-      isc::cli::make_evaluate_matches_command(app),
+      isc::cli::make_info_command(app),     isc::cli::make_simplify_command(app),
+      isc::cli::make_spectrum_command(app), isc::cli::make_hks_command(app),
+      isc::cli::make_describe_command(app), isc::cli::make_build_bank_command(app),
+      isc::cli::make_classify_command(app), isc::cli::make_compare_metrics_command(app),
+      isc::cli::make_match_command(app),    isc::cli::make_evaluate_matches_command(app),
   };
   try {
     app.parse(argc, argv);

@@ -53,9 +53,7 @@ Assignment min_cost_assignment(const CostMatrix& cost) {
           pc = r;
           previous_row[j] = i;
         }
-        if (pc < lowest || (pc == lowest && best >= 0 &&
-                            row_of[j] < 0 &&
-                            row_of[remaining[best]] >= 0)) {
+        if (pc < lowest || (pc == lowest && best >= 0 && row_of[j] < 0 && row_of[remaining[best]] >= 0)) {
           lowest = pc;
           best = k;
         }
@@ -65,8 +63,7 @@ Assignment min_cost_assignment(const CostMatrix& cost) {
       const int j = remaining[best];
       col_seen[j] = 1;
       // Remove j, keeping the order of the rest.
-      for (int k = best; k + 1 < left; ++k)
-        remaining[k] = remaining[k + 1];
+      for (int k = best; k + 1 < left; ++k) remaining[k] = remaining[k + 1];
       --left;
       if (row_of[j] < 0)
         sink = j;
@@ -76,11 +73,9 @@ Assignment min_cost_assignment(const CostMatrix& cost) {
     // Update the potentials along the shortest-path tree.
     u[row] += reached;
     for (int r = 0; r < n; ++r)
-      if (row_seen[r] && r != row)
-        u[r] += reached - path_cost[col_of[r]];
+      if (row_seen[r] && r != row) u[r] += reached - path_cost[col_of[r]];
     for (int j = 0; j < m; ++j)
-      if (col_seen[j])
-        v[j] -= reached - path_cost[j];
+      if (col_seen[j]) v[j] -= reached - path_cost[j];
     // Augment: flip the assignments along the path back to `row`.
     for (int j = sink;;) {
       const int r = previous_row[j];

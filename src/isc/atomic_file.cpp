@@ -1,12 +1,13 @@
 #include "isc/atomic_file.h"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "isc/exceptions.h"
 
@@ -41,7 +42,10 @@ void check_output_folder(const std::string& dir) {
   for (fs::path p = fs::path(dir).lexically_normal(); !p.empty(); p = p.parent_path()) {
     if (fs::exists(p, ec)) {
       if (!fs::is_directory(p, ec))
-        throw IoError(dir + ": cannot create folder (" + (p == fs::path(dir).lexically_normal() ? std::string("a file is in the way") : p.string() + " is a file") + ")");
+        throw IoError(
+            dir + ": cannot create folder (" +
+            (p == fs::path(dir).lexically_normal() ? std::string("a file is in the way") : p.string() + " is a file") +
+            ")");
       return;
     }
     if (p == p.parent_path()) return;
@@ -73,8 +77,7 @@ void AtomicFile::commit() {
   committed_ = true;
 }
 
-void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
-                      bool binary) {
+void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary) {
   AtomicFile file(path);
   {
     std::ofstream out(file.temp_path(), binary ? std::ios::out | std::ios::binary : std::ios::out);

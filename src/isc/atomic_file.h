@@ -52,7 +52,6 @@ class AtomicFile {
 /// the stream, and renames it into place. Throws IoError naming `path` if the
 /// file cannot be created or written; any exception from `write` is rethrown
 /// after the temporary file is removed.
-void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
-                      bool binary = false);
+void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary = false);
 
 }  // namespace isc

@@ -256,8 +256,7 @@ PolarChart PolarChartBuilder::chart(int center, const Eigen::VectorXd& distance,
       if (t < 0.0) t += 2.0 * M_PI;
       angle[a] = t;
     }
-    std::stable_sort(order.begin() + 1, order.end(),
-                     [&](int x, int y) { return angle[x] < angle[y]; });
+    std::stable_sort(order.begin() + 1, order.end(), [&](int x, int y) { return angle[x] < angle[y]; });
   }
 
   PolarChart chart;
@@ -273,8 +272,7 @@ PolarChart PolarChartBuilder::chart(int center, const Eigen::VectorXd& distance,
       const auto& b = border[i];
       int best = center;
       for (int v : b)
-        if (best == center || from_outer[v] < from_outer[best] ||
-            (from_outer[v] == from_outer[best] && v < best))
+        if (best == center || from_outer[v] < from_outer[best] || (from_outer[v] == from_outer[best] && v < best))
           best = v;
       chart.landmarks[(i * A + a)] = best;
     }

@@ -69,12 +69,12 @@ class PolarChartBuilder {
 
  private:
   Vertices V_;
-  std::vector<int> offsets_;         // CSR adjacency: neighbours of v are
-  std::vector<int> neighbours_;      //   neighbours_[offsets_[v] .. offsets_[v+1])
+  std::vector<int> offsets_;     // CSR adjacency: neighbours of v are
+  std::vector<int> neighbours_;  //   neighbours_[offsets_[v] .. offsets_[v+1])
   Faces F_;
   Eigen::Matrix<double, Eigen::Dynamic, 3> face_lengths_;  // column c: the edge facing corner c
-  std::vector<int> face_offsets_;    // CSR incidence: faces around v are
-  std::vector<int> incident_faces_;  //   incident_faces_[face_offsets_[v] .. face_offsets_[v+1])
+  std::vector<int> face_offsets_;                          // CSR incidence: faces around v are
+  std::vector<int> incident_faces_;                        //   incident_faces_[face_offsets_[v] .. face_offsets_[v+1])
 
   /// Fast marching inside `allowed` from `sources`: dist[v] the geodesic
   /// distance to the nearest source, label[v] that source's index. Stops

@@ -57,8 +57,8 @@ void check_query_shape(const TemplateBank& bank, const cv::Mat& descriptor) {
   const cv::Mat& t = bank.templates.front().matrix;
   if (descriptor.type() != CV_32FC1 || descriptor.size() != t.size())
     throw InvalidInput("classify: the descriptor is " + std::to_string(descriptor.rows) + "x" +
-                       std::to_string(descriptor.cols) + ", the bank's templates are " + std::to_string(t.rows) +
-                       "x" + std::to_string(t.cols));
+                       std::to_string(descriptor.cols) + ", the bank's templates are " + std::to_string(t.rows) + "x" +
+                       std::to_string(t.cols));
 }
 
 cv::Mat checked_query(const TemplateBank& bank, const cv::Mat& descriptor) {
@@ -150,8 +150,8 @@ Evaluation start(const std::vector<std::string>& classes, bool with_matching) {
 void check_points(const std::vector<LabelledDescriptor>& items, int rows, int cols) {
   for (const auto& item : items)
     if (item.points.type() != CV_32FC1 || item.points.rows != rows || item.points.cols != cols || cols == 0)
-      throw InvalidInput("matching: " + item.source + " lacks " + std::to_string(rows) +
-                         " per-point rows of width " + std::to_string(cols));
+      throw InvalidInput("matching: " + item.source + " lacks " + std::to_string(rows) + " per-point rows of width " +
+                         std::to_string(cols));
 }
 
 }  // namespace
@@ -196,9 +196,9 @@ Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescript
   return e;
 }
 
-Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes,
-                                  const std::vector<LabelledDescriptor>& items, const DescriptorOptions& options,
-                                  std::size_t vertices, const BankSettings& settings, int threads) {
+Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes, const std::vector<LabelledDescriptor>& items,
+                                  const DescriptorOptions& options, std::size_t vertices, const BankSettings& settings,
+                                  int threads) {
   if (items.size() < 2) throw InvalidInput("leave-one-out needs at least two meshes");
   const bool with_matching = settings.points > 0;
   Evaluation e = start(classes, with_matching);
@@ -228,7 +228,8 @@ Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes,
                          }});
   }
   if (with_matching)
-    scorers.push_back({true, [&items](std::size_t i, std::size_t j) { return matching_cost(items[i].points, items[j].points); }});
+    scorers.push_back(
+        {true, [&items](std::size_t i, std::size_t j) { return matching_cost(items[i].points, items[j].points); }});
   std::vector<std::vector<Prediction>> predictions = nearest_member(labels, classes.size(), scorers, threads);
   if (settings.mode != BankMode::All) {
     // Mean and exemplar templates depend on who is left out: one bank per item.

@@ -13,7 +13,7 @@
 namespace isc {
 
 struct Prediction {
-  int label = -1;     ///< predicted class (index into the bank's classes)
+  int label = -1;      ///< predicted class (index into the bank's classes)
   double score = 0.0;  ///< its score (the best template's, under the metric)
   /// Per class: the best score of its templates (the metric's worst value for
   /// a class without templates).
@@ -58,7 +58,7 @@ struct MetricResult {
 
 struct Evaluation {
   std::vector<std::string> classes;
-  int n = 0;                          ///< test items
+  int n = 0;  ///< test items
   /// all_metrics() order, then (when matching was evaluated) kMatchingName.
   std::vector<MetricResult> metrics;
   /// predictions[i][m]: item i under metric m.
@@ -79,8 +79,8 @@ Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescript
 /// first) and serves both directions. Deterministic at any thread count;
 /// the order of the items does not change any single prediction beyond
 /// exemplar tie-breaking and rounding.
-Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes,
-                                  const std::vector<LabelledDescriptor>& items, const DescriptorOptions& options,
-                                  std::size_t vertices, const BankSettings& settings, int threads = 1);
+Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes, const std::vector<LabelledDescriptor>& items,
+                                  const DescriptorOptions& options, std::size_t vertices, const BankSettings& settings,
+                                  int threads = 1);
 
 }  // namespace isc

@@ -27,8 +27,7 @@ RgbColors blue_green_yellow_red(const Eigen::VectorXd& values) {
     const int seg = std::min(static_cast<int>(s), 2);
     const double f = s - seg;
     for (int c = 0; c < 3; ++c)
-      colors(i, c) = static_cast<unsigned char>(
-          std::lround(stops[seg][c] + f * (stops[seg + 1][c] - stops[seg][c])));
+      colors(i, c) = static_cast<unsigned char>(std::lround(stops[seg][c] + f * (stops[seg + 1][c] - stops[seg][c])));
   }
   return colors;
 }

@@ -99,9 +99,7 @@ PointMatching match_points(const cv::Mat& a, const cv::Mat& b, int threads) {
   return result;
 }
 
-double matching_cost(const cv::Mat& a, const cv::Mat& b, int threads) {
-  return match_points(a, b, threads).total_cost;
-}
+double matching_cost(const cv::Mat& a, const cv::Mat& b, int threads) { return match_points(a, b, threads).total_cost; }
 
 std::vector<int> nearest_vertices(const Vertices& from, const Vertices& to) {
   if (to.rows() == 0) throw InvalidInput("nearest vertices: no vertices to search");

@@ -22,8 +22,7 @@ namespace isc {
 /// mesh in farthest-point order), else options.samples rows. Row r belongs
 /// to vertex samples[r] of `mesh`. Throws InvalidInput for the column-sorted
 /// row order (it mixes rows of different points), and what describe() throws.
-Descriptor point_descriptor(const TriMesh& mesh, DescriptorOptions options, bool every_vertex = false,
-                            int threads = 1);
+Descriptor point_descriptor(const TriMesh& mesh, DescriptorOptions options, bool every_vertex = false, int threads = 1);
 
 /// Each row of a CV_32FC1 descriptor as a histogram, as equation 1 needs:
 /// negative entries are set to 0 (ISC-HKS entries are |DFT| magnitudes and

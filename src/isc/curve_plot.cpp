@@ -87,7 +87,8 @@ cv::Mat line_chart(const std::vector<double>& x, const std::vector<Curve>& curve
   cv::Mat turned;
   cv::rotate(text, turned, cv::ROTATE_90_COUNTERCLOCKWISE);
   const int tx = 4, ty = kTop + (kHeight - turned.rows) / 2;
-  if (turned.rows <= image.rows - ty && turned.cols <= kLeft) turned.copyTo(image(cv::Rect(tx, ty, turned.cols, turned.rows)));
+  if (turned.rows <= image.rows - ty && turned.cols <= kLeft)
+    turned.copyTo(image(cv::Rect(tx, ty, turned.cols, turned.rows)));
   return image;
 }
 

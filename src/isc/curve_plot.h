@@ -11,8 +11,8 @@
 namespace isc {
 
 struct Curve {
-  std::string label;       ///< shown in the legend
-  std::vector<double> y;   ///< one value per x, in [0, 1]
+  std::string label;      ///< shown in the legend
+  std::vector<double> y;  ///< one value per x, in [0, 1]
 };
 
 /// Curves y(x) on a 0..1 y axis (gridlines and ticks at 0.25 steps) over

@@ -1,8 +1,8 @@
 #include "isc/descriptor.h"
 
 #include <algorithm>
-#include <cmath>
 #include <charconv>
+#include <cmath>
 #include <numeric>
 #include <opencv2/core.hpp>
 
@@ -15,9 +15,12 @@ namespace isc {
 
 std::string to_string(RowOrder order) {
   switch (order) {
-    case RowOrder::Sampling: return "sampling";
-    case RowOrder::Canonical: return "canonical";
-    case RowOrder::ColumnSorted: return "sorted";
+    case RowOrder::Sampling:
+      return "sampling";
+    case RowOrder::Canonical:
+      return "canonical";
+    case RowOrder::ColumnSorted:
+      return "sorted";
   }
   return "?";
 }
@@ -30,9 +33,12 @@ RowOrder row_order_from_string(const std::string& name) {
 
 std::string to_string(FieldMode mode) {
   switch (mode) {
-    case FieldMode::Mean: return "mean";
-    case FieldMode::Single: return "single";
-    case FieldMode::AllTimes: return "all";
+    case FieldMode::Mean:
+      return "mean";
+    case FieldMode::Single:
+      return "single";
+    case FieldMode::AllTimes:
+      return "all";
   }
   return "?";
 }
@@ -45,9 +51,12 @@ FieldMode field_mode_from_string(const std::string& name) {
 
 int DescriptorOptions::time_count() const {
   switch (hks.preset) {
-    case HksPreset::Seed: return 10;
-    case HksPreset::Log: return hks.count;
-    case HksPreset::Explicit: return static_cast<int>(hks.times.size());
+    case HksPreset::Seed:
+      return 10;
+    case HksPreset::Log:
+      return hks.count;
+    case HksPreset::Explicit:
+      return static_cast<int>(hks.times.size());
   }
   return 0;
 }
@@ -65,8 +74,11 @@ void DescriptorOptions::validate() const {
   };
   range("eigenpairs", eigenpairs, 2, kMaxEigenpairs);
   switch (hks.preset) {
-    case HksPreset::Seed: break;
-    case HksPreset::Log: range("the number of HKS times (log:N)", hks.count, 1, kMaxHksTimes); break;
+    case HksPreset::Seed:
+      break;
+    case HksPreset::Log:
+      range("the number of HKS times (log:N)", hks.count, 1, kMaxHksTimes);
+      break;
     case HksPreset::Explicit:
       range("the number of HKS times", static_cast<long long>(hks.times.size()), 1, kMaxHksTimes);
       for (double t : hks.times)
@@ -87,8 +99,8 @@ void DescriptorOptions::validate() const {
   if (quantiles != 0 && order != RowOrder::ColumnSorted)
     throw InvalidInput("descriptor: quantiles go with the column-sorted row order");
   if (quantiles != 0 && (quantiles < 2 || quantiles > samples))
-    throw InvalidInput("descriptor: quantiles must be between 2 and the number of samples (" +
-                       std::to_string(samples) + "), or 0");
+    throw InvalidInput("descriptor: quantiles must be between 2 and the number of samples (" + std::to_string(samples) +
+                       "), or 0");
 }
 
 namespace {
@@ -109,9 +121,15 @@ std::string join_numbers(const std::vector<double>& values) {
 std::vector<std::pair<std::string, std::string>> option_items(const DescriptorOptions& o) {
   std::string times;
   switch (o.hks.preset) {
-    case HksPreset::Seed: times = "seed"; break;
-    case HksPreset::Log: times = "log:" + std::to_string(o.hks.count); break;
-    case HksPreset::Explicit: times = join_numbers(o.hks.times); break;
+    case HksPreset::Seed:
+      times = "seed";
+      break;
+    case HksPreset::Log:
+      times = "log:" + std::to_string(o.hks.count);
+      break;
+    case HksPreset::Explicit:
+      times = join_numbers(o.hks.times);
+      break;
   }
   std::vector<std::pair<std::string, std::string>> items = {
       {"laplacian", to_string(o.laplacian)},
@@ -182,13 +200,15 @@ Eigen::MatrixXd descriptor_fields(const TriMesh& mesh, const DescriptorOptions& 
   const Spectrum s = spectrum(L, spectrum_options);
   const Eigen::MatrixXd h = unit_range_columns(heat_kernel_signature(s, options.hks));
   switch (options.field) {
-    case FieldMode::Mean: return h.rowwise().mean();
+    case FieldMode::Mean:
+      return h.rowwise().mean();
     case FieldMode::Single:
       if (options.time_index >= h.cols())
         throw InvalidInput("descriptor: time index " + std::to_string(options.time_index) + " out of range (" +
                            std::to_string(h.cols()) + " times)");
       return h.col(options.time_index);
-    case FieldMode::AllTimes: return h;
+    case FieldMode::AllTimes:
+      return h;
   }
   throw InvalidInput("descriptor: unknown field mode");
 }
@@ -221,16 +241,15 @@ cv::Mat column_quantiles(const cv::Mat& sorted, int q) {
     const int hi = std::min(lo + 1, sorted.rows - 1);
     const double w = position - lo;
     for (int c = 0; c < sorted.cols; ++c)
-      out.at<float>(i, c) =
-          static_cast<float>((1.0 - w) * sorted.at<float>(lo, c) + w * sorted.at<float>(hi, c));
+      out.at<float>(i, c) = static_cast<float>((1.0 - w) * sorted.at<float>(lo, c) + w * sorted.at<float>(hi, c));
   }
   return out;
 }
 
 PolarChart descriptor_chart(const TriMesh& mesh, int vertex, const DescriptorOptions& options) {
   if (vertex < 0 || vertex >= mesh.V.rows())
-    throw InvalidInput("chart vertex " + std::to_string(vertex) + " out of range (" +
-                       std::to_string(mesh.V.rows()) + " vertices)");
+    throw InvalidInput("chart vertex " + std::to_string(vertex) + " out of range (" + std::to_string(mesh.V.rows()) +
+                       " vertices)");
   const Eigen::MatrixXd fields = descriptor_fields(mesh, options);
   const GeodesicSolver geodesics(mesh, options.geodesic);
   const PolarChartBuilder builder(mesh);
@@ -273,7 +292,9 @@ Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options, int t
   Descriptor d;
   d.samples = samples.vertices;
   switch (options.order) {
-    case RowOrder::Sampling: d.matrix = matrix; break;
+    case RowOrder::Sampling:
+      d.matrix = matrix;
+      break;
     case RowOrder::Canonical: {
       std::vector<int> order(static_cast<std::size_t>(options.samples));
       std::iota(order.begin(), order.end(), 0);

@@ -90,8 +90,7 @@ std::string DescriptorCache::entry_path(const std::string& key) const {
   return (fs::path(folder_) / (key + ".isc")).string();
 }
 
-std::string DescriptorCache::key(const std::string& mesh_path, std::size_t vertices,
-                                 const DescriptorOptions& options) {
+std::string DescriptorCache::key(const std::string& mesh_path, std::size_t vertices, const DescriptorOptions& options) {
   std::ifstream in(mesh_path, std::ios::binary);
   if (!in) throw IoError(mesh_path + ": cannot open file");
   Fnv1a64 h;
@@ -143,7 +142,8 @@ std::optional<Descriptor> DescriptorCache::load(const std::string& key, std::siz
     const auto count = r.get<std::int32_t>();
     if (count < 0 || static_cast<std::uint64_t>(count) > body) throw IoError("samples");
     d.samples.resize(static_cast<std::size_t>(count));
-    if (count > 0) std::memcpy(d.samples.data(), r.take(d.samples.size() * sizeof(int)), d.samples.size() * sizeof(int));
+    if (count > 0)
+      std::memcpy(d.samples.data(), r.take(d.samples.size() * sizeof(int)), d.samples.size() * sizeof(int));
     if (!r.done()) throw IoError("trailing bytes");
     // A NaN or infinity is no descriptor describe() makes (its fields are
     // scaled to [0, 1]): treated as damage, like a bad checksum.

@@ -31,8 +31,7 @@ class DescriptorCache {
 
   /// The entry for `key`, if there is a sound one made with exactly these
   /// parameters; a damaged one is deleted (nullopt).
-  std::optional<Descriptor> load(const std::string& key, std::size_t vertices,
-                                 const DescriptorOptions& options) const;
+  std::optional<Descriptor> load(const std::string& key, std::size_t vertices, const DescriptorOptions& options) const;
 
   /// Stores the record under `key`. Throws IoError if the folder cannot be
   /// created or the file written.

@@ -1,15 +1,16 @@
 #include "isc/descriptor_io.h"
 
+#include <zlib.h>
+
 #include <filesystem>
 #include <fstream>
-#include <vector>
-#include <zlib.h>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "isc/atomic_file.h"
 #include "isc/exceptions.h"
-#include "isc/opencv_error.h"
 #include "isc/hash.h"
+#include "isc/opencv_error.h"
 #include "isc/png.h"
 #include "isc/resample.h"
 
@@ -126,7 +127,8 @@ void write_descriptor(const std::string& path, const DescriptorRecord& record) {
   try {
     cv::FileStorage fs(file.temp_path(), cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
     if (!fs.isOpened()) throw IoError(path + ": cannot create file");
-    fs << "format" << "isc-descriptor-1";
+    fs << "format"
+       << "isc-descriptor-1";
     fs << "source" << record.source;
     fs << "vertices" << static_cast<int>(record.vertices);
     write_descriptor_options(fs, o);
@@ -172,9 +174,12 @@ class NestingScan {
         return false;
       }
       if (quote_ != 0) {
-        if (escape_) escape_ = false;
-        else if (quote_ == '"' && c == '\\') escape_ = true;
-        else if (c == quote_) quote_ = 0;
+        if (escape_)
+          escape_ = false;
+        else if (quote_ == '"' && c == '\\')
+          escape_ = true;
+        else if (c == quote_)
+          quote_ = 0;
         prev_ = c;
         continue;
       }
@@ -214,8 +219,8 @@ class NestingScan {
  private:
   static bool token_start(char prev) {
     // After a closing quote too: '' inside a single-quoted string is a quote.
-    return prev == ' ' || prev == '\t' || prev == '\r' || prev == '\n' || prev == '[' || prev == '{' ||
-           prev == ',' || prev == ':' || prev == '"' || prev == '\'';
+    return prev == ' ' || prev == '\t' || prev == '\r' || prev == '\n' || prev == '[' || prev == '{' || prev == ',' ||
+           prev == ':' || prev == '"' || prev == '\'';
   }
   std::uint64_t flow_ = 0, column_ = 0, line_ = 0;
   bool leading_ = true, escape_ = false;
@@ -225,8 +230,7 @@ class NestingScan {
 
 }  // namespace
 
-void check_storage(const std::string& path, const std::string& prefix, const std::string& what,
-                   std::uint64_t limit) {
+void check_storage(const std::string& path, const std::string& prefix, const std::string& what, std::uint64_t limit) {
   const bool gz = path.size() >= 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
   std::string head(prefix.size(), '\0');
   NestingScan scan;
@@ -268,8 +272,7 @@ void check_storage(const std::string& path, const std::string& prefix, const std
     total += static_cast<std::uint64_t>(n);
     if (total > limit) {
       gzclose(in);
-      throw IoError(path + ": decompresses to more than the " + std::to_string(limit) +
-                    " bytes an isc file may hold");
+      throw IoError(path + ": decompresses to more than the " + std::to_string(limit) + " bytes an isc file may hold");
     }
     if (!scan.feed(buffer.data(), static_cast<std::size_t>(n))) {
       gzclose(in);

@@ -72,7 +72,9 @@ std::string one_line(const std::string& text) {
 /// Smallest interior angle (radians) of the triangle a, b, c, each corner's
 /// angle taken as atan2(|u x v|, u . v), accurate for any shape.
 double smallest_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  auto angle = [](const Eigen::Vector3d& u, const Eigen::Vector3d& v) { return std::atan2(u.cross(v).norm(), u.dot(v)); };
+  auto angle = [](const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+    return std::atan2(u.cross(v).norm(), u.dot(v));
+  };
   return std::min({angle(b - a, c - a), angle(c - b, a - b), angle(a - c, b - c)});
 }
 
@@ -159,8 +161,10 @@ SurfaceMesh to_surface_mesh(const TriMesh& mesh) {
 
 std::string to_string(GeodesicMethod method) {
   switch (method) {
-    case GeodesicMethod::Heat: return "heat";
-    case GeodesicMethod::Exact: return "exact";
+    case GeodesicMethod::Heat:
+      return "heat";
+    case GeodesicMethod::Exact:
+      return "exact";
   }
   return "?";
 }
@@ -224,8 +228,8 @@ struct GeodesicSolver::Impl {
     exact->build_sequence_tree();
     Eigen::VectorXd d(static_cast<Eigen::Index>(mesh.number_of_vertices()));
     for (Eigen::Index i = 0; i < d.size(); ++i) {
-      const double x =
-          CGAL::to_double(exact->shortest_distance_to_source_points(VertexIndex(static_cast<SurfaceMesh::size_type>(i))).first);
+      const double x = CGAL::to_double(
+          exact->shortest_distance_to_source_points(VertexIndex(static_cast<SurfaceMesh::size_type>(i))).first);
       // Negative means unreachable, impossible on the validated connected mesh.
       if (!(x >= 0.0) || !std::isfinite(x))
         throw SolverError("geodesic: exact shortest path found no path to vertex " + std::to_string(i));
@@ -245,8 +249,8 @@ GeodesicSolver& GeodesicSolver::operator=(GeodesicSolver&&) noexcept = default;
 Eigen::VectorXd GeodesicSolver::distances(int source) const {
   const std::size_t n = num_vertices();
   if (source < 0 || static_cast<std::size_t>(source) >= n)
-    throw InvalidInput("geodesic: source vertex " + std::to_string(source) + " out of range [0, " +
-                       std::to_string(n) + ")");
+    throw InvalidInput("geodesic: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(n) +
+                       ")");
   const VertexIndex s(static_cast<SurfaceMesh::size_type>(source));
   std::lock_guard<std::mutex> lock(impl_->mutex);
   try {

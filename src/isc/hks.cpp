@@ -11,9 +11,12 @@ namespace isc {
 
 std::string to_string(HksPreset preset) {
   switch (preset) {
-    case HksPreset::Seed: return "seed";
-    case HksPreset::Log: return "log";
-    case HksPreset::Explicit: return "explicit";
+    case HksPreset::Seed:
+      return "seed";
+    case HksPreset::Log:
+      return "log";
+    case HksPreset::Explicit:
+      return "explicit";
   }
   return "?";
 }
@@ -152,8 +155,7 @@ Spectrum spectrum_for_hks(const Laplacian& laplacian, double t_min, SpectrumOpti
     throw InvalidInput("hks: automatic k needs t_min > 0 and 0 < tol < 1");
   const int n = static_cast<int>(laplacian.W.rows());
   const double lambda_needed = -std::log(tol) / t_min;
-  const bool cotan =
-      laplacian.kind == LaplacianKind::Cotan || laplacian.kind == LaplacianKind::IntrinsicCotan;
+  const bool cotan = laplacian.kind == LaplacianKind::Cotan || laplacian.kind == LaplacianKind::IntrinsicCotan;
   // First guess: Weyl's law for the cotangent operators; for the graph ones,
   // whose eigenvalues have no such scale, a small start that doubles.
   int k = 32;
@@ -171,9 +173,9 @@ Spectrum spectrum_for_hks(const Laplacian& laplacian, double t_min, SpectrumOpti
     }
     if (k >= n - 1) {
       std::ostringstream msg;
-      msg << "hks: automatic k: even all " << k << " eigenpairs leave a truncation error exp(-lambda_k t) = "
-          << std::exp(-last * t_min) << " at t = " << t_min << " (above " << tol
-          << "); use longer times or an explicit -k";
+      msg << "hks: automatic k: even all " << k
+          << " eigenpairs leave a truncation error exp(-lambda_k t) = " << std::exp(-last * t_min)
+          << " at t = " << t_min << " (above " << tol << "); use longer times or an explicit -k";
       throw InvalidInput(msg.str());
     }
     k = std::min(2 * k, n - 1);

@@ -65,12 +65,10 @@ Eigen::VectorXd hks_mean_normalized(const Eigen::MatrixXd& hks);
 
 /// The spectrum truncated at the smallest k with exp(−λ_k t_min) < tol: the
 /// bound on the signature's truncation error at the shortest time t_min
-/// (-k auto). options.k is ignored; the other fields are used. Solves for a growing k, starting from a Weyl's-law estimate
-/// (λ_k ≈ 4πk / area for the cotangent operators) or 32, doubling
-/// until λ_k is large enough, then cuts the result. Throws InvalidInput if
-/// even #V − 1 eigenpairs leave a larger error.
-Spectrum spectrum_for_hks(const Laplacian& laplacian, double t_min, SpectrumOptions options,
-                          double tol = 1e-6);
+/// (-k auto). options.k is ignored; the other fields are used. Solves for a growing k, starting from a Weyl's-law
+/// estimate (λ_k ≈ 4πk / area for the cotangent operators) or 32, doubling until λ_k is large enough, then cuts the
+/// result. Throws InvalidInput if even #V − 1 eigenpairs leave a larger error.
+Spectrum spectrum_for_hks(const Laplacian& laplacian, double t_min, SpectrumOptions options, double tol = 1e-6);
 
 /// The smallest k for which the truncation bound exp(−λ_k t_min) < tol, given
 /// a longer spectrum; returns spectrum.values.size() if none is that small.

@@ -49,8 +49,7 @@ std::string read_input_file(const std::string& path, std::uint64_t max_bytes,
   struct stat info {};
   if (::fstat(file.fd, &info) != 0) fail(path, std::string("cannot read file (") + std::strerror(errno) + ")");
   if (S_ISDIR(info.st_mode)) fail(path, std::string("cannot read file (") + std::strerror(EISDIR) + ")");
-  if (!S_ISREG(info.st_mode) && !S_ISFIFO(info.st_mode))
-    fail(path, "not a regular file or pipe (a device?)");
+  if (!S_ISREG(info.st_mode) && !S_ISFIFO(info.st_mode)) fail(path, "not a regular file or pipe (a device?)");
   ::fcntl(file.fd, F_SETFL, ::fcntl(file.fd, F_GETFL) & ~O_NONBLOCK);
   const std::uint64_t size = S_ISREG(info.st_mode) ? static_cast<std::uint64_t>(info.st_size) : 0;
   auto too_long = [&] {
@@ -70,8 +69,8 @@ std::string read_input_file(const std::string& path, std::uint64_t max_bytes,
   bool ended = false;
   while (!ended) {
     const std::size_t want = have < kInputHeadBytes ? kInputHeadBytes - have
-                             : size > have           ? static_cast<std::size_t>(size - have)
-                                                     : std::size_t{1} << 20;
+                             : size > have          ? static_cast<std::size_t>(size - have)
+                                                    : std::size_t{1} << 20;
     data.resize(have + want);
     const std::size_t got = read_into(have, want);
     ended = got < want;

@@ -13,17 +13,21 @@ namespace isc {
 
 std::string to_string(LaplacianKind kind) {
   switch (kind) {
-    case LaplacianKind::Graph: return "graph";
-    case LaplacianKind::Normalized: return "normalized";
-    case LaplacianKind::Cotan: return "cotan";
-    case LaplacianKind::IntrinsicCotan: return "idt";
+    case LaplacianKind::Graph:
+      return "graph";
+    case LaplacianKind::Normalized:
+      return "normalized";
+    case LaplacianKind::Cotan:
+      return "cotan";
+    case LaplacianKind::IntrinsicCotan:
+      return "idt";
   }
   return "?";
 }
 
 LaplacianKind laplacian_kind_from_string(const std::string& name) {
-  for (auto kind : {LaplacianKind::Graph, LaplacianKind::Normalized, LaplacianKind::Cotan,
-                    LaplacianKind::IntrinsicCotan})
+  for (auto kind :
+       {LaplacianKind::Graph, LaplacianKind::Normalized, LaplacianKind::Cotan, LaplacianKind::IntrinsicCotan})
     if (name == to_string(kind)) return kind;
   throw InvalidInput("unknown Laplacian '" + name + "' (expected graph, normalized, cotan or idt)");
 }
@@ -67,16 +71,13 @@ FaceLengths face_lengths(const TriMesh& mesh) {
 double triangle_area(double a, double b, double c) {
   std::array<double, 3> s = {a, b, c};
   std::sort(s.begin(), s.end(), std::greater<>());  // s[0] >= s[1] >= s[2]
-  const double p = (s[0] + (s[1] + s[2])) * (s[2] - (s[0] - s[1])) * (s[2] + (s[0] - s[1])) *
-                   (s[0] + (s[1] - s[2]));
+  const double p = (s[0] + (s[1] + s[2])) * (s[2] - (s[0] - s[1])) * (s[2] + (s[0] - s[1])) * (s[0] + (s[1] - s[2]));
   return p > 0.0 ? 0.25 * std::sqrt(p) : 0.0;
 }
 
 /// Cotangent of the angle opposite edge a in a triangle with edges a, b, c
 /// and area `area`: (b² + c² − a²) / (4 area).
-double cot_opposite(double a, double b, double c, double area) {
-  return (b * b + c * c - a * a) / (4.0 * area);
-}
+double cot_opposite(double a, double b, double c, double area) { return (b * b + c * c - a * a) / (4.0 * area); }
 
 /// Assembles W (cotangent stiffness) and the mixed Voronoi mass from per-face
 /// edge lengths, so the extrinsic and intrinsic operators share one formula.
@@ -146,8 +147,9 @@ class IntrinsicTriangulation {
         twin_[it->second] = h;
         open.erase(it);
       } else if (!open.emplace(static_cast<long long>(a) * n + b, h).second) {
-        throw InvalidInput("laplacian idt: mesh is not edge-manifold or not consistently oriented "
-                           "(repair the mesh first)");
+        throw InvalidInput(
+            "laplacian idt: mesh is not edge-manifold or not consistently oriented "
+            "(repair the mesh first)");
       }
     }
     mollify();
@@ -330,8 +332,10 @@ Laplacian laplacian(const TriMesh& mesh, LaplacianKind kind) {
   validate(mesh);
   const auto n = static_cast<int>(mesh.V.rows());
   switch (kind) {
-    case LaplacianKind::Graph: return graph_laplacian(mesh, false);
-    case LaplacianKind::Normalized: return graph_laplacian(mesh, true);
+    case LaplacianKind::Graph:
+      return graph_laplacian(mesh, false);
+    case LaplacianKind::Normalized:
+      return graph_laplacian(mesh, true);
     case LaplacianKind::Cotan: {
       Laplacian L;
       L.kind = kind;

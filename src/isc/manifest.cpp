@@ -1,9 +1,9 @@
 #include "isc/manifest.h"
 
-#include <filesystem>
-#include <sstream>
 #include <algorithm>
+#include <filesystem>
 #include <map>
+#include <sstream>
 
 #include "isc/exceptions.h"
 #include "isc/input_file.h"

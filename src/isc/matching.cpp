@@ -17,12 +17,18 @@ const std::vector<MatchMetric>& all_metrics() {
 
 std::string to_string(MatchMetric metric) {
   switch (metric) {
-    case MatchMetric::SqDiff: return "sqdiff";
-    case MatchMetric::SqDiffNormed: return "sqdiff_normed";
-    case MatchMetric::CCorr: return "ccorr";
-    case MatchMetric::CCorrNormed: return "ccorr_normed";
-    case MatchMetric::CCoeff: return "ccoeff";
-    case MatchMetric::CCoeffNormed: return "ccoeff_normed";
+    case MatchMetric::SqDiff:
+      return "sqdiff";
+    case MatchMetric::SqDiffNormed:
+      return "sqdiff_normed";
+    case MatchMetric::CCorr:
+      return "ccorr";
+    case MatchMetric::CCorrNormed:
+      return "ccorr_normed";
+    case MatchMetric::CCoeff:
+      return "ccoeff";
+    case MatchMetric::CCoeffNormed:
+      return "ccoeff_normed";
   }
   return "?";
 }
@@ -39,8 +45,7 @@ bool lower_is_better(MatchMetric metric) {
 }
 
 double worst_score(MatchMetric metric) {
-  return lower_is_better(metric) ? std::numeric_limits<double>::infinity()
-                                 : -std::numeric_limits<double>::infinity();
+  return lower_is_better(metric) ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
 }
 
 bool better_score(MatchMetric metric, double a, double b) { return lower_is_better(metric) ? a < b : a > b; }
@@ -49,12 +54,18 @@ namespace {
 
 int opencv_method(MatchMetric metric) {
   switch (metric) {
-    case MatchMetric::SqDiff: return cv::TM_SQDIFF;
-    case MatchMetric::SqDiffNormed: return cv::TM_SQDIFF_NORMED;
-    case MatchMetric::CCorr: return cv::TM_CCORR;
-    case MatchMetric::CCorrNormed: return cv::TM_CCORR_NORMED;
-    case MatchMetric::CCoeff: return cv::TM_CCOEFF;
-    case MatchMetric::CCoeffNormed: return cv::TM_CCOEFF_NORMED;
+    case MatchMetric::SqDiff:
+      return cv::TM_SQDIFF;
+    case MatchMetric::SqDiffNormed:
+      return cv::TM_SQDIFF_NORMED;
+    case MatchMetric::CCorr:
+      return cv::TM_CCORR;
+    case MatchMetric::CCorrNormed:
+      return cv::TM_CCORR_NORMED;
+    case MatchMetric::CCoeff:
+      return cv::TM_CCOEFF;
+    case MatchMetric::CCoeffNormed:
+      return cv::TM_CCOEFF_NORMED;
   }
   throw InvalidInput("unknown metric");
 }
@@ -71,8 +82,10 @@ bool degenerate(const cv::Mat& block, MatchMetric metric) {
       return lo == hi;
     }
     case MatchMetric::SqDiffNormed:
-    case MatchMetric::CCorrNormed: return cv::countNonZero(block) == 0;
-    default: return false;
+    case MatchMetric::CCorrNormed:
+      return cv::countNonZero(block) == 0;
+    default:
+      return false;
   }
 }
 
@@ -102,8 +115,10 @@ double match_score(const cv::Mat& image, const cv::Mat& templ, MatchMetric metri
 
 std::string to_string(ColumnNormalization normalization) {
   switch (normalization) {
-    case ColumnNormalization::None: return "none";
-    case ColumnNormalization::ZScore: return "zscore";
+    case ColumnNormalization::None:
+      return "none";
+    case ColumnNormalization::ZScore:
+      return "zscore";
   }
   return "?";
 }

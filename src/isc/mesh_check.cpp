@@ -5,16 +5,16 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Surface_mesh.h>
-#include <Eigen/Geometry>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <sstream>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -166,7 +166,8 @@ std::vector<int> merge_representatives(const TriMesh& mesh) {
     int& low = lowest[static_cast<std::size_t>(linked.find(link[2]))];
     if (low < 0 || link[2] < low) low = link[2];
   }
-  for (const auto& link : links) rep[static_cast<std::size_t>(link[2])] = lowest[static_cast<std::size_t>(linked.find(link[2]))];
+  for (const auto& link : links)
+    rep[static_cast<std::size_t>(link[2])] = lowest[static_cast<std::size_t>(linked.find(link[2]))];
   return rep;
 }
 
@@ -277,13 +278,17 @@ MeshReport check_mesh(const TriMesh& mesh) {
     const Eigen::Vector3d a = V.row(t[0]).transpose() - centre, b = V.row(t[1]).transpose() - centre,
                           c = V.row(t[2]).transpose() - centre;
     r.area += 0.5 * (b - a).cross(c - a).norm();
-    if (zero_area(V.row(t[0]).transpose(), V.row(t[1]).transpose(), V.row(t[2]).transpose())) ++r.degenerate_faces;
-    else volume6 += a.dot(b.cross(c));
+    if (zero_area(V.row(t[0]).transpose(), V.row(t[1]).transpose(), V.row(t[2]).transpose()))
+      ++r.degenerate_faces;
+    else
+      volume6 += a.dot(b.cross(c));
   }
   r.signed_volume = volume6 / 6.0;
   for (std::size_t v = 0; v < nv; ++v) {
-    if (!used[v]) ++r.isolated_vertices;
-    else if (vertex_sets.find(static_cast<int>(v)) == static_cast<int>(v)) ++r.components;
+    if (!used[v])
+      ++r.isolated_vertices;
+    else if (vertex_sets.find(static_cast<int>(v)) == static_cast<int>(v))
+      ++r.components;
   }
   std::partial_sum(first.begin(), first.end(), first.begin());
   // Each corner keeps the two other vertices of its face, so that the pass
@@ -296,8 +301,8 @@ MeshReport check_mesh(const TriMesh& mesh) {
     const Face t = face_at(F, static_cast<Index>(f));
     if (!is_proper(t)) continue;
     for (std::size_t k = 0; k < 3; ++k)
-      corners[static_cast<std::size_t>(first[static_cast<std::size_t>(t[k]) + 1]++)] = {
-          static_cast<int>(3 * f + k), t[(k + 1) % 3], t[(k + 2) % 3]};
+      corners[static_cast<std::size_t>(first[static_cast<std::size_t>(t[k]) + 1]++)] = {static_cast<int>(3 * f + k),
+                                                                                        t[(k + 1) % 3], t[(k + 2) % 3]};
   }
 
   // Everything about edges is read off the link of each vertex (see Link):
@@ -393,8 +398,10 @@ MeshReport check_mesh(const TriMesh& mesh) {
       for (int e = 0; e < entries; ++e) {
         if (size_of(e) != 1) continue;
         int& chain = fan_boundary[static_cast<std::size_t>(fan.find(e / 2))];
-        if (chain < 0) chain = boundary_half_edge(e);
-        else chains.emplace_back(chain, boundary_half_edge(e));
+        if (chain < 0)
+          chain = boundary_half_edge(e);
+        else
+          chains.emplace_back(chain, boundary_half_edge(e));
       }
     }
     // A face is a duplicate if an earlier face on one of its edges at its
@@ -418,7 +425,8 @@ MeshReport check_mesh(const TriMesh& mesh) {
     return static_cast<int>(std::lower_bound(boundary.begin(), boundary.end(), half_edge) - boundary.begin());
   };
   for (const auto& [a, b] : chains) loops.unite(boundary_index(a), boundary_index(b));
-  for (std::size_t i = 0; i < boundary.size(); ++i) r.boundary_loops += loops.find(static_cast<int>(i)) == static_cast<int>(i);
+  for (std::size_t i = 0; i < boundary.size(); ++i)
+    r.boundary_loops += loops.find(static_cast<int>(i)) == static_cast<int>(i);
   return r;
 }
 
@@ -478,7 +486,8 @@ std::size_t orient(TriMesh& work, std::vector<char>& reversed) {
   for (Index v = 0; v < work.V.rows(); ++v) points[static_cast<std::size_t>(v)] = to_point(work.V, static_cast<int>(v));
   std::vector<std::array<std::size_t, 3>> polygons(static_cast<std::size_t>(work.F.rows()));
   for (Index f = 0; f < work.F.rows(); ++f)
-    for (int c = 0; c < 3; ++c) polygons[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)] = static_cast<std::size_t>(work.F(f, c));
+    for (int c = 0; c < 3; ++c)
+      polygons[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)] = static_cast<std::size_t>(work.F(f, c));
   std::size_t duplicated = 0;
   OrientationVisitor visitor;
   visitor.reversed = &reversed;
@@ -489,7 +498,8 @@ std::size_t orient(TriMesh& work, std::vector<char>& reversed) {
   for (std::size_t v = static_cast<std::size_t>(old_rows); v < points.size(); ++v)
     work.V.row(static_cast<Index>(v)) << points[v].x(), points[v].y(), points[v].z();
   for (std::size_t f = 0; f < polygons.size(); ++f)
-    for (int c = 0; c < 3; ++c) work.F(static_cast<Index>(f), c) = static_cast<int>(polygons[f][static_cast<std::size_t>(c)]);
+    for (int c = 0; c < 3; ++c)
+      work.F(static_cast<Index>(f), c) = static_cast<int>(polygons[f][static_cast<std::size_t>(c)]);
   return duplicated;
 }
 
@@ -550,7 +560,8 @@ bool remove_zero_area_faces(TriMesh& work) {
   namespace PMP = CGAL::Polygon_mesh_processing;
   std::vector<std::array<std::size_t, 3>> polygons(static_cast<std::size_t>(work.F.rows()));
   for (Index f = 0; f < work.F.rows(); ++f)
-    for (int c = 0; c < 3; ++c) polygons[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)] = static_cast<std::size_t>(work.F(f, c));
+    for (int c = 0; c < 3; ++c)
+      polygons[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)] = static_cast<std::size_t>(work.F(f, c));
   if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) return false;
   std::vector<Point> points(static_cast<std::size_t>(work.V.rows()));
   for (Index v = 0; v < work.V.rows(); ++v) points[static_cast<std::size_t>(v)] = to_point(work.V, static_cast<int>(v));
@@ -683,8 +694,7 @@ RepairResult repair_mesh(const TriMesh& mesh, const RepairOptions& options) {
     if (now.non_manifold_edges > 0 || now.non_manifold_vertices > 0 || now.inconsistent_edges > 0) {
       const std::size_t split = orient(work, reversed);
       if (split > 0)
-        notes.push_back("split non-manifold edges and vertices by duplicating " +
-                        counted(split, "vertex", "vertices"));
+        notes.push_back("split non-manifold edges and vertices by duplicating " + counted(split, "vertex", "vertices"));
       now.components = 0;  // splitting may have separated parts
     }
     if (now.components != 1) {

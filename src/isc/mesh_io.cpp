@@ -1,6 +1,5 @@
 #include "isc/mesh_io.h"
 
-
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -42,7 +41,8 @@ void check_head(const std::string& path, MeshFormat format, std::string_view hea
   // the triangle count (the reader's own checks, made early).
   if (head.size() < 84 || head.find('\0') == std::string_view::npos || size == 0) return;
   std::uint32_t triangles = 0;
-  for (int i = 3; i >= 0; --i) triangles = (triangles << 8) | static_cast<unsigned char>(head[80 + static_cast<std::size_t>(i)]);
+  for (int i = 3; i >= 0; --i)
+    triangles = (triangles << 8) | static_cast<unsigned char>(head[80 + static_cast<std::size_t>(i)]);
   if (triangles == 0) detail::fail(path, "no faces (binary STL with 0 triangles)");
   const std::uint64_t whole = (size - 84) / 50;
   if (triangles > whole)
@@ -53,8 +53,9 @@ void check_head(const std::string& path, MeshFormat format, std::string_view hea
 /// The whole file in memory: the readers then parse without stream overhead
 /// and can check header counts against the file size.
 std::string read_file(const std::string& path, MeshFormat format) {
-  std::string data = read_input_file(
-      path, kMaxMeshFileBytes, [&](std::string_view head, std::uint64_t size) { check_head(path, format, head, size); });
+  std::string data = read_input_file(path, kMaxMeshFileBytes, [&](std::string_view head, std::uint64_t size) {
+    check_head(path, format, head, size);
+  });
   if (data.empty()) detail::fail(path, "empty file");
   return data;
 }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <ostream>
 #include <opencv2/imgproc.hpp>
+#include <ostream>
 
 #include "isc/atomic_file.h"
 #include "isc/exceptions.h"
@@ -16,12 +16,12 @@ namespace {
 
 // Sizes in pixels, chosen so that the pictures read well at 100 % zoom.
 constexpr int kFace = cv::FONT_HERSHEY_SIMPLEX;
-constexpr int kMargin = 12;        // around the whole picture
-constexpr int kPlotHeight = 300;   // bar chart: the 0..1 axis
-constexpr int kMinSlot = 64;       // bar chart: horizontal room per bar
+constexpr int kMargin = 12;       // around the whole picture
+constexpr int kPlotHeight = 300;  // bar chart: the 0..1 axis
+constexpr int kMinSlot = 64;      // bar chart: horizontal room per bar
 constexpr int kMaxBarWidth = 56;
 constexpr int kMaxHorizontalLabel = 150;  // wider bar names are written vertically
-constexpr int kMinCell = 34;       // heat map: cell side
+constexpr int kMinCell = 34;              // heat map: cell side
 constexpr std::size_t kMaxName = 24;
 
 const cv::Scalar kWhite(255, 255, 255);
@@ -111,12 +111,11 @@ std::string percent(double fraction, int decimals) {
 
 }  // namespace
 
-cv::Mat bar_chart(const std::vector<std::string>& labels, const std::vector<double>& values,
-                  const std::string& title) {
+cv::Mat bar_chart(const std::vector<std::string>& labels, const std::vector<double>& values, const std::string& title) {
   if (values.empty()) throw InvalidInput("bar_chart: no values to draw");
   if (labels.size() != values.size())
-    throw InvalidInput("bar_chart: " + std::to_string(labels.size()) + " labels but " +
-                       std::to_string(values.size()) + " values");
+    throw InvalidInput("bar_chart: " + std::to_string(labels.size()) + " labels but " + std::to_string(values.size()) +
+                       " values");
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i]) || values[i] < 0.0 || values[i] > 1.0)
       throw InvalidInput("bar_chart: value " + std::to_string(values[i]) + " of '" + labels[i] +

@@ -22,8 +22,7 @@ namespace isc {
 /// (180, 119, 31) and a bar of value 1 reaches the top edge, a bar of value 0
 /// is not drawn. Names wider than a bar slot are written vertically; names
 /// longer than 24 characters are shortened with "..".
-cv::Mat bar_chart(const std::vector<std::string>& labels, const std::vector<double>& values,
-                  const std::string& title);
+cv::Mat bar_chart(const std::vector<std::string>& labels, const std::vector<double>& values, const std::string& title);
 
 /// Confusion matrix heat map: counts[i][j] = meshes of true class i predicted as class j
 /// (rows true, columns predicted), square, classes.size() rows. Each cell coloured by its row-normalized
@@ -35,7 +34,7 @@ cv::Mat bar_chart(const std::vector<std::string>& labels, const std::vector<doub
 /// The fill is interpolated linearly from white (255, 255, 255) to BGR
 /// (107, 48, 8); a row without any meshes is all white. Column names are
 /// written vertically unless every name fits in a cell.
-cv::Mat confusion_heatmap(const std::vector<std::string>& classes,
-                          const std::vector<std::vector<int>>& counts, const std::string& title);
+cv::Mat confusion_heatmap(const std::vector<std::string>& classes, const std::vector<std::vector<int>>& counts,
+                          const std::string& title);
 
 }  // namespace isc

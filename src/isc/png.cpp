@@ -11,7 +11,8 @@ namespace isc {
 
 void write_png(const std::string& path, const cv::Mat& image) {
   if (image.empty()) throw InvalidInput(path + ": cannot write an empty image");
-  if (image.dims != 2 || image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3 && image.channels() != 4))
+  if (image.dims != 2 || image.depth() != CV_8U ||
+      (image.channels() != 1 && image.channels() != 3 && image.channels() != 4))
     throw InvalidInput(path + ": can only write 8-bit grey, BGR or BGRA images as PNG");
   png_image png;
   std::memset(&png, 0, sizeof(png));

@@ -5,8 +5,8 @@
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_placement.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/GarlandHeckbert_plane_policies.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
-#include <Eigen/Geometry>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -111,7 +111,8 @@ bool acceptable_move(const Vector& a, const Vector& b, const Vector& before, con
 /// makes every mesh fit).
 Mesh to_cgal(const Soup& soup) {
   Mesh mesh;
-  mesh.reserve(static_cast<Mesh::size_type>(soup.points.size()), static_cast<Mesh::size_type>(3 * soup.faces.size() / 2),
+  mesh.reserve(static_cast<Mesh::size_type>(soup.points.size()),
+               static_cast<Mesh::size_type>(3 * soup.faces.size() / 2),
                static_cast<Mesh::size_type>(soup.faces.size()));
   for (const Vector& p : soup.points) mesh.add_vertex(Point(p.x(), p.y(), p.z()));
   for (std::size_t f = 0; f < soup.faces.size(); ++f) {
@@ -159,9 +160,8 @@ struct StopAtVertexCount {
   }
 };
 
-/// The plane-quadric cost plus kLengthWeight times the squared edge length. The quadrics live in the Garland–Heckbert policy,
-/// which CGAL initialises and updates through the cost oracle, so those
-/// calls are passed on.
+/// The plane-quadric cost plus kLengthWeight times the squared edge length. The quadrics live in the Garland–Heckbert
+/// policy, which CGAL initialises and updates through the cost oracle, so those calls are passed on.
 template <typename Inner>
 struct RegularisedCost {
   const Inner& inner;
@@ -201,7 +201,8 @@ struct GuardedPlacement {
     // come first and go away; in the others the second corner moves.
     const auto& triangles = profile.triangles();
     double floor = kMinQuality;  // no worse than the worst face around now
-    for (const auto& t : triangles) floor = std::min(floor, quality(vec(get(vpm, t.v0)), vec(get(vpm, t.v1)), vec(get(vpm, t.v2))));
+    for (const auto& t : triangles)
+      floor = std::min(floor, quality(vec(get(vpm, t.v0)), vec(get(vpm, t.v1)), vec(get(vpm, t.v2))));
     std::size_t first = 0;
     if (profile.left_face_exists()) ++first;
     if (profile.right_face_exists()) ++first;
@@ -236,8 +237,10 @@ void simplify(Mesh& mesh, std::size_t target, Guard guard) {
     SMS::edge_collapse(mesh, stop,
                        CGAL::parameters::get_cost(cost).get_placement(placement).use_relaxed_order(CGAL::Tag_true()));
   };
-  if (guard == Guard::Full) collapse(GuardedPlacement<Unflipped>{Unflipped(policies.get_placement())});
-  else collapse(Unflipped(policies.get_placement()));
+  if (guard == Guard::Full)
+    collapse(GuardedPlacement<Unflipped>{Unflipped(policies.get_placement())});
+  else
+    collapse(Unflipped(policies.get_placement()));
 }
 #pragma GCC diagnostic pop
 
@@ -260,7 +263,8 @@ Soup subdivide(const Soup& soup) {
     const auto [lo, hi] = std::minmax(a, b);
     const std::uint64_t key = std::uint64_t(static_cast<std::uint32_t>(lo)) << 32 | static_cast<std::uint32_t>(hi);
     const auto [it, added] = midpoint.emplace(key, static_cast<int>(out.points.size()));
-    if (added) out.points.push_back(0.5 * (soup.points[static_cast<std::size_t>(a)] + soup.points[static_cast<std::size_t>(b)]));
+    if (added)
+      out.points.push_back(0.5 * (soup.points[static_cast<std::size_t>(a)] + soup.points[static_cast<std::size_t>(b)]));
     return it->second;
   };
   for (const Face& t : soup.faces) {

@@ -1,8 +1,9 @@
 #include "isc/spectrum.h"
 
+#include <Spectra/SymEigsSolver.h>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
-#include <Spectra/SymEigsSolver.h>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -14,9 +15,7 @@
 
 namespace isc {
 
-std::string to_string(EigenSolverKind kind) {
-  return kind == EigenSolverKind::Spectra ? "spectra" : "dense";
-}
+std::string to_string(EigenSolverKind kind) { return kind == EigenSolverKind::Spectra ? "spectra" : "dense"; }
 
 EigenSolverKind eigen_solver_from_string(const std::string& name) {
   if (name == "spectra") return EigenSolverKind::Spectra;
@@ -119,9 +118,9 @@ Spectrum spectrum(const Laplacian& laplacian, const SpectrumOptions& options) {
     throw InvalidInput("spectrum: mass matrix has a non-positive or non-finite entry");
   const Eigen::Index k_max = options.solver == EigenSolverKind::Spectra ? n - 1 : n;
   if (k < 1 || k > k_max)
-    throw InvalidInput("spectrum: k = " + std::to_string(k) + " is out of range: a mesh of " +
-                       std::to_string(n) + " vertices allows 1 to " + std::to_string(k_max) +
-                       " eigenpairs with the " + to_string(options.solver) + " solver");
+    throw InvalidInput("spectrum: k = " + std::to_string(k) + " is out of range: a mesh of " + std::to_string(n) +
+                       " vertices allows 1 to " + std::to_string(k_max) + " eigenpairs with the " +
+                       to_string(options.solver) + " solver");
 
   // Symmetric form A = M^−1/2 W M^−1/2: same eigenvalues, ψ = M^1/2 φ.
   const Eigen::VectorXd m_inv_sqrt = laplacian.M.cwiseSqrt().cwiseInverse();
@@ -191,8 +190,7 @@ Spectrum spectrum(const Laplacian& laplacian, const SpectrumOptions& options) {
     }
     if (info != Spectra::CompInfo::Successful)
       throw SolverError("spectrum: Spectra did not converge to " + std::to_string(k) + " eigenpairs within " +
-                        std::to_string(options.max_iterations) + " restarts (ncv = " + std::to_string(ncv) +
-                        ")");
+                        std::to_string(options.max_iterations) + " restarts (ncv = " + std::to_string(ncv) + ")");
     // Ascending eigenvalues (stable on ties, so deterministic). Spectra's
     // order (decreasing operator value) is already ascending unless an
     // eigenvalue lies below σ, so the copy is usually skipped.

@@ -37,8 +37,9 @@ struct SpectrumOptions {
 };
 
 struct Spectrum {
-  Eigen::VectorXd values;   ///< k eigenvalues, ascending
-  Eigen::MatrixXd vectors;  ///< #V by k eigenvectors, M-orthonormal (φᵀ M φ = I), each with its largest-magnitude entry positive
+  Eigen::VectorXd values;  ///< k eigenvalues, ascending
+  Eigen::MatrixXd
+      vectors;  ///< #V by k eigenvectors, M-orthonormal (φᵀ M φ = I), each with its largest-magnitude entry positive
 };
 
 /// Solves for the k smallest eigenpairs. Deterministic (fixed start vector).

@@ -9,16 +9,19 @@
 #include "isc/atomic_file.h"
 #include "isc/descriptor_io.h"
 #include "isc/exceptions.h"
-#include "isc/opencv_error.h"
 #include "isc/hash.h"
+#include "isc/opencv_error.h"
 
 namespace isc {
 
 std::string to_string(BankMode mode) {
   switch (mode) {
-    case BankMode::Exemplar: return "exemplar";
-    case BankMode::Mean: return "mean";
-    case BankMode::All: return "all";
+    case BankMode::Exemplar:
+      return "exemplar";
+    case BankMode::Mean:
+      return "mean";
+    case BankMode::All:
+      return "all";
   }
   return "?";
 }
@@ -142,7 +145,8 @@ void write_bank(const std::string& path, const TemplateBank& bank) {
   try {
     cv::FileStorage fs(file.temp_path(), cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
     if (!fs.isOpened()) throw IoError(path + ": cannot create file");
-    fs << "format" << "isc-bank-1";
+    fs << "format"
+       << "isc-bank-1";
     fs << "vertices" << static_cast<int>(bank.vertices);
     write_descriptor_options(fs, bank.options);
     fs << "mode" << to_string(bank.settings.mode);
@@ -259,9 +263,9 @@ TemplateBank read_bank(const std::string& path) {
       throw IoError(path + ": a point set's class is out of range");
     if (t.matrix.empty() || t.matrix.type() != CV_32FC1 || t.matrix.rows != bank.settings.points ||
         t.matrix.cols != o.columns())
-      throw IoError(path + ": a point set is " + std::to_string(t.matrix.rows) + " x " +
-                    std::to_string(t.matrix.cols) + " or not float; 'points' and the options make " +
-                    std::to_string(bank.settings.points) + " x " + std::to_string(o.columns()));
+      throw IoError(path + ": a point set is " + std::to_string(t.matrix.rows) + " x " + std::to_string(t.matrix.cols) +
+                    " or not float; 'points' and the options make " + std::to_string(bank.settings.points) + " x " +
+                    std::to_string(o.columns()));
     if (!cv::checkRange(t.matrix)) throw IoError(path + ": a point set holds a non-finite value");
   }
   if (checksum != bank_checksum(bank)) throw IoError(path + ": checksum mismatch (the file was modified or damaged)");

@@ -59,7 +59,7 @@ struct Template {
 };
 
 struct TemplateBank {
-  DescriptorOptions options;  ///< how every template (and every query) is described
+  DescriptorOptions options;    ///< how every template (and every query) is described
   std::size_t vertices = 2000;  ///< resampling target of the meshes (0: kept as is)
   BankSettings settings;
   std::vector<std::string> classes;  ///< class names; Template::label indexes this

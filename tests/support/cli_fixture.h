@@ -61,8 +61,8 @@ class Cli : public ::testing::Test {
     const std::string limit_mb = std::to_string(bounds.memory_kib / 1024);
 #ifdef ISC_TEST_SANITIZED
     const char* asan = std::getenv("ASAN_OPTIONS");
-    const std::string memory = "ASAN_OPTIONS='" + std::string(asan ? asan : "") + ":max_allocation_size_mb=" +
-                               limit_mb + ":allocator_may_return_null=1' ";
+    const std::string memory = "ASAN_OPTIONS='" + std::string(asan ? asan : "") +
+                               ":max_allocation_size_mb=" + limit_mb + ":allocator_may_return_null=1' ";
 #else
     const std::string memory = "ulimit -v " + std::to_string(bounds.memory_kib) + " && ";
 #endif
@@ -72,8 +72,8 @@ class Cli : public ::testing::Test {
   fs::path file(const std::string& name) const { return dir_ / name; }
 
   void write_bytes(const std::string& name, const std::string& bytes) const {
-    std::ofstream(file(name), std::ios::binary | std::ios::trunc).write(bytes.data(),
-                                                                        static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(file(name), std::ios::binary | std::ios::trunc)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   }
 
   void write_text(const std::string& name, const std::string& text) const {
