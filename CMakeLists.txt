@@ -22,7 +22,7 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Spectra REQUIRED)
 find_package(CGAL REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)  # imgcodecs: tests only (src/isc/png.h)
+include(cmake/isc-opencv.cmake)  # opencv_core, opencv_imgproc
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)

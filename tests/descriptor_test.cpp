@@ -5,13 +5,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "isc/descriptor_io.h"
 #include "isc/exceptions.h"
 #include "isc/mesh_check.h"
 #include "isc/mesh_io.h"
+#include "isc/png.h"
 #include "isc/resample.h"
 #include "support/shapes.h"
 
@@ -165,7 +165,7 @@ TEST(DescriptorIo, RoundTripAndPicture) {
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(f1), {}), std::string(std::istreambuf_iterator<char>(f2), {}));
 
   write_descriptor_png((dir / "torus.png").string(), record.descriptor.matrix);
-  const cv::Mat image = cv::imread((dir / "torus.png").string());
+  const cv::Mat image = read_png((dir / "torus.png").string());
   EXPECT_EQ(image.rows, 60 * 2);
   EXPECT_EQ(image.cols, 8 * 16);
 

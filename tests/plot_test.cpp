@@ -5,10 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 
 #include "isc/exceptions.h"
+#include "isc/png.h"
 
 namespace isc {
 namespace {
@@ -137,10 +138,15 @@ TEST(BarChart, SameInputGivesIdenticalBytes) {
   const cv::Mat a = bar_chart(metric_names(), v, "error rate per metric");
   const cv::Mat b = bar_chart(metric_names(), v, "error rate per metric");
   EXPECT_TRUE(identical(a, b));
-  std::vector<uchar> pa, pb;
-  ASSERT_TRUE(cv::imencode(".png", a, pa));
-  ASSERT_TRUE(cv::imencode(".png", b, pb));
-  EXPECT_EQ(pa, pb);
+  const fs::path dir = scratch("same_bytes");
+  write_png((dir / "a.png").string(), a);
+  write_png((dir / "b.png").string(), b);
+  const auto bytes = [](const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_FALSE(bytes(dir / "a.png").empty());
+  EXPECT_EQ(bytes(dir / "a.png"), bytes(dir / "b.png"));
 }
 
 TEST(BarChart, LongTitleWidensTheImage) {
@@ -264,11 +270,11 @@ TEST(WritePng, WritesAReadableFileAndNoTemporary) {
   const cv::Mat heat = confusion_heatmap(class_names(20), confusions(20), "confusions, 20 classes");
   write_png((dir / "bars.png").string(), bars);
   write_png((dir / "heatmap.png").string(), heat);
-  const cv::Mat back = cv::imread((dir / "bars.png").string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat back = read_png((dir / "bars.png").string());
   ASSERT_FALSE(back.empty());
   EXPECT_EQ(back.size(), bars.size());
   EXPECT_TRUE(identical(back, bars));  // PNG is lossless
-  EXPECT_EQ(cv::imread((dir / "heatmap.png").string()).size(), heat.size());
+  EXPECT_TRUE(identical(read_png((dir / "heatmap.png").string()), heat));
   std::size_t files = 0;
   for (const auto& entry : fs::directory_iterator(dir)) {
     ++files;
@@ -281,7 +287,71 @@ TEST(WritePng, IsPngWhateverTheExtension) {
   const fs::path dir = scratch("extension");
   const cv::Mat image = bar_chart({"a"}, {0.5}, "t");
   write_png((dir / "chart.out").string(), image);
-  EXPECT_EQ(cv::imread((dir / "chart.out").string()).size(), image.size());
+  EXPECT_TRUE(identical(read_png((dir / "chart.out").string()), image));
+}
+
+// --- read_png ----------------------------------------------------------------
+
+// A 2 x 1 RGB PNG written by hand (zlib and CRC from Python's standard
+// library): a red pixel, then a blue one.
+const unsigned char kRedBluePng[] = {
+    0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44, 0x52, 0x00, 0x00,
+    0x00, 0x02, 0x00, 0x00, 0x00, 0x01, 0x08, 0x02, 0x00, 0x00, 0x00, 0x7b, 0x40, 0xe8, 0xdd, 0x00, 0x00, 0x00,
+    0x0d, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9c, 0x63, 0xf8, 0xcf, 0x00, 0x04, 0xff, 0x01, 0x07, 0x00, 0x01, 0xff,
+    0xe2, 0x23, 0x9e, 0x59, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+
+void write_bytes(const fs::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out << bytes;
+}
+
+TEST(ReadPng, DecodesAFileItDidNotWriteInBgrOrder) {
+  const fs::path path = scratch("read") / "red_blue.png";
+  write_bytes(path, std::string(reinterpret_cast<const char*>(kRedBluePng), sizeof(kRedBluePng)));
+  const cv::Mat image = read_png(path.string());
+  ASSERT_EQ(image.type(), CV_8UC3);
+  ASSERT_EQ(image.size(), cv::Size(2, 1));
+  EXPECT_EQ(image.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 255));  // red
+  EXPECT_EQ(image.at<cv::Vec3b>(0, 1), cv::Vec3b(255, 0, 0));  // blue
+}
+
+TEST(ReadPng, KeepsGreyAndAlpha) {
+  const fs::path dir = scratch("read_channels");
+  cv::Mat grey(3, 5, CV_8UC1), bgra(4, 2, CV_8UC4);
+  cv::randu(grey, 0, 256);
+  cv::randu(bgra, 0, 256);
+  bgra.forEach<cv::Vec4b>([](cv::Vec4b& p, const int*) { p[3] = 255; });  // PNG stores unpremultiplied colour
+  write_png((dir / "grey.png").string(), grey);
+  write_png((dir / "bgra.png").string(), bgra);
+  const cv::Mat grey_back = read_png((dir / "grey.png").string());
+  const cv::Mat bgra_back = read_png((dir / "bgra.png").string());
+  EXPECT_EQ(grey_back.type(), CV_8UC1);
+  EXPECT_TRUE(identical(grey_back, grey));
+  EXPECT_EQ(bgra_back.type(), CV_8UC4);
+  EXPECT_TRUE(identical(bgra_back, bgra));
+}
+
+TEST(ReadPng, RefusesAMissingOrBrokenFileNamingIt) {
+  const fs::path dir = scratch("read_bad");
+  const std::string missing = (dir / "missing.png").string();
+  try {
+    read_png(missing);
+    FAIL() << "no exception";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), missing + ": cannot open image file");
+  }
+  const std::string cut = (dir / "cut.png").string();
+  write_bytes(cut, std::string(reinterpret_cast<const char*>(kRedBluePng), 40));
+  const std::string text = (dir / "text.png").string();
+  write_bytes(text, "not a png at all");
+  for (const std::string& path : {cut, text}) {
+    try {
+      read_png(path);
+      FAIL() << "no exception for " << path;
+    } catch (const InvalidInput& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(path + ": not a readable PNG file", 0), 0u) << e.what();
+    }
+  }
 }
 
 TEST(WritePng, MissingFolderIsAnIoErrorNamingThePath) {

@@ -3,6 +3,7 @@
 #include <png.h>
 
 #include <cstring>
+#include <fstream>
 
 #include "isc/atomic_file.h"
 #include "isc/exceptions.h"
@@ -27,6 +28,28 @@ void write_png(const std::string& path, const cv::Mat& image) {
   png_image_free(&png);
   if (!ok) throw IoError(path + ": cannot write image" + (message.empty() ? "" : " (" + message + ")"));
   file.commit();
+}
+
+cv::Mat read_png(const std::string& path) {
+  if (!std::ifstream(path, std::ios::binary)) throw IoError(path + ": cannot open image file");
+  png_image png;
+  std::memset(&png, 0, sizeof(png));
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) {
+    const std::string message = png.message;
+    png_image_free(&png);
+    throw InvalidInput(path + ": not a readable PNG file" + (message.empty() ? "" : " (" + message + ")"));
+  }
+  const bool colour = (png.format & PNG_FORMAT_FLAG_COLOR) != 0;
+  const bool alpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
+  png.format = alpha ? PNG_FORMAT_BGRA : colour ? PNG_FORMAT_BGR : PNG_FORMAT_GRAY;
+  cv::Mat image(static_cast<int>(png.height), static_cast<int>(png.width), alpha ? CV_8UC4 : colour ? CV_8UC3 : CV_8UC1);
+  const int ok = png_image_finish_read(&png, /*background=*/nullptr, image.data, static_cast<png_int_32>(image.step[0]),
+                                       /*colormap=*/nullptr);
+  const std::string message = png.message;
+  png_image_free(&png);
+  if (!ok) throw InvalidInput(path + ": not a readable PNG file" + (message.empty() ? "" : " (" + message + ")"));
+  return image;
 }
 
 }  // namespace isc

@@ -1,9 +1,7 @@
 #pragma once
-// Writing 8-bit images as PNG with libpng. isc writes pictures (descriptor
-// images, plots) but reads none, and OpenCV's imgcodecs module would pull
-// about 120 further shared libraries (GDAL, GDCM, Poppler, HDF5, ...) into
-// every run of the tool: loading them cost more time than a whole chart
-// pass (BENCHMARKS.md).
+// Writing and reading 8-bit images as PNG with libpng's simplified API, so
+// that neither the tool nor its tests need OpenCV's imgcodecs module (and
+// the image libraries it links).
 
 #include <opencv2/core.hpp>
 #include <string>
@@ -17,5 +15,12 @@ namespace isc {
 /// the path) for an empty image or another type, IoError naming the path if
 /// the file cannot be written.
 void write_png(const std::string& path, const cv::Mat& image);
+
+/// Reads the PNG file at `path` as 8-bit pixels: CV_8UC1 for a grey image,
+/// CV_8UC3 (BGR) for colour, CV_8UC4 (BGRA) when the file has an alpha
+/// channel (grey with alpha becomes BGRA). 16-bit files are reduced to 8 bits
+/// and palettes expanded. Throws IoError naming the path if the file cannot
+/// be opened, InvalidInput naming it if it is not a readable PNG.
+cv::Mat read_png(const std::string& path);
 
 }  // namespace isc
