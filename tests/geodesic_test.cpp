@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -434,38 +433,21 @@ TEST(GeodesicRealMeshTest, HeatAgreesWithExactOnElephant) {
   EXPECT_LT(mean, 0.08);
 }
 
-// Timings are reported, not asserted; the accuracy check is asserted.
-TEST(GeodesicCostTest, Torus2000Vertices) {
-  using Clock = std::chrono::steady_clock;
-  auto seconds = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+// The heat method against exact polyhedral distances on a 2000-vertex torus
+// (speed is measured in bench/geodesic_bench, BENCHMARKS.md).
+TEST(GeodesicAccuracyTest, HeatAgreesWithExactOnATorus) {
   const TriMesh mesh = torus(50, 40);  // 2000 vertices
   const int n = static_cast<int>(mesh.num_vertices());
-
-  auto t0 = Clock::now();
   const GeodesicSolver heat(mesh, GeodesicMethod::Heat);
-  const double heat_setup = seconds(t0);
-  std::vector<Eigen::VectorXd> heat_fields;
-  t0 = Clock::now();
-  for (int k = 0; k < 500; ++k) heat_fields.push_back(heat.distances(k * n / 500));
-  const double heat_500 = seconds(t0);
-
-  t0 = Clock::now();
   const GeodesicSolver exact(mesh, GeodesicMethod::Exact);
-  const double exact_setup = seconds(t0);
-  const int exact_sources = 20;
+  const int sources = 20;
   double mean_rel = 0.0, l1 = 0.0;
-  t0 = Clock::now();
-  for (int k = 0; k < exact_sources; ++k) {
-    const int index = k * 500 / exact_sources, source = index * n / 500;
-    const FieldError err = field_error(heat_fields[index], exact.distances(source), source);
-    mean_rel += err.mean_relative / exact_sources;
-    l1 += err.l1_relative / exact_sources;
+  for (int k = 0; k < sources; ++k) {
+    const int source = k * n / sources;
+    const FieldError err = field_error(heat.distances(source), exact.distances(source), source);
+    mean_rel += err.mean_relative / sources;
+    l1 += err.l1_relative / sources;
   }
-  const double exact_each = seconds(t0) / exact_sources;
-  std::cout << "[ measure  ] torus " << n << " vertices: heat setup " << heat_setup << " s, 500 heat sources "
-            << heat_500 << " s; exact setup " << exact_setup << " s, " << exact_each
-            << " s per exact source; heat vs exact over " << exact_sources << " sources: mean relative error "
-            << mean_rel << ", L1 relative error " << l1 << "\n";
   EXPECT_LT(mean_rel, 0.06);
   EXPECT_LT(l1, 0.06);
 }

@@ -5,7 +5,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -402,15 +401,6 @@ TEST(CheckMesh, SameCountsAfterRenumberingAndMotion) {
   EXPECT_EQ(a.boundary_loops, 1u);
   EXPECT_EQ(a.degenerate_faces, 1u);
   EXPECT_NEAR(b.area, 4.0 * a.area, 1e-9 * a.area);
-}
-
-TEST(CheckMesh, LargeMeshIsClean) {
-  LOAD_OR_SKIP(m, "shrec07-dev/meshes/305.off");
-  ASSERT_GT(m.V.rows(), 25000);
-  const MeshReport r = check_mesh(m);
-  EXPECT_TRUE(r.problems().empty());
-  EXPECT_EQ(r.vertices, static_cast<std::size_t>(m.V.rows()));
-  EXPECT_EQ(r.components, 1u);
 }
 
 TEST(CheckMesh, ShrecMeshesAreWatertight) {

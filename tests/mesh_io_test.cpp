@@ -4,7 +4,6 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -791,7 +790,7 @@ TEST(ReadData, CgalManOff) {
   EXPECT_TRUE(m.V.allFinite());
 }
 
-TEST(ReadData, LargestDevMeshReadsQuickly) {
+TEST(ReadData, LargestSharedMeshHasItsHeaderCounts) {
   fs::path largest;
   std::uintmax_t size = 0;
   for (const char* set : {"shrec07-dev/meshes", "tosca-dev/meshes"}) {
@@ -808,20 +807,10 @@ TEST(ReadData, LargestDevMeshReadsQuickly) {
   std::string keyword;
   long long nv = 0, nf = 0;
   in >> keyword >> nv >> nf;
-  double best = 1e9;
-  TriMesh m;
-  for (int run = 0; run < 3; ++run) {
-    const auto start = std::chrono::steady_clock::now();
-    m = read_mesh(largest.string());
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
+  const TriMesh m = read_mesh(largest.string());
   EXPECT_EQ(m.V.rows(), nv);
   EXPECT_EQ(m.F.rows(), nf);
   expect_indices_in_range(m);
-  std::cout << "[ timing   ] " << largest.filename().string() << " (" << size << " bytes, " << nv << " vertices, " << nf
-            << " faces): " << best * 1000 << " ms\n";
-  RecordProperty("read_ms", std::to_string(best * 1000));
-  // Speed is measured in bench/, not asserted here.
 }
 
 // ---------------------------------------------------------------------------

@@ -5,7 +5,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -192,22 +191,19 @@ TEST(Resample, Deterministic) {
 }
 
 /// Loads, repairs (as the pipeline does) and resamples a data mesh to 2000,
-/// checking the result and returning the time resample() took.
-double resample_data_mesh(const std::string& relative, double area_tolerance = 0.03) {
+/// checking the result; false when the file is absent. (Speed is measured
+/// in bench/, BENCHMARKS.md.)
+bool resample_data_mesh(const std::string& relative, double area_tolerance = 0.03) {
   TriMesh raw;
-  if (!load_off(data(relative), raw)) return -1;
+  if (!load_off(data(relative), raw)) return false;
   const TriMesh in = repair_mesh(raw).mesh;
-  const auto t0 = std::chrono::steady_clock::now();
   const TriMesh out = resample(in);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   expect_resampled(in, out, 2000, area_tolerance, relative);
-  std::printf("resample %s: %ld -> %ld vertices in %.0f ms\n", relative.c_str(), static_cast<long>(in.V.rows()),
-              static_cast<long>(out.V.rows()), ms);
-  return ms;
+  return true;
 }
 
 TEST(Resample, CgalMan) {
-  if (resample_data_mesh("cgal/man.off") < 0) GTEST_SKIP() << "test data " << data("cgal/man.off") << " not found";
+  if (!resample_data_mesh("cgal/man.off")) GTEST_SKIP() << "test data " << data("cgal/man.off") << " not found";
 }
 
 TEST(Resample, ShrecMeshes) {
@@ -216,19 +212,14 @@ TEST(Resample, ShrecMeshes) {
   int done = 0;
   for (const char* file : {"305", "321", "338", "353", "262", "125", "1"}) {
     const std::string path = std::string("shrec07-dev/meshes/") + file + ".off";
-    done += resample_data_mesh(path) >= 0;
+    done += resample_data_mesh(path);
   }
   if (done == 0) GTEST_SKIP() << "SHREC test data not found under " << data("shrec07-dev");
   EXPECT_EQ(done, 7);
 }
 
-TEST(Resample, LargestShrecMesh) {
-  // Speed is measured in bench/ (BENCHMARKS.md), not asserted here.
-  if (resample_data_mesh("shrec07-dev/meshes/305.off") < 0) GTEST_SKIP() << "SHREC test data not found";
-}
-
 TEST(Resample, LargestToscaMesh) {
-  if (resample_data_mesh("tosca-dev/meshes/cat0.off") < 0) GTEST_SKIP() << "TOSCA test data not found";
+  if (!resample_data_mesh("tosca-dev/meshes/cat0.off")) GTEST_SKIP() << "TOSCA test data not found";
 }
 
 }  // namespace

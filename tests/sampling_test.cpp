@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -138,11 +137,7 @@ TEST(FarthestPointTest, FiveHundredSamplesOnRealMesh) {
   const TriMesh mesh = repair_mesh(read_mesh(path)).mesh;
   const GeodesicSolver solver(mesh);
   const FarthestPointOptions options{500, 0};
-  const auto t0 = std::chrono::steady_clock::now();
   const FarthestPointSamples s = farthest_point_samples(solver, options);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "[ measure  ] elephant (" << mesh.num_vertices() << " vertices): 500 samples in " << seconds
-            << " s, covering radius " << s.covering_radius.front() << " -> " << s.covering_radius.back() << "\n";
   expect_farthest_point_rule(solver, options, s);
   // 500 evenly spread samples cover the surface much more tightly than one.
   EXPECT_LT(s.covering_radius.back(), 0.1 * s.covering_radius.front());
