@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
 # Runs the foundation benchmarks side by side in one run and prints the
-# figures that BENCHMARKS.md quotes. Needs a Release build in ./build and the
-# shared data unpacked there (configure with ../shared/data present).
+# figures that BENCHMARKS.md quotes. Needs a Release build in ./build
+# (scripts/setup.sh) and the shared data unpacked there (configure with
+# ../shared/data present); builds the benchmark programs into it and
+# installs SciPy, the spectrum's reference, if they are missing.
 #
 #   bash bench/run.sh [repeats]
 set -euo pipefail
 cd "$(dirname "$0")/.."
+bash scripts/apt-install.sh python3-scipy
+cmake -S . -B build -DISC_BUILD_BENCHMARKS=ON >/dev/null
+cmake --build build >/dev/null
 repeat="${1:-5}"
 isc=./build/isc
 data=build/data
