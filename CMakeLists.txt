@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.24)  # $<LINK_LIBRARY:WHOLE_ARCHIVE> (src/)
 project(isc VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Intrinsic shape context (ISC-HKS) descriptors and shape classification")
 
@@ -9,10 +9,16 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every part of the library also goes into the shared libisc (src/), so all
+# code is position-independent; without interposition calls within libisc
+# stay as direct (and inlinable) as in the static tool.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 option(ISC_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(ISC_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(ISC_BUILD_BENCHMARKS "Build the benchmark programs (bench/run.sh turns it on)" OFF)
 option(ISC_WERROR "Treat warnings in isc's own code as errors" ON)
+option(ISC_INSTALL "Build the shared libisc and the install rules (cmake --install)" ON)
 set(ISC_SANITIZE "" CACHE STRING "Sanitizers for every isc target, e.g. address,undefined")
 option(ISC_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; see scripts/fuzz.sh)" OFF)
 if(ISC_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -39,11 +45,6 @@ if(ISC_SANITIZE)
   target_compile_options(isc_warnings INTERFACE -fsanitize=${ISC_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(isc_warnings INTERFACE -fsanitize=${ISC_SANITIZE})
 endif()
-if(ISC_FUZZ)
-  # Coverage for libFuzzer in every isc library; the targets link the fuzzer itself.
-  target_compile_options(isc_warnings INTERFACE -fsanitize=fuzzer-no-link)
-endif()
-
 include(cmake/data.cmake)
 
 add_subdirectory(src)

@@ -3,8 +3,14 @@ include(GoogleTest)
 
 # One test program per concept, mirroring src/isc/. Data locations are fixed
 # at configure time; tests that need absent data skip with a message.
+# Labels (ctest -L): unit (a library concept), cli (the isc tool end to
+# end), hostile (malformed input through the tool), install. The sanitizer
+# run (scripts/sanitize.sh) takes unit and hostile.
 function(isc_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL unit)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main isc_warnings)
@@ -13,11 +19,15 @@ function(isc_test name)
     ISC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
     ISC_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     ISC_TOOL="$<TARGET_FILE:isc>"
-    ISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    ISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ISC_PROJECT_VERSION="${PROJECT_VERSION}")
   if(ISC_SANITIZE)  # the CLI fixture bounds memory differently under ASan
     target_compile_definitions(${name} PRIVATE ISC_TEST_SANITIZED=1)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${ARG_LABEL})
+  if(ARG_LABEL MATCHES "^(unit|hostile)$")
+    set_property(GLOBAL APPEND PROPERTY ISC_SANITIZE_SUITE ${name})
+  endif()
 endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
@@ -29,13 +39,13 @@ isc_test(test_resample SOURCES resample_test.cpp DEPS isc_mesh isc_mesh_io)
 isc_test(test_laplacian SOURCES laplacian_test.cpp DEPS isc_spectral isc_mesh isc_mesh_io)
 isc_test(test_spectrum SOURCES spectrum_test.cpp DEPS isc_spectral isc_mesh isc_mesh_io)
 isc_test(test_hks SOURCES hks_test.cpp DEPS isc_spectral)
-isc_test(test_cli SOURCES cli_test.cpp DEPS isc_mesh_io nlohmann_json::nlohmann_json)
+isc_test(test_cli SOURCES cli_test.cpp DEPS isc_mesh_io nlohmann_json::nlohmann_json LABEL cli)
 add_dependencies(test_cli isc)
-isc_test(test_bank_cli SOURCES bank_cli_test.cpp DEPS isc_mesh_io nlohmann_json::nlohmann_json)
+isc_test(test_bank_cli SOURCES bank_cli_test.cpp DEPS isc_mesh_io nlohmann_json::nlohmann_json LABEL cli)
 add_dependencies(test_bank_cli isc)
-isc_test(test_determinism_cli SOURCES determinism_cli_test.cpp DEPS isc_mesh_io)
+isc_test(test_determinism_cli SOURCES determinism_cli_test.cpp DEPS isc_mesh_io LABEL cli)
 add_dependencies(test_determinism_cli isc)
-isc_test(test_hostile_input SOURCES hostile_input_test.cpp DEPS isc_mesh_io isc_classify)
+isc_test(test_hostile_input SOURCES hostile_input_test.cpp DEPS isc_mesh_io isc_classify LABEL hostile)
 add_dependencies(test_hostile_input isc)
 isc_test(test_pipeline SOURCES pipeline_test.cpp DEPS isc_spectral isc_mesh isc_mesh_io)
 isc_test(test_geodesic SOURCES geodesic_test.cpp DEPS isc_geodesic isc_mesh isc_mesh_io)
@@ -49,5 +59,19 @@ isc_test(test_template_bank SOURCES template_bank_test.cpp DEPS isc_classify ZLI
 isc_test(test_descriptor_cache SOURCES descriptor_cache_test.cpp DEPS isc_classify)
 isc_test(test_assignment SOURCES assignment_test.cpp DEPS isc_correspondence)
 isc_test(test_correspondence SOURCES correspondence_test.cpp DEPS isc_correspondence isc_mesh isc_mesh_io)
-isc_test(test_match_cli SOURCES match_cli_test.cpp DEPS isc_mesh_io nlohmann_json::nlohmann_json)
+isc_test(test_match_cli SOURCES match_cli_test.cpp DEPS isc_mesh_io nlohmann_json::nlohmann_json LABEL cli)
 add_dependencies(test_match_cli isc)
+
+# What scripts/sanitize.sh builds for CI's run: the tool and the unit and
+# hostile-input programs.
+get_property(_sanitize_suite GLOBAL PROPERTY ISC_SANITIZE_SUITE)
+add_custom_target(isc_sanitize_suite DEPENDS isc ${_sanitize_suite})
+
+# cmake --install, a consumer built with find_package(isc), the installed
+# tool moved and run elsewhere (tests/install/install_test.sh).
+if(ISC_INSTALL)
+  add_test(NAME Install.ConsumerBuildsAndInstalledToolRunsAnywhere
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/tmp/install ${PROJECT_VERSION} ${ISC_DATA_DIR}/cgal/man.off)
+  set_tests_properties(Install.ConsumerBuildsAndInstalledToolRunsAnywhere PROPERTIES LABELS install TIMEOUT 600)
+endif()

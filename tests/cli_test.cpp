@@ -23,7 +23,15 @@ namespace {
 TEST_F(Cli, VersionAndHelp) {
   RunResult r = isc("--version");
   EXPECT_EQ(r.status, 0);
-  EXPECT_EQ(r.out.rfind("isc ", 0), 0u) << r.out;
+  EXPECT_EQ(r.out.rfind(std::string("isc ") + ISC_PROJECT_VERSION, 0), 0u) << r.out;
+  // Built from a git checkout: the commit it was built from, as git names it.
+  if (fs::exists(fs::path(ISC_SOURCE_DIR) / ".git")) {
+    const RunResult head = run_shell("git -C '" + std::string(ISC_SOURCE_DIR) + "' rev-parse --short=12 HEAD");
+    ASSERT_EQ(head.status, 0) << head.err;
+    const std::string commit = head.out.substr(0, head.out.find('\n'));
+    ASSERT_EQ(commit.size(), 12u) << head.out;
+    EXPECT_NE(r.out.find(" (commit " + commit), std::string::npos) << r.out;
+  }
   for (const char* sub : {"info", "simplify", "spectrum", "hks"}) {
     r = isc(std::string(sub) + " --help");
     EXPECT_EQ(r.status, 0) << sub;

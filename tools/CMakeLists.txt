@@ -15,8 +15,36 @@ add_executable(isc
   cmd_compare_metrics.cpp
   match_common.cpp
   cmd_match.cpp
-  cmd_evaluate_matches.cpp)
+  cmd_evaluate_matches.cpp
+  build_commit.cpp)
 target_link_libraries(isc PRIVATE isc::isc CLI11::CLI11 nlohmann_json::nlohmann_json isc_warnings)
-target_compile_definitions(isc PRIVATE ISC_VERSION="${PROJECT_VERSION}"
-                                   ISC_SOURCE_TEMPLATES_DIR="${PROJECT_SOURCE_DIR}/templates")
+# Parsing CLI11, nlohmann-json, OpenCV and Eigen is most of each subcommand's
+# compile time: compile the front end as two unity sources (one per core of
+# the 2-core machines it is built on) instead of fourteen.
+set_target_properties(isc PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
 set_target_properties(isc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# `isc --version` names the commit it was built from: a header rewritten at
+# every build when (and only when) the checkout's commit or state changes.
+set(_commit_header ${CMAKE_CURRENT_BINARY_DIR}/generated/isc_commit.h)
+add_custom_target(isc_commit BYPRODUCTS ${_commit_header}
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${_commit_header}
+                          -P ${PROJECT_SOURCE_DIR}/cmake/isc-commit.cmake
+                  COMMENT "" VERBATIM)
+add_dependencies(isc isc_commit)
+target_include_directories(isc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set_source_files_properties(build_commit.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON OBJECT_DEPENDS ${_commit_header})
+
+# The shipped banks: in the build tree beside the tool (BUILD/share/isc/
+# templates), installed to PREFIX/share/isc/templates; the tool looks for
+# its default bank in both, relative to itself (tools/batch.cpp).
+file(GLOB _banks CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.yml.gz)
+foreach(bank IN LISTS _banks)
+  get_filename_component(_name ${bank} NAME)
+  configure_file(${bank} ${CMAKE_BINARY_DIR}/share/isc/templates/${_name} COPYONLY)
+endforeach()
+if(ISC_INSTALL)
+  include(GNUInstallDirs)
+  install(TARGETS isc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES ${_banks} ${PROJECT_SOURCE_DIR}/templates/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/isc/templates)
+endif()

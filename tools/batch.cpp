@@ -140,16 +140,20 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
 
 std::string default_bank_path() {
   const std::string name = "shrec07-20class.yml.gz";
-  if (const char* dir = std::getenv("ISC_TEMPLATES_DIR"); dir && *dir) return (fs::path(dir) / name).string();
-  const fs::path source = fs::path(ISC_SOURCE_TEMPLATES_DIR) / name;
   std::error_code ec;
-  if (fs::is_regular_file(source, ec)) return source.string();
+  if (const char* dir = std::getenv("ISC_TEMPLATES_DIR"); dir && *dir) return (fs::path(dir) / name).string();
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "isc" / "templates" / name;
-    if (fs::is_regular_file(installed, ec)) return installed.string();
-  }
-  return source.string();
+  if (ec)
+    throw IoError("cannot find the default bank " + name + " (cannot read /proc/self/exe: " + ec.message() +
+                  "); give --bank BANK or set ISC_TEMPLATES_DIR");
+  // Installed: PREFIX/bin/isc and PREFIX/share/isc/templates. Build tree:
+  // BUILD/isc and BUILD/share/isc/templates (copied there at configure time).
+  const fs::path installed = exe.parent_path().parent_path() / "share" / "isc" / "templates" / name;
+  const fs::path built = exe.parent_path() / "share" / "isc" / "templates" / name;
+  for (const fs::path& candidate : {installed, built})
+    if (fs::is_regular_file(candidate, ec)) return candidate.string();
+  throw IoError("cannot find the default bank " + name + " in " + installed.parent_path().lexically_normal().string() +
+                " or " + built.parent_path().string() + "; give --bank BANK or set ISC_TEMPLATES_DIR");
 }
 
 std::vector<std::string> given_descriptor_options(const CLI::App& app) {

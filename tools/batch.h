@@ -48,8 +48,10 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
 
 /// The 20-class bank shipped in templates/ (used when --bank is not given):
 /// $ISC_TEMPLATES_DIR/shrec07-20class.yml.gz if that variable is set, else
-/// the source tree's templates/ this binary was built from, else
-/// <executable>/../share/isc/templates/.
+/// share/isc/templates/ beside the executable's folder (an installed isc,
+/// PREFIX/bin/isc) or in it (the build tree). Found from the executable, not
+/// from where it was built, so a moved build or install still finds it.
+/// Throws IoError saying where it looked when neither holds the bank.
 std::string default_bank_path();
 
 /// The descriptor options the user set explicitly on the command line

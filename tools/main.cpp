@@ -6,11 +6,15 @@
 #include <iostream>
 #include <vector>
 
+#include "build_commit.h"
 #include "common.h"
+#include "isc/version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"isc: heat kernel signatures and intrinsic shape context descriptors of triangle meshes"};
-  app.set_version_flag("--version", std::string("isc ") + ISC_VERSION);
+  // "isc 0.1.0", and the commit when built from a git checkout.
+  const std::string commit = isc::cli::build_commit();
+  app.set_version_flag("--version", "isc " + isc::version() + (commit.empty() ? "" : " (commit " + commit + ")"));
   app.require_subcommand(1);
   std::vector<isc::cli::Command> commands = {
       isc::cli::make_info_command(app),     isc::cli::make_simplify_command(app),

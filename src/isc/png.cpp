@@ -43,7 +43,10 @@ cv::Mat read_png(const std::string& path) {
   const bool colour = (png.format & PNG_FORMAT_FLAG_COLOR) != 0;
   const bool alpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
   png.format = alpha ? PNG_FORMAT_BGRA : colour ? PNG_FORMAT_BGR : PNG_FORMAT_GRAY;
-  cv::Mat image(static_cast<int>(png.height), static_cast<int>(png.width), alpha ? CV_8UC4 : colour ? CV_8UC3 : CV_8UC1);
+  cv::Mat image(static_cast<int>(png.height), static_cast<int>(png.width),
+                alpha    ? CV_8UC4
+                : colour ? CV_8UC3
+                         : CV_8UC1);
   const int ok = png_image_finish_read(&png, /*background=*/nullptr, image.data, static_cast<png_int_32>(image.step[0]),
                                        /*colormap=*/nullptr);
   const std::string message = png.message;

@@ -43,7 +43,11 @@ class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(ISC_TEST_TMP_DIR) / (std::string("cli_") + info->name());
+    // Suite and test name: tests of one name in two suites get two folders
+    // (ctest -j runs them at once). Parameterized names hold a '/'.
+    std::string name = std::string("cli_") + info->test_suite_name() + "." + info->name();
+    std::replace(name.begin(), name.end(), '/', '_');
+    dir_ = fs::path(ISC_TEST_TMP_DIR) / name;
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -90,14 +94,21 @@ class Cli : public ::testing::Test {
     return found;
   }
 
+  /// Runs a shell command (not isc) in the test's folder.
+  RunResult run_shell(const std::string& command) const { return capture(command); }
+
   fs::path dir_;
 
  private:
   RunResult run(const std::string& prefix, const std::string& args) const {
+    return capture(prefix + "'" + std::string(ISC_TOOL) + "' " + args);
+  }
+
+  RunResult capture(const std::string& command) const {
     RunResult r;
     const fs::path out = dir_ / ".stdout", err = dir_ / ".stderr";
-    const std::string cmd = "cd '" + dir_.string() + "' && " + prefix + "'" + std::string(ISC_TOOL) + "' " + args +
-                            " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+    const std::string cmd =
+        "cd '" + dir_.string() + "' && " + command + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
     const int raw = std::system(cmd.c_str());
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     r.out = slurp(out);

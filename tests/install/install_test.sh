@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The install as a user meets it: `cmake --install` into a fresh prefix, a
+# program of their own built against it with find_package(isc), and the
+# installed tool run from another folder, after the prefix was moved, with
+# no source or build tree to fall back on for its default bank.
+#   install_test.sh BUILD_DIR SCRATCH_DIR EXPECTED_VERSION [MAN.off]
+set -euo pipefail
+build=$1 scratch=$2 version=$3 man=${4:-}
+rm -rf "$scratch"
+mkdir -p "$scratch"
+here=$(cd "$(dirname "$0")" && pwd)
+
+cmake --install "$build" --prefix "$scratch/prefix" >"$scratch/install.log"
+for f in bin/isc include/isc/isc.h include/isc/version.h lib/cmake/isc/isc-config.cmake \
+         share/isc/templates/shrec07-20class.yml.gz share/isc/templates/shrec07-3class.yml.gz; do
+  [ -f "$scratch/prefix/$f" ] || { echo "install_test: $f not installed"; exit 1; }
+done
+ls "$scratch"/prefix/lib*/libisc.so* >/dev/null || { echo "install_test: no libisc.so installed"; exit 1; }
+if ls "$scratch/prefix/include/isc/" | grep -q detail; then echo "install_test: a detail header is installed"; exit 1; fi
+
+# Configure and build the consumer, with only the prefix to find isc in.
+cmake -S "$here/consumer" -B "$scratch/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_PREFIX_PATH="$scratch/prefix" >"$scratch/consumer-configure.log" ||
+  { cat "$scratch/consumer-configure.log"; exit 1; }
+cmake --build "$scratch/consumer" >"$scratch/consumer-build.log" || { cat "$scratch/consumer-build.log"; exit 1; }
+out=$("$scratch/consumer/consumer")
+echo "$out"
+[ "$(head -n 1 <<<"$out")" = "isc $version" ] || { echo "install_test: consumer printed another version"; exit 1; }
+grep -qx "octahedron spectrum: ok" <<<"$out"
+
+# The installed tool, moved with its prefix and run from elsewhere.
+mv "$scratch/prefix" "$scratch/moved"
+cd "$scratch"
+unset ISC_TEMPLATES_DIR
+"$scratch/moved/bin/isc" --version | grep -q "^isc $version" || { echo "install_test: isc --version"; exit 1; }
+if [ -n "$man" ] && [ -f "$man" ]; then
+  line=$("$scratch/moved/bin/isc" classify "$man" --no-cache)
+  echo "installed: isc classify $(basename "$man"): $line"
+  grep -q "human" <<<"$line" || { echo "install_test: expected human"; exit 1; }
+else
+  echo "install_test: no man.off (libcgal-demo); the default bank is checked for presence only"
+fi
+echo "install_test: ok"
