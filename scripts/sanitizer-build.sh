@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Configures and builds isc with clang, AddressSanitizer and
+# UndefinedBehaviorSanitizer (no recovery: any report is an error) into one
+# build folder that both hardening scripts use: sanitize.sh runs the test
+# suite from it, fuzz.sh the libFuzzer targets (built there too, with
+# coverage in the sources they read). Installs clang first if it is missing.
+#   scripts/sanitizer-build.sh [NINJA TARGET...]   (default: all)
+#   ISC_SANITIZE_BUILD_DIR  build folder (default: build-sanitize)
+#   ISC_SANITIZE_JOBS       build parallelism (default: 2)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash scripts/apt-install.sh clang-14 libclang-rt-14-dev
+build_dir="${ISC_SANITIZE_BUILD_DIR:-build-sanitize}"
+mkdir -p "$build_dir"
+# -O2 as in the release build, so that the suite runs at ASan's usual 2-3x
+# cost; line tables only, enough for the reports' stack traces. Warnings are
+# not errors here: the release build with gcc enforces them, and a clang
+# warning should not stop the hardening checks. Benchmarks are left out.
+CC=clang-14 CXX=clang++-14 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
+  -DISC_SANITIZE=address,undefined -DISC_FUZZ=ON -DISC_WERROR=OFF -DISC_BUILD_BENCHMARKS=OFF -DISC_INSTALL=OFF \
+  >"$build_dir/configure.log" 2>&1 || { cat "$build_dir/configure.log"; exit 1; }
+cmake --build "$build_dir" -j "${ISC_SANITIZE_JOBS:-2}" ${1+--target "$@"}
