@@ -141,6 +141,34 @@ TEST(Spectrum, ANegativeEigenvalueIsRefusedWithTheCause) {
   }
 }
 
+TEST(Spectrum, KOneIsTheZeroEigenvalueAtAnyScale) {
+  // With k = 1 the largest eigenvalue found is the zero one, a round-off
+  // sized ±1e-17: a sign test relative to it alone refused such meshes at
+  // random as "negative". Closed meshes of several sizes, every operator,
+  // both solvers.
+  for (const TriMesh& shape : {test::icosphere(2), test::torus(24, 10)}) {
+    for (const double scale : {1e-6, 1.0, 1e6}) {
+      const TriMesh mesh = test::rigid_motion(shape, 7, scale);
+      for (auto kind :
+           {LaplacianKind::Graph, LaplacianKind::Normalized, LaplacianKind::Cotan, LaplacianKind::IntrinsicCotan}) {
+        const Laplacian L = laplacian(mesh, kind);
+        SpectrumOptions one, two;
+        one.k = 1;
+        two.k = 2;
+        for (auto solver : {EigenSolverKind::Spectra, EigenSolverKind::Dense}) {
+          one.solver = two.solver = solver;
+          const std::string what = to_string(kind) + " " + to_string(solver) + " scale " + std::to_string(scale);
+          Spectrum s;
+          ASSERT_NO_THROW(s = spectrum(L, one)) << what;
+          ASSERT_EQ(s.values.size(), 1) << what;
+          // Zero up to round-off, relative to the first non-zero eigenvalue.
+          EXPECT_LT(std::abs(s.values[0]), 1e-8 * spectrum(L, two).values[1]) << what;
+        }
+      }
+    }
+  }
+}
+
 TEST(Spectrum, NonConvergenceIsAnError) {
   const TriMesh mesh = test::torus(30, 12);
   SpectrumOptions options;

@@ -93,10 +93,14 @@ void fix_signs(Eigen::MatrixXd& vectors) {
   }
 }
 
-void check_result(const Spectrum& s, LaplacianKind kind) {
+/// `scale`: the operator's mean eigenvalue, trace(M⁻¹ W) / n. A computed
+/// eigenvalue counts as negative below −1e-8 × max(λ_k, scale): relative to
+/// the spectrum found, but never to λ_k alone, which is the round-off-sized
+/// zero eigenvalue itself when k = 1.
+void check_result(const Spectrum& s, LaplacianKind kind, double scale) {
   if (!s.values.allFinite() || !s.vectors.allFinite())
     throw SolverError("spectrum: solver returned NaN or infinite values");
-  const double top = std::max(std::abs(s.values.maxCoeff()), 1e-300);
+  const double top = std::max({std::abs(s.values.maxCoeff()), scale, 1e-300});
   const double low = s.values.minCoeff();
   if (low < -1e-8 * top) {
     std::ostringstream msg;
@@ -211,7 +215,7 @@ Spectrum spectrum(const Laplacian& laplacian, const SpectrumOptions& options) {
   }
   result.vectors = m_inv_sqrt.asDiagonal() * result.vectors;
   fix_signs(result.vectors);
-  check_result(result, laplacian.kind);
+  check_result(result, laplacian.kind, (A.diagonal().array().abs()).mean());
   return result;
 }
 
