@@ -262,6 +262,17 @@ TEST(CheckMesh, IsolatedVertex) {
   EXPECT_EQ(r.duplicate_vertices, 0u);
 }
 
+TEST(CheckMesh, AFarUnusedVertexChangesNeitherAreaNorVolume) {
+  // The unit cube: area 6 and volume 1 exactly, whatever lies unused beside it.
+  for (const double far : {1e3, 1e9, 1e15}) {
+    const MeshReport r = check_mesh(with_vertex(cube(), {far, -far, far}));
+    EXPECT_EQ(r.isolated_vertices, 1u) << far;
+    EXPECT_NEAR(r.area, 6.0, 1e-12) << far;
+    EXPECT_NEAR(r.signed_volume, 1.0, 1e-12) << far;
+    EXPECT_DOUBLE_EQ(r.bbox_max.x(), far);
+  }
+}
+
 TEST(CheckMesh, FaceWithRepeatedCornerIsDegenerate) {
   const MeshReport r = check_mesh(with_face(test::icosphere(2), {0, 0, 1}));
   EXPECT_EQ(r.degenerate_faces, 1u);

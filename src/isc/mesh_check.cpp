@@ -258,7 +258,21 @@ MeshReport check_mesh(const TriMesh& mesh) {
   // faces bucketed by vertex. Corner h = 3f + k is corner k of face f; the
   // bucket trick below leaves vertex v's corners, in face order, at
   // corners[first[v] .. first[v + 1]).
-  const Eigen::Vector3d centre = 0.5 * (r.bbox_min + r.bbox_max);  // better-conditioned volume
+  // The volume is summed about a point amid the faces, for conditioning:
+  // the centre of the box of the vertices faces use (an unused vertex far
+  // away would move the whole box's centre off the surface). Areas take
+  // differences of the corners themselves.
+  Eigen::Vector3d used_min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d used_max = -used_min;
+  for (Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int v = F(f, k);
+      if (v < 0 || static_cast<std::size_t>(v) >= nv || !V.row(v).allFinite()) continue;
+      used_min = used_min.cwiseMin(V.row(v).transpose());
+      used_max = used_max.cwiseMax(V.row(v).transpose());
+    }
+  const Eigen::Vector3d centre =
+      used_min.allFinite() ? Eigen::Vector3d(0.5 * (used_min + used_max)) : Eigen::Vector3d::Zero();
   std::vector<char> used(nv, 0);
   std::vector<int> first(nv + 2, 0);
   UnionFind vertex_sets(nv);
@@ -277,7 +291,7 @@ MeshReport check_mesh(const TriMesh& mesh) {
     if (!(finite(t[0]) && finite(t[1]) && finite(t[2]))) continue;
     const Eigen::Vector3d a = V.row(t[0]).transpose() - centre, b = V.row(t[1]).transpose() - centre,
                           c = V.row(t[2]).transpose() - centre;
-    r.area += 0.5 * (b - a).cross(c - a).norm();
+    r.area += 0.5 * (V.row(t[1]) - V.row(t[0])).cross(V.row(t[2]) - V.row(t[0])).norm();
     if (zero_area(V.row(t[0]).transpose(), V.row(t[1]).transpose(), V.row(t[2]).transpose()))
       ++r.degenerate_faces;
     else
