@@ -65,6 +65,38 @@ TEST(AtomicFile, UncommittedFileIsRemovedAndTempKeepsExtension) {
   EXPECT_FALSE(fs::exists(dir / "mesh.ply"));
 }
 
+TEST(AtomicFile, NamesOfTheLongestLegalLengthAreWritten) {
+  // The temporary beside the target once added ~16 bytes to its name, so
+  // names over about 240 bytes failed with "File name too long".
+  const fs::path dir = scratch("long");
+  const std::string e_acute = "\xc3\xa9";  // two bytes: the cut must not split it
+  for (const std::string& name : {std::string(251, 'a') + ".png", std::string(247, 'b') + ".yml.gz",
+                                  std::string(1, 'c') + std::string(254, 'x'), "." + std::string(254, 'g'), [&] {
+                                    std::string accents;
+                                    for (int i = 0; i < 125; ++i) accents += e_acute;
+                                    return accents + ".txt";
+                                  }()}) {
+    ASSERT_LE(name.size(), 255u);
+    const std::string path = (dir / name).string();
+    write_atomically(path, [&](std::ostream& out) { out << name; });
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    EXPECT_EQ(s.str(), name) << name.size();
+    AtomicFile file(path);
+    const std::string temp = fs::path(file.temp_path()).filename().string();
+    EXPECT_LE(temp.size(), 255u);
+    for (std::size_t i = 0; i < temp.size(); ++i) {  // whole characters only
+      if (static_cast<unsigned char>(temp[i]) == 0xA9) {
+        EXPECT_EQ(static_cast<unsigned char>(temp[i - 1]), 0xC3);
+      }
+    }
+    EXPECT_NE(static_cast<unsigned char>(temp.back()), 0xC3);
+    EXPECT_EQ(fs::path(file.temp_path()).parent_path(), dir);
+  }
+  EXPECT_EQ(count_files(dir), 5u);  // no temporary left behind
+}
+
 TEST(AtomicFile, MissingFolderIsAnIoErrorNamingThePath) {
   const std::string path = (fs::path(ISC_TEST_TMP_DIR) / "no" / "such" / "dir" / "a.txt").string();
   try {

@@ -16,12 +16,33 @@ namespace isc {
 namespace {
 std::atomic<unsigned> g_counter{0};
 
+/// Longest file name (one path component) Linux file systems take.
+constexpr std::size_t kNameMax = 255;
+
+/// At most `size` leading bytes of `text`, cut before a UTF-8 continuation
+/// byte rather than inside a character.
+std::string utf8_prefix(const std::string& text, std::size_t size) {
+  if (text.size() <= size) return text;
+  while (size > 0 && (static_cast<unsigned char>(text[size]) & 0xC0) == 0x80) --size;
+  return text.substr(0, size);
+}
+
+/// ".<stem>.tmp-<pid>-<n><extension>" beside the target. The stem is
+/// shortened (then, were that not enough, the extension's front) so that
+/// the name fits in kNameMax whenever the target's own name does.
 std::string make_temp_name(const std::string& path) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  const std::string tmp = "." + target.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                          std::to_string(g_counter++) + target.extension().string();
-  return (target.parent_path() / tmp).string();
+  const std::string mark = ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(g_counter++);
+  std::string stem = target.stem().string(), extension = target.extension().string();
+  const std::size_t fixed = 1 + mark.size();
+  if (fixed + extension.size() > kNameMax) {
+    extension = extension.substr(extension.size() - (kNameMax - fixed));  // keep its end (".gz")
+    stem.clear();
+  } else {
+    stem = utf8_prefix(stem, kNameMax - fixed - extension.size());
+  }
+  return (target.parent_path() / ("." + stem + mark + extension)).string();
 }
 }  // namespace
 
@@ -82,9 +103,11 @@ void write_atomically(const std::string& path, const std::function<void(std::ost
   {
     std::ofstream out(file.temp_path(), binary ? std::ios::out | std::ios::binary : std::ios::out);
     if (!out) throw IoError(path + ": cannot create file (" + std::strerror(errno) + ")");
+    errno = 0;
     write(out);
-    out.flush();
-    if (!out) throw IoError(path + ": write failed");
+    out.close();  // flushes; a full disk or a quota shows here at the latest
+    if (!out)
+      throw IoError(path + ": cannot write file" + (errno ? std::string(" (") + std::strerror(errno) + ")" : ""));
   }
   file.commit();
 }
