@@ -1,9 +1,12 @@
 #include "isc/template_bank.h"
 
 #include <gtest/gtest.h>
+#include <sys/mount.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -337,6 +340,35 @@ TEST_F(BankFile, RoundTripIsExact) {
   EXPECT_EQ(back.settings.mode, BankMode::Exemplar);
   EXPECT_EQ(back.settings.normalization, ColumnNormalization::None);
   EXPECT_EQ(back.vertices, 0u);
+}
+
+TEST_F(BankFile, AFullDiskIsAnErrorAndLeavesNothing) {
+  // OpenCV's own writer ignored failed writes: on a full disk a truncated
+  // bank was renamed into place and build-bank said "wrote". A 4 KiB tmpfs
+  // stands in for the full disk.
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to mount a small tmpfs";
+  const fs::path full = dir_ / "full";
+  fs::create_directories(full);
+  if (::mount("tmpfs", full.c_str(), "tmpfs", 0, "size=4k") != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
+  struct Unmount {
+    fs::path at;
+    ~Unmount() { ::umount2(at.c_str(), MNT_DETACH); }
+  } unmount{full};
+  const TemplateBank bank = sample_bank();
+  write_bank(path("big.yml"), bank);
+  ASSERT_GT(fs::file_size(path("big.yml")), 8192u);
+  for (const std::string name : {"bank.yml", "bank.yml.gz"}) {
+    const std::string target = (full / name).string();
+    try {
+      write_bank(target, bank);
+      if (name == "bank.yml.gz" && fs::file_size(target) < 4096) continue;  // small enough to fit
+      ADD_FAILURE() << "no exception for " << target;
+    } catch (const IoError& e) {
+      EXPECT_EQ(std::string(e.what()), target + ": cannot write file (No space left on device)");
+    }
+    EXPECT_TRUE(fs::is_empty(full)) << name;
+  }
 }
 
 TEST_F(BankFile, TruncatedFilesAreRefused) {

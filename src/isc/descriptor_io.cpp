@@ -121,25 +121,59 @@ DescriptorOptions read_descriptor_options(const cv::FileNode& root, const std::s
   return o;
 }
 
-void write_descriptor(const std::string& path, const DescriptorRecord& record) {
-  const DescriptorOptions& o = record.options;
-  AtomicFile file(path);
+namespace {
+
+bool ends_with(const std::string& s, const std::string& end) {
+  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+}
+
+/// `text` as one gzip member: zlib's deflate at level 3 with a gzip header,
+/// the stream OpenCV's FileStorage makes (gzopen "wb3"), byte for byte.
+std::string gzip(const std::string& text, const std::string& path) {
+  z_stream z{};
+  if (deflateInit2(&z, 3, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+    throw IoError(path + ": cannot start gzip compression");
+  std::string out(deflateBound(&z, static_cast<uLong>(text.size())), '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
+  z.avail_in = static_cast<uInt>(text.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = static_cast<uInt>(out.size());
+  const int status = deflate(&z, Z_FINISH);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  if (status != Z_STREAM_END) throw IoError(path + ": gzip compression failed");
+  return out;
+}
+
+}  // namespace
+
+void write_storage(const std::string& path, const std::string& what,
+                   const std::function<void(cv::FileStorage&)>& fill) {
+  std::string text;
   try {
-    cv::FileStorage fs(file.temp_path(), cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
-    if (!fs.isOpened()) throw IoError(path + ": cannot create file");
+    cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    fill(fs);
+    text = fs.releaseAndGetString();
+  } catch (const cv::Exception& e) {
+    throw IoError(path + ": cannot write " + what + " (" + detail::opencv_error_text(e) + ")");
+  }
+  const std::string bytes = ends_with(path, ".gz") ? gzip(text, path) : text;
+  write_atomically(
+      path, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); },
+      /*binary=*/true);
+}
+
+void write_descriptor(const std::string& path, const DescriptorRecord& record) {
+  write_storage(path, "descriptor", [&](cv::FileStorage& fs) {
     fs << "format"
        << "isc-descriptor-1";
     fs << "source" << record.source;
     fs << "vertices" << static_cast<int>(record.vertices);
-    write_descriptor_options(fs, o);
+    write_descriptor_options(fs, record.options);
     fs << "samples" << record.descriptor.samples;
     fs << "descriptor" << record.descriptor.matrix;
     fs << "checksum" << descriptor_checksum(record);
-    fs.release();
-  } catch (const cv::Exception& e) {
-    throw IoError(path + ": cannot write descriptor (" + detail::opencv_error_text(e) + ")");
-  }
-  file.commit();
+  });
 }
 
 namespace {

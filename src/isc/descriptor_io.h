@@ -3,6 +3,7 @@
 // parameter that produced it, and a colour-mapped PNG picture of it.
 
 #include <cstdint>
+#include <functional>
 #include <opencv2/core.hpp>
 #include <string>
 
@@ -74,6 +75,14 @@ void check_storage(const std::string& path, const std::string& prefix, const std
 /// target) is 0 or a target resample() accepts, and, when not 0, at least
 /// `options.samples` (describe() needs a vertex per sample).
 void check_vertices(const std::string& path, std::size_t vertices, const DescriptorOptions& options);
+
+/// Writes an OpenCV FileStorage (YAML) document to `path`: `fill` puts the
+/// nodes into a storage kept in memory, whose text is then written through
+/// write_atomically, gzip-compressed when `path` ends in ".gz" (as OpenCV
+/// would). Every write is checked, so a full disk or a missing folder is an
+/// IoError naming `path` (and `what`, e.g. "bank"), with nothing left
+/// behind and nothing logged by OpenCV.
+void write_storage(const std::string& path, const std::string& what, const std::function<void(cv::FileStorage&)>& fill);
 
 /// Writes every DescriptorOptions field as a top-level node of an open
 /// FileStorage (shared by descriptor files and template banks).

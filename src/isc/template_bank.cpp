@@ -141,10 +141,7 @@ TemplateBank build_bank(const std::vector<std::string>& classes, const std::vect
 }
 
 void write_bank(const std::string& path, const TemplateBank& bank) {
-  AtomicFile file(path);
-  try {
-    cv::FileStorage fs(file.temp_path(), cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
-    if (!fs.isOpened()) throw IoError(path + ": cannot create file");
+  write_storage(path, "bank", [&](cv::FileStorage& fs) {
     fs << "format"
        << "isc-bank-1";
     fs << "vertices" << static_cast<int>(bank.vertices);
@@ -169,11 +166,7 @@ void write_bank(const std::string& path, const TemplateBank& bank) {
       write_list("point_sets", bank.point_sets);
     }
     fs << "checksum" << bank_checksum(bank);
-    fs.release();
-  } catch (const cv::Exception& e) {
-    throw IoError(path + ": cannot write bank (" + detail::opencv_error_text(e) + ")");
-  }
-  file.commit();
+  });
 }
 
 TemplateBank read_bank(const std::string& path) {
