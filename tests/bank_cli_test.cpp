@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "isc/mesh_io.h"
 #include "support/cli_fixture.h"
@@ -68,6 +69,21 @@ TEST_F(BankCli, BuildBankWritesTemplatePictures) {
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* name : {"sphere-01.png", "sphere-03.png", "torus-02.png"})
     EXPECT_TRUE(fs::exists(file("pics") / name)) << name;
+}
+
+TEST_F(BankCli, TemplatePicturesOfDifferentClassesNeverShareAName) {
+  write_two_classes();
+  // Once "a/b" and "a b" were both a_b.png; "a-01" could take the name of
+  // class "a"'s first picture.
+  write_text("odd.csv",
+             "file,class\nsphere0.off,a/b\nsphere1.off,a b\nsphere2.off,a\ntorus0.off,a\ntorus1.off,a-01\n"
+             "torus2.off,100%\n");
+  const RunResult r = isc("build-bank odd.csv -o bank.yml.gz --mode all --png pics" + kFast + cache());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::set<std::string> found;
+  for (const auto& entry : fs::directory_iterator(file("pics"))) found.insert(entry.path().filename().string());
+  EXPECT_EQ(found,
+            (std::set<std::string>{"a%2Fb.png", "a%20b.png", "a-01.png", "a-02.png", "a%2D01.png", "100%25.png"}));
 }
 
 TEST_F(BankCli, MalformedManifestsNameTheLine) {
@@ -248,8 +264,6 @@ TEST_F(BankCli, DefaultBankClassifiesTheCgalManAndBear) {
   if (!fs::exists(cgal_mesh("man.off")) || !fs::exists(cgal_mesh("bear.off")))
     GTEST_SKIP() << "libcgal-demo's man.off / bear.off not unpacked in " ISC_DATA_DIR;
   const RunResult r = isc("classify '" + cgal_mesh("man.off") + "' '" + cgal_mesh("bear.off") + "' --json" + cache());
-  if (r.status == 1 && r.err.find("cannot open bank file") != std::string::npos)
-    GTEST_SKIP() << "the shipped bank is not built: " << r.err;
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j.size(), 2u);

@@ -39,6 +39,60 @@ TEST_F(Cli, VersionAndHelp) {
   }
 }
 
+TEST_F(Cli, OutputThatCannotBeWrittenIsAnError) {
+  write_mesh(file("sphere.off").string(), test::icosphere(2));
+  const std::string tool = "'" + std::string(ISC_TOOL) + "'";
+  // A full device, a closed stdout: the command's own work succeeds, its
+  // output goes nowhere, and that must not pass for success.
+  const struct {
+    std::string redirect, reason;
+  } cases[] = {{">/dev/full", "No space left on device"}, {">&-", "Bad file descriptor"}};
+  for (const auto& c : cases)
+    for (const char* command :
+         {"info sphere.off --json", "info sphere.off", "spectrum sphere.off -k 5 --vertices 0 --json", "--version"}) {
+      const RunResult r = run_shell("sh -c \"" + tool + " " + command + " " + c.redirect + "\"");
+      EXPECT_EQ(r.status, 1) << command << " " << c.redirect;
+      EXPECT_EQ(r.err, "isc: cannot write to standard output (" + c.reason + ")\n") << command << " " << c.redirect;
+    }
+}
+
+TEST_F(Cli, JsonOfANameThatIsNotUtf8) {
+  // Once "internal error: [json.exception.type_error.316] ...", naming no
+  // file, after describe had written its outputs.
+  const std::string name = "caf\xe9.off";  // Latin-1, not UTF-8
+  write_mesh(file(name).string(), test::icosphere(2));
+  RunResult r = isc("info '" + name + "' --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["file"], "caf\xef\xbf\xbd.off");  // the bad byte as U+FFFD
+  r = isc("describe '" + name + "' -o out --json --vertices 0 --samples 20");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 1u);
+  EXPECT_EQ(j[0]["file"], "caf\xef\xbf\xbd.off");
+  EXPECT_TRUE(fs::exists(file("out") / "caf\xe9.yml.gz"));
+}
+
+TEST_F(Cli, AnOutputNeverOverwritesAnInput) {
+  write_mesh(file("a.off").string(), test::icosphere(1));
+  write_mesh(file("b.off").string(), test::icosphere(2));
+  write_mesh(file("c.ply").string(), test::icosphere(2));
+  write_text("m.csv", "file,class\na.off,sphere\nb.off,sphere\n");
+  fs::create_symlink("a.off", file("link.off"));
+  const std::string a = slurp(file("a.off")), m = slurp(file("m.csv"));
+  for (const char* command :
+       {"match a.off b.off -o a.off", "match a.off c.ply --ply c.ply", "simplify a.off -n 100 -o a.off",
+        "simplify a.off -n 100 -o link.off", "build-bank m.csv -o m.csv",
+        "compare-metrics --loo m.csv --predictions m.csv", "hks a.off -o out.ply --csv a.off"}) {
+    const RunResult r = isc(command);
+    EXPECT_EQ(r.status, 2) << command << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("is an input of this command"), std::string::npos) << command << ": " << r.err;
+  }
+  EXPECT_EQ(slurp(file("a.off")), a);
+  EXPECT_EQ(slurp(file("m.csv")), m);
+  EXPECT_FALSE(fs::exists(file("out.ply")));
+}
+
 TEST_F(Cli, UsageErrorsExitWithStatusTwo) {
   for (const char* args : {"", "frobnicate", "info", "info a.off --bogus", "spectrum a.off --laplacian heat",
                            "spectrum a.off -k -3", "hks a.off"}) {

@@ -30,7 +30,29 @@ struct BuildBankOptions {
   BatchOptions batch;
 };
 
+/// A class name as a file name, one to one: bytes that a file name cannot
+/// hold or that shells and other systems trip on become %XX (as does '%'
+/// itself), so "a/b" and "a b" stay apart ("a%2Fb", "a%20b").
+std::string file_name_of(const std::string& name) {
+  static const std::string unsafe = "/\\ :%*?\"<>|";
+  std::string out;
+  for (const char c : name) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f || unsafe.find(c) != std::string::npos) {
+      static const char* hex = "0123456789ABCDEF";
+      out += '%';
+      out += hex[byte >> 4];
+      out += hex[byte & 15];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 /// "teddy" → "teddy.png"; with several templates per class "teddy-03.png".
+/// Class names are escaped by file_name_of; different classes or templates
+/// never share a name.
 std::string png_name(const TemplateBank& bank, std::size_t t) {
   const Template& tpl = bank.templates[t];
   std::size_t index = 0, count = 0;
@@ -39,9 +61,13 @@ std::string png_name(const TemplateBank& bank, std::size_t t) {
       if (i < t) ++index;
       ++count;
     }
-  std::string name = bank.classes[static_cast<std::size_t>(tpl.label)];
-  for (char& c : name)
-    if (c == '/' || c == '\\' || c == ' ' || c == ':') c = '_';
+  std::string name = file_name_of(bank.classes[static_cast<std::size_t>(tpl.label)]);
+  // "-NN" at the end is the template number: a class whose name ends so
+  // ("a-01") has that '-' escaped, so that it cannot take the name of
+  // class "a"'s first picture.
+  const std::size_t digits_from = name.find_last_not_of("0123456789");
+  if (digits_from != std::string::npos && digits_from + 1 < name.size() && name[digits_from] == '-')
+    name.replace(digits_from, 1, "%2D");
   if (count > 1) {
     const std::string digits = std::to_string(index + 1);
     name += "-" + std::string(digits.size() < 2 ? 2 - digits.size() : 0, '0') + digits;
@@ -85,7 +111,7 @@ Command make_build_bank_command(CLI::App& parent) {
             settings.mode = bank_mode_from_string(o.mode);
             settings.normalization = column_normalization_from_string(o.normalization);
             settings.points = o.points;
-            check_output_path(o.output);  // a bad destination fails before any work
+            check_outputs({{"-o", o.output}}, {o.manifest});  // a bad destination fails before any work
             if (!o.png_dir.empty()) check_output_folder(o.png_dir);
             const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
             const std::vector<std::string> classes = manifest_classes(entries);

@@ -104,7 +104,7 @@ Command make_classify_command(CLI::App& parent) {
           }
           report.push_back({{"file", o.meshes[i]}, {"predictions", predictions}});
         }
-        if (o.json) std::cout << report.dump(2) << '\n';
+        if (o.json) print_json(report);
         if (described.failed > 0 && o.meshes.size() == 1) throw AlreadyReported(described.errors.front());
         if (described.failed > 0)
           throw Error(std::to_string(described.failed) + " of " + std::to_string(o.meshes.size()) + " meshes failed");

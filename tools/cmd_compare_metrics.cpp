@@ -136,7 +136,7 @@ void print_markdown(const Run& run) {
   std::cout << "\n### Per-mesh predictions\n\n```csv\n" << predictions_csv(run) << "```\n";
 }
 
-void print_json(const Run& run) {
+void print_run_json(const Run& run) {
   const Evaluation& e = run.evaluation;
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& m : e.metrics)
@@ -153,7 +153,7 @@ void print_json(const Run& run) {
   const nlohmann::json out = {
       {"n", e.n},           {"classes", e.classes},      {"failed", run.failed}, {"run", run.description},
       {"metrics", metrics}, {"predictions", predictions}};
-  std::cout << out.dump(2) << '\n';
+  print_json(out);
 }
 
 void write_plots(const Run& run, const std::string& dir) {
@@ -229,7 +229,8 @@ Command make_compare_metrics_command(CLI::App& parent) {
               conform_to_bank(o.bank, bank_file, *app, o.descriptor, o.intake);
               descriptor = bank_file.options;
             }
-            if (!o.predictions_csv.empty()) check_output_path(o.predictions_csv);  // before any work
+            // Before any work, and never over an input.
+            check_outputs({{"--predictions", o.predictions_csv}}, {o.loo, o.test, o.bank});
             if (!o.plot_dir.empty()) check_output_folder(o.plot_dir);
             const std::string manifest = o.loo.empty() ? o.test : o.loo;
             const std::vector<ManifestEntry> entries = read_manifest(manifest);
@@ -267,7 +268,7 @@ Command make_compare_metrics_command(CLI::App& parent) {
                   "bank " + fs::path(o.bank).filename().string() + " (" + to_string(bank_file.settings.mode) + ")";
             }
             if (o.json)
-              print_json(run);
+              print_run_json(run);
             else if (o.markdown)
               print_markdown(run);
             else

@@ -159,7 +159,7 @@ Command make_describe_command(CLI::App& parent) {
               ++done;
             }
             if (progress) std::cerr << "\r\033[K";
-            if (o.json) std::cout << report.dump(2) << '\n';
+            if (o.json) print_json(report);
             if (failed > 0)
               throw Error(std::to_string(failed) + " of " + std::to_string(o.meshes.size()) + " meshes failed");
           }};

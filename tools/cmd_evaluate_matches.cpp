@@ -102,7 +102,7 @@ Command make_evaluate_matches_command(CLI::App& parent) {
       app, [options] {
         const EvaluateOptions& o = *options;
         const DescriptorOptions descriptor = to_point_descriptor_options(o.descriptor);
-        check_outputs({{"--plot", o.plot}});
+        check_outputs({{"--plot", o.plot}}, {o.manifest});
         const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
         std::vector<std::pair<std::size_t, std::size_t>> pairs;
         for (std::size_t i = 0; i < entries.size(); ++i)
@@ -227,7 +227,7 @@ Command make_evaluate_matches_command(CLI::App& parent) {
                                          {"chance_mean_error", chance.mean_error},
                                          {"matches", curve.count},
                                          {"pairs", per_pair}};
-          std::cout << report.dump(2) << '\n';
+          print_json(report);
         } else {
           std::cout << "# " << pairs.size() - failed_pairs
                     << " unordered same-class pairs (A the earlier manifest row), " << curve.count

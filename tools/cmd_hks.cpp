@@ -62,7 +62,7 @@ Command make_hks_command(CLI::App& parent) {
             // Refuse bad arguments before the expensive part.
             if (mesh_format_from_path(options->output) != MeshFormat::Ply)
               throw InvalidInput(options->output + ": the coloured mesh must be a .ply file");
-            check_outputs({{"-o", options->output}, {"--csv", options->csv}});
+            check_outputs({{"-o", options->output}, {"--csv", options->csv}}, {options->mesh});
             const HksOptions hks_options = hks_options_from_string(options->times);
             double t_min = 0.0;
             if (options->spectral.k == "auto") {

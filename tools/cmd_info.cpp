@@ -70,7 +70,7 @@ Command make_info_command(CLI::App& parent) {
             MeshReport report;
             with_file(options->mesh, [&] { report = check_mesh(read_mesh(options->mesh)); });
             if (options->json)
-              std::cout << to_json(options->mesh, report).dump(2) << '\n';
+              print_json(to_json(options->mesh, report));
             else
               print_text(options->mesh, report);
           }};

@@ -122,7 +122,7 @@ Command make_match_command(CLI::App& parent) {
             const DescriptorOptions descriptor = to_point_descriptor_options(o.descriptor);
             if (!o.ply.empty() && mesh_format_from_path(o.ply) != MeshFormat::Ply)
               throw UsageError(o.ply + ": the side-by-side picture must be written as .ply");
-            check_outputs({{"-o", o.output}, {"--ply", o.ply}});
+            check_outputs({{"-o", o.output}, {"--ply", o.ply}}, {o.a, o.b});
             const PointShape a = describe_points(o.a, o.intake, descriptor, o.dense, o.descriptor.threads);
             const PointShape b = describe_points(o.b, o.intake, descriptor, o.dense, o.descriptor.threads);
             PointMatching matching;
@@ -164,7 +164,7 @@ Command make_match_command(CLI::App& parent) {
               for (const auto& p : pairs) matches.push_back({{"a", p.a}, {"b", p.b}, {"cost", p.cost}});
               nlohmann::json report = {
                   {"a", o.a}, {"b", o.b}, {"matches", matches}, {"total_cost", matching.total_cost}, {"pairs", total}};
-              std::cout << report.dump(2) << '\n';
+              print_json(report);
             } else if (o.output.empty()) {
               write_csv(std::cout, pairs);
             }

@@ -29,7 +29,7 @@ Command make_simplify_command(CLI::App& parent) {
       ->capture_default_str();
   return {app, [options] {
             mesh_format_from_path(options->output);  // refuse a bad extension or destination before any work
-            check_outputs({{"-o", options->output}});
+            check_outputs({{"-o", options->output}}, {options->mesh});
             const TriMesh mesh = prepare_mesh(options->mesh, options->intake);
             write_mesh(options->output, mesh);
             std::cerr << "isc: wrote " << options->output << " (" << mesh.V.rows() << " vertices, " << mesh.F.rows()

@@ -36,7 +36,7 @@ Command make_spectrum_command(CLI::App& parent) {
               j["laplacian"] = options->spectral.laplacian;
               j["solver"] = options->spectral.solver;
               j["eigenvalues"] = std::vector<double>(s.values.data(), s.values.data() + s.values.size());
-              std::cout << j.dump(2) << '\n';
+              print_json(j);
             } else {
               for (Eigen::Index i = 0; i < s.values.size(); ++i) std::printf("%.17g\n", s.values[i]);
             }

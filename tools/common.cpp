@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "isc/atomic_file.h"
 #include "isc/mesh_check.h"
@@ -35,20 +36,35 @@ std::string one_line(const std::string& message) {
 
 void report(const std::string& message) { std::cerr << "isc: " << one_line(message) << '\n'; }
 
+void print_json(const nlohmann::json& j) {
+  std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+}
+
 void warn(const std::string& message) { report("warning: " + message); }
 
-void check_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+void check_outputs(const std::vector<std::pair<std::string, std::string>>& outputs,
+                   const std::vector<std::string>& inputs) {
   namespace fs = std::filesystem;
+  const auto where = [](const std::string& path) {
+    std::error_code ec;
+    fs::path same = fs::weakly_canonical(fs::absolute(path, ec), ec);
+    return ec ? fs::path(path).lexically_normal() : same;
+  };
+  const auto same_file = [](const std::string& a, const std::string& b) {
+    std::error_code ec;
+    return fs::equivalent(a, b, ec) && !ec;  // hard links too; false when either does not exist
+  };
   std::vector<std::pair<std::string, fs::path>> seen;
   for (const auto& [option, path] : outputs) {
     if (path.empty()) continue;
+    for (const std::string& input : inputs)
+      if (!input.empty() && (where(input) == where(path) || same_file(input, path)))
+        throw UsageError(option + " " + path + " is an input of this command: it would be overwritten");
     check_output_path(path);
-    std::error_code ec;
-    fs::path same = fs::weakly_canonical(fs::absolute(path, ec), ec);
-    if (ec) same = fs::path(path).lexically_normal();
-    for (const auto& [other, where] : seen)
-      if (where == same) throw UsageError(other + " and " + option + " name the same file " + path);
-    seen.emplace_back(option, same);
+    const fs::path here = where(path);
+    for (const auto& [other, at] : seen)
+      if (at == here) throw UsageError(other + " and " + option + " name the same file " + path);
+    seen.emplace_back(option, here);
   }
 }
 

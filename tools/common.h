@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <memory>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -111,13 +112,20 @@ std::string one_line(const std::string& message);
 /// Prints "isc: <message>" on stderr, on one line (one_line).
 void report(const std::string& message);
 
+/// Prints `j` on stdout, indented by 2, and a newline. Strings that are not
+/// valid UTF-8 (file or class names in another encoding) have each bad
+/// byte replaced by U+FFFD instead of failing the whole report.
+void print_json(const nlohmann::json& j);
+
 /// Prints "isc: warning: <message>" on stderr, on one line.
 void warn(const std::string& message);
 
 /// Checks a command's output files before it computes: each non-empty path
-/// must be writable (check_output_path: IoError), and no two options may
-/// name one file (UsageError). `outputs`: {option name, path}.
-void check_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
+/// must be writable (check_output_path: IoError), no two options may name
+/// one file, and no output may be one of the `inputs` (the same path, or the
+/// same file through a link: UsageError). `outputs`: {option name, path}.
+void check_outputs(const std::vector<std::pair<std::string, std::string>>& outputs,
+                   const std::vector<std::string>& inputs = {});
 
 /// Runs f; an isc::Error whose message does not already name `path` is
 /// rethrown as the same type with "<path>: " in front.

@@ -3,6 +3,10 @@
 // 2 a usage error.
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <vector>
 
@@ -10,7 +14,9 @@
 #include "common.h"
 #include "isc/version.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"isc: heat kernel signatures and intrinsic shape context descriptors of triangle meshes"};
   // "isc 0.1.0", and the commit when built from a git checkout.
   const std::string commit = isc::cli::build_commit();
@@ -54,4 +60,23 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // A closed pipe is a write error to report (below), not a silent death.
+  std::signal(SIGPIPE, SIG_IGN);
+  errno = 0;  // what is left in it below is, as a rule, the failed write's reason
+  int status = run(argc, argv);
+  // Output that did not reach its destination (a full disk, a closed
+  // stdout, a reader gone) is a failure, whatever the command computed.
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    const int error = errno;
+    isc::cli::report("cannot write to standard output" +
+                     (error != 0 ? std::string(" (") + std::strerror(error) + ")" : std::string()));
+    status = 1;
+  }
+  return status;
 }
