@@ -12,12 +12,16 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# Tests that run over the shared SHREC 2007 and TOSCA collections are named
-# for them (Shrec, Tosca, Mech: SHREC's mech class; RealMeshes). They repeat,
-# on dozens of large meshes, code paths that the procedural and
-# libcgal-demo tests already take, and under the sanitizers they take most
-# of the time: the release suite runs them every time, --all here.
-selection=(-L 'unit|hostile' -E 'Shrec|Tosca|Mech|RealMeshes')
+# Left out of CI's run, because under the sanitizers they cost minutes and
+# take no code path that the others do not:
+# - the tests over the shared SHREC 2007 and TOSCA collections, named for
+#   them (Shrec, Tosca, Mech: SHREC's mech class; RealMeshes), which repeat
+#   on dozens of large meshes what the procedural and libcgal-demo tests do;
+# - two numeric properties of the whole pipeline, each several full
+#   describe() runs (Descriptor.DefaultShapeIs500By12AndDeterministic runs
+#   that pipeline here, at several thread counts).
+# The release suite runs them every time; --all runs them here.
+selection=(-L 'unit|hostile' -E 'Shrec|Tosca|Mech|RealMeshes|Descriptor\.InvariantUnder|Descriptor\.RowOrders')
 target=isc_sanitize_suite
 if [ "${1:-}" = "--all" ]; then
   selection=()
