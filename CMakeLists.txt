@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.24)  # $<LINK_LIBRARY:WHOLE_ARCHIVE> (src/)
+cmake_minimum_required(VERSION 3.24)  # the policies it is built and tested with (Debian 12: 3.25)
 project(isc VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Intrinsic shape context (ISC-HKS) descriptors and shape classification")
 

@@ -38,14 +38,10 @@ std::string file_name_of(const std::string& name) {
   std::string out;
   for (const char c : name) {
     const auto byte = static_cast<unsigned char>(c);
-    if (byte < 0x20 || byte == 0x7f || unsafe.find(c) != std::string::npos) {
-      static const char* hex = "0123456789ABCDEF";
-      out += '%';
-      out += hex[byte >> 4];
-      out += hex[byte & 15];
-    } else {
+    if (byte < 0x20 || byte == 0x7f || unsafe.find(c) != std::string::npos)
+      out += "%" + hex_byte(byte, /*upper=*/true);
+    else
       out += c;
-    }
   }
   return out;
 }

@@ -13,6 +13,11 @@
 
 namespace isc::cli {
 
+std::string hex_byte(unsigned char byte, bool upper) {
+  const char* digits = upper ? "0123456789ABCDEF" : "0123456789abcdef";
+  return {digits[byte >> 4], digits[byte & 15]};
+}
+
 std::string one_line(const std::string& message) {
   std::string out;
   out.reserve(message.size());
@@ -23,10 +28,7 @@ std::string one_line(const std::string& message) {
     } else if (c == '\r') {
       out += "\\r";
     } else if ((u < 0x20 && c != '\t') || u == 0x7f) {
-      static const char digits[] = "0123456789abcdef";
-      out += "\\x";
-      out += digits[u >> 4];
-      out += digits[u & 15];
+      out += "\\x" + hex_byte(u);
     } else {
       out += c;
     }

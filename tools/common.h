@@ -104,6 +104,9 @@ DescriptorOptions to_descriptor_options(const DescriptorCliOptions& options);
 /// True when stderr is a terminal (progress is shown only then).
 bool stderr_is_terminal();
 
+/// `byte` as two hexadecimal digits ("1b", or "1B" with `upper`).
+std::string hex_byte(unsigned char byte, bool upper = false);
+
 /// The message on one line: line breaks and other control characters (as in
 /// a file name, or a library's several-line text) become escapes, "\\n",
 /// "\\x1b", so that every report is exactly one line of plain text.
