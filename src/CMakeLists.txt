@@ -33,7 +33,7 @@ isc_library(isc_descriptor SOURCES isc/chart.cpp isc/descriptor.cpp isc/descript
 target_link_libraries(isc_geodesic PRIVATE CGAL::CGAL)
 target_link_libraries(isc_descriptor PRIVATE ZLIB::ZLIB)
 isc_library(isc_classify SOURCES isc/manifest.cpp isc/matching.cpp isc/template_bank.cpp isc/classify.cpp
-            isc/descriptor_cache.cpp DEPS isc_core isc_descriptor isc_correspondence opencv_core opencv_imgproc)
+            isc/descriptor_cache.cpp DEPS isc_core isc_mesh_io isc_descriptor isc_correspondence opencv_core opencv_imgproc)
 # Point-to-point correspondence (assignment, chi-squared costs, geodesic error).
 isc_library(isc_correspondence SOURCES isc/assignment.cpp isc/correspondence.cpp DEPS isc_core isc_descriptor isc_geodesic opencv_core)
 isc_library(isc_report SOURCES isc/plot.cpp isc/curve_plot.cpp DEPS isc_core opencv_core opencv_imgproc)

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -91,6 +92,42 @@ TEST_F(Cli, AnOutputNeverOverwritesAnInput) {
   EXPECT_EQ(slurp(file("a.off")), a);
   EXPECT_EQ(slurp(file("m.csv")), m);
   EXPECT_FALSE(fs::exists(file("out.ply")));
+}
+
+TEST_F(Cli, TheCacheNeverSkipsTheIntake) {
+  const std::string bank = " --bank '" + std::string(ISC_TEST_SOURCE_DIR) + "/fuzz/corpus/fuzz_bank/tiny.yml'";
+  write_mesh(file("two.off").string(), test::two_spheres());  // two components: repaired, or refused by --strict
+  write_mesh(file("a.off").string(), test::icosphere(2));     // 162 vertices
+  write_mesh(file("b.off").string(), test::torus(24, 10));
+  // A cached run once let --strict and --max-input-vertices pass unchecked.
+  ASSERT_EQ(isc("classify two.off --cache c" + bank).status, 0);
+  RunResult r = isc("classify two.off --cache c --strict" + bank);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("isc: two.off: ", 0), 0u) << r.err;
+  ASSERT_EQ(isc("classify a.off --cache c" + bank).status, 0);
+  r = isc("classify a.off --cache c --max-input-vertices 100" + bank);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("a.off: 162 vertices, more than the maximum of 100"), std::string::npos) << r.err;
+
+  // One mesh's entry copied over another's answered for the other mesh.
+  const RunResult first_a = isc("classify a.off --cache d" + bank);
+  ASSERT_EQ(first_a.status, 0) << first_a.err;
+  std::set<fs::path> entries;
+  for (const auto& e : fs::directory_iterator(file("d"))) entries.insert(e.path());
+  ASSERT_EQ(entries.size(), 1u);
+  const fs::path entry_a = *entries.begin();
+  const RunResult first_b = isc("classify b.off --cache d" + bank);
+  ASSERT_EQ(first_b.status, 0) << first_b.err;
+  fs::path entry_b;
+  for (const auto& e : fs::directory_iterator(file("d")))
+    if (e.path() != entry_a) entry_b = e.path();
+  ASSERT_FALSE(entry_b.empty());
+  fs::copy_file(entry_a, entry_b, fs::copy_options::overwrite_existing);
+  EXPECT_EQ(isc("classify b.off --cache d" + bank).out, first_b.out);
+  fs::remove(entry_b);
+  fs::create_symlink(entry_a, entry_b);
+  EXPECT_EQ(isc("classify b.off --cache d" + bank).out, first_b.out);
+  EXPECT_EQ(isc("classify a.off --cache d" + bank).out, first_a.out);
 }
 
 TEST_F(Cli, UsageErrorsExitWithStatusTwo) {

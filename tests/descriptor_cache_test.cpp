@@ -13,6 +13,7 @@
 
 #include "isc/descriptor_io.h"
 #include "isc/exceptions.h"
+#include "isc/mesh_io.h"
 
 namespace isc {
 namespace {
@@ -110,8 +111,7 @@ TEST_F(DescriptorCacheTest, KeyDependsOnBytesVerticesAndEveryOption) {
   expect_new(DescriptorCache::key(copy, 2000, base), "a changed byte");
   write_text(copy, read_text(mesh_) + " ");
   expect_new(DescriptorCache::key(copy, 2000, base), "an added byte");
-  write_text(copy, "");
-  expect_new(DescriptorCache::key(copy, 2000, base), "an empty file");
+  expect_new(DescriptorCache::key(mesh_, 2000, base, "strict=1"), "the intake settings");
 
   expect_new(DescriptorCache::key(mesh_, 2001, base), "vertices");
   expect_new(DescriptorCache::key(mesh_, 0, base), "vertices 0");
@@ -142,6 +142,54 @@ TEST_F(DescriptorCacheTest, KeyDependsOnBytesVerticesAndEveryOption) {
   } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find("absent.off"), std::string::npos) << e.what();
   }
+}
+
+TEST_F(DescriptorCacheTest, KeyRefusesWhatTheMeshReaderRefusesBeforeHashing) {
+  // The key once hashed whatever the path held, before the reader's checks:
+  // /dev/zero never ended. Now the reader's refusals come first, word for word.
+  fs::create_symlink("/dev/zero", dir_ / "zero.off");
+  fs::create_directory(dir_ / "folder.off");
+  write_text(dir_ / "empty.off", "");
+  write_text(dir_ / "nul.off", std::string("OFF\n3 1 0\n") + std::string(100, '\0'));
+  for (const char* name : {"zero.off", "folder.off", "empty.off", "nul.off"}) {
+    const std::string path = (dir_ / name).string();
+    std::string reader;
+    try {
+      read_mesh(path);
+    } catch (const IoError& e) {
+      reader = e.what();
+    }
+    ASSERT_FALSE(reader.empty()) << name;
+    try {
+      DescriptorCache::key(path, 2000, options());
+      ADD_FAILURE() << "no exception for " << name;
+    } catch (const IoError& e) {
+      EXPECT_EQ(std::string(e.what()), reader);
+    }
+  }
+}
+
+TEST_F(DescriptorCacheTest, AnEntryUnderAnotherKeysNameOrALinkIsAMiss) {
+  // Copying or linking one mesh's entry over another's made the second mesh
+  // answer with the first one's descriptor.
+  const DescriptorCache cache((dir_ / "cache").string());
+  const std::string other_mesh = (dir_ / "other.off").string();
+  write_text(other_mesh, "OFF\n3 1 0\n0 0 0\n2 0 0\n0 2 0\n3 0 1 2\n");
+  const std::string a = DescriptorCache::key(mesh_, 2000, options());
+  const std::string b = DescriptorCache::key(other_mesh, 2000, options());
+  ASSERT_NE(a, b);
+  cache.store(a, record(5));
+  cache.store(b, record(6));
+  fs::copy_file(cache.entry_path(a), cache.entry_path(b), fs::copy_options::overwrite_existing);
+  EXPECT_FALSE(cache.load(b, 2000, options()).has_value());
+  EXPECT_FALSE(fs::exists(cache.entry_path(b)));
+
+  fs::create_symlink(cache.entry_path(a), cache.entry_path(b));
+  EXPECT_FALSE(cache.load(b, 2000, options()).has_value());
+  EXPECT_FALSE(fs::exists(fs::symlink_status(cache.entry_path(b))));  // the link is gone
+  const auto kept = cache.load(a, 2000, options());                   // and its target is untouched
+  ASSERT_TRUE(kept.has_value());
+  EXPECT_TRUE(same_bytes(kept->matrix, record(5).descriptor.matrix));
 }
 
 TEST_F(DescriptorCacheTest, OtherParametersThanStoredAreAMiss) {

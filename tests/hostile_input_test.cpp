@@ -266,12 +266,12 @@ std::vector<MeshCase> mesh_cases() {
 /// Every subcommand that takes a mesh, with small settings; `M` stands for
 /// the mesh. Outputs go into the test's folder.
 std::vector<std::string> mesh_commands() {
-  return {"info M",
-          "simplify M -n 200 -o out.ply",
-          "spectrum M" + kSmall + "-k 8",
-          "hks M" + kSmall + "-k 8 -o hks.ply --csv hks.csv",
-          "describe M" + kDescribe + "-o desc",
-          "classify M --no-cache --bank '" + kTinyBank + "'"};
+  return {"info M", "simplify M -n 200 -o out.ply", "spectrum M" + kSmall + "-k 8",
+          "hks M" + kSmall + "-k 8 -o hks.ply --csv hks.csv", "describe M" + kDescribe + "-o desc",
+          "classify M --no-cache --bank '" + kTinyBank + "'",
+          // The same with the cache on, in a folder of the test's own (an
+          // entry must never stand in for the intake's refusals).
+          "classify M --cache cache --bank '" + kTinyBank + "'"};
 }
 
 std::string with_mesh(std::string command, const std::string& mesh) {

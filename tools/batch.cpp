@@ -91,7 +91,11 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
     try {
       std::string key;
       if (!batch.no_cache) {
-        key = DescriptorCache::key(path, intake.vertices, base);
+        // --strict and --max-input-vertices decide whether the mesh is taken
+        // at all: part of the key, so that a cached run never skips them.
+        key = DescriptorCache::key(path, intake.vertices, base,
+                                   "strict=" + std::to_string(intake.strict) +
+                                       " max-input-vertices=" + std::to_string(intake.max_input_vertices));
         if (auto hit = cache.load(key, intake.vertices, base)) {
           matrix = finish(hit->matrix, options);
           if (points > 0) point_rows = hit->matrix.rowRange(0, points).clone();

@@ -9,6 +9,7 @@
 #include "isc/atomic_file.h"
 #include "isc/exceptions.h"
 #include "isc/hash.h"
+#include "isc/mesh_io.h"
 
 namespace isc {
 
@@ -18,8 +19,11 @@ namespace {
 
 // Entry layout (native byte order; the byte-order mark makes a file from a
 // machine of the other order a miss, not garbage):
-//   "isc-cache-2\n"                       12 bytes
+//   "isc-cache-3\n"                       12 bytes
 //   uint32 0x01020304                     byte-order mark
+//   uint32 length, then that many bytes   the entry's own key, so that an
+//                                         entry copied or linked under
+//                                         another key's name is a miss
 //   uint64 vertices
 //   uint32 length, then that many bytes   to_string(options)
 //   uint32 length, then that many bytes   source
@@ -27,7 +31,7 @@ namespace {
 //   float  rows·cols                      row-major
 //   int32 count, then count int32         sample vertices
 //   uint64 FNV-1a of every byte before it
-constexpr char kMagic[] = "isc-cache-2\n";
+constexpr char kMagic[] = "isc-cache-3\n";
 constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
 constexpr std::uint32_t kByteOrder = 0x01020304u;
 // No descriptor comes near this (500 × 1200 floats is 2.4 MB); a larger
@@ -90,21 +94,20 @@ std::string DescriptorCache::entry_path(const std::string& key) const {
   return (fs::path(folder_) / (key + ".isc")).string();
 }
 
-std::string DescriptorCache::key(const std::string& mesh_path, std::size_t vertices, const DescriptorOptions& options) {
-  std::ifstream in(mesh_path, std::ios::binary);
-  if (!in) throw IoError(mesh_path + ": cannot open file");
+std::string DescriptorCache::key(const std::string& mesh_path, std::size_t vertices, const DescriptorOptions& options,
+                                 const std::string& intake) {
+  // Through the mesh reader's own gate: a folder, a device (/dev/zero), a
+  // file over the size limit or with an impossible header is refused here,
+  // before any of it is hashed, exactly as without the cache.
+  const std::string bytes = read_mesh_bytes(mesh_path);
   Fnv1a64 h;
   // Bump when a change to the pipeline changes descriptors for the same
   // parameters, so old entries are not reused.
   h.add("isc-cache-1");
-  std::vector<char> buffer(1 << 16);
-  while (in) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    h.add(buffer.data(), static_cast<std::size_t>(in.gcount()));
-  }
-  if (in.bad()) throw IoError(mesh_path + ": read error");
+  h.add(bytes.data(), bytes.size());
   h.add(std::to_string(vertices));
   h.add(to_string(options));
+  h.add(intake);
   return h.hex();
 }
 
@@ -112,6 +115,12 @@ std::optional<Descriptor> DescriptorCache::load(const std::string& key, std::siz
                                                 const DescriptorOptions& options) const {
   const std::string path = entry_path(key);
   std::error_code ec;
+  // A link in the folder is no entry of ours (it could point at any other
+  // entry, or anywhere): removed, like a damaged one.
+  if (fs::is_symlink(path, ec)) {
+    fs::remove(path, ec);
+    return std::nullopt;
+  }
   if (!fs::is_regular_file(path, ec)) return std::nullopt;
   try {
     const std::uintmax_t size = fs::file_size(path, ec);
@@ -129,6 +138,7 @@ std::optional<Descriptor> DescriptorCache::load(const std::string& key, std::siz
     Reader r(bytes.data(), body);
     if (std::memcmp(r.take(kMagicSize), kMagic, kMagicSize) != 0) throw IoError("magic");
     if (r.get<std::uint32_t>() != kByteOrder) throw IoError("byte order");
+    if (r.text() != key) throw IoError("another key's entry");
     const auto stored_vertices = r.get<std::uint64_t>();
     const std::string stored_options = r.text();
     r.text();  // source: not needed to use the entry
@@ -167,6 +177,7 @@ void DescriptorCache::store(const std::string& key, const DescriptorRecord& reco
   Writer w;
   w.bytes(kMagic, kMagicSize);
   w.put(kByteOrder);
+  w.text(key);
   w.put(static_cast<std::uint64_t>(record.vertices));
   w.text(to_string(record.options));
   w.text(record.source);

@@ -4,8 +4,9 @@
 // leave-one-out runs do not describe a mesh twice.
 //
 // Entries are binary files "<key>.isc" (layout in descriptor_cache.cpp:
-// the parameters, the matrix, the sample vertices and an FNV-1a checksum of
-// all of it), written under a temporary name and renamed into place: two runs
+// their own key, the parameters, the matrix, the sample vertices and an
+// FNV-1a checksum of all of it; an entry found under another key's name, or
+// a link, is a miss), written under a temporary name and renamed into place: two runs
 // may share a folder (the later rename wins; both wrote the same bytes), and
 // a reader sees a whole entry or none. A truncated, damaged or mismatching
 // entry is a miss: it is removed and the caller recomputes it.
@@ -25,9 +26,15 @@ class DescriptorCache {
   const std::string& folder() const { return folder_; }
 
   /// 16 hex digits: FNV-1a over the entry format, the file's bytes, the
-  /// resampling target and to_string(options). Throws IoError naming the
-  /// file if it cannot be read.
-  static std::string key(const std::string& mesh_path, std::size_t vertices, const DescriptorOptions& options);
+  /// resampling target, to_string(options) and `intake`, a text naming
+  /// every other setting of the mesh intake that decides whether the mesh is
+  /// accepted (e.g. strict repair, a vertex limit), so that an entry made
+  /// under looser settings is never used under stricter ones. The file is
+  /// read as read_mesh reads it (read_mesh_bytes): a folder, a device, an
+  /// oversized or plainly broken file is the reader's IoError naming it,
+  /// before anything is hashed.
+  static std::string key(const std::string& mesh_path, std::size_t vertices, const DescriptorOptions& options,
+                         const std::string& intake = "");
 
   /// The entry for `key`, if there is a sound one made with exactly these
   /// parameters; a damaged one is deleted (nullopt).

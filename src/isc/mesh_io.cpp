@@ -176,6 +176,8 @@ MeshFormat mesh_format_from_path(const std::string& path) {
                          " (expected .off, .ply, .obj or .stl)");
 }
 
+std::string read_mesh_bytes(const std::string& path) { return read_file(path, mesh_format_from_path(path)); }
+
 TriMesh read_mesh(const std::string& path) {
   const MeshFormat format = mesh_format_from_path(path);
   const std::string data = read_file(path, format);

@@ -44,6 +44,13 @@ MeshFormat mesh_format_from_path(const std::string& path);
 /// make the reader allocate more than the file's size warrants).
 TriMesh read_mesh(const std::string& path);
 
+/// The file's bytes as read_mesh reads them, before any parsing: every
+/// refusal made before or while reading (the extension, a folder or device,
+/// the size limit, a header that cannot be right, an empty file) is made
+/// here too, with the same IoError. For what must see the file exactly as
+/// the reader will (the descriptor cache's key).
+std::string read_mesh_bytes(const std::string& path);
+
 /// The largest mesh file read_mesh takes: 8 GiB, beyond the 10 M vertices
 /// isc documents as its maximum in any of the formats.
 constexpr std::uint64_t kMaxMeshFileBytes = std::uint64_t{8} << 30;
