@@ -175,11 +175,17 @@ TEST_F(MatchCli, EvaluateRefusesManifestsWithoutPairsOrSharedNumbering) {
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   write_mesh(file("small.off").string(), test::icosphere(2));  // 162 vertices: no partner for most ids
+  // Either order: with the smaller mesh first every id had a partner, and
+  // meaningless numbers came out with status 0.
   write_text("mixed.csv", "file,class\na.off,x\nsmall.off,x\n");
-  r = isc("evaluate-matches mixed.csv --plot p.png" + kQuick);
-  EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("vertex numbering"), std::string::npos) << r.err;
-  EXPECT_EQ(outputs_besides({"a.off", "b.off", "single.csv", "small.off", "mixed.csv"}), std::vector<std::string>{});
+  write_text("mixed2.csv", "file,class\nsmall.off,x\na.off,x\n");
+  for (const char* manifest : {"mixed.csv", "mixed2.csv"}) {
+    r = isc(std::string("evaluate-matches ") + manifest + " --plot p.png" + kQuick);
+    EXPECT_EQ(r.status, 1) << manifest << ": " << r.err;
+    EXPECT_NE(r.err.find("vertex numbering"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(outputs_besides({"a.off", "b.off", "single.csv", "small.off", "mixed.csv", "mixed2.csv"}),
+            std::vector<std::string>{});
 }
 
 }  // namespace

@@ -47,6 +47,11 @@ struct PairResult {
 /// true partner (input vertex of B) is carried to its nearest resampled vertex.
 PairResult score_pair(const PointShape& a, const PointShape& b, unsigned long long seed) {
   PairResult r;
+  // Shared numbering means one vertex count: checked both ways, not only
+  // when A's ids happen to run past B's end.
+  if (a.input.V.rows() != b.input.V.rows())
+    throw InvalidInput(b.path + ": has " + std::to_string(b.input.V.rows()) + " vertices and " + a.path + " " +
+                       std::to_string(a.input.V.rows()) + " (classes must share their vertex numbering)");
   const PointMatching matching = match_points(a.descriptor.matrix, b.descriptor.matrix, 1);
   std::vector<int> matched, truth_input;
   for (const auto& m : matching.matches) {
