@@ -130,6 +130,35 @@ TEST_F(Cli, TheCacheNeverSkipsTheIntake) {
   EXPECT_EQ(isc("classify a.off --cache d" + bank).out, first_a.out);
 }
 
+TEST_F(Cli, NumbersAndCacheOptionsAreTakenAsWritten) {
+  write_mesh(file("a.off").string(), test::icosphere(2));
+  const std::string bank = " --bank '" + std::string(ISC_TEST_SOURCE_DIR) + "/fuzz/corpus/fuzz_bank/tiny.yml'";
+  const struct {
+    std::string args, says;
+  } cases[] = {
+      {"spectrum a.off --vertices 0x100", "'0x100' is not a whole number in decimal digits"},  // was 256
+      {"simplify a.off -n 1e3 -o out.ply", "'1e3' is not a whole number"},
+      {"classify a.off --threads -1" + bank, "--threads"},                            // was a 310-digit bound
+      {"classify a.off --no-cache --cache x" + bank, "--cache excludes --no-cache"},  // was accepted
+  };
+  for (const auto& c : cases) {
+    const RunResult r = isc(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_LT(r.err.size(), 200u) << r.err;
+  }
+  // No HOME (nor XDG_CACHE_HOME, ISC_CACHE_DIR): no cache, said once,
+  // instead of a .isc-cache folder wherever the command was started.
+  const RunResult r =
+      run_shell("env -u HOME -u XDG_CACHE_HOME -u ISC_CACHE_DIR '" + std::string(ISC_TOOL) + "' classify a.off" + bank);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "isc: warning: no descriptor cache: none of ISC_CACHE_DIR, XDG_CACHE_HOME and HOME is set (give "
+            "--cache DIR)\n");
+  EXPECT_EQ(outputs_besides({"a.off"}), std::vector<std::string>{});
+}
+
 TEST_F(Cli, UsageErrorsExitWithStatusTwo) {
   for (const char* args : {"", "frobnicate", "info", "info a.off --bogus", "spectrum a.off --laplacian heat",
                            "spectrum a.off -k -3", "hks a.off"}) {

@@ -17,10 +17,12 @@ namespace isc::cli {
 namespace fs = std::filesystem;
 
 void add_batch_options(CLI::App& app, BatchOptions& o) {
-  app.add_option("--cache", o.cache, "Descriptor cache folder (default: $ISC_CACHE_DIR or ~/.cache/isc)");
-  app.add_flag("--no-cache", o.no_cache, "Describe every mesh afresh and store nothing");
+  CLI::Option* cache =
+      app.add_option("--cache", o.cache, "Descriptor cache folder (default: $ISC_CACHE_DIR or ~/.cache/isc)");
+  app.add_flag("--no-cache", o.no_cache, "Describe every mesh afresh and store nothing")->excludes(cache);
   app.add_option("--threads", o.threads, "Meshes described at once (0: one per core); results are the same for any")
-      ->check(CLI::NonNegativeNumber)
+      ->check(whole_number())
+      ->check(CLI::Range(0, kMaxThreads))
       ->capture_default_str();
 }
 
@@ -28,7 +30,7 @@ std::string default_cache_folder() {
   if (const char* dir = std::getenv("ISC_CACHE_DIR"); dir && *dir) return dir;
   if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return (fs::path(xdg) / "isc").string();
   if (const char* home = std::getenv("HOME"); home && *home) return (fs::path(home) / ".cache" / "isc").string();
-  return ".isc-cache";
+  return "";
 }
 
 namespace {
@@ -67,7 +69,11 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
     throw UsageError("--points must be between 0 and the number of samples (" + std::to_string(options.samples) + ")");
   if (points > 0 && base.order != RowOrder::Sampling)
     throw UsageError("--points needs the sampling or sorted row order (the canonical order reorders the samples)");
-  const DescriptorCache cache(batch.cache.empty() ? default_cache_folder() : batch.cache);
+  const std::string folder = batch.cache.empty() ? default_cache_folder() : batch.cache;
+  const bool no_cache = batch.no_cache || folder.empty();
+  if (!batch.no_cache && folder.empty())
+    warn("no descriptor cache: none of ISC_CACHE_DIR, XDG_CACHE_HOME and HOME is set (give --cache DIR)");
+  const DescriptorCache cache(folder);
 
   const int threads = resolve_threads(batch.threads);
   const int workers =
@@ -90,7 +96,7 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
     std::string error;
     try {
       std::string key;
-      if (!batch.no_cache) {
+      if (!no_cache) {
         // --strict and --max-input-vertices decide whether the mesh is taken
         // at all: part of the key, so that a cached run never skips them.
         key = DescriptorCache::key(path, intake.vertices, base,
@@ -108,7 +114,7 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
         record.options = base;
         record.vertices = intake.vertices;
         record.source = path;
-        if (!batch.no_cache) {
+        if (!no_cache) {
           try {
             cache.store(key, record);
           } catch (const IoError& e) {

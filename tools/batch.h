@@ -23,8 +23,9 @@ struct BatchOptions {
 };
 void add_batch_options(CLI::App& app, BatchOptions& options);
 
-/// $ISC_CACHE_DIR, else $XDG_CACHE_HOME/isc, else $HOME/.cache/isc, else
-/// ./.isc-cache.
+/// $ISC_CACHE_DIR, else $XDG_CACHE_HOME/isc, else $HOME/.cache/isc, else ""
+/// (none: describe_meshes then runs without a cache and says so, rather
+/// than fill whatever folder it was started in).
 std::string default_cache_folder();
 
 struct BatchResult {

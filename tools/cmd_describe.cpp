@@ -95,7 +95,7 @@ Command make_describe_command(CLI::App& parent) {
   add_mesh_options(*app, options->intake);
   add_descriptor_options(*app, options->descriptor);
   app->add_option("--chart-vertex", options->chart_vertex, "Vertex of the resampled mesh to draw the chart of")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number());
   app->add_option("--chart-ply", options->chart_ply, "Write the chart around --chart-vertex, coloured by bin (.ply)");
   return {app, [options] {
             const DescribeOptions& o = *options;

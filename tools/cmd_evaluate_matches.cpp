@@ -99,7 +99,8 @@ Command make_evaluate_matches_command(CLI::App& parent) {
       ->capture_default_str();
   app->add_option("--threads", options->threads,
                   "Meshes described, and pairs scored, at once (0: one per core); results are the same for any")
-      ->check(CLI::NonNegativeNumber)
+      ->check(whole_number())
+      ->check(CLI::Range(0, kMaxThreads))
       ->capture_default_str();
   add_mesh_options(*app, options->intake);
   add_point_descriptor_options(*app, options->descriptor, options->dense, false);

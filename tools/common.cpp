@@ -13,6 +13,23 @@
 
 namespace isc::cli {
 
+CLI::Validator whole_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos) return "";
+        return "'" + one_line(text) + "' is not a whole number in decimal digits";
+      },
+      "", "whole number");
+}
+
+void require_decimal_integers(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    for (CLI::Option* option : sub->get_options()) {
+      const std::string type = option->get_type_name();
+      if (type.rfind("INT", 0) == 0 || type.rfind("UINT", 0) == 0) option->check(whole_number());
+    }
+}
+
 std::string hex_byte(unsigned char byte, bool upper) {
   const char* digits = upper ? "0123456789ABCDEF" : "0123456789abcdef";
   return {digits[byte >> 4], digits[byte & 15]};
@@ -147,7 +164,7 @@ void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o, bool chart_t
       ->check(CLI::IsMember({"mean", "single", "all"}))
       ->capture_default_str();
   app.add_option("--time-index", o.time_index, "Time used by --field single (0-based)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(whole_number())
       ->capture_default_str();
   app.add_option("--geodesic", o.geodesic, "Geodesic distances: heat (CGAL heat method) or exact")
       ->check(CLI::IsMember({"heat", "exact"}))
@@ -172,11 +189,12 @@ void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o, bool chart_t
   app.add_option("--quantiles", o.quantiles,
                  "With --order sorted: keep this many rows, each column's quantiles at evenly spaced ranks "
                  "(0: one row per sample)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(whole_number())
       ->capture_default_str();
   if (chart_threads)
     app.add_option("--threads", o.threads, "Threads for the charts (0: one per core); the output is the same for any")
-        ->check(CLI::NonNegativeNumber)
+        ->check(whole_number())
+        ->check(CLI::Range(0, kMaxThreads))
         ->capture_default_str();
 }
 

@@ -104,6 +104,16 @@ DescriptorOptions to_descriptor_options(const DescriptorCliOptions& options);
 /// True when stderr is a terminal (progress is shown only then).
 bool stderr_is_terminal();
 
+/// Most threads a --threads option takes.
+constexpr int kMaxThreads = 1024;
+
+/// A CLI11 check: the value is written in decimal digits only ("256", not
+/// "0x100" or "-1", which CLI11 would read as 256 and as a huge number).
+CLI::Validator whole_number();
+
+/// Adds whole_number() to every integer option of every subcommand of `app`.
+void require_decimal_integers(CLI::App& app);
+
 /// `byte` as two hexadecimal digits ("1b", or "1B" with `upper`).
 std::string hex_byte(unsigned char byte, bool upper = false);
 

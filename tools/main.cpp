@@ -29,6 +29,7 @@ int run(int argc, char** argv) {
       isc::cli::make_classify_command(app), isc::cli::make_compare_metrics_command(app),
       isc::cli::make_match_command(app),    isc::cli::make_evaluate_matches_command(app),
   };
+  isc::cli::require_decimal_integers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
