@@ -91,7 +91,6 @@ Command make_build_bank_command(CLI::App& parent) {
   app->add_option("--points", options->points,
                   "Also keep this many farthest-point samples' descriptor rows per member, for classify --by "
                   "matching (0: none)")
-      ->check(whole_number())
       ->capture_default_str();
   app->add_option("--png", options->png_dir, "Also write each template as a picture into this folder");
   app->add_flag("--skip-failed", options->skip_failed,

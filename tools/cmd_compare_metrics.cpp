@@ -197,7 +197,6 @@ Command make_compare_metrics_command(CLI::App& parent) {
   app->add_option("--points", options->points,
                   "With --loo: also classify by matching cost (a seventh row, \"matching\") on this many "
                   "farthest-point samples per mesh (0: off; e.g. 100; costs about 1.5 ms per pair of meshes)")
-      ->check(whole_number())
       ->capture_default_str();
   CLI::Option* markdown = app->add_flag("--markdown", options->markdown, "Print Markdown tables");
   CLI::Option* json = app->add_flag("--json", options->json,

@@ -94,8 +94,7 @@ Command make_describe_command(CLI::App& parent) {
   app->add_flag("--json", options->json, "Print [{\"file\", \"rows\", \"cols\", \"output\"}] as JSON");
   add_mesh_options(*app, options->intake);
   add_descriptor_options(*app, options->descriptor);
-  app->add_option("--chart-vertex", options->chart_vertex, "Vertex of the resampled mesh to draw the chart of")
-      ->check(whole_number());
+  app->add_option("--chart-vertex", options->chart_vertex, "Vertex of the resampled mesh to draw the chart of");
   app->add_option("--chart-ply", options->chart_ply, "Write the chart around --chart-vertex, coloured by bin (.ply)");
   return {app, [options] {
             const DescribeOptions& o = *options;

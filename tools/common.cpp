@@ -163,9 +163,7 @@ void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o, bool chart_t
                  "(one time, see --time-index), all (every time as its own columns)")
       ->check(CLI::IsMember({"mean", "single", "all"}))
       ->capture_default_str();
-  app.add_option("--time-index", o.time_index, "Time used by --field single (0-based)")
-      ->check(whole_number())
-      ->capture_default_str();
+  app.add_option("--time-index", o.time_index, "Time used by --field single (0-based)")->capture_default_str();
   app.add_option("--geodesic", o.geodesic, "Geodesic distances: heat (CGAL heat method) or exact")
       ->check(CLI::IsMember({"heat", "exact"}))
       ->capture_default_str();
@@ -189,7 +187,6 @@ void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o, bool chart_t
   app.add_option("--quantiles", o.quantiles,
                  "With --order sorted: keep this many rows, each column's quantiles at evenly spaced ranks "
                  "(0: one row per sample)")
-      ->check(whole_number())
       ->capture_default_str();
   if (chart_threads)
     app.add_option("--threads", o.threads, "Threads for the charts (0: one per core); the output is the same for any")

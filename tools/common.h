@@ -111,7 +111,10 @@ constexpr int kMaxThreads = 1024;
 /// "0x100" or "-1", which CLI11 would read as 256 and as a huge number).
 CLI::Validator whole_number();
 
-/// Adds whole_number() to every integer option of every subcommand of `app`.
+/// Adds whole_number() to every integer option of every subcommand of `app`
+/// (main calls it once all are declared). The --threads options also check
+/// it before their range, so that "-1" is said not to be a number rather
+/// than out of range.
 void require_decimal_integers(CLI::App& app);
 
 /// `byte` as two hexadecimal digits ("1b", or "1B" with `upper`).

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
+#include <utility>
 #include <vector>
 
 #include "isc/atomic_file.h"
@@ -157,7 +158,7 @@ void write_storage(const std::string& path, const std::string& what,
   } catch (const cv::Exception& e) {
     throw IoError(path + ": cannot write " + what + " (" + detail::opencv_error_text(e) + ")");
   }
-  const std::string bytes = ends_with(path, ".gz") ? gzip(text, path) : text;
+  const std::string bytes = ends_with(path, ".gz") ? gzip(text, path) : std::move(text);
   write_atomically(
       path, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); },
       /*binary=*/true);

@@ -266,8 +266,8 @@ MeshReport check_mesh(const TriMesh& mesh) {
   Eigen::Vector3d used_max = -used_min;
   for (Index f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
-      const int v = F(f, k);
-      if (v < 0 || static_cast<std::size_t>(v) >= nv || !V.row(v).allFinite()) continue;
+      const int v = F(f, k);  // in range: check_indices above
+      if (!V.row(v).allFinite()) continue;
       used_min = used_min.cwiseMin(V.row(v).transpose());
       used_max = used_max.cwiseMax(V.row(v).transpose());
     }
