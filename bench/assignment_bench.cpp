@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "isc/assignment.h"
-#include "isc/correspondence.h"
+#include "isc/correspondence/assignment.h"
+#include "isc/correspondence/correspondence.h"
 
 namespace {
 

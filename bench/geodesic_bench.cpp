@@ -8,11 +8,11 @@
 #include <chrono>
 #include <cstdio>
 
-#include "isc/geodesic.h"
-#include "isc/mesh_check.h"
-#include "isc/mesh_io.h"
-#include "isc/resample.h"
-#include "isc/sampling.h"
+#include "isc/geodesic/geodesic.h"
+#include "isc/geodesic/sampling.h"
+#include "isc/io/mesh_io.h"
+#include "isc/mesh/mesh_check.h"
+#include "isc/mesh/resample.h"
 
 namespace {
 double seconds_since(std::chrono::steady_clock::time_point start) {

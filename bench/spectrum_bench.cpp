@@ -15,12 +15,12 @@
 #include <iostream>
 #include <vector>
 
-#include "isc/hks.h"
-#include "isc/laplacian.h"
-#include "isc/mesh_check.h"
-#include "isc/mesh_io.h"
-#include "isc/resample.h"
-#include "isc/spectrum.h"
+#include "isc/io/mesh_io.h"
+#include "isc/mesh/mesh_check.h"
+#include "isc/mesh/resample.h"
+#include "isc/spectral/hks.h"
+#include "isc/spectral/laplacian.h"
+#include "isc/spectral/spectrum.h"
 
 namespace {
 

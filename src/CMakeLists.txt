@@ -9,34 +9,34 @@ function(isc_library name)
   target_link_libraries(${name} PUBLIC Eigen3::Eigen ${ARG_DEPS} PRIVATE isc_warnings)
 endfunction()
 
-isc_library(isc_core SOURCES isc/atomic_file.cpp isc/colormap.cpp isc/input_file.cpp isc/mesh.cpp isc/parallel.cpp isc/png.cpp
-            isc/version.cpp DEPS opencv_core)
-set_source_files_properties(isc/version.cpp PROPERTIES COMPILE_DEFINITIONS ISC_VERSION="${PROJECT_VERSION}")
+isc_library(isc_core SOURCES isc/core/atomic_file.cpp isc/report/colormap.cpp isc/core/input_file.cpp isc/core/mesh.cpp isc/core/parallel.cpp isc/report/png.cpp
+            isc/core/version.cpp DEPS opencv_core)
+set_source_files_properties(isc/core/version.cpp PROPERTIES COMPILE_DEFINITIONS ISC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(isc_core PRIVATE PNG::PNG PUBLIC Threads::Threads)
-isc_library(isc_mesh_io SOURCES isc/mesh_io.cpp isc/mesh_io_detail.cpp isc/mesh_io_readers.cpp DEPS isc_core)
-isc_library(isc_mesh SOURCES isc/mesh_check.cpp isc/resample.cpp DEPS isc_core)
+isc_library(isc_mesh_io SOURCES isc/io/mesh_io.cpp isc/io/mesh_io_detail.cpp isc/io/mesh_io_readers.cpp DEPS isc_core)
+isc_library(isc_mesh SOURCES isc/mesh/mesh_check.cpp isc/mesh/resample.cpp DEPS isc_core)
 target_link_libraries(isc_mesh PRIVATE CGAL::CGAL)
-isc_library(isc_spectral SOURCES isc/laplacian.cpp isc/spectrum.cpp isc/hks.cpp DEPS isc_core)
+isc_library(isc_spectral SOURCES isc/spectral/laplacian.cpp isc/spectral/spectrum.cpp isc/spectral/hks.cpp DEPS isc_core)
 target_link_libraries(isc_spectral PRIVATE Spectra::Spectra)
 
-isc_library(isc_geodesic SOURCES isc/geodesic.cpp isc/sampling.cpp DEPS isc_core)
+isc_library(isc_geodesic SOURCES isc/geodesic/geodesic.cpp isc/geodesic/sampling.cpp DEPS isc_core)
 if(ISC_SANITIZE MATCHES "undefined")
   # CGAL 5.5's Eigen_sparse_matrix() leaves m_is_symmetric uninitialized and
   # Heat_method_3 swaps such a member with a fresh matrix: UBSan's "load of a
   # value not valid for bool" inside std::swap, where the garbage only goes to
   # the temporary being destroyed. Runtime suppressions match the innermost
   # (inlined std::swap) frame, so the bool check is left out of this one file.
-  set_source_files_properties(isc/geodesic.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=bool)
+  set_source_files_properties(isc/geodesic/geodesic.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=bool)
 endif()
-isc_library(isc_descriptor SOURCES isc/chart.cpp isc/descriptor.cpp isc/descriptor_io.cpp
+isc_library(isc_descriptor SOURCES isc/descriptor/chart.cpp isc/descriptor/descriptor.cpp isc/descriptor/descriptor_io.cpp
             DEPS isc_core isc_spectral isc_geodesic opencv_core opencv_imgproc)
 target_link_libraries(isc_geodesic PRIVATE CGAL::CGAL)
 target_link_libraries(isc_descriptor PRIVATE ZLIB::ZLIB)
-isc_library(isc_classify SOURCES isc/manifest.cpp isc/matching.cpp isc/template_bank.cpp isc/classify.cpp
-            isc/descriptor_cache.cpp DEPS isc_core isc_mesh_io isc_descriptor isc_correspondence opencv_core opencv_imgproc)
+isc_library(isc_classify SOURCES isc/io/manifest.cpp isc/classify/matching.cpp isc/classify/template_bank.cpp isc/classify/classify.cpp
+            isc/descriptor/descriptor_cache.cpp DEPS isc_core isc_mesh_io isc_descriptor isc_correspondence opencv_core opencv_imgproc)
 # Point-to-point correspondence (assignment, chi-squared costs, geodesic error).
-isc_library(isc_correspondence SOURCES isc/assignment.cpp isc/correspondence.cpp DEPS isc_core isc_descriptor isc_geodesic opencv_core)
-isc_library(isc_report SOURCES isc/plot.cpp isc/curve_plot.cpp DEPS isc_core opencv_core opencv_imgproc)
+isc_library(isc_correspondence SOURCES isc/correspondence/assignment.cpp isc/correspondence/correspondence.cpp DEPS isc_core isc_descriptor isc_geodesic opencv_core)
+isc_library(isc_report SOURCES isc/report/plot.cpp isc/report/curve_plot.cpp DEPS isc_core opencv_core opencv_imgproc)
 
 if(ISC_FUZZ)
   # Coverage for libFuzzer in the sources the fuzz targets (tests/fuzz) read
@@ -44,8 +44,8 @@ if(ISC_FUZZ)
   # Only there, so that the same sanitizer build runs the test suite at
   # ASan's speed elsewhere (scripts/sanitize.sh); the targets link the
   # fuzzer itself.
-  set_source_files_properties(isc/input_file.cpp isc/mesh_io.cpp isc/mesh_io_detail.cpp isc/mesh_io_readers.cpp
-                              isc/mesh_check.cpp isc/manifest.cpp isc/template_bank.cpp isc/descriptor_io.cpp
+  set_source_files_properties(isc/core/input_file.cpp isc/io/mesh_io.cpp isc/io/mesh_io_detail.cpp isc/io/mesh_io_readers.cpp
+                              isc/mesh/mesh_check.cpp isc/io/manifest.cpp isc/classify/template_bank.cpp isc/descriptor/descriptor_io.cpp
                               PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 
@@ -65,9 +65,9 @@ add_library(isc::isc ALIAS isc_all)
 if(ISC_INSTALL)
   include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)
-  file(GLOB _headers RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS isc/*.h)
-  # Internals shared between sources, not part of the API.
-  list(REMOVE_ITEM _headers isc/hash.h isc/mesh_io_detail.h isc/opencv_error.h)
+  file(GLOB_RECURSE _headers RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS isc/*.h)
+  # Internals shared between sources (detail/ folders), not part of the API.
+  list(FILTER _headers EXCLUDE REGEX "/detail/")
   file(READ isc/isc.h _umbrella)
   foreach(header IN LISTS _headers)
     if(NOT header STREQUAL "isc/isc.h" AND NOT _umbrella MATCHES "#include \"${header}\"")
@@ -86,7 +86,8 @@ if(ISC_INSTALL)
                                               VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
   install(TARGETS isc_shared EXPORT isc-targets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   foreach(header IN LISTS _headers)
-    install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/isc)
+    get_filename_component(_folder ${header} DIRECTORY)
+    install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${_folder})
   endforeach()
 
   set(_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/isc)

@@ -1,3 +1,3 @@
 // libisc.so is the static parts of the library linked whole (src/
 // CMakeLists.txt); a shared library needs one source of its own.
-#include "isc/version.h"
+#include "isc/core/version.h"

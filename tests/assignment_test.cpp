@@ -1,4 +1,4 @@
-#include "isc/assignment.h"
+#include "isc/correspondence/assignment.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <random>
 #include <set>
 
-#include "isc/exceptions.h"
+#include "isc/core/exceptions.h"
 
 namespace isc {
 namespace {

@@ -1,4 +1,4 @@
-#include "isc/atomic_file.h"
+#include "isc/core/atomic_file.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "isc/exceptions.h"
+#include "isc/core/exceptions.h"
 
 namespace isc {
 namespace {

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "isc/mesh_io.h"
+#include "isc/io/mesh_io.h"
 #include "support/cli_fixture.h"
 #include "support/shapes.h"
 

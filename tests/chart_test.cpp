@@ -1,4 +1,4 @@
-#include "isc/chart.h"
+#include "isc/descriptor/chart.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <numeric>
 #include <random>
 
-#include "isc/descriptor.h"
-#include "isc/exceptions.h"
+#include "isc/core/exceptions.h"
+#include "isc/descriptor/descriptor.h"
 #include "support/shapes.h"
 
 namespace isc {

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <string>
 
-#include "isc/mesh_io.h"
+#include "isc/io/mesh_io.h"
 #include "support/cli_fixture.h"
 #include "support/shapes.h"
 

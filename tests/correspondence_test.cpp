@@ -1,4 +1,4 @@
-#include "isc/correspondence.h"
+#include "isc/correspondence/correspondence.h"
 
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include <random>
 #include <set>
 
-#include "isc/exceptions.h"
-#include "isc/mesh_check.h"
-#include "isc/mesh_io.h"
-#include "isc/resample.h"
+#include "isc/core/exceptions.h"
+#include "isc/io/mesh_io.h"
+#include "isc/mesh/mesh_check.h"
+#include "isc/mesh/resample.h"
 #include "support/shapes.h"
 
 namespace isc {

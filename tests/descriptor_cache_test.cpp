@@ -1,4 +1,4 @@
-#include "isc/descriptor_cache.h"
+#include "isc/descriptor/descriptor_cache.h"
 
 #include <gtest/gtest.h>
 
@@ -11,9 +11,9 @@
 #include <set>
 #include <thread>
 
-#include "isc/descriptor_io.h"
-#include "isc/exceptions.h"
-#include "isc/mesh_io.h"
+#include "isc/core/exceptions.h"
+#include "isc/descriptor/descriptor_io.h"
+#include "isc/io/mesh_io.h"
 
 namespace isc {
 namespace {

@@ -1,4 +1,4 @@
-#include "isc/descriptor.h"
+#include "isc/descriptor/descriptor.h"
 
 #include <gtest/gtest.h>
 
@@ -7,12 +7,12 @@
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 
-#include "isc/descriptor_io.h"
-#include "isc/exceptions.h"
-#include "isc/mesh_check.h"
-#include "isc/mesh_io.h"
-#include "isc/png.h"
-#include "isc/resample.h"
+#include "isc/core/exceptions.h"
+#include "isc/descriptor/descriptor_io.h"
+#include "isc/io/mesh_io.h"
+#include "isc/mesh/mesh_check.h"
+#include "isc/mesh/resample.h"
+#include "isc/report/png.h"
 #include "support/shapes.h"
 
 namespace isc {

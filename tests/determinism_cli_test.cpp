@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "isc/mesh_io.h"
+#include "isc/io/mesh_io.h"
 #include "support/cli_fixture.h"
 #include "support/shapes.h"
 

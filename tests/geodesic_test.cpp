@@ -1,7 +1,7 @@
 // Geodesic distances: against closed forms (sphere, plane), invariances,
 // symmetry, input validation, and heat against exact on real meshes.
 
-#include "isc/geodesic.h"
+#include "isc/geodesic/geodesic.h"
 
 #include <gtest/gtest.h>
 
@@ -14,9 +14,9 @@
 #include <thread>
 #include <vector>
 
-#include "isc/exceptions.h"
-#include "isc/mesh_check.h"
-#include "isc/mesh_io.h"
+#include "isc/core/exceptions.h"
+#include "isc/io/mesh_io.h"
+#include "isc/mesh/mesh_check.h"
 #include "support/shapes.h"
 
 namespace isc {

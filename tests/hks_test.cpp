@@ -1,10 +1,10 @@
-#include "isc/hks.h"
+#include "isc/spectral/hks.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "isc/exceptions.h"
+#include "isc/core/exceptions.h"
 #include "support/shapes.h"
 
 namespace isc {

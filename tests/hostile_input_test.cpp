@@ -30,8 +30,8 @@
 #include <string>
 #include <vector>
 
-#include "isc/mesh_io.h"
-#include "isc/template_bank.h"
+#include "isc/classify/template_bank.h"
+#include "isc/io/mesh_io.h"
 #include "support/cli_fixture.h"
 #include "support/shapes.h"
 

@@ -1,11 +1,11 @@
-#include "isc/laplacian.h"
+#include "isc/spectral/laplacian.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "isc/exceptions.h"
+#include "isc/core/exceptions.h"
 #include "support/shapes.h"
 
 namespace isc {

@@ -1,11 +1,11 @@
-#include "isc/manifest.h"
+#include "isc/io/manifest.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "isc/exceptions.h"
+#include "isc/core/exceptions.h"
 
 namespace isc {
 namespace {

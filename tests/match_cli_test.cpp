@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "isc/mesh_io.h"
+#include "isc/io/mesh_io.h"
 #include "support/cli_fixture.h"
 #include "support/shapes.h"
 

@@ -1,4 +1,4 @@
-#include "isc/matching.h"
+#include "isc/classify/matching.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <limits>
 #include <set>
 
-#include "isc/exceptions.h"
+#include "isc/core/exceptions.h"
 
 namespace isc {
 namespace {

@@ -1,4 +1,4 @@
-#include "isc/mesh_check.h"
+#include "isc/mesh/mesh_check.h"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "isc/exceptions.h"
-#include "isc/mesh_io.h"
+#include "isc/core/exceptions.h"
+#include "isc/io/mesh_io.h"
 #include "support/shapes.h"
 
 namespace isc {

@@ -1,4 +1,4 @@
-#include "isc/mesh_io.h"
+#include "isc/io/mesh_io.h"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "isc/exceptions.h"
+#include "isc/core/exceptions.h"
 #include "support/shapes.h"
 
 namespace fs = std::filesystem;

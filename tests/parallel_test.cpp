@@ -1,7 +1,7 @@
 // run_threads and parallel_for: every item once, on the asked number of
 // threads, errors rethrown by the lowest index, nothing left running.
 
-#include "isc/parallel.h"
+#include "isc/core/parallel.h"
 
 #include <gtest/gtest.h>
 

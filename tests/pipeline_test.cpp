@@ -7,11 +7,11 @@
 #include <fstream>
 #include <string>
 
-#include "isc/exceptions.h"
-#include "isc/hks.h"
-#include "isc/mesh_check.h"
-#include "isc/mesh_io.h"
-#include "isc/resample.h"
+#include "isc/core/exceptions.h"
+#include "isc/io/mesh_io.h"
+#include "isc/mesh/mesh_check.h"
+#include "isc/mesh/resample.h"
+#include "isc/spectral/hks.h"
 
 namespace isc {
 namespace {

@@ -1,4 +1,4 @@
-#include "isc/plot.h"
+#include "isc/report/plot.h"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <fstream>
 #include <limits>
 
-#include "isc/exceptions.h"
-#include "isc/png.h"
+#include "isc/core/exceptions.h"
+#include "isc/report/png.h"
 
 namespace isc {
 namespace {

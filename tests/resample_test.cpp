@@ -1,4 +1,4 @@
-#include "isc/resample.h"
+#include "isc/mesh/resample.h"
 
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "isc/exceptions.h"
-#include "isc/mesh_check.h"
-#include "isc/mesh_io.h"
+#include "isc/core/exceptions.h"
+#include "isc/io/mesh_io.h"
+#include "isc/mesh/mesh_check.h"
 #include "support/shapes.h"
 
 namespace isc {

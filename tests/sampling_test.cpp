@@ -1,7 +1,7 @@
 // Geodesic farthest-point sampling: the greedy rule, its bookkeeping, and
 // its geometry on a sphere.
 
-#include "isc/sampling.h"
+#include "isc/geodesic/sampling.h"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <set>
 #include <string>
 
-#include "isc/exceptions.h"
-#include "isc/mesh_check.h"
-#include "isc/mesh_io.h"
+#include "isc/core/exceptions.h"
+#include "isc/io/mesh_io.h"
+#include "isc/mesh/mesh_check.h"
 #include "support/shapes.h"
 
 namespace isc {

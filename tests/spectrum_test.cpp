@@ -1,10 +1,10 @@
-#include "isc/spectrum.h"
+#include "isc/spectral/spectrum.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "isc/exceptions.h"
+#include "isc/core/exceptions.h"
 #include "support/shapes.h"
 
 namespace isc {

@@ -1,4 +1,4 @@
-#include "isc/template_bank.h"
+#include "isc/classify/template_bank.h"
 
 #include <gtest/gtest.h>
 #include <sys/mount.h>
@@ -13,9 +13,9 @@
 #include <fstream>
 #include <limits>
 
-#include "isc/classify.h"
-#include "isc/descriptor_io.h"
-#include "isc/exceptions.h"
+#include "isc/classify/classify.h"
+#include "isc/core/exceptions.h"
+#include "isc/descriptor/descriptor_io.h"
 
 namespace isc {
 namespace {

@@ -8,9 +8,9 @@
 #include <iostream>
 #include <mutex>
 
-#include "isc/descriptor_cache.h"
-#include "isc/exceptions.h"
-#include "isc/parallel.h"
+#include "isc/core/exceptions.h"
+#include "isc/core/parallel.h"
+#include "isc/descriptor/descriptor_cache.h"
 
 namespace isc::cli {
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "common.h"
-#include "isc/descriptor.h"
-#include "isc/template_bank.h"
+#include "isc/classify/template_bank.h"
+#include "isc/descriptor/descriptor.h"
 
 namespace isc::cli {
 

@@ -6,10 +6,10 @@
 #include <iostream>
 
 #include "batch.h"
-#include "isc/atomic_file.h"
-#include "isc/descriptor_io.h"
-#include "isc/manifest.h"
-#include "isc/template_bank.h"
+#include "isc/classify/template_bank.h"
+#include "isc/core/atomic_file.h"
+#include "isc/descriptor/descriptor_io.h"
+#include "isc/io/manifest.h"
 
 namespace isc::cli {
 

@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "batch.h"
-#include "isc/classify.h"
-#include "isc/template_bank.h"
+#include "isc/classify/classify.h"
+#include "isc/classify/template_bank.h"
 
 namespace isc::cli {
 

@@ -11,11 +11,11 @@
 #include <sstream>
 
 #include "batch.h"
-#include "isc/atomic_file.h"
-#include "isc/classify.h"
-#include "isc/manifest.h"
-#include "isc/plot.h"
-#include "isc/template_bank.h"
+#include "isc/classify/classify.h"
+#include "isc/classify/template_bank.h"
+#include "isc/core/atomic_file.h"
+#include "isc/io/manifest.h"
+#include "isc/report/plot.h"
 
 namespace isc::cli {
 

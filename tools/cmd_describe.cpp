@@ -9,10 +9,10 @@
 #include <set>
 
 #include "common.h"
-#include "isc/atomic_file.h"
-#include "isc/colormap.h"
-#include "isc/descriptor_io.h"
-#include "isc/mesh_io.h"
+#include "isc/core/atomic_file.h"
+#include "isc/descriptor/descriptor_io.h"
+#include "isc/io/mesh_io.h"
+#include "isc/report/colormap.h"
 
 namespace isc::cli {
 

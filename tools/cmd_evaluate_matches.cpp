@@ -14,11 +14,11 @@
 #include <optional>
 
 #include "common.h"
-#include "isc/correspondence.h"
-#include "isc/curve_plot.h"
-#include "isc/manifest.h"
-#include "isc/parallel.h"
-#include "isc/plot.h"
+#include "isc/core/parallel.h"
+#include "isc/correspondence/correspondence.h"
+#include "isc/io/manifest.h"
+#include "isc/report/curve_plot.h"
+#include "isc/report/plot.h"
 #include "match_common.h"
 
 namespace isc::cli {

@@ -6,9 +6,9 @@
 #include <iostream>
 
 #include "common.h"
-#include "isc/atomic_file.h"
-#include "isc/colormap.h"
-#include "isc/mesh_io.h"
+#include "isc/core/atomic_file.h"
+#include "isc/io/mesh_io.h"
+#include "isc/report/colormap.h"
 
 namespace isc::cli {
 

@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common.h"
-#include "isc/mesh_check.h"
-#include "isc/mesh_io.h"
+#include "isc/io/mesh_io.h"
+#include "isc/mesh/mesh_check.h"
 
 namespace isc::cli {
 

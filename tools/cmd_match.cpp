@@ -11,9 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "common.h"
-#include "isc/atomic_file.h"
-#include "isc/correspondence.h"
-#include "isc/mesh_io.h"
+#include "isc/core/atomic_file.h"
+#include "isc/correspondence/correspondence.h"
+#include "isc/io/mesh_io.h"
 #include "match_common.h"
 
 namespace isc::cli {

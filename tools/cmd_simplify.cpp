@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "common.h"
-#include "isc/mesh_io.h"
+#include "isc/io/mesh_io.h"
 
 namespace isc::cli {
 

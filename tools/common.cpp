@@ -6,10 +6,10 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "isc/atomic_file.h"
-#include "isc/mesh_check.h"
-#include "isc/mesh_io.h"
-#include "isc/resample.h"
+#include "isc/core/atomic_file.h"
+#include "isc/io/mesh_io.h"
+#include "isc/mesh/mesh_check.h"
+#include "isc/mesh/resample.h"
 
 namespace isc::cli {
 

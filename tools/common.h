@@ -10,12 +10,12 @@
 #include <utility>
 #include <vector>
 
-#include "isc/descriptor.h"
-#include "isc/exceptions.h"
-#include "isc/hks.h"
-#include "isc/laplacian.h"
-#include "isc/mesh.h"
-#include "isc/spectrum.h"
+#include "isc/core/exceptions.h"
+#include "isc/core/mesh.h"
+#include "isc/descriptor/descriptor.h"
+#include "isc/spectral/hks.h"
+#include "isc/spectral/laplacian.h"
+#include "isc/spectral/spectrum.h"
 
 namespace isc::cli {
 

@@ -12,7 +12,7 @@
 
 #include "build_commit.h"
 #include "common.h"
-#include "isc/version.h"
+#include "isc/core/version.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
 #include "match_common.h"
 
-#include "isc/correspondence.h"
-#include "isc/mesh_io.h"
+#include "isc/correspondence/correspondence.h"
+#include "isc/io/mesh_io.h"
 
 namespace isc::cli {
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "common.h"
-#include "isc/descriptor.h"
-#include "isc/mesh.h"
+#include "isc/core/mesh.h"
+#include "isc/descriptor/descriptor.h"
 
 namespace isc::cli {
 

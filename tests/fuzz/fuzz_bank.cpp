@@ -3,8 +3,8 @@
 // business, the YAML text and everything isc checks in it are ours.
 
 #include "fuzz_file_input.h"
-#include "isc/exceptions.h"
-#include "isc/template_bank.h"
+#include "isc/classify/template_bank.h"
+#include "isc/core/exceptions.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = isc::fuzz::write_input(data, size, "bank.yml");

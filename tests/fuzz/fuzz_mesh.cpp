@@ -10,9 +10,9 @@
 #include <string>
 #include <string_view>
 
-#include "isc/exceptions.h"
-#include "isc/mesh_check.h"
-#include "isc/mesh_io_detail.h"
+#include "isc/core/exceptions.h"
+#include "isc/io/detail/mesh_io_detail.h"
+#include "isc/mesh/mesh_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace d = isc::mesh_io_detail;

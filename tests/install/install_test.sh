@@ -11,12 +11,12 @@ mkdir -p "$scratch"
 here=$(cd "$(dirname "$0")" && pwd)
 
 cmake --install "$build" --prefix "$scratch/prefix" >"$scratch/install.log"
-for f in bin/isc include/isc/isc.h include/isc/version.h lib/cmake/isc/isc-config.cmake \
+for f in bin/isc include/isc/isc.h include/isc/core/version.h lib/cmake/isc/isc-config.cmake \
          share/isc/templates/shrec07-20class.yml.gz share/isc/templates/shrec07-3class.yml.gz; do
   [ -f "$scratch/prefix/$f" ] || { echo "install_test: $f not installed"; exit 1; }
 done
 ls "$scratch"/prefix/lib*/libisc.so* >/dev/null || { echo "install_test: no libisc.so installed"; exit 1; }
-if ls "$scratch/prefix/include/isc/" | grep -q detail; then echo "install_test: a detail header is installed"; exit 1; fi
+if find "$scratch/prefix/include/isc" -path "*/detail*" | grep -q .; then echo "install_test: a detail header is installed"; exit 1; fi
 
 # Configure and build the consumer, with only the prefix to find isc in.
 cmake -S "$here/consumer" -B "$scratch/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \

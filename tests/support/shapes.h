@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "isc/mesh.h"
+#include "isc/core/mesh.h"
 
 namespace isc::test {
 

@@ -1,0 +1,254 @@
+#include "isc/classify/classify.h"
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <utility>
+
+#include "isc/core/exceptions.h"
+#include "isc/core/parallel.h"
+#include "isc/correspondence/correspondence.h"
+
+namespace isc {
+
+namespace {
+
+/// Scores per class start at the worst value; offer() keeps each class's
+/// best template; finished() picks the best class (ties: the first).
+struct ClassScores {
+  bool lower;  ///< lower scores are better
+  Prediction p;
+  ClassScores(bool lower_is_better, std::size_t classes) : lower(lower_is_better) {
+    p.class_scores.assign(classes, worst(lower));
+  }
+  static double worst(bool lower) {
+    return lower ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+  }
+  static bool better(bool lower, double a, double b) { return lower ? a < b : a > b; }
+  void offer(int label, double s) {
+    double& best = p.class_scores[static_cast<std::size_t>(label)];
+    if (better(lower, s, best)) best = s;
+  }
+  Prediction finished() {
+    p.label = 0;
+    for (std::size_t c = 1; c < p.class_scores.size(); ++c)
+      if (better(lower, p.class_scores[c], p.class_scores[static_cast<std::size_t>(p.label)]))
+        p.label = static_cast<int>(c);
+    p.score = p.class_scores[static_cast<std::size_t>(p.label)];
+    return std::move(p);
+  }
+};
+
+/// The query already normalized with the bank's normalization.
+Prediction classify_normalized(const TemplateBank& bank, const cv::Mat& query, MatchMetric metric) {
+  ClassScores scores(lower_is_better(metric), bank.classes.size());
+  for (const auto& t : bank.templates) scores.offer(t.label, match_score(query, t.matrix, metric));
+  return scores.finished();
+}
+
+std::vector<Prediction> classify_all_normalized(const TemplateBank& bank, const cv::Mat& query) {
+  std::vector<Prediction> out;
+  for (auto metric : all_metrics()) out.push_back(classify_normalized(bank, query, metric));
+  return out;
+}
+
+void check_query_shape(const TemplateBank& bank, const cv::Mat& descriptor) {
+  if (bank.templates.empty()) throw InvalidInput("classify: the bank has no templates");
+  const cv::Mat& t = bank.templates.front().matrix;
+  if (descriptor.type() != CV_32FC1 || descriptor.size() != t.size())
+    throw InvalidInput("classify: the descriptor is " + std::to_string(descriptor.rows) + "x" +
+                       std::to_string(descriptor.cols) + ", the bank's templates are " + std::to_string(t.rows) + "x" +
+                       std::to_string(t.cols));
+}
+
+cv::Mat checked_query(const TemplateBank& bank, const cv::Mat& descriptor) {
+  check_query_shape(bank, descriptor);
+  return normalize_columns(descriptor, bank.settings.normalization);
+}
+
+void finish(Evaluation& e) {
+  for (auto& m : e.metrics) m.error_rate = e.n > 0 ? static_cast<double>(m.errors) / e.n : 0.0;
+}
+
+void record(Evaluation& e, int truth, std::vector<Prediction> predictions) {
+  for (std::size_t m = 0; m < e.metrics.size(); ++m) {
+    const int guess = predictions[m].label;
+    ++e.metrics[m].confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(guess)];
+    if (guess != truth) ++e.metrics[m].errors;
+  }
+  e.predictions.push_back(std::move(predictions));
+  ++e.n;
+}
+
+/// One way of scoring a pair of items, symmetric in the two.
+struct PairScorer {
+  bool lower;  ///< lower scores are better
+  std::function<double(std::size_t, std::size_t)> score;
+};
+
+/// Leave-one-out by nearest member: for each item i and scorer k, the
+/// prediction from the best score per class over the items j ≠ i — what a
+/// bank of every other item gives. Each unordered pair is scored once (the
+/// earlier item first) and serves both directions. Row i of the pair
+/// triangle runs on thread i mod T, each thread keeps its own best score per
+/// (item, class, scorer), and the tables merge by the scorer's order, so the
+/// result does not depend on T; memory is T·n·classes·scorers values.
+std::vector<std::vector<Prediction>> nearest_member(const std::vector<int>& labels, std::size_t C,
+                                                    const std::vector<PairScorer>& scorers, int threads) {
+  const std::size_t n = labels.size(), K = scorers.size();
+  if (K == 0 || n == 0) return std::vector<std::vector<Prediction>>(n);
+  const auto T = std::min<std::size_t>(static_cast<std::size_t>(resolve_threads(threads)), n);
+  auto at = [&](std::size_t item, std::size_t label, std::size_t k) { return (item * C + label) * K + k; };
+  std::vector<std::vector<double>> tables(T);
+  run_threads(static_cast<int>(T), [&](int thread, int) {
+    const auto t = static_cast<std::size_t>(thread);
+    auto& best = tables[t];
+    best.resize(n * C * K);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t c = 0; c < C; ++c)
+        for (std::size_t k = 0; k < K; ++k) best[at(i, c, k)] = ClassScores::worst(scorers[k].lower);
+    for (std::size_t i = t; i < n; i += T)
+      for (std::size_t j = i + 1; j < n; ++j)
+        for (std::size_t k = 0; k < K; ++k) {
+          const double s = scorers[k].score(i, j);
+          double& for_i = best[at(i, static_cast<std::size_t>(labels[j]), k)];
+          double& for_j = best[at(j, static_cast<std::size_t>(labels[i]), k)];
+          if (ClassScores::better(scorers[k].lower, s, for_i)) for_i = s;
+          if (ClassScores::better(scorers[k].lower, s, for_j)) for_j = s;
+        }
+  });
+  std::vector<std::vector<Prediction>> predictions(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < K; ++k) {
+      ClassScores scores(scorers[k].lower, C);
+      for (std::size_t c = 0; c < C; ++c)
+        for (std::size_t t = 0; t < T; ++t) scores.offer(static_cast<int>(c), tables[t][at(i, c, k)]);
+      predictions[i].push_back(scores.finished());
+    }
+  return predictions;
+}
+
+MetricResult empty_result(const std::string& name, std::size_t classes) {
+  MetricResult r;
+  r.name = name;
+  r.confusion.assign(classes, std::vector<int>(classes, 0));
+  return r;
+}
+
+Evaluation start(const std::vector<std::string>& classes, bool with_matching) {
+  Evaluation e;
+  e.classes = classes;
+  for (auto metric : all_metrics()) {
+    e.metrics.push_back(empty_result(to_string(metric), classes.size()));
+    e.metrics.back().metric = metric;
+  }
+  if (with_matching) e.metrics.push_back(empty_result(kMatchingName, classes.size()));
+  return e;
+}
+
+/// Every item's point rows: `rows` of them, all of one width.
+void check_points(const std::vector<LabelledDescriptor>& items, int rows, int cols) {
+  for (const auto& item : items)
+    if (item.points.type() != CV_32FC1 || item.points.rows != rows || item.points.cols != cols || cols == 0)
+      throw InvalidInput("matching: " + item.source + " lacks " + std::to_string(rows) + " per-point rows of width " +
+                         std::to_string(cols));
+}
+
+}  // namespace
+
+Prediction classify(const TemplateBank& bank, const cv::Mat& descriptor, MatchMetric metric) {
+  return classify_normalized(bank, checked_query(bank, descriptor), metric);
+}
+
+std::vector<Prediction> classify_all(const TemplateBank& bank, const cv::Mat& descriptor) {
+  return classify_all_normalized(bank, checked_query(bank, descriptor));
+}
+
+Prediction classify_by_matching(const TemplateBank& bank, const cv::Mat& points, int threads) {
+  if (bank.point_sets.empty())
+    throw InvalidInput("classify by matching: the bank holds no per-point descriptors (build it with --points)");
+  const cv::Mat& first = bank.point_sets.front().matrix;
+  if (points.type() != CV_32FC1 || points.rows < 1 || points.cols != first.cols)
+    throw InvalidInput("classify by matching: the query has " + std::to_string(points.cols) +
+                       " columns per point, the bank's point sets " + std::to_string(first.cols));
+  std::vector<double> costs(bank.point_sets.size());
+  parallel_for(costs.size(), threads,
+               [&](std::size_t k) { costs[k] = matching_cost(points, bank.point_sets[k].matrix); });
+  ClassScores scores(true, bank.classes.size());
+  for (std::size_t k = 0; k < costs.size(); ++k) scores.offer(bank.point_sets[k].label, costs[k]);
+  return scores.finished();
+}
+
+Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescriptor>& test, int threads) {
+  const bool with_matching = !bank.point_sets.empty();
+  Evaluation e = start(bank.classes, with_matching);
+  for (const auto& item : test)
+    if (item.label < 0 || item.label >= static_cast<int>(bank.classes.size()))
+      throw InvalidInput("evaluate: label out of range for " + item.source);
+  if (with_matching) check_points(test, bank.settings.points, bank.point_sets.front().matrix.cols);
+  std::vector<std::vector<Prediction>> predictions(test.size());
+  parallel_for(test.size(), threads, [&](std::size_t i) {
+    predictions[i] = classify_all(bank, test[i].matrix);
+    if (with_matching) predictions[i].push_back(classify_by_matching(bank, test[i].points));
+  });
+  for (std::size_t i = 0; i < test.size(); ++i) record(e, test[i].label, std::move(predictions[i]));
+  finish(e);
+  return e;
+}
+
+Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes, const std::vector<LabelledDescriptor>& items,
+                                  const DescriptorOptions& options, std::size_t vertices, const BankSettings& settings,
+                                  int threads) {
+  if (items.size() < 2) throw InvalidInput("leave-one-out needs at least two meshes");
+  const bool with_matching = settings.points > 0;
+  Evaluation e = start(classes, with_matching);
+  // Normalization is per descriptor: done once here, not in every bank.
+  std::vector<LabelledDescriptor> normalized = items;
+  for (auto& item : normalized) {
+    item.matrix = normalize_columns(item.matrix, settings.normalization);
+    item.points = cv::Mat();  // the banks below need no point sets: matching is scored pairwise
+  }
+  BankSettings prenormalized = settings;
+  prenormalized.normalization = ColumnNormalization::None;
+  prenormalized.points = 0;
+  // The same checks as the banks would make (labels, shapes), once.
+  const TemplateBank whole = build_bank(classes, normalized, options, vertices, prenormalized);
+  for (const auto& item : items) check_query_shape(whole, item.matrix);
+  if (with_matching) check_points(items, settings.points, items.front().points.cols);
+
+  std::vector<int> labels;
+  for (const auto& item : items) labels.push_back(item.label);
+  std::vector<PairScorer> scorers;
+  if (settings.mode == BankMode::All) {
+    // The bank without item i holds exactly the other items, and for two
+    // descriptors of one size every OpenCV metric is symmetric.
+    for (MatchMetric metric : all_metrics())
+      scorers.push_back({lower_is_better(metric), [&normalized, metric](std::size_t i, std::size_t j) {
+                           return match_score(normalized[i].matrix, normalized[j].matrix, metric);
+                         }});
+  }
+  if (with_matching)
+    scorers.push_back(
+        {true, [&items](std::size_t i, std::size_t j) { return matching_cost(items[i].points, items[j].points); }});
+  std::vector<std::vector<Prediction>> predictions = nearest_member(labels, classes.size(), scorers, threads);
+  if (settings.mode != BankMode::All) {
+    // Mean and exemplar templates depend on who is left out: one bank per item.
+    std::vector<std::vector<Prediction>> by_bank(items.size());
+    parallel_for(items.size(), threads, [&](std::size_t i) {
+      std::vector<LabelledDescriptor> rest;
+      rest.reserve(items.size() - 1);
+      for (std::size_t j = 0; j < items.size(); ++j)
+        if (j != i) rest.push_back(normalized[j]);  // cv::Mat copies share the data
+      TemplateBank bank = build_bank(classes, rest, options, vertices, prenormalized);
+      bank.settings = settings;
+      by_bank[i] = classify_all_normalized(bank, normalized[i].matrix);
+    });
+    for (std::size_t i = 0; i < items.size(); ++i)
+      predictions[i].insert(predictions[i].begin(), by_bank[i].begin(), by_bank[i].end());
+  }
+  for (std::size_t i = 0; i < items.size(); ++i) record(e, items[i].label, std::move(predictions[i]));
+  finish(e);
+  return e;
+}
+
+}  // namespace isc

@@ -1,0 +1,86 @@
+#pragma once
+// Classification by template matching (cv::matchTemplate) against a bank,
+// and the metric comparison of the report's Table I: error rate and
+// confusion matrix per metric, on a labelled test set or leave-one-out.
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "isc/classify/matching.h"
+#include "isc/classify/template_bank.h"
+
+namespace isc {
+
+struct Prediction {
+  int label = -1;      ///< predicted class (index into the bank's classes)
+  double score = 0.0;  ///< its score (the best template's, under the metric)
+  /// Per class: the best score of its templates (the metric's worst value for
+  /// a class without templates).
+  std::vector<double> class_scores;
+};
+
+/// Classifies one descriptor (as describe() returns it; the bank's column
+/// normalization is applied here) under one metric: each class scores as its
+/// best template, and the best class wins (lower wins for sqdiff and
+/// sqdiff_normed, higher otherwise; ties: the first class). Throws
+/// InvalidInput for a descriptor of another shape than the templates, or an
+/// empty bank.
+Prediction classify(const TemplateBank& bank, const cv::Mat& descriptor, MatchMetric metric);
+
+/// Under every metric (all_metrics() order); normalizes the query once.
+std::vector<Prediction> classify_all(const TemplateBank& bank, const cv::Mat& descriptor);
+
+/// Classification by matching cost (the report's point-to-point way): the
+/// class of the bank's point set (TemplateBank::point_sets) with the lowest
+/// minimum-cost assignment of the query's points to its points
+/// (correspondence.h, matching_cost; lower wins, ties: the first class).
+/// `points`: the query's per-point rows, as the bank's (the first
+/// BankSettings::points rows of its sampling-order descriptor). Point sets
+/// are matched on `threads` threads; the result does not depend on the
+/// count. Throws InvalidInput for a bank without point sets or points of
+/// another width.
+Prediction classify_by_matching(const TemplateBank& bank, const cv::Mat& points, int threads = 1);
+
+/// The name of the matching-cost row of an Evaluation.
+inline const std::string kMatchingName = "matching";
+
+struct MetricResult {
+  /// to_string(metric), or kMatchingName for classification by matching
+  /// cost (then `metric` is meaningless).
+  std::string name;
+  MatchMetric metric = MatchMetric::SqDiff;
+  /// confusion[i][j]: test items of true class i predicted as class j.
+  std::vector<std::vector<int>> confusion;
+  int errors = 0;
+  double error_rate = 0.0;  ///< errors / n
+};
+
+struct Evaluation {
+  std::vector<std::string> classes;
+  int n = 0;  ///< test items
+  /// all_metrics() order, then (when matching was evaluated) kMatchingName.
+  std::vector<MetricResult> metrics;
+  /// predictions[i][m]: item i under metric m.
+  std::vector<std::vector<Prediction>> predictions;
+};
+
+/// Classifies every test item with the bank under every metric and, when
+/// the bank holds point sets, by matching cost (then every item needs its
+/// point rows, LabelledDescriptor::points). Labels of the items index the
+/// bank's classes. Items are spread over `threads` threads (0: one per
+/// core); the result does not depend on the count.
+Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescriptor>& test, int threads = 1);
+
+/// Leave-one-out: item i is classified by the bank built (with `settings`)
+/// from all items but i, and with settings.points > 0 also by matching cost
+/// against every other item (each needs that many point rows). In mode
+/// `all` and for matching, each pair is scored once (the earlier item
+/// first) and serves both directions. Deterministic at any thread count;
+/// the order of the items does not change any single prediction beyond
+/// exemplar tie-breaking and rounding.
+Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes, const std::vector<LabelledDescriptor>& items,
+                                  const DescriptorOptions& options, std::size_t vertices, const BankSettings& settings,
+                                  int threads = 1);
+
+}  // namespace isc

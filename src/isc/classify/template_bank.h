@@ -1,0 +1,91 @@
+#pragma once
+// A bank of class templates for classification by template matching: per
+// class one or more descriptor images, with every parameter that produced
+// them so that queries are described alike.
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "isc/classify/matching.h"
+#include "isc/descriptor/descriptor.h"
+
+namespace isc {
+
+enum class BankMode {
+  /// One template per class: its medoid, the member whose descriptor has the
+  /// smallest sum of Euclidean (Frobenius) distances to the other members'
+  /// (after column normalization; ties: the first in input order). The
+  /// report's one exemplar per class, chosen by a rule instead of by hand.
+  Exemplar,
+  /// One template per class: the element-wise mean of its members'
+  /// (normalized) descriptors.
+  Mean,
+  /// Every member is a template; a class scores as its best-matching member
+  /// (nearest exemplar).
+  All,
+};
+std::string to_string(BankMode mode);  ///< "exemplar", "mean", "all"
+BankMode bank_mode_from_string(const std::string& name);
+
+/// Defaults from leave-one-out runs on the shared SHREC 2007 set
+/// (docs/RESULTS.md): every exemplar and z-scored columns gave the lowest
+/// error; with z-scored columns the six metrics rank templates alike.
+struct BankSettings {
+  BankMode mode = BankMode::All;
+  ColumnNormalization normalization = ColumnNormalization::ZScore;
+  /// Per-point descriptors kept per member for classification by matching
+  /// cost (classify.h, classify_by_matching): the first `points` rows of
+  /// each member's sampling-order descriptor, i.e. its `points`-point
+  /// farthest-point sampling. 0 (default): none; the bank matches templates
+  /// only. Costs `points` × R·A·T floats per member in the file.
+  int points = 0;
+};
+
+/// One labelled descriptor: a bank member or a test item.
+struct LabelledDescriptor {
+  cv::Mat matrix;      ///< CV_32FC1, as describe() returns it (not normalized)
+  int label = 0;       ///< index into the class list
+  std::string source;  ///< mesh file, for reports
+  /// Per-point rows for matching (see BankSettings::points): CV_32FC1, one
+  /// row per point; empty when matching is not asked for.
+  cv::Mat points = cv::Mat();
+};
+
+struct Template {
+  int label = 0;       ///< index into TemplateBank::classes
+  cv::Mat matrix;      ///< CV_32FC1, already column-normalized
+  std::string source;  ///< member mesh (exemplar, all) or "mean of N meshes"
+};
+
+struct TemplateBank {
+  DescriptorOptions options;    ///< how every template (and every query) is described
+  std::size_t vertices = 2000;  ///< resampling target of the meshes (0: kept as is)
+  BankSettings settings;
+  std::vector<std::string> classes;  ///< class names; Template::label indexes this
+  std::vector<Template> templates;   ///< grouped by class, classes in order
+  /// settings.points > 0: every member's per-point rows (matrix: points ×
+  /// R·A·T, not normalized), in member order; else empty.
+  std::vector<Template> point_sets;
+};
+
+/// Builds a bank from labelled descriptors (all of one shape). A class
+/// without members gets no template (it can never be predicted). With
+/// settings.points > 0 every member must carry that many point rows (of one
+/// width). Throws InvalidInput for no members, a label out of range,
+/// differing shapes or missing point rows.
+TemplateBank build_bank(const std::vector<std::string>& classes, const std::vector<LabelledDescriptor>& members,
+                        const DescriptorOptions& options, std::size_t vertices, const BankSettings& settings);
+
+/// Writes the bank as OpenCV FileStorage (YAML, gzip when the name ends in
+/// .gz): format "isc-bank-1", the parameters, the class names, the
+/// templates and, with settings.points > 0, nodes "points" and "point_sets".
+/// Atomic; throws IoError naming the path.
+void write_bank(const std::string& path, const TemplateBank& bank);
+
+/// Reads what write_bank wrote and checks it (shapes, labels, parameters).
+/// Throws IoError naming the path for a missing, truncated, tampered or
+/// otherwise malformed file.
+TemplateBank read_bank(const std::string& path);
+
+}  // namespace isc

@@ -1,0 +1,318 @@
+#include "isc/descriptor/descriptor.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <numeric>
+#include <opencv2/core.hpp>
+
+#include "isc/core/exceptions.h"
+#include "isc/core/parallel.h"
+#include "isc/geodesic/sampling.h"
+#include "isc/spectral/spectrum.h"
+
+namespace isc {
+
+std::string to_string(RowOrder order) {
+  switch (order) {
+    case RowOrder::Sampling:
+      return "sampling";
+    case RowOrder::Canonical:
+      return "canonical";
+    case RowOrder::ColumnSorted:
+      return "sorted";
+  }
+  return "?";
+}
+
+RowOrder row_order_from_string(const std::string& name) {
+  for (auto order : {RowOrder::Sampling, RowOrder::Canonical, RowOrder::ColumnSorted})
+    if (name == to_string(order)) return order;
+  throw InvalidInput("unknown row order '" + name + "' (expected sampling, canonical or sorted)");
+}
+
+std::string to_string(FieldMode mode) {
+  switch (mode) {
+    case FieldMode::Mean:
+      return "mean";
+    case FieldMode::Single:
+      return "single";
+    case FieldMode::AllTimes:
+      return "all";
+  }
+  return "?";
+}
+
+FieldMode field_mode_from_string(const std::string& name) {
+  for (auto mode : {FieldMode::Mean, FieldMode::Single, FieldMode::AllTimes})
+    if (name == to_string(mode)) return mode;
+  throw InvalidInput("unknown field '" + name + "' (expected mean, single or all)");
+}
+
+int DescriptorOptions::time_count() const {
+  switch (hks.preset) {
+    case HksPreset::Seed:
+      return 10;
+    case HksPreset::Log:
+      return hks.count;
+    case HksPreset::Explicit:
+      return static_cast<int>(hks.times.size());
+  }
+  return 0;
+}
+
+long long DescriptorOptions::columns() const {
+  const long long fields = field == FieldMode::AllTimes ? time_count() : 1;
+  return static_cast<long long>(radii.size()) * angular_bins * fields;
+}
+
+void DescriptorOptions::validate() const {
+  const auto range = [](const char* what, long long value, long long lo, long long hi) {
+    if (value < lo || value > hi)
+      throw InvalidInput(std::string("descriptor: ") + what + " must be between " + std::to_string(lo) + " and " +
+                         std::to_string(hi) + ", not " + std::to_string(value));
+  };
+  range("eigenpairs", eigenpairs, 2, kMaxEigenpairs);
+  switch (hks.preset) {
+    case HksPreset::Seed:
+      break;
+    case HksPreset::Log:
+      range("the number of HKS times (log:N)", hks.count, 1, kMaxHksTimes);
+      break;
+    case HksPreset::Explicit:
+      range("the number of HKS times", static_cast<long long>(hks.times.size()), 1, kMaxHksTimes);
+      for (double t : hks.times)
+        if (!(t > 0.0) || !std::isfinite(t)) throw InvalidInput("descriptor: HKS times must be positive and finite");
+      break;
+  }
+  range("samples", samples, 1, kMaxSamples);
+  range("angular bins", angular_bins, 1, kMaxAngularBins);
+  range("the number of radii", static_cast<long long>(radii.size()), 1, kMaxRings);
+  const double largest = absolute_radii ? kMaxAbsoluteRadius : kMaxRelativeRadius;
+  for (std::size_t i = 0; i < radii.size(); ++i)
+    if (!(radii[i] > 0.0) || !(radii[i] <= largest) || (i > 0 && !(radii[i] > radii[i - 1])))
+      throw InvalidInput(std::string("descriptor: radii must be positive, increasing and at most ") +
+                         (absolute_radii ? "1e50 (absolute)" : "100 (fractions of sqrt(area))"));
+  if (field == FieldMode::Single && (time_index < 0 || time_index >= time_count()))
+    throw InvalidInput("descriptor: time index " + std::to_string(time_index) + " out of range (" +
+                       std::to_string(time_count()) + " times)");
+  if (quantiles != 0 && order != RowOrder::ColumnSorted)
+    throw InvalidInput("descriptor: quantiles go with the column-sorted row order");
+  if (quantiles != 0 && (quantiles < 2 || quantiles > samples))
+    throw InvalidInput("descriptor: quantiles must be between 2 and the number of samples (" + std::to_string(samples) +
+                       "), or 0");
+}
+
+namespace {
+
+std::string join_numbers(const std::vector<double>& values) {
+  std::string out;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    // Shortest text that reads back as the same double.
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, values[i]);
+    out += (i ? "," : "") + std::string(buffer, result.ptr);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> option_items(const DescriptorOptions& o) {
+  std::string times;
+  switch (o.hks.preset) {
+    case HksPreset::Seed:
+      times = "seed";
+      break;
+    case HksPreset::Log:
+      times = "log:" + std::to_string(o.hks.count);
+      break;
+    case HksPreset::Explicit:
+      times = join_numbers(o.hks.times);
+      break;
+  }
+  std::vector<std::pair<std::string, std::string>> items = {
+      {"laplacian", to_string(o.laplacian)},
+      {"eigenpairs", std::to_string(o.eigenpairs)},
+      {"times", times},
+      {"field", to_string(o.field)},
+  };
+  if (o.field == FieldMode::Single) items.emplace_back("time-index", std::to_string(o.time_index));
+  items.emplace_back("geodesic", to_string(o.geodesic));
+  items.emplace_back("samples", std::to_string(o.samples));
+  items.emplace_back("radii", join_numbers(o.radii));
+  items.emplace_back("absolute-radii", o.absolute_radii ? "yes" : "no");
+  items.emplace_back("angular-bins", std::to_string(o.angular_bins));
+  items.emplace_back("order", to_string(o.order));
+  if (o.quantiles != 0) items.emplace_back("quantiles", std::to_string(o.quantiles));
+  return items;
+}
+
+std::string to_string(const DescriptorOptions& options) {
+  std::string out;
+  for (const auto& [name, value] : option_items(options)) out += (out.empty() ? "" : " ") + name + "=" + value;
+  return out;
+}
+
+std::string option_differences(const DescriptorOptions& a, const DescriptorOptions& b) {
+  auto ia = option_items(a), ib = option_items(b);
+  std::string out;
+  for (const auto& [name, value] : ia) {
+    std::string other = "(unset)";
+    for (const auto& [n2, v2] : ib)
+      if (n2 == name) other = v2;
+    if (other != value) out += (out.empty() ? "" : ", ") + name + " " + value + " vs " + other;
+  }
+  for (const auto& [name, value] : ib) {
+    bool found = false;
+    for (const auto& item : ia) found = found || item.first == name;
+    if (!found) out += (out.empty() ? "" : ", ") + name + " (unset) vs " + value;
+  }
+  return out;
+}
+
+namespace {
+
+std::vector<double> absolute_radii(const TriMesh& mesh, const DescriptorOptions& options) {
+  if (options.absolute_radii) return options.radii;
+  const double scale = std::sqrt(surface_area(mesh));
+  std::vector<double> radii = options.radii;
+  for (double& r : radii) r *= scale;
+  return radii;
+}
+
+/// Landmark N's key and the sampling start: the first field (the mean field
+/// for FieldMode::Mean), a quantity intrinsic to the shape.
+int argmax_lowest_index(const Eigen::VectorXd& key) {
+  int best = 0;
+  for (int v = 1; v < key.size(); ++v)
+    if (key[v] > key[best]) best = v;
+  return best;
+}
+
+}  // namespace
+
+Eigen::MatrixXd descriptor_fields(const TriMesh& mesh, const DescriptorOptions& options) {
+  options.validate();
+  const Laplacian L = laplacian(mesh, options.laplacian);
+  SpectrumOptions spectrum_options;
+  spectrum_options.k = std::min<int>(options.eigenpairs, static_cast<int>(mesh.V.rows()) - 1);
+  const Spectrum s = spectrum(L, spectrum_options);
+  const Eigen::MatrixXd h = unit_range_columns(heat_kernel_signature(s, options.hks));
+  switch (options.field) {
+    case FieldMode::Mean:
+      return h.rowwise().mean();
+    case FieldMode::Single:
+      if (options.time_index >= h.cols())
+        throw InvalidInput("descriptor: time index " + std::to_string(options.time_index) + " out of range (" +
+                           std::to_string(h.cols()) + " times)");
+      return h.col(options.time_index);
+    case FieldMode::AllTimes:
+      return h;
+  }
+  throw InvalidInput("descriptor: unknown field mode");
+}
+
+std::vector<float> ring_spectra(const Eigen::MatrixXd& bin_means, int rings, int angular_bins) {
+  if (bin_means.rows() != rings * angular_bins)
+    throw InvalidInput("ring spectra: expected " + std::to_string(rings * angular_bins) + " bins");
+  std::vector<float> row;
+  row.reserve(static_cast<std::size_t>(bin_means.size()));
+  cv::Mat bins(1, angular_bins, CV_64F), spectrum;
+  for (Eigen::Index t = 0; t < bin_means.cols(); ++t)
+    for (int i = 0; i < rings; ++i) {
+      for (int a = 0; a < angular_bins; ++a) bins.at<double>(0, a) = bin_means(i * angular_bins + a, t);
+      cv::dft(bins, spectrum, cv::DFT_COMPLEX_OUTPUT);
+      for (int a = 0; a < angular_bins; ++a) {
+        const cv::Vec2d z = spectrum.at<cv::Vec2d>(0, a);
+        row.push_back(static_cast<float>(std::hypot(z[0], z[1])));
+      }
+    }
+  return row;
+}
+
+cv::Mat column_quantiles(const cv::Mat& sorted, int q) {
+  if (q < 2) throw InvalidInput("quantiles: need at least 2");
+  if (sorted.type() != CV_32FC1 || sorted.rows < 1) throw InvalidInput("quantiles: expected a CV_32FC1 matrix");
+  cv::Mat out(q, sorted.cols, CV_32FC1);
+  for (int i = 0; i < q; ++i) {
+    const double position = static_cast<double>(i) * (sorted.rows - 1) / (q - 1);
+    const int lo = static_cast<int>(std::floor(position));
+    const int hi = std::min(lo + 1, sorted.rows - 1);
+    const double w = position - lo;
+    for (int c = 0; c < sorted.cols; ++c)
+      out.at<float>(i, c) = static_cast<float>((1.0 - w) * sorted.at<float>(lo, c) + w * sorted.at<float>(hi, c));
+  }
+  return out;
+}
+
+PolarChart descriptor_chart(const TriMesh& mesh, int vertex, const DescriptorOptions& options) {
+  if (vertex < 0 || vertex >= mesh.V.rows())
+    throw InvalidInput("chart vertex " + std::to_string(vertex) + " out of range (" + std::to_string(mesh.V.rows()) +
+                       " vertices)");
+  const Eigen::MatrixXd fields = descriptor_fields(mesh, options);
+  const GeodesicSolver geodesics(mesh, options.geodesic);
+  const PolarChartBuilder builder(mesh);
+  return builder.chart(vertex, geodesics.distances(vertex), fields.col(0), absolute_radii(mesh, options),
+                       options.angular_bins);
+}
+
+Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options, int threads) {
+  options.validate();
+  const auto n = static_cast<int>(mesh.V.rows());
+  if (n < options.samples)
+    throw InvalidInput("descriptor: the mesh has " + std::to_string(n) + " vertices, fewer than the " +
+                       std::to_string(options.samples) + " samples asked for");
+  const Eigen::MatrixXd fields = descriptor_fields(mesh, options);
+  const Eigen::VectorXd key = fields.col(0);
+  const std::vector<double> radii = absolute_radii(mesh, options);
+
+  const GeodesicSolver geodesics(mesh, options.geodesic);
+  FarthestPointOptions sampling;
+  sampling.count = options.samples;
+  sampling.start = argmax_lowest_index(key);
+  const FarthestPointSamples samples = farthest_point_samples(geodesics, sampling);
+
+  const PolarChartBuilder builder(mesh);
+  const int cols = static_cast<int>(radii.size()) * options.angular_bins * static_cast<int>(fields.cols());
+  cv::Mat matrix(options.samples, cols, CV_32FC1);
+  // Rows are independent: each thread fills rows j ≡ t (mod workers), so the
+  // result does not depend on the thread count.
+  auto fill_rows = [&](int first, int step) {
+    for (int j = first; j < options.samples; j += step) {
+      const PolarChart chart =
+          builder.chart(samples.vertices[j], samples.distances.col(j), key, radii, options.angular_bins);
+      const std::vector<float> row =
+          ring_spectra(chart.bin_means(fields), static_cast<int>(radii.size()), options.angular_bins);
+      std::copy(row.begin(), row.end(), matrix.ptr<float>(j));
+    }
+  };
+  run_threads(threads, fill_rows, static_cast<std::size_t>(options.samples));
+
+  Descriptor d;
+  d.samples = samples.vertices;
+  switch (options.order) {
+    case RowOrder::Sampling:
+      d.matrix = matrix;
+      break;
+    case RowOrder::Canonical: {
+      std::vector<int> order(static_cast<std::size_t>(options.samples));
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(),
+                       [&](int a, int b) { return key[samples.vertices[a]] > key[samples.vertices[b]]; });
+      d.matrix.create(matrix.rows, matrix.cols, CV_32FC1);
+      for (int r = 0; r < options.samples; ++r) {
+        matrix.row(order[r]).copyTo(d.matrix.row(r));
+        d.samples[r] = samples.vertices[order[r]];
+      }
+      break;
+    }
+    case RowOrder::ColumnSorted:
+      cv::sort(matrix, d.matrix, cv::SORT_EVERY_COLUMN | cv::SORT_ASCENDING);
+      if (options.quantiles != 0) d.matrix = column_quantiles(d.matrix, options.quantiles);
+      break;
+  }
+  return d;
+}
+
+}  // namespace isc

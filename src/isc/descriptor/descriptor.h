@@ -1,0 +1,153 @@
+#pragma once
+// The ISC-HKS descriptor of a mesh: a matrix with one row per geodesic
+// farthest-point sample (or per quantile, see DescriptorOptions::quantiles)
+// and, per diffusion-time field, R·A columns — the
+// |DFT| over the A angular bins of each of the R rings of the sample's
+// polar chart (chart.h), so rows do not depend on which border point became
+// landmark N. Stored as a CV_32FC1 cv::Mat: samples × (R·A·T).
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "isc/core/mesh.h"
+#include "isc/descriptor/chart.h"
+#include "isc/geodesic/geodesic.h"
+#include "isc/spectral/hks.h"
+#include "isc/spectral/laplacian.h"
+
+namespace isc {
+
+enum class RowOrder {
+  /// Farthest-point sampling order (the report's). Depends on the start.
+  Sampling,
+  /// Rows sorted by the field value at their sample vertex, largest first
+  /// (ties: sampling order): intrinsic, so comparable across shapes.
+  Canonical,
+  /// Each column sorted on its own, ascending: a quantile function per bin,
+  /// free of any row order.
+  ColumnSorted,
+};
+std::string to_string(RowOrder order);  ///< "sampling", "canonical", "sorted"
+RowOrder row_order_from_string(const std::string& name);
+
+enum class FieldMode {
+  /// One field: every HKS column scaled to [0, 1], then averaged over the
+  /// times (the report's). T = 1.
+  Mean,
+  /// One field: the HKS column `time_index`, scaled to [0, 1]. T = 1.
+  Single,
+  /// Every HKS time as its own field, each scaled to [0, 1]. T = #times.
+  AllTimes,
+};
+std::string to_string(FieldMode mode);  ///< "mean", "single", "all"
+FieldMode field_mode_from_string(const std::string& name);
+
+/// Ranges DescriptorOptions::validate() enforces, far beyond any useful
+/// setting (the report: 500 samples, 3 rings, 4 bins, 300 eigenpairs, 100
+/// times), so that a bank or descriptor file cannot ask for a computation
+/// that would never end or an allocation that cannot succeed.
+constexpr int kMaxEigenpairs = 100000;
+constexpr int kMaxHksTimes = 10000;  ///< log:N and explicit lists (hks_options_from_string)
+constexpr int kMaxSamples = 1000000;
+constexpr int kMaxRings = 100;
+constexpr int kMaxAngularBins = 360;
+/// Relative radii are fractions of √(surface area): a geodesic ring of 100
+/// √area needs a tube some 60 000 times longer than wide. Absolute radii are
+/// bounded like mesh sizes (mesh_check.h, 1e50).
+constexpr double kMaxRelativeRadius = 100.0;
+constexpr double kMaxAbsoluteRadius = 1e50;
+
+struct DescriptorOptions {
+  /// Laplace–Beltrami operator for the HKS (laplacian.h).
+  LaplacianKind laplacian = LaplacianKind::IntrinsicCotan;
+  /// Eigenpairs for the HKS (Kokkinos et al. use 300); capped at #V − 1.
+  int eigenpairs = 300;
+  /// Diffusion times and their normalization (hks.h).
+  HksOptions hks = hks_options_from_string("log");
+  FieldMode field = FieldMode::Mean;
+  int time_index = 0;  ///< for FieldMode::Single, 0-based
+  GeodesicMethod geodesic = GeodesicMethod::Heat;
+  /// Farthest-point samples, one row each (the report: 500).
+  int samples = 500;
+  /// Outer radii of the R rings, increasing. Fractions of √(surface area)
+  /// unless absolute_radii, then mesh units (the report: 10, 20, 30).
+  std::vector<double> radii = {0.1, 0.2, 0.3};
+  bool absolute_radii = false;
+  /// A, angular bins per ring (the report: 4).
+  int angular_bins = 4;
+  /// ColumnSorted by default: on resampled TOSCA poses (12 meshes, 6
+  /// classes) it made every mesh's nearest neighbour one of its own class
+  /// under TM_CCOEFF_NORMED, against 11 of 12 for Canonical.
+  RowOrder order = RowOrder::ColumnSorted;
+  /// ColumnSorted only: keep this many rows, each column's quantile function
+  /// read (linearly interpolated) at evenly spaced ranks from the smallest to
+  /// the largest value; 0 keeps one row per sample. A shorter matrix for
+  /// template banks with many templates (2 ≤ quantiles ≤ samples).
+  int quantiles = 0;
+
+  /// Rows of the descriptor: quantiles if set, else samples.
+  int rows() const { return quantiles != 0 ? quantiles : samples; }
+
+  /// HKS times the options give: 10 (seed), hks.count (log) or the explicit
+  /// list's length.
+  int time_count() const;
+
+  /// Columns of the descriptor, R·A·T: rings × angular bins × fields (T = 1
+  /// for FieldMode Mean and Single, time_count() for AllTimes). For valid
+  /// options; a long long, so that no product overflows.
+  long long columns() const;
+
+  /// Throws InvalidInput naming the first bad field: every range the
+  /// command line enforces (eigenpairs 2..kMaxEigenpairs, 1..kMaxHksTimes
+  /// positive finite times, 0 <= time index < time_count() for
+  /// FieldMode::Single, samples 1..kMaxSamples, 1..kMaxRings radii positive,
+  /// finite, increasing and at most kMaxRelativeRadius (kMaxAbsoluteRadius
+  /// with absolute_radii), angular bins 1..kMaxAngularBins, quantiles 0 or
+  /// 2..samples with the sorted order). Files are held to the same ranges.
+  void validate() const;
+};
+
+/// Every parameter as (name, value), names as the command line spells its
+/// options ("laplacian", "times", "angular-bins", ...), values without spaces.
+std::vector<std::pair<std::string, std::string>> option_items(const DescriptorOptions& options);
+
+/// Every parameter on one line in the command line's spelling
+/// ("laplacian=idt eigenpairs=300 times=log:100 field=mean ..."); equal
+/// strings mean equal descriptors. Used as a cache key and in messages.
+std::string to_string(const DescriptorOptions& options);
+
+/// The parameters in which a and b differ, as "name A vs B, ..."; empty when
+/// they describe alike.
+std::string option_differences(const DescriptorOptions& a, const DescriptorOptions& b);
+
+struct Descriptor {
+  cv::Mat matrix;            ///< samples × (R·A·T), CV_32FC1
+  std::vector<int> samples;  ///< the sample vertices: of each row, or for ColumnSorted in sampling order
+};
+
+/// Describes a (resampled, repaired) mesh. Deterministic: same mesh and
+/// options give the same bytes, whatever `threads` (the charts are built on
+/// that many threads; 0: one per core). Throws InvalidInput for bad options,
+/// fewer vertices than samples, or radii larger than the shape; SolverError
+/// when the spectrum fails.
+Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options = {}, int threads = 1);
+
+/// Each column of a column-sorted matrix (rows ascending) read at q evenly
+/// spaced ranks, linearly interpolated: row i is rank i·(rows − 1)/(q − 1).
+/// Throws InvalidInput unless 2 ≤ q.
+cv::Mat column_quantiles(const cv::Mat& sorted, int q);
+
+/// The per-vertex fields the charts average (#V by T), as describe() uses
+/// them: the HKS with the options' times, reduced by the options' FieldMode.
+Eigen::MatrixXd descriptor_fields(const TriMesh& mesh, const DescriptorOptions& options);
+
+/// The polar chart describe() builds around one vertex (for looking at it).
+PolarChart descriptor_chart(const TriMesh& mesh, int vertex, const DescriptorOptions& options);
+
+/// |DFT| over the angular bins of each ring: (R·A) by T bin means → one row of
+/// R·A·T magnitudes, laid out field-major, then ring, then frequency.
+std::vector<float> ring_spectra(const Eigen::MatrixXd& bin_means, int rings, int angular_bins);
+
+}  // namespace isc

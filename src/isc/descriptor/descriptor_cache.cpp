@@ -1,0 +1,197 @@
+#include "isc/descriptor/descriptor_cache.h"
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "isc/core/atomic_file.h"
+#include "isc/core/detail/hash.h"
+#include "isc/core/exceptions.h"
+#include "isc/io/mesh_io.h"
+
+namespace isc {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Entry layout (native byte order; the byte-order mark makes a file from a
+// machine of the other order a miss, not garbage):
+//   "isc-cache-3\n"                       12 bytes
+//   uint32 0x01020304                     byte-order mark
+//   uint32 length, then that many bytes   the entry's own key, so that an
+//                                         entry copied or linked under
+//                                         another key's name is a miss
+//   uint64 vertices
+//   uint32 length, then that many bytes   to_string(options)
+//   uint32 length, then that many bytes   source
+//   int32 rows, int32 cols                the matrix, CV_32FC1
+//   float  rows·cols                      row-major
+//   int32 count, then count int32         sample vertices
+//   uint64 FNV-1a of every byte before it
+constexpr char kMagic[] = "isc-cache-3\n";
+constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
+constexpr std::uint32_t kByteOrder = 0x01020304u;
+// No descriptor comes near this (500 × 1200 floats is 2.4 MB); a larger
+// file is not one of ours and is not read into memory.
+constexpr std::uintmax_t kMaxEntryBytes = std::uintmax_t{1} << 30;
+
+class Writer {
+ public:
+  template <typename T>
+  void put(const T& value) {
+    bytes(&value, sizeof(T));
+  }
+  void bytes(const void* data, std::size_t size) {
+    const auto* p = static_cast<const char*>(data);
+    buffer_.insert(buffer_.end(), p, p + size);
+  }
+  void text(const std::string& s) {
+    put(static_cast<std::uint32_t>(s.size()));
+    bytes(s.data(), s.size());
+  }
+  std::vector<char>& buffer() { return buffer_; }
+
+ private:
+  std::vector<char> buffer_;
+};
+
+/// Reads from a checked buffer; any read past its end throws.
+class Reader {
+ public:
+  Reader(const char* data, std::size_t size) : data_(data), size_(size) {}
+  template <typename T>
+  T get() {
+    T value;
+    std::memcpy(&value, take(sizeof(T)), sizeof(T));
+    return value;
+  }
+  const char* take(std::size_t n) {
+    if (n > size_ - at_) throw IoError("truncated");
+    const char* p = data_ + at_;
+    at_ += n;
+    return p;
+  }
+  std::string text() {
+    const auto n = get<std::uint32_t>();
+    return std::string(take(n), n);
+  }
+  bool done() const { return at_ == size_; }
+
+ private:
+  const char* data_;
+  std::size_t size_;
+  std::size_t at_ = 0;
+};
+
+}  // namespace
+
+DescriptorCache::DescriptorCache(std::string folder) : folder_(std::move(folder)) {}
+
+std::string DescriptorCache::entry_path(const std::string& key) const {
+  return (fs::path(folder_) / (key + ".isc")).string();
+}
+
+std::string DescriptorCache::key(const std::string& mesh_path, std::size_t vertices, const DescriptorOptions& options,
+                                 const std::string& intake) {
+  // Through the mesh reader's own gate: a folder, a device (/dev/zero), a
+  // file over the size limit or with an impossible header is refused here,
+  // before any of it is hashed, exactly as without the cache.
+  const std::string bytes = read_mesh_bytes(mesh_path);
+  Fnv1a64 h;
+  // Bump when a change to the pipeline changes descriptors for the same
+  // parameters, so old entries are not reused.
+  h.add("isc-cache-1");
+  h.add(bytes.data(), bytes.size());
+  h.add(std::to_string(vertices));
+  h.add(to_string(options));
+  h.add(intake);
+  return h.hex();
+}
+
+std::optional<Descriptor> DescriptorCache::load(const std::string& key, std::size_t vertices,
+                                                const DescriptorOptions& options) const {
+  const std::string path = entry_path(key);
+  std::error_code ec;
+  // A link in the folder is no entry of ours (it could point at any other
+  // entry, or anywhere): removed, like a damaged one.
+  if (fs::is_symlink(path, ec)) {
+    fs::remove(path, ec);
+    return std::nullopt;
+  }
+  if (!fs::is_regular_file(path, ec)) return std::nullopt;
+  try {
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (ec || size > kMaxEntryBytes || size < kMagicSize + sizeof(std::uint64_t)) throw IoError("bad size");
+    std::vector<char> bytes(static_cast<std::size_t>(size));
+    std::ifstream in(path, std::ios::binary);
+    if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())) ||
+        in.peek() != std::ifstream::traits_type::eof())
+      throw IoError("short read");
+    const std::size_t body = bytes.size() - sizeof(std::uint64_t);
+    std::uint64_t stored = 0;
+    std::memcpy(&stored, bytes.data() + body, sizeof(stored));
+    if (Fnv1a64().add(bytes.data(), body).value() != stored) throw IoError("checksum");
+
+    Reader r(bytes.data(), body);
+    if (std::memcmp(r.take(kMagicSize), kMagic, kMagicSize) != 0) throw IoError("magic");
+    if (r.get<std::uint32_t>() != kByteOrder) throw IoError("byte order");
+    if (r.text() != key) throw IoError("another key's entry");
+    const auto stored_vertices = r.get<std::uint64_t>();
+    const std::string stored_options = r.text();
+    r.text();  // source: not needed to use the entry
+    const auto rows = r.get<std::int32_t>(), cols = r.get<std::int32_t>();
+    if (rows <= 0 || cols <= 0 || static_cast<std::uint64_t>(rows) * static_cast<std::uint64_t>(cols) > body)
+      throw IoError("shape");
+    Descriptor d;
+    d.matrix.create(rows, cols, CV_32FC1);
+    const std::size_t data_bytes = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols) * sizeof(float);
+    std::memcpy(d.matrix.data, r.take(data_bytes), data_bytes);
+    const auto count = r.get<std::int32_t>();
+    if (count < 0 || static_cast<std::uint64_t>(count) > body) throw IoError("samples");
+    d.samples.resize(static_cast<std::size_t>(count));
+    if (count > 0)
+      std::memcpy(d.samples.data(), r.take(d.samples.size() * sizeof(int)), d.samples.size() * sizeof(int));
+    if (!r.done()) throw IoError("trailing bytes");
+    // A NaN or infinity is no descriptor describe() makes (its fields are
+    // scaled to [0, 1]): treated as damage, like a bad checksum.
+    if (!cv::checkRange(d.matrix)) throw IoError("non-finite value");
+    if (stored_vertices == vertices && stored_options == to_string(options)) return d;
+  } catch (const Error&) {
+    // Damaged: fall through, remove it and let the caller recompute.
+  }
+  fs::remove(path, ec);
+  return std::nullopt;
+}
+
+void DescriptorCache::store(const std::string& key, const DescriptorRecord& record) const {
+  const cv::Mat& m = record.descriptor.matrix;
+  if (m.type() != CV_32FC1 || m.empty()) throw InvalidInput("descriptor cache: the matrix must be non-empty CV_32FC1");
+  std::error_code ec;
+  fs::create_directories(folder_, ec);
+  if (!fs::is_directory(folder_, ec)) throw IoError(folder_ + ": cannot create cache folder");
+
+  static_assert(sizeof(int) == sizeof(std::int32_t), "sample vertices are stored as int32");
+  Writer w;
+  w.bytes(kMagic, kMagicSize);
+  w.put(kByteOrder);
+  w.text(key);
+  w.put(static_cast<std::uint64_t>(record.vertices));
+  w.text(to_string(record.options));
+  w.text(record.source);
+  w.put(static_cast<std::int32_t>(m.rows));
+  w.put(static_cast<std::int32_t>(m.cols));
+  for (int r = 0; r < m.rows; ++r) w.bytes(m.ptr<float>(r), sizeof(float) * static_cast<std::size_t>(m.cols));
+  w.put(static_cast<std::int32_t>(record.descriptor.samples.size()));
+  w.bytes(record.descriptor.samples.data(), record.descriptor.samples.size() * sizeof(int));
+  const std::uint64_t checksum = Fnv1a64().add(w.buffer().data(), w.buffer().size()).value();
+  w.put(checksum);
+  const std::string path = entry_path(key);
+  write_atomically(
+      path, [&](std::ostream& out) { out.write(w.buffer().data(), static_cast<std::streamsize>(w.buffer().size())); },
+      true);
+}
+
+}  // namespace isc

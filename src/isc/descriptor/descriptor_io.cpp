@@ -1,0 +1,378 @@
+#include "isc/descriptor/descriptor_io.h"
+
+#include <zlib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+#include <utility>
+#include <vector>
+
+#include "isc/core/atomic_file.h"
+#include "isc/core/detail/hash.h"
+#include "isc/core/detail/opencv_error.h"
+#include "isc/core/exceptions.h"
+#include "isc/mesh/resample.h"
+#include "isc/report/png.h"
+
+namespace isc {
+
+namespace {
+
+template <typename T>
+T read_node(const cv::FileNode& node, const std::string& path, const char* name) {
+  if (node.empty() || node.isNone()) throw IoError(path + ": missing entry '" + std::string(name) + "'");
+  T value{};
+  node >> value;
+  return value;
+}
+
+std::vector<double> read_doubles(const cv::FileNode& node, const std::string& path, const char* name) {
+  if (!node.isSeq()) throw IoError(path + ": missing list '" + std::string(name) + "'");
+  std::vector<double> values;
+  for (const auto& item : node) {
+    if (!item.isReal() && !item.isInt()) throw IoError(path + ": '" + name + "' holds a non-number");
+    values.push_back(static_cast<double>(item));
+  }
+  return values;
+}
+
+/// Checksum of what a descriptor file carries besides its parameters.
+std::string descriptor_checksum(const DescriptorRecord& r) {
+  Fnv1a64 h;
+  h.add(to_string(r.options));
+  h.add(std::to_string(r.vertices));
+  h.add(r.source);
+  const auto& samples = r.descriptor.samples;
+  h.add(samples.data(), samples.size() * sizeof(int));
+  const cv::Mat& m = r.descriptor.matrix;
+  h.add(std::to_string(m.rows) + "x" + std::to_string(m.cols) + ":" + std::to_string(m.type()));
+  if (m.type() == CV_32FC1)
+    for (int row = 0; row < m.rows; ++row) h.add(m.ptr<float>(row), sizeof(float) * static_cast<std::size_t>(m.cols));
+  return h.hex();
+}
+
+}  // namespace
+
+cv::Mat read_matrix(const cv::FileNode& node, const std::string& path, const std::string& what) {
+  if (node.empty() || node.isNone()) return {};
+  const auto bad = [&](const std::string& why) { return IoError(path + ": " + what + " " + why); };
+  if (!node.isMap()) throw bad("is not a matrix");
+  const cv::FileNode rows = node["rows"], cols = node["cols"], dt = node["dt"], data = node["data"];
+  if (!rows.isInt() || !cols.isInt() || !dt.isString() || !data.isSeq()) throw bad("lacks rows, cols, dt or data");
+  const long long r = static_cast<int>(rows), c = static_cast<int>(cols);
+  const std::string type = dt.string();
+  const long long channels = !type.empty() && type[0] >= '1' && type[0] <= '9' ? type[0] - '0' : 1;
+  if (r < 0 || c < 0) throw bad("has a negative size");
+  if (r * c * channels != static_cast<long long>(data.size()))
+    throw bad("claims " + std::to_string(r) + " x " + std::to_string(c) + " values but holds " +
+              std::to_string(data.size()) + " (truncated or damaged)");
+  cv::Mat m;
+  node >> m;
+  return m;
+}
+
+void check_vertices(const std::string& path, std::size_t vertices, const DescriptorOptions& options) {
+  if (vertices != 0 && (vertices < 4 || vertices > kMaxResampleVertices))
+    throw IoError(path + ": 'vertices' is " + std::to_string(vertices) + ", not 0 or between 4 and " +
+                  std::to_string(kMaxResampleVertices));
+  if (vertices != 0 && static_cast<std::size_t>(options.samples) > vertices)
+    throw IoError(path + ": " + std::to_string(options.samples) + " samples on meshes of " + std::to_string(vertices) +
+                  " vertices");
+}
+
+void write_descriptor_options(cv::FileStorage& fs, const DescriptorOptions& o) {
+  fs << "laplacian" << to_string(o.laplacian);
+  fs << "eigenpairs" << o.eigenpairs;
+  fs << "hks_preset" << to_string(o.hks.preset);
+  fs << "hks_count" << o.hks.count;
+  fs << "hks_times" << o.hks.times;
+  fs << "field" << to_string(o.field);
+  fs << "time_index" << o.time_index;
+  fs << "geodesic" << to_string(o.geodesic);
+  fs << "samples_count" << o.samples;
+  fs << "radii" << o.radii;
+  fs << "absolute_radii" << static_cast<int>(o.absolute_radii);
+  fs << "angular_bins" << o.angular_bins;
+  fs << "row_order" << to_string(o.order);
+  fs << "quantiles" << o.quantiles;
+}
+
+DescriptorOptions read_descriptor_options(const cv::FileNode& root, const std::string& path) {
+  DescriptorOptions o;
+  try {
+    o.laplacian = laplacian_kind_from_string(read_node<std::string>(root["laplacian"], path, "laplacian"));
+    o.eigenpairs = read_node<int>(root["eigenpairs"], path, "eigenpairs");
+    o.hks.preset = hks_preset_from_string(read_node<std::string>(root["hks_preset"], path, "hks_preset"));
+    o.hks.count = read_node<int>(root["hks_count"], path, "hks_count");
+    if (o.hks.preset == HksPreset::Explicit) o.hks.times = read_doubles(root["hks_times"], path, "hks_times");
+    o.field = field_mode_from_string(read_node<std::string>(root["field"], path, "field"));
+    o.time_index = read_node<int>(root["time_index"], path, "time_index");
+    o.geodesic = geodesic_method_from_string(read_node<std::string>(root["geodesic"], path, "geodesic"));
+    o.samples = read_node<int>(root["samples_count"], path, "samples_count");
+    o.radii = read_doubles(root["radii"], path, "radii");
+    o.absolute_radii = read_node<int>(root["absolute_radii"], path, "absolute_radii") != 0;
+    o.angular_bins = read_node<int>(root["angular_bins"], path, "angular_bins");
+    o.order = row_order_from_string(read_node<std::string>(root["row_order"], path, "row_order"));
+    o.quantiles = read_node<int>(root["quantiles"], path, "quantiles");
+    o.validate();
+  } catch (const InvalidInput& e) {
+    throw IoError(path + ": malformed parameters (" + e.what() + ")");
+  }
+  return o;
+}
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& end) {
+  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+}
+
+/// `text` as one gzip member: zlib's deflate at level 3 with a gzip header,
+/// the stream OpenCV's FileStorage makes (gzopen "wb3"), byte for byte.
+std::string gzip(const std::string& text, const std::string& path) {
+  z_stream z{};
+  if (deflateInit2(&z, 3, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+    throw IoError(path + ": cannot start gzip compression");
+  std::string out(deflateBound(&z, static_cast<uLong>(text.size())), '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
+  z.avail_in = static_cast<uInt>(text.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = static_cast<uInt>(out.size());
+  const int status = deflate(&z, Z_FINISH);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  if (status != Z_STREAM_END) throw IoError(path + ": gzip compression failed");
+  return out;
+}
+
+}  // namespace
+
+void write_storage(const std::string& path, const std::string& what,
+                   const std::function<void(cv::FileStorage&)>& fill) {
+  std::string text;
+  try {
+    cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    fill(fs);
+    text = fs.releaseAndGetString();
+  } catch (const cv::Exception& e) {
+    throw IoError(path + ": cannot write " + what + " (" + detail::opencv_error_text(e) + ")");
+  }
+  const std::string bytes = ends_with(path, ".gz") ? gzip(text, path) : std::move(text);
+  write_atomically(
+      path, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); },
+      /*binary=*/true);
+}
+
+void write_descriptor(const std::string& path, const DescriptorRecord& record) {
+  write_storage(path, "descriptor", [&](cv::FileStorage& fs) {
+    fs << "format"
+       << "isc-descriptor-1";
+    fs << "source" << record.source;
+    fs << "vertices" << static_cast<int>(record.vertices);
+    write_descriptor_options(fs, record.options);
+    fs << "samples" << record.descriptor.samples;
+    fs << "descriptor" << record.descriptor.matrix;
+    fs << "checksum" << descriptor_checksum(record);
+  });
+}
+
+namespace {
+
+/// Bounds the nesting and line length of YAML text fed to it in chunks.
+/// OpenCV's parser
+/// recurses once per level of nesting, so text nested some ten thousand deep
+/// overflows the stack (a crash, not an exception). Counted, outside quoted
+/// strings: flow depth ('[' and '{' not yet closed) and, outside brackets,
+/// the indentation of each line, leading "- " of one-line sequences
+/// included. Quotes open a string only where a token starts, as in YAML; the
+/// parser reads line by line, so a string ends at a newline at the latest.
+/// Comments are not recognised (isc writes none): brackets in one count,
+/// which can only refuse more, never less.
+class NestingScan {
+ public:
+  /// Scans n more bytes; false (and problem() says why) once a limit is passed.
+  bool feed(const char* p, std::size_t n) {
+    for (const char* end = p + n; p != end; ++p) {
+      const char c = *p;
+      if (c == '\n') {
+        line_ = 0;
+        quote_ = 0;
+        escape_ = false;
+        leading_ = flow_ == 0;
+        column_ = 0;
+        prev_ = c;
+        continue;
+      }
+      if (++line_ > kMaxStorageLine) {
+        problem_ = "a line longer than " + std::to_string(kMaxStorageLine) + " bytes";
+        return false;
+      }
+      if (quote_ != 0) {
+        if (escape_)
+          escape_ = false;
+        else if (quote_ == '"' && c == '\\')
+          escape_ = true;
+        else if (c == quote_)
+          quote_ = 0;
+        prev_ = c;
+        continue;
+      }
+      if (leading_) {
+        if (c == ' ' || c == '\t' || c == '\r') {  // a line of blanks nests nothing
+          ++column_;
+          prev_ = c;
+          continue;
+        }
+        if (column_ > kMaxStorageIndent) {  // at the first dash or content
+          problem_ = "indented more than " + std::to_string(kMaxStorageIndent) + " columns deep";
+          return false;
+        }
+        if (c == '-') {  // "- - x": a sequence in a sequence, one column further each
+          ++column_;
+          prev_ = ' ';  // a token starts after it, as after a space
+          continue;
+        }
+        leading_ = false;
+      }
+      if ((c == '"' || c == '\'') && token_start(prev_)) {
+        quote_ = c;
+      } else if (c == '[' || c == '{') {
+        if (++flow_ > kMaxStorageNesting) {
+          problem_ = "nested more than " + std::to_string(kMaxStorageNesting) + " deep";
+          return false;
+        }
+      } else if ((c == ']' || c == '}') && flow_ > 0) {
+        --flow_;
+      }
+      prev_ = c;
+    }
+    return true;
+  }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  static bool token_start(char prev) {
+    // After a closing quote too: '' inside a single-quoted string is a quote.
+    return prev == ' ' || prev == '\t' || prev == '\r' || prev == '\n' || prev == '[' || prev == '{' || prev == ',' ||
+           prev == ':' || prev == '"' || prev == '\'';
+  }
+  std::uint64_t flow_ = 0, column_ = 0, line_ = 0;
+  bool leading_ = true, escape_ = false;
+  char quote_ = 0, prev_ = '\n';
+  std::string problem_;
+};
+
+}  // namespace
+
+void check_storage(const std::string& path, const std::string& prefix, const std::string& what, std::uint64_t limit) {
+  const bool gz = path.size() >= 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
+  std::string head(prefix.size(), '\0');
+  NestingScan scan;
+  const auto too_deep = [&] { return IoError(path + ": not " + what + " (" + scan.problem() + ")"); };
+  std::vector<char> buffer(std::size_t{1} << 18);
+  if (!gz) {  // read as it is, like FileStorage does (gzopen would inflate a gzip stream by any name)
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw IoError(path + ": cannot open file");
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    if (in.gcount() != static_cast<std::streamsize>(prefix.size()) || head != prefix)
+      throw IoError(path + ": not " + what);
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > limit)
+      throw IoError(path + ": holds " + std::to_string(size) + " bytes, more than the " + std::to_string(limit) +
+                    " an isc file may hold");
+    std::uint64_t total = prefix.size();
+    while (in) {
+      in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+      const auto n = static_cast<std::size_t>(in.gcount());
+      total += n;
+      if (total > limit)  // grew since file_size, or not a regular file
+        throw IoError(path + ": holds more than the " + std::to_string(limit) + " bytes an isc file may hold");
+      if (!scan.feed(buffer.data(), n)) throw too_deep();
+    }
+    return;
+  }
+  gzFile in = gzopen(path.c_str(), "rb");
+  if (in == nullptr) throw IoError(path + ": cannot open file");
+  gzbuffer(in, 1 << 17);
+  const int got = gzread(in, head.data(), static_cast<unsigned>(head.size()));
+  if (got != static_cast<int>(prefix.size()) || head != prefix) {
+    gzclose(in);
+    throw IoError(path + ": not " + what);
+  }
+  std::uint64_t total = prefix.size();
+  int n = 0;
+  while ((n = gzread(in, buffer.data(), static_cast<unsigned>(buffer.size()))) > 0) {
+    total += static_cast<std::uint64_t>(n);
+    if (total > limit) {
+      gzclose(in);
+      throw IoError(path + ": decompresses to more than the " + std::to_string(limit) + " bytes an isc file may hold");
+    }
+    if (!scan.feed(buffer.data(), static_cast<std::size_t>(n))) {
+      gzclose(in);
+      throw too_deep();
+    }
+  }
+  gzclose(in);
+}
+
+DescriptorRecord read_descriptor(const std::string& path) {
+  DescriptorRecord r;
+  std::string checksum;
+  // Checked first: OpenCV logs its own line on stderr for a file it cannot open.
+  if (!std::ifstream(path)) throw IoError(path + ": cannot open descriptor file");
+  check_storage(path, "%YAML:1.0\n---\nformat: isc-descriptor-1\n", "an isc descriptor file");
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::READ);
+    if (!fs.isOpened()) throw IoError(path + ": cannot open descriptor file");
+    if (read_node<std::string>(fs["format"], path, "format") != "isc-descriptor-1")
+      throw IoError(path + ": not an isc descriptor file");
+    r.source = read_node<std::string>(fs["source"], path, "source");
+    r.vertices = static_cast<std::size_t>(read_node<int>(fs["vertices"], path, "vertices"));
+    r.options = read_descriptor_options(fs.root(), path);
+    fs["samples"] >> r.descriptor.samples;
+    r.descriptor.matrix = read_matrix(fs["descriptor"], path, "descriptor matrix");
+    const cv::FileNode sum = fs["checksum"];
+    if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated or an old format)");
+    checksum = sum.string();
+  } catch (const cv::Exception& e) {
+    throw IoError(path + ": malformed descriptor file (" + detail::opencv_error_text(e) + ")");
+  } catch (const InvalidInput& e) {
+    throw IoError(path + ": malformed descriptor file (" + e.what() + ")");
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {  // OpenCV's parser lets some out (see read_bank)
+    throw IoError(path + ": malformed descriptor file (" + e.what() + ")");
+  }
+  check_vertices(path, r.vertices, r.options);
+  const cv::Mat& m = r.descriptor.matrix;
+  if (m.empty() || m.type() != CV_32FC1 || m.rows != r.options.rows() || m.cols != r.options.columns())
+    throw IoError(path + ": descriptor matrix is missing, not float or not the " + std::to_string(r.options.rows()) +
+                  " x " + std::to_string(r.options.columns()) + " its options make");
+  if (!cv::checkRange(m)) throw IoError(path + ": descriptor matrix holds a non-finite value");
+  if (r.descriptor.samples.size() != static_cast<std::size_t>(r.options.samples))
+    throw IoError(path + ": descriptor file has " + std::to_string(r.descriptor.samples.size()) +
+                  " sample vertices for " + std::to_string(r.options.samples) + " samples");
+  if (checksum != descriptor_checksum(r))
+    throw IoError(path + ": checksum mismatch (the file was modified or damaged)");
+  return r;
+}
+
+void write_descriptor_png(const std::string& path, const cv::Mat& matrix, int cell_width, int cell_height) {
+  if (matrix.empty() || matrix.channels() != 1) throw InvalidInput(path + ": cannot draw an empty descriptor");
+  if (cell_width < 1 || cell_height < 1) throw InvalidInput(path + ": cell size must be positive");
+  // Each column on its own scale: the |DFT| harmonics are far smaller than
+  // the mean (k = 0) columns and would all look alike on one shared scale.
+  cv::Mat scaled(matrix.size(), CV_32F), gray, colour, big;
+  for (int c = 0; c < matrix.cols; ++c) {
+    cv::Mat column = scaled.col(c);
+    cv::normalize(matrix.col(c), column, 0.0, 255.0, cv::NORM_MINMAX, CV_32F);
+  }
+  scaled.convertTo(gray, CV_8U);
+  cv::applyColorMap(gray, colour, cv::COLORMAP_JET);
+  cv::resize(colour, big, cv::Size(matrix.cols * cell_width, matrix.rows * cell_height), 0, 0, cv::INTER_NEAREST);
+  write_png(path, big);
+}
+
+}  // namespace isc

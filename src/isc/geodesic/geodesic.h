@@ -1,0 +1,81 @@
+#pragma once
+// Geodesic distances on a triangle mesh, from one source vertex at a time,
+// with CGAL: the heat method (Crane et al. 2013) or exact polyhedral
+// shortest paths (Surface_mesh_shortest_path).
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "isc/core/mesh.h"
+
+namespace isc {
+
+enum class GeodesicMethod {
+  /// CGAL Heat_method_3 in Intrinsic_Delaunay mode: one factorization at
+  /// construction, two sparse solves per source. Approximate (a few percent).
+  Heat,
+  /// CGAL Surface_mesh_shortest_path: exact distances along the surface;
+  /// much slower per source.
+  Exact,
+};
+
+std::string to_string(GeodesicMethod method);  ///< "heat", "exact"
+GeodesicMethod geodesic_method_from_string(const std::string& name);
+
+/// Smallest triangle angle (radians) GeodesicSolver accepts. Both CGAL
+/// solvers work from double-precision edge lengths: the heat method's
+/// intrinsic Delaunay flips recompute lengths by the law of cosines, whose
+/// relative error grows as 1e-16 / angle², and its flip loop has no
+/// iteration cap. Measured on stretched spheres and needle tetrahedra
+/// (smallest angle θ): the heat method flips forever for θ <= 5e-9 (or
+/// fails a CGAL assertion near 1e-9), exact shortest paths find "no path"
+/// for θ <= 2.1e-7 and crash (SIGSEGV) for θ <= 1e-16; both work at
+/// θ >= 3.5e-7. Real meshes are far above the limit: the smallest angle over
+/// the SHREC 2007 and TOSCA dev sets is 2.9e-4 rad, as given and after
+/// resampling to 2000 vertices (next: 3.2e-3).
+constexpr double kMinGeodesicAngle = 5e-7;
+
+/// Distance fields over one fixed mesh. Build once, query many sources: the
+/// heat method's factorization is reused for every source (measured on 2000
+/// vertices: ~0.02 s to build, ~0.6 ms per heat source, ~0.1 s per exact one).
+///
+/// Vertex i of the mesh is vertex i of every distance field.
+///
+/// Thread safety: distances() is const and may be called from several
+/// threads on one solver, but CGAL's solvers keep per-query state, so calls
+/// on one solver are serialized by an internal mutex. For parallel queries
+/// build one solver per thread. A moved-from solver may only be assigned to
+/// or destroyed.
+class GeodesicSolver {
+ public:
+  /// Requires a repaired mesh (see repair_mesh): at least one face, finite
+  /// coordinates, face indices in range, no degenerate faces (a repeated
+  /// corner or three exactly collinear corners), edge-manifold and
+  /// consistently oriented, manifold vertices, no unused vertices, one
+  /// connected component, every triangle angle at least kMinGeodesicAngle.
+  /// Boundaries are allowed. Throws InvalidInput naming the first offending
+  /// face or vertex otherwise (for thin triangles: how many, and the worst),
+  /// SolverError if CGAL fails to set up (e.g. the factorization fails).
+  explicit GeodesicSolver(const TriMesh& mesh, GeodesicMethod method = GeodesicMethod::Heat);
+  ~GeodesicSolver();
+  GeodesicSolver(GeodesicSolver&&) noexcept;
+  GeodesicSolver& operator=(GeodesicSolver&&) noexcept;
+
+  /// #V distances (mesh units) from vertex `source`: exactly 0 at the
+  /// source, finite and non-negative everywhere. Heat values are clamped to
+  /// >= 0 and the source set to 0 (a guard: CGAL 5.5 already returns
+  /// |phi(v) - phi(source)|). Deterministic: the same source gives the same
+  /// bits every time. Throws InvalidInput for a source out of range,
+  /// SolverError if CGAL fails or returns a non-finite value.
+  Eigen::VectorXd distances(int source) const;
+
+  std::size_t num_vertices() const;
+  GeodesicMethod method() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace isc

@@ -1,0 +1,54 @@
+#pragma once
+// Resampling a mesh to a fixed vertex count (the report uses 2000 for every
+// mesh, whatever its size).
+
+#include <cstddef>
+
+#include "isc/core/mesh.h"
+
+namespace isc {
+
+/// The most triangles one vertex of a mesh to resample may have. After each
+/// collapse next to a vertex, CGAL's edge collapse re-evaluates every edge
+/// of that vertex, each at a cost proportional to its valence, so one vertex
+/// of valence d costs about d³ (measured on a cone, target 50 vertices:
+/// d = 250 0.5 s, 500 3.3 s, 1000 24 s). Real meshes stay far below: the
+/// largest valence in the SHREC 2007 and TOSCA sets is 27; a UV sphere's
+/// pole has one per segment.
+constexpr std::size_t kMaxResampleValence = 256;
+
+/// Largest resampling target: the descriptors of a million-vertex mesh take
+/// hours, and subdividing towards a far larger target would exhaust memory.
+constexpr std::size_t kMaxResampleVertices = 1'000'000;
+
+struct ResampleOptions {
+  /// Target vertex count: 0 keeps the mesh as it is, else 4..kMaxResampleVertices.
+  std::size_t vertices = 2000;
+};
+
+/// Resamples `mesh` (a repaired, edge-manifold, oriented, single-component
+/// mesh: see repair_mesh) to `options.vertices` vertices.
+///
+/// A mesh with more vertices is simplified with Garland–Heckbert edge
+/// collapse under plane quadrics (plus a small edge-length term, so that
+/// flat regions are thinned evenly): large meshes first by a quick pass of
+/// the same algorithm down to 1.5 times the target, then by CGAL's edge
+/// collapse (Surface_mesh_simplification) to the exact count. Placements
+/// that would turn a face over, create a vertex of valence above 16 or a
+/// triangle worse than both quality 0.05 and the worst one around are
+/// refused. A mesh with fewer vertices is first subdivided at edge midpoints
+/// (the surface and triangle shapes stay exactly the same) until it has more
+/// than the target, then simplified. The result has the requested count
+/// (exactly, in practice; within 1% is accepted), stays one component of
+/// the same genus, is closed when the input is closed and keeps its
+/// orientation. Unused input vertices are dropped. Surviving vertices keep
+/// their input order, vertices made by subdivision come after them; the
+/// whole is deterministic.
+///
+/// Throws InvalidInput for a target below 4 or above kMaxResampleVertices,
+/// an empty mesh, one that is not a finite oriented manifold, or one with a
+/// vertex in more than kMaxResampleValence triangles; SolverError if the count cannot be
+/// reached within 1%.
+TriMesh resample(const TriMesh& mesh, const ResampleOptions& options = {});
+
+}  // namespace isc

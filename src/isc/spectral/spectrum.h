@@ -1,0 +1,51 @@
+#pragma once
+// The low spectrum of a Laplacian: the k smallest eigenpairs of the
+// generalized problem W φ = λ M φ (laplacian.h), with M diagonal.
+
+#include <Eigen/Core>
+#include <string>
+
+#include "isc/spectral/laplacian.h"
+
+namespace isc {
+
+enum class EigenSolverKind {
+  /// Spectra's Lanczos on the 4th power of the shift-invert operator,
+  /// ((A − σI) / u)⁻⁴ with u a Weyl-law estimate of λ_k and σ = −u / 20,
+  /// for the symmetric form A = M^−1/2 W M^−1/2 (same eigenvalues;
+  /// φ = M^−1/2 ψ); the eigenvalues are the Rayleigh quotients ψᵀAψ.
+  Spectra,
+  /// Eigen's dense self-adjoint decomposition of the full matrix (the
+  /// report's approach; O(n³), for validation).
+  Dense,
+};
+
+std::string to_string(EigenSolverKind kind);  ///< "spectra", "dense"
+EigenSolverKind eigen_solver_from_string(const std::string& name);
+
+struct SpectrumOptions {
+  /// Number of eigenpairs; must be between 1 and #V − 1 for Spectra and at
+  /// most #V for dense (Kokkinos et al. use 300).
+  int k = 300;
+  EigenSolverKind solver = EigenSolverKind::Spectra;
+  /// Spectra: Krylov subspace size; 0 picks min(#V, max(1.5 k, k + 32)).
+  int ncv = 0;
+  /// Spectra: relative tolerance on the Ritz values (of the operator above).
+  double tolerance = 1e-10;
+  /// Spectra: restarts before the solve is declared failed.
+  int max_iterations = 1000;
+};
+
+struct Spectrum {
+  Eigen::VectorXd values;  ///< k eigenvalues, ascending
+  Eigen::MatrixXd
+      vectors;  ///< #V by k eigenvectors, M-orthonormal (φᵀ M φ = I), each with its largest-magnitude entry positive
+};
+
+/// Solves for the k smallest eigenpairs. Deterministic (fixed start vector).
+/// Throws InvalidInput for k out of range, SolverError if the factorization
+/// or the iteration fails, or if an eigenvalue is not finite or is clearly
+/// negative (the operator is not positive semi-definite: try "idt").
+Spectrum spectrum(const Laplacian& laplacian, const SpectrumOptions& options = {});
+
+}  // namespace isc
