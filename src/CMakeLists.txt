@@ -1,56 +1,37 @@
-# The isc library, in a few static parts so that a change to one concept
-# rebuilds little (CGAL-heavy sources are kept together in isc_mesh).
-# Link `isc::isc` for all of it.
+# The isc library: a static part per stage folder (src/isc/<stage>/), so
+# that a change to one concept rebuilds little and a part links only what
+# it needs. Link `isc::isc` for all of it.
 
-function(isc_library name)
+# isc_library(STAGE SOURCES ... [DEPS ...]): the static library isc_STAGE
+# (alias isc::STAGE) of one folder isc/STAGE/. Every part includes headers
+# from src/ as "isc/<stage>/<name>.h", installed as <isc/<stage>/<name>.h>.
+function(isc_library stage)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
-  add_library(${name} STATIC ${ARG_SOURCES})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PUBLIC Eigen3::Eigen ${ARG_DEPS} PRIVATE isc_warnings)
+  add_library(isc_${stage} STATIC ${ARG_SOURCES})
+  add_library(isc::${stage} ALIAS isc_${stage})
+  target_include_directories(isc_${stage} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(isc_${stage} PUBLIC Eigen3::Eigen ${ARG_DEPS} PRIVATE isc_warnings)
 endfunction()
 
-isc_library(isc_core SOURCES isc/core/atomic_file.cpp isc/report/colormap.cpp isc/core/input_file.cpp isc/core/mesh.cpp isc/core/parallel.cpp isc/report/png.cpp
-            isc/core/version.cpp DEPS opencv_core)
-set_source_files_properties(isc/core/version.cpp PROPERTIES COMPILE_DEFINITIONS ISC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(isc_core PRIVATE PNG::PNG PUBLIC Threads::Threads)
-isc_library(isc_mesh_io SOURCES isc/io/mesh_io.cpp isc/io/mesh_io_detail.cpp isc/io/mesh_io_readers.cpp DEPS isc_core)
-isc_library(isc_mesh SOURCES isc/mesh/mesh_check.cpp isc/mesh/resample.cpp DEPS isc_core)
-target_link_libraries(isc_mesh PRIVATE CGAL::CGAL)
-isc_library(isc_spectral SOURCES isc/spectral/laplacian.cpp isc/spectral/spectrum.cpp isc/spectral/hks.cpp DEPS isc_core)
-target_link_libraries(isc_spectral PRIVATE Spectra::Spectra)
+# isc_fuzz_coverage(SOURCES...): with ISC_FUZZ, libFuzzer coverage for the
+# sources the fuzz targets (tests/fuzz) read through: the mesh readers and
+# check, manifests, banks and their storage. Only there, so that the same
+# sanitizer build runs the test suite at ASan's speed elsewhere
+# (scripts/sanitize.sh); the targets link the fuzzer itself.
+function(isc_fuzz_coverage)
+  if(ISC_FUZZ)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  endif()
+endfunction()
 
-isc_library(isc_geodesic SOURCES isc/geodesic/geodesic.cpp isc/geodesic/sampling.cpp DEPS isc_core)
-if(ISC_SANITIZE MATCHES "undefined")
-  # CGAL 5.5's Eigen_sparse_matrix() leaves m_is_symmetric uninitialized and
-  # Heat_method_3 swaps such a member with a fresh matrix: UBSan's "load of a
-  # value not valid for bool" inside std::swap, where the garbage only goes to
-  # the temporary being destroyed. Runtime suppressions match the innermost
-  # (inlined std::swap) frame, so the bool check is left out of this one file.
-  set_source_files_properties(isc/geodesic/geodesic.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=bool)
-endif()
-isc_library(isc_descriptor SOURCES isc/descriptor/chart.cpp isc/descriptor/descriptor.cpp isc/descriptor/descriptor_io.cpp
-            DEPS isc_core isc_spectral isc_geodesic opencv_core opencv_imgproc)
-target_link_libraries(isc_geodesic PRIVATE CGAL::CGAL)
-target_link_libraries(isc_descriptor PRIVATE ZLIB::ZLIB)
-isc_library(isc_classify SOURCES isc/io/manifest.cpp isc/classify/matching.cpp isc/classify/template_bank.cpp isc/classify/classify.cpp
-            isc/descriptor/descriptor_cache.cpp DEPS isc_core isc_mesh_io isc_descriptor isc_correspondence opencv_core opencv_imgproc)
-# Point-to-point correspondence (assignment, chi-squared costs, geodesic error).
-isc_library(isc_correspondence SOURCES isc/correspondence/assignment.cpp isc/correspondence/correspondence.cpp DEPS isc_core isc_descriptor isc_geodesic opencv_core)
-isc_library(isc_report SOURCES isc/report/plot.cpp isc/report/curve_plot.cpp DEPS isc_core opencv_core opencv_imgproc)
+# Stages in the order they depend on each other: each folder's
+# CMakeLists.txt names the stages it builds on.
+set(ISC_STAGES core io report mesh spectral geodesic descriptor correspondence classify)
+foreach(stage IN LISTS ISC_STAGES)
+  add_subdirectory(isc/${stage})
+endforeach()
 
-if(ISC_FUZZ)
-  # Coverage for libFuzzer in the sources the fuzz targets (tests/fuzz) read
-  # through: the mesh readers and check, manifests, banks and their storage.
-  # Only there, so that the same sanitizer build runs the test suite at
-  # ASan's speed elsewhere (scripts/sanitize.sh); the targets link the
-  # fuzzer itself.
-  set_source_files_properties(isc/core/input_file.cpp isc/io/mesh_io.cpp isc/io/mesh_io_detail.cpp isc/io/mesh_io_readers.cpp
-                              isc/mesh/mesh_check.cpp isc/io/manifest.cpp isc/classify/template_bank.cpp isc/descriptor/descriptor_io.cpp
-                              PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
-endif()
-
-set(ISC_PARTS isc_core isc_mesh_io isc_mesh isc_spectral isc_geodesic isc_descriptor isc_classify isc_correspondence
-    isc_report)
+list(TRANSFORM ISC_STAGES PREPEND isc_ OUTPUT_VARIABLE ISC_PARTS)
 add_library(isc_all INTERFACE)
 target_link_libraries(isc_all INTERFACE ${ISC_PARTS})
 add_library(isc::isc ALIAS isc_all)
