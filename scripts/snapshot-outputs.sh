@@ -66,7 +66,7 @@ done
 echo "snapshot: describe, all of SHREC" >&2
 run describe-shrec describe "$shrec"/meshes/*.off -o describe-shrec --json
 echo "snapshot: describe, other options" >&2
-some=("$shrec/meshes/1.off" "$shrec/meshes/21.off" "$shrec/meshes/301.off")
+mapfile -t some < <(awk -F, 'NR > 1 && !seen[$2]++ { print dir "/" $1 }' dir="$shrec" "$shrec/manifest.csv" | head -n 3)
 run describe-sampling describe "${some[@]}" -o describe-sampling --order sampling
 run describe-canonical describe "${some[@]}" -o describe-canonical --order canonical --field all
 run describe-quantiles describe "${some[@]}" -o describe-quantiles --quantiles 64 --angular-bins 8 --radii 0.05 0.1 0.2 0.4
@@ -75,7 +75,7 @@ run describe-absolute describe "$cgal/man.off" -o describe-absolute --absolute-r
 run describe-exact describe "$cgal/bear.off" -o describe-exact --geodesic exact --samples 100 --vertices 800
 run describe-graph describe "$cgal/bear.off" -o describe-graph --laplacian graph --times seed --vertices 0
 run describe-normalized describe "$cgal/bear.off" -o describe-normalized --laplacian normalized --times 0.1,1,10
-run describe-chart describe "$cgal/man.off" -o describe-chart --chart-vertex 17 --chart-ply describe-chart/chart.ply
+run describe-chart describe "$cgal/man.off" -o describe-chart --chart-vertex 17 --chart-ply describe-chart.ply
 
 echo "snapshot: banks and classification" >&2
 run bank-all build-bank "$small" -o bank-all.yml.gz --points 40 --png bank-all-png
