@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
 
   try {
     const isc::TriMesh mesh = isc::resample(isc::repair_mesh(isc::read_mesh(path)).mesh, {vertices});
-    const isc::Laplacian L = isc::laplacian(mesh, isc::laplacian_kind_from_string(kind));
+    const isc::Laplacian L = isc::laplacian(mesh, isc::from_string<isc::LaplacianKind>(kind));
     std::printf("mesh %s: %ld vertices, %s Laplacian, k = %d, median of %d runs\n", path.c_str(),
                 static_cast<long>(mesh.V.rows()), kind.c_str(), k, repeat);
     if (!export_dir.empty()) {

@@ -20,8 +20,8 @@ namespace fs = std::filesystem;
 struct BuildBankOptions {
   std::string manifest;
   std::string output;
-  std::string mode = "all";
-  std::string normalization = "zscore";
+  BankMode mode = BankSettings{}.mode;
+  ColumnNormalization normalization = BankSettings{}.normalization;
   int points = 0;
   bool skip_failed = false;
   std::string png_dir;
@@ -79,15 +79,8 @@ Command make_build_bank_command(CLI::App& parent) {
       parent.add_subcommand("build-bank", "Build a template bank from a labelled manifest (CSV: file,class)");
   app->add_option("manifest", options->manifest, "CSV with header file,class; paths relative to it")->required();
   app->add_option("-o,--output", options->output, "Bank file to write (.yml.gz)")->required();
-  app->add_option("--mode", options->mode,
-                  "Templates per class: exemplar (the class medoid), mean (element-wise mean), all (every member; "
-                  "nearest exemplar wins)")
-      ->check(CLI::IsMember({"exemplar", "mean", "all"}))
-      ->capture_default_str();
-  app->add_option("--normalization", options->normalization,
-                  "Per-column normalization before matching: zscore (mean 0, deviation 1) or none")
-      ->check(CLI::IsMember({"zscore", "none"}))
-      ->capture_default_str();
+  add_enum_option(*app, "--mode", options->mode, "Templates per class");
+  add_enum_option(*app, "--normalization", options->normalization, "Per-column normalization before matching");
   app->add_option("--points", options->points,
                   "Also keep this many farthest-point samples' descriptor rows per member, for classify --by "
                   "matching (0: none)")
@@ -103,8 +96,8 @@ Command make_build_bank_command(CLI::App& parent) {
             const BuildBankOptions& o = *options;
             const DescriptorOptions descriptor = to_descriptor_options(o.descriptor);
             BankSettings settings;
-            settings.mode = bank_mode_from_string(o.mode);
-            settings.normalization = column_normalization_from_string(o.normalization);
+            settings.mode = o.mode;
+            settings.normalization = o.normalization;
             settings.points = o.points;
             check_outputs({{"-o", o.output}}, {o.manifest});  // a bad destination fails before any work
             if (!o.png_dir.empty()) check_output_folder(o.png_dir);
@@ -143,7 +136,7 @@ Command make_build_bank_command(CLI::App& parent) {
             }
             write_bank(o.output, bank);
             std::cerr << "isc: wrote " << o.output << " (" << classes.size() << " classes, " << bank.templates.size()
-                      << " templates, mode " << o.mode << ", from " << members.size() << " meshes)\n";
+                      << " templates, mode " << to_string(o.mode) << ", from " << members.size() << " meshes)\n";
             if (described.failed > 0)
               throw Error(o.manifest + ": " + std::to_string(described.failed) + " of " +
                           std::to_string(entries.size()) + " meshes failed; the bank was built from the others");

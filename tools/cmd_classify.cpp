@@ -38,11 +38,7 @@ Command make_classify_command(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand("classify", "Classify meshes by template matching against a bank");
   app->add_option("meshes", options->meshes, "Mesh files (.off, .ply, .obj, .stl)")->required();
   app->add_option("--bank", options->bank, "Template bank (default: the shipped 20-class SHREC 2007 bank)");
-  app->add_option("--metric", options->metric,
-                  "cv::matchTemplate metric: sqdiff, sqdiff_normed, ccorr, ccorr_normed, ccoeff, ccoeff_normed, "
-                  "or all")
-      ->check(CLI::IsMember({"sqdiff", "sqdiff_normed", "ccorr", "ccorr_normed", "ccoeff", "ccoeff_normed", "all"}))
-      ->capture_default_str();
+  add_enum_text_option<MatchMetric>(*app, "--metric", options->metric, "cv::matchTemplate metric", {"all"});
   app->add_option("--by", options->by,
                   "template: cv::matchTemplate against the templates; matching: the lowest minimum-cost "
                   "assignment (chi-squared) of the mesh's points to a member's (needs a bank built with --points)")
@@ -74,7 +70,7 @@ Command make_classify_command(CLI::App& parent) {
         else if (o.metric == "all")
           metrics = all_metrics();
         else
-          metrics.push_back(match_metric_from_string(o.metric));
+          metrics.push_back(from_string<MatchMetric>(o.metric));
 
         const BatchResult described =
             describe_meshes(o.meshes, o.intake, bank.options, o.batch, by_matching ? bank.settings.points : 0);

@@ -27,8 +27,8 @@ struct CompareOptions {
   std::string bank;
   std::string test;
   std::string loo;
-  std::string mode = "all";
-  std::string normalization = "zscore";
+  BankMode mode = BankSettings{}.mode;
+  ColumnNormalization normalization = BankSettings{}.normalization;
   int points = 0;
   bool markdown = false;
   bool json = false;
@@ -188,12 +188,8 @@ Command make_compare_metrics_command(CLI::App& parent) {
   bank->needs(test);
   test->needs(bank);
   loo->excludes(bank)->excludes(test);
-  app->add_option("--mode", options->mode, "With --loo: bank mode (exemplar, mean, all)")
-      ->check(CLI::IsMember({"exemplar", "mean", "all"}))
-      ->capture_default_str();
-  app->add_option("--normalization", options->normalization, "With --loo: column normalization (zscore, none)")
-      ->check(CLI::IsMember({"zscore", "none"}))
-      ->capture_default_str();
+  add_enum_option(*app, "--mode", options->mode, "With --loo: bank mode");
+  add_enum_option(*app, "--normalization", options->normalization, "With --loo: column normalization");
   app->add_option("--points", options->points,
                   "With --loo: also classify by matching cost (a seventh row, \"matching\") on this many "
                   "farthest-point samples per mesh (0: off; e.g. 100; costs about 1.5 ms per pair of meshes)")
@@ -217,8 +213,8 @@ Command make_compare_metrics_command(CLI::App& parent) {
             BankSettings settings;
             if (!o.loo.empty()) {
               descriptor = to_descriptor_options(o.descriptor);
-              settings.mode = bank_mode_from_string(o.mode);
-              settings.normalization = column_normalization_from_string(o.normalization);
+              settings.mode = o.mode;
+              settings.normalization = o.normalization;
               settings.points = o.points;
             } else {
               if (app->get_option("--mode")->count() || app->get_option("--normalization")->count() ||
@@ -260,7 +256,7 @@ Command make_compare_metrics_command(CLI::App& parent) {
               if (items.size() < 2) throw Error(manifest + ": leave-one-out needs at least two meshes that work");
               run.evaluation =
                   evaluate_leave_one_out(classes, items, descriptor, o.intake.vertices, settings, o.batch.threads);
-              run.description = "leave-one-out, bank mode " + o.mode + ", " + o.normalization;
+              run.description = "leave-one-out, bank mode " + to_string(o.mode) + ", " + to_string(o.normalization);
             } else {
               run.evaluation = evaluate(bank_file, items, o.batch.threads);
               run.description =

@@ -33,8 +33,8 @@ Command make_spectrum_command(CLI::App& parent) {
               nlohmann::json j;
               j["file"] = options->mesh;
               j["vertices"] = mesh.V.rows();
-              j["laplacian"] = options->spectral.laplacian;
-              j["solver"] = options->spectral.solver;
+              j["laplacian"] = to_string(options->spectral.laplacian);
+              j["solver"] = to_string(options->spectral.solver);
               j["eigenvalues"] = std::vector<double>(s.values.data(), s.values.data() + s.values.size());
               print_json(j);
             } else {

@@ -198,17 +198,17 @@ void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o, bool chart_t
 DescriptorOptions to_descriptor_options(const DescriptorCliOptions& c) {
   DescriptorOptions o;
   try {
-    o.laplacian = laplacian_kind_from_string(c.laplacian);
+    o.laplacian = from_string<LaplacianKind>(c.laplacian);
     o.eigenpairs = c.eigenpairs;
     o.hks = hks_options_from_string(c.times);
-    o.field = field_mode_from_string(c.field);
+    o.field = from_string<FieldMode>(c.field);
     o.time_index = c.time_index;
-    o.geodesic = geodesic_method_from_string(c.geodesic);
+    o.geodesic = from_string<GeodesicMethod>(c.geodesic);
     o.samples = c.samples;
     o.radii = c.radii;
     o.absolute_radii = c.absolute_radii;
     o.angular_bins = c.angular_bins;
-    o.order = row_order_from_string(c.order);
+    o.order = from_string<RowOrder>(c.order);
     o.quantiles = c.quantiles;
     o.validate();
   } catch (const InvalidInput& e) {
@@ -218,7 +218,7 @@ DescriptorOptions to_descriptor_options(const DescriptorCliOptions& c) {
 }
 
 void add_spectral_options(CLI::App& app, SpectralOptions& options, bool allow_auto) {
-  add_laplacian_option(app, options.laplacian);
+  add_enum_option(app, "--laplacian", options.laplacian, "Laplace-Beltrami operator");
   auto* k = app.add_option("-k,--eigenpairs", options.k,
                            allow_auto ? "Number of eigenpairs, or auto: the smallest k whose truncation error "
                                         "exp(-lambda_k t_min) at the shortest time is below 1e-6"
@@ -234,17 +234,15 @@ void add_spectral_options(CLI::App& app, SpectralOptions& options, bool allow_au
     k->check(positive_int | CLI::IsMember({"auto"}));
   else
     k->check(positive_int);
-  app.add_option("--solver", options.solver, "spectra (shift-invert Lanczos) or dense (full decomposition)")
-      ->check(CLI::IsMember({"spectra", "dense"}))
-      ->capture_default_str();
+  add_enum_option(app, "--solver", options.solver, "Eigensolver");
 }
 
 Spectrum mesh_spectrum(const std::string& path, const TriMesh& mesh, const SpectralOptions& options, double t_min) {
   Spectrum result;
   with_file(path, [&] {
-    const Laplacian L = laplacian(mesh, laplacian_kind_from_string(options.laplacian));
+    const Laplacian L = laplacian(mesh, options.laplacian);
     SpectrumOptions spectrum_options;
-    spectrum_options.solver = eigen_solver_from_string(options.solver);
+    spectrum_options.solver = options.solver;
     if (options.k == "auto") {
       result = spectrum_for_hks(L, t_min, spectrum_options);
     } else {

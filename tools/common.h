@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "isc/core/enum_table.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/mesh.h"
 #include "isc/descriptor/descriptor.h"
@@ -65,8 +66,8 @@ struct AlreadyReported : std::runtime_error {
 };
 
 struct SpectralOptions {
-  std::string laplacian = "idt";
-  std::string solver = "spectra";
+  LaplacianKind laplacian = LaplacianKind::IntrinsicCotan;
+  EigenSolverKind solver = EigenSolverKind::Spectra;
   std::string k = "300";  ///< a positive count, or "auto" where allow_auto
 };
 /// allow_auto: -k also takes "auto" (the smallest k whose HKS truncation
@@ -100,6 +101,29 @@ struct DescriptorCliOptions {
 void add_descriptor_options(CLI::App& app, DescriptorCliOptions& options, bool chart_threads = true);
 /// Parses and validates; throws UsageError for a bad value.
 DescriptorOptions to_descriptor_options(const DescriptorCliOptions& options);
+
+/// An option that takes one of E's names (isc/core/enum_table.h) and sets
+/// `value`: the choices are checked, the help is `intro` followed by each
+/// name and its meaning, the default is `value`'s name. `extra` names more
+/// choices for an option that is stored elsewhere (see add_enum_text_option).
+template <typename E>
+CLI::Option* add_enum_option(CLI::App& app, const std::string& flag, E& value, const std::string& intro) {
+  CLI::Option* option = app.add_option_function<std::string>(
+      flag, [&value](const std::string& name) { value = from_string<E>(name); }, intro + ": " + enum_help<E>());
+  return option->check(CLI::IsMember(enum_names<E>()))->default_str(to_string(value));
+}
+
+/// An option that takes one of E's names or one of `extra` (such as "all"),
+/// kept as text in `value`.
+template <typename E>
+CLI::Option* add_enum_text_option(CLI::App& app, const std::string& flag, std::string& value, const std::string& intro,
+                                  const std::vector<std::string>& extra) {
+  std::vector<std::string> names = enum_names<E>();
+  names.insert(names.end(), extra.begin(), extra.end());
+  std::string help = intro + ": " + enum_help<E>();
+  for (const std::string& name : extra) help += ", " + name;
+  return app.add_option(flag, value, help)->check(CLI::IsMember(names))->capture_default_str();
+}
 
 /// True when stderr is a terminal (progress is shown only then).
 bool stderr_is_terminal();

@@ -9,6 +9,7 @@
 #include "isc/classify/matching.h"
 #include "isc/classify/template_bank.h"
 #include "isc/core/atomic_file.h"
+#include "isc/core/enum_table.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/input_file.h"
 #include "isc/core/mesh.h"

@@ -175,24 +175,24 @@ TEST(Matching, NamesRoundTrip) {
   ASSERT_EQ(all_metrics().size(), names.size());
   for (std::size_t i = 0; i < names.size(); ++i) {
     EXPECT_EQ(to_string(all_metrics()[i]), names[i]);
-    EXPECT_EQ(match_metric_from_string(names[i]), all_metrics()[i]);
+    EXPECT_EQ(from_string<MatchMetric>(names[i]), all_metrics()[i]);
   }
   EXPECT_EQ(all_metrics().front(), MatchMetric::SqDiff);  // OpenCV's order
   EXPECT_EQ(all_metrics().back(), MatchMetric::CCoeffNormed);
   try {
-    match_metric_from_string("SQDIFF");
+    from_string<MatchMetric>("SQDIFF");
     FAIL() << "no exception";
   } catch (const InvalidInput& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("'SQDIFF'"), std::string::npos) << what;
     for (const auto& n : names) EXPECT_NE(what.find(n), std::string::npos) << n << " not in: " << what;
   }
-  EXPECT_THROW(match_metric_from_string(""), InvalidInput);
+  EXPECT_THROW(from_string<MatchMetric>(""), InvalidInput);
 
   for (auto n : {ColumnNormalization::None, ColumnNormalization::ZScore})
-    EXPECT_EQ(column_normalization_from_string(to_string(n)), n);
+    EXPECT_EQ(from_string<ColumnNormalization>(to_string(n)), n);
   EXPECT_EQ(to_string(ColumnNormalization::ZScore), "zscore");
-  EXPECT_THROW(column_normalization_from_string("minmax"), InvalidInput);
+  EXPECT_THROW(from_string<ColumnNormalization>("minmax"), InvalidInput);
 }
 
 TEST(Matching, RefusesBadInputs) {

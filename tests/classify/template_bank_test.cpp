@@ -73,9 +73,9 @@ TemplateBank bank_of(BankMode mode, const std::vector<LabelledDescriptor>& items
 const std::vector<BankMode> kModes = {BankMode::Exemplar, BankMode::Mean, BankMode::All};
 
 TEST(TemplateBank, ModeNamesRoundTrip) {
-  for (auto mode : kModes) EXPECT_EQ(bank_mode_from_string(to_string(mode)), mode);
+  for (auto mode : kModes) EXPECT_EQ(from_string<BankMode>(to_string(mode)), mode);
   EXPECT_EQ(to_string(BankMode::Exemplar), "exemplar");
-  EXPECT_THROW(bank_mode_from_string("median"), InvalidInput);
+  EXPECT_THROW(from_string<BankMode>("median"), InvalidInput);
 }
 
 TEST(TemplateBank, ClassifiesItsOwnMembersUnderEveryMetricAndMode) {

@@ -134,7 +134,7 @@ TEST(Descriptor, BadInputIsRefused) {
   }
   options.radii = {0.3, 0.2};
   EXPECT_THROW(describe(small, options), InvalidInput);
-  EXPECT_THROW(row_order_from_string("random"), InvalidInput);
+  EXPECT_THROW(from_string<RowOrder>("random"), InvalidInput);
 }
 
 TEST(DescriptorIo, RoundTripAndPicture) {

@@ -85,11 +85,11 @@ FieldError field_error(const Eigen::VectorXd& approx, const Eigen::VectorXd& exa
 }
 
 TEST(GeodesicMethodTest, NamesRoundTrip) {
-  for (GeodesicMethod m : kMethods) EXPECT_EQ(geodesic_method_from_string(to_string(m)), m);
+  for (GeodesicMethod m : kMethods) EXPECT_EQ(from_string<GeodesicMethod>(to_string(m)), m);
   EXPECT_EQ(to_string(GeodesicMethod::Heat), "heat");
   EXPECT_EQ(to_string(GeodesicMethod::Exact), "exact");
-  EXPECT_THROW(geodesic_method_from_string("dijkstra"), InvalidInput);
-  EXPECT_THROW(geodesic_method_from_string("Heat"), InvalidInput);
+  EXPECT_THROW(from_string<GeodesicMethod>("dijkstra"), InvalidInput);
+  EXPECT_THROW(from_string<GeodesicMethod>("Heat"), InvalidInput);
 }
 
 // Level 4 icosphere (2562 vertices, edge ≈ 0.06 R). Measured: exact max

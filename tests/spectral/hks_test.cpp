@@ -115,8 +115,8 @@ TEST(Hks, ParsesTimeLists) {
   EXPECT_EQ(log10.count, 10);
   EXPECT_EQ(hks_options_from_string("log").count, 100);
   for (auto preset : {HksPreset::Seed, HksPreset::Log, HksPreset::Explicit})
-    EXPECT_EQ(hks_preset_from_string(to_string(preset)), preset);
-  EXPECT_THROW(hks_preset_from_string("bogus"), InvalidInput);
+    EXPECT_EQ(from_string<HksPreset>(to_string(preset)), preset);
+  EXPECT_THROW(from_string<HksPreset>("bogus"), InvalidInput);
   for (const char* bad :
        {"", "fast", "10,,20", "10,-1", "1,nan", "3x", "0", "log:", "log:0", "log:-3", "log:2.5", "log:10x"})
     EXPECT_THROW(hks_options_from_string(bad), InvalidInput) << bad;

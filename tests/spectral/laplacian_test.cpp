@@ -166,9 +166,9 @@ TEST(Laplacian, IntrinsicDelaunayEqualsCotanOnADelaunayMesh) {
 TEST(Laplacian, NamesRoundTripAndUnknownNameIsRefused) {
   for (auto kind :
        {LaplacianKind::Graph, LaplacianKind::Normalized, LaplacianKind::Cotan, LaplacianKind::IntrinsicCotan})
-    EXPECT_EQ(laplacian_kind_from_string(to_string(kind)), kind);
+    EXPECT_EQ(from_string<LaplacianKind>(to_string(kind)), kind);
   try {
-    laplacian_kind_from_string("heat");
+    from_string<LaplacianKind>("heat");
     FAIL() << "no exception";
   } catch (const InvalidInput& e) {
     EXPECT_STREQ(e.what(), "unknown Laplacian 'heat' (expected graph, normalized, cotan or idt)");

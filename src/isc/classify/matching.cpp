@@ -9,35 +9,8 @@
 namespace isc {
 
 const std::vector<MatchMetric>& all_metrics() {
-  static const std::vector<MatchMetric> metrics = {MatchMetric::SqDiff, MatchMetric::SqDiffNormed,
-                                                   MatchMetric::CCorr,  MatchMetric::CCorrNormed,
-                                                   MatchMetric::CCoeff, MatchMetric::CCoeffNormed};
+  static const std::vector<MatchMetric> metrics = enum_values<MatchMetric>();
   return metrics;
-}
-
-std::string to_string(MatchMetric metric) {
-  switch (metric) {
-    case MatchMetric::SqDiff:
-      return "sqdiff";
-    case MatchMetric::SqDiffNormed:
-      return "sqdiff_normed";
-    case MatchMetric::CCorr:
-      return "ccorr";
-    case MatchMetric::CCorrNormed:
-      return "ccorr_normed";
-    case MatchMetric::CCoeff:
-      return "ccoeff";
-    case MatchMetric::CCoeffNormed:
-      return "ccoeff_normed";
-  }
-  return "?";
-}
-
-MatchMetric match_metric_from_string(const std::string& name) {
-  for (auto m : all_metrics())
-    if (to_string(m) == name) return m;
-  throw InvalidInput("unknown metric '" + name +
-                     "' (expected sqdiff, sqdiff_normed, ccorr, ccorr_normed, ccoeff or ccoeff_normed)");
 }
 
 bool lower_is_better(MatchMetric metric) {
@@ -111,22 +84,6 @@ double match_score(const cv::Mat& image, const cv::Mat& templ, MatchMetric metri
         best = s;
     }
   return best;
-}
-
-std::string to_string(ColumnNormalization normalization) {
-  switch (normalization) {
-    case ColumnNormalization::None:
-      return "none";
-    case ColumnNormalization::ZScore:
-      return "zscore";
-  }
-  return "?";
-}
-
-ColumnNormalization column_normalization_from_string(const std::string& name) {
-  for (auto n : {ColumnNormalization::None, ColumnNormalization::ZScore})
-    if (to_string(n) == name) return n;
-  throw InvalidInput("unknown column normalization '" + name + "' (expected none or zscore)");
 }
 
 cv::Mat normalize_columns(const cv::Mat& descriptor, ColumnNormalization normalization) {

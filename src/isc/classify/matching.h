@@ -7,17 +7,25 @@
 #include <string>
 #include <vector>
 
+#include "isc/core/enum_table.h"
+
 namespace isc {
 
 /// cv::TemplateMatchModes under OpenCV's names. The report compares five:
 /// sqdiff, sqdiff_normed, ccorr, ccoeff_normed, ccorr_normed (not ccoeff).
 enum class MatchMetric { SqDiff, SqDiffNormed, CCorr, CCorrNormed, CCoeff, CCoeffNormed };
+template <>
+struct EnumTable<MatchMetric> {
+  static constexpr const char* what = "metric";
+  static constexpr EnumEntry<MatchMetric> entries[] = {
+      {MatchMetric::SqDiff, "sqdiff", ""}, {MatchMetric::SqDiffNormed, "sqdiff_normed", ""},
+      {MatchMetric::CCorr, "ccorr", ""},   {MatchMetric::CCorrNormed, "ccorr_normed", ""},
+      {MatchMetric::CCoeff, "ccoeff", ""}, {MatchMetric::CCoeffNormed, "ccoeff_normed", ""},
+  };
+};
 
 /// All six, in OpenCV's order (TM_SQDIFF = 0 … TM_CCOEFF_NORMED = 5).
 const std::vector<MatchMetric>& all_metrics();
-std::string to_string(MatchMetric metric);  ///< "sqdiff", "sqdiff_normed", "ccorr", ...
-/// Inverse of to_string; throws InvalidInput listing the valid names.
-MatchMetric match_metric_from_string(const std::string& name);
 /// True for sqdiff and sqdiff_normed: a lower score is a better match.
 bool lower_is_better(MatchMetric metric);
 /// The score no match can be worse than: +inf for sqdiff*, −inf otherwise.
@@ -43,8 +51,14 @@ enum class ColumnNormalization {
   /// the magnitude of its harmonic.
   ZScore,
 };
-std::string to_string(ColumnNormalization normalization);  ///< "none", "zscore"
-ColumnNormalization column_normalization_from_string(const std::string& name);
+template <>
+struct EnumTable<ColumnNormalization> {
+  static constexpr const char* what = "column normalization";
+  static constexpr EnumEntry<ColumnNormalization> entries[] = {
+      {ColumnNormalization::None, "none", ""},
+      {ColumnNormalization::ZScore, "zscore", "mean 0, deviation 1"},
+  };
+};
 
 /// The descriptor with the normalization applied (a new CV_32FC1 matrix).
 cv::Mat normalize_columns(const cv::Mat& descriptor, ColumnNormalization normalization);

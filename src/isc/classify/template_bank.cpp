@@ -14,24 +14,6 @@
 
 namespace isc {
 
-std::string to_string(BankMode mode) {
-  switch (mode) {
-    case BankMode::Exemplar:
-      return "exemplar";
-    case BankMode::Mean:
-      return "mean";
-    case BankMode::All:
-      return "all";
-  }
-  return "?";
-}
-
-BankMode bank_mode_from_string(const std::string& name) {
-  for (auto m : {BankMode::Exemplar, BankMode::Mean, BankMode::All})
-    if (to_string(m) == name) return m;
-  throw InvalidInput("unknown bank mode '" + name + "' (expected exemplar, mean or all)");
-}
-
 namespace {
 
 /// Index (into `members`) of the medoid: smallest sum of Frobenius
@@ -189,8 +171,8 @@ TemplateBank read_bank(const std::string& path) {
     bank.options = read_descriptor_options(fs.root(), path);
     const cv::FileNode mode = fs["mode"], normalization = fs["normalization"];
     if (!mode.isString() || !normalization.isString()) throw IoError(path + ": missing 'mode' or 'normalization'");
-    bank.settings.mode = bank_mode_from_string(mode.string());
-    bank.settings.normalization = column_normalization_from_string(normalization.string());
+    bank.settings.mode = from_string<BankMode>(mode.string());
+    bank.settings.normalization = from_string<ColumnNormalization>(normalization.string());
     const cv::FileNode classes = fs["classes"];
     if (!classes.isSeq() || classes.size() == 0) throw IoError(path + ": the bank lists no classes");
     for (const auto& c : classes) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "isc/classify/matching.h"
+#include "isc/core/enum_table.h"
 #include "isc/descriptor/descriptor.h"
 
 namespace isc {
@@ -25,8 +26,15 @@ enum class BankMode {
   /// (nearest exemplar).
   All,
 };
-std::string to_string(BankMode mode);  ///< "exemplar", "mean", "all"
-BankMode bank_mode_from_string(const std::string& name);
+template <>
+struct EnumTable<BankMode> {
+  static constexpr const char* what = "bank mode";
+  static constexpr EnumEntry<BankMode> entries[] = {
+      {BankMode::Exemplar, "exemplar", "the class medoid"},
+      {BankMode::Mean, "mean", "element-wise mean"},
+      {BankMode::All, "all", "every member; nearest exemplar wins"},
+  };
+};
 
 /// Defaults from leave-one-out runs on the shared SHREC 2007 set
 /// (docs/RESULTS.md): every exemplar and z-scored columns gave the lowest

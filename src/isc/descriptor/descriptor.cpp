@@ -13,42 +13,6 @@
 
 namespace isc {
 
-std::string to_string(RowOrder order) {
-  switch (order) {
-    case RowOrder::Sampling:
-      return "sampling";
-    case RowOrder::Canonical:
-      return "canonical";
-    case RowOrder::ColumnSorted:
-      return "sorted";
-  }
-  return "?";
-}
-
-RowOrder row_order_from_string(const std::string& name) {
-  for (auto order : {RowOrder::Sampling, RowOrder::Canonical, RowOrder::ColumnSorted})
-    if (name == to_string(order)) return order;
-  throw InvalidInput("unknown row order '" + name + "' (expected sampling, canonical or sorted)");
-}
-
-std::string to_string(FieldMode mode) {
-  switch (mode) {
-    case FieldMode::Mean:
-      return "mean";
-    case FieldMode::Single:
-      return "single";
-    case FieldMode::AllTimes:
-      return "all";
-  }
-  return "?";
-}
-
-FieldMode field_mode_from_string(const std::string& name) {
-  for (auto mode : {FieldMode::Mean, FieldMode::Single, FieldMode::AllTimes})
-    if (name == to_string(mode)) return mode;
-  throw InvalidInput("unknown field '" + name + "' (expected mean, single or all)");
-}
-
 int DescriptorOptions::time_count() const {
   switch (hks.preset) {
     case HksPreset::Seed:

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "isc/core/enum_table.h"
 #include "isc/core/mesh.h"
 #include "isc/descriptor/chart.h"
 #include "isc/geodesic/geodesic.h"
@@ -29,8 +30,15 @@ enum class RowOrder {
   /// free of any row order.
   ColumnSorted,
 };
-std::string to_string(RowOrder order);  ///< "sampling", "canonical", "sorted"
-RowOrder row_order_from_string(const std::string& name);
+template <>
+struct EnumTable<RowOrder> {
+  static constexpr const char* what = "row order";
+  static constexpr EnumEntry<RowOrder> entries[] = {
+      {RowOrder::Sampling, "sampling", "farthest-point order"},
+      {RowOrder::Canonical, "canonical", "rows sorted by the field at the sample"},
+      {RowOrder::ColumnSorted, "sorted", "each column sorted on its own"},
+  };
+};
 
 enum class FieldMode {
   /// One field: every HKS column scaled to [0, 1], then averaged over the
@@ -41,8 +49,15 @@ enum class FieldMode {
   /// Every HKS time as its own field, each scaled to [0, 1]. T = #times.
   AllTimes,
 };
-std::string to_string(FieldMode mode);  ///< "mean", "single", "all"
-FieldMode field_mode_from_string(const std::string& name);
+template <>
+struct EnumTable<FieldMode> {
+  static constexpr const char* what = "field";
+  static constexpr EnumEntry<FieldMode> entries[] = {
+      {FieldMode::Mean, "mean", "normalized HKS averaged over the times"},
+      {FieldMode::Single, "single", "one time, see --time-index"},
+      {FieldMode::AllTimes, "all", "every time as its own columns"},
+  };
+};
 
 /// Ranges DescriptorOptions::validate() enforces, far beyond any useful
 /// setting (the report: 500 samples, 3 rings, 4 bins, 300 eigenpairs, 100

@@ -101,19 +101,19 @@ void write_descriptor_options(cv::FileStorage& fs, const DescriptorOptions& o) {
 DescriptorOptions read_descriptor_options(const cv::FileNode& root, const std::string& path) {
   DescriptorOptions o;
   try {
-    o.laplacian = laplacian_kind_from_string(read_node<std::string>(root["laplacian"], path, "laplacian"));
+    o.laplacian = from_string<LaplacianKind>(read_node<std::string>(root["laplacian"], path, "laplacian"));
     o.eigenpairs = read_node<int>(root["eigenpairs"], path, "eigenpairs");
-    o.hks.preset = hks_preset_from_string(read_node<std::string>(root["hks_preset"], path, "hks_preset"));
+    o.hks.preset = from_string<HksPreset>(read_node<std::string>(root["hks_preset"], path, "hks_preset"));
     o.hks.count = read_node<int>(root["hks_count"], path, "hks_count");
     if (o.hks.preset == HksPreset::Explicit) o.hks.times = read_doubles(root["hks_times"], path, "hks_times");
-    o.field = field_mode_from_string(read_node<std::string>(root["field"], path, "field"));
+    o.field = from_string<FieldMode>(read_node<std::string>(root["field"], path, "field"));
     o.time_index = read_node<int>(root["time_index"], path, "time_index");
-    o.geodesic = geodesic_method_from_string(read_node<std::string>(root["geodesic"], path, "geodesic"));
+    o.geodesic = from_string<GeodesicMethod>(read_node<std::string>(root["geodesic"], path, "geodesic"));
     o.samples = read_node<int>(root["samples_count"], path, "samples_count");
     o.radii = read_doubles(root["radii"], path, "radii");
     o.absolute_radii = read_node<int>(root["absolute_radii"], path, "absolute_radii") != 0;
     o.angular_bins = read_node<int>(root["angular_bins"], path, "angular_bins");
-    o.order = row_order_from_string(read_node<std::string>(root["row_order"], path, "row_order"));
+    o.order = from_string<RowOrder>(read_node<std::string>(root["row_order"], path, "row_order"));
     o.quantiles = read_node<int>(root["quantiles"], path, "quantiles");
     o.validate();
   } catch (const InvalidInput& e) {

@@ -159,22 +159,6 @@ SurfaceMesh to_surface_mesh(const TriMesh& mesh) {
 
 }  // namespace
 
-std::string to_string(GeodesicMethod method) {
-  switch (method) {
-    case GeodesicMethod::Heat:
-      return "heat";
-    case GeodesicMethod::Exact:
-      return "exact";
-  }
-  return "?";
-}
-
-GeodesicMethod geodesic_method_from_string(const std::string& name) {
-  if (name == "heat") return GeodesicMethod::Heat;
-  if (name == "exact") return GeodesicMethod::Exact;
-  throw InvalidInput("unknown geodesic method '" + name + "' (expected heat or exact)");
-}
-
 // CGAL's query APIs are not const (both keep the current source set and
 // per-query work buffers), so distances() locks `mutex`: a solver may be
 // shared across threads, but its queries then run one at a time. For

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "isc/core/enum_table.h"
 #include "isc/core/mesh.h"
 
 namespace isc {
@@ -19,9 +20,14 @@ enum class GeodesicMethod {
   /// much slower per source.
   Exact,
 };
-
-std::string to_string(GeodesicMethod method);  ///< "heat", "exact"
-GeodesicMethod geodesic_method_from_string(const std::string& name);
+template <>
+struct EnumTable<GeodesicMethod> {
+  static constexpr const char* what = "geodesic method";
+  static constexpr EnumEntry<GeodesicMethod> entries[] = {
+      {GeodesicMethod::Heat, "heat", "CGAL heat method"},
+      {GeodesicMethod::Exact, "exact", "CGAL exact geodesics"},
+  };
+};
 
 /// Smallest triangle angle (radians) GeodesicSolver accepts. Both CGAL
 /// solvers work from double-precision edge lengths: the heat method's

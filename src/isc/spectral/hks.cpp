@@ -9,24 +9,6 @@
 
 namespace isc {
 
-std::string to_string(HksPreset preset) {
-  switch (preset) {
-    case HksPreset::Seed:
-      return "seed";
-    case HksPreset::Log:
-      return "log";
-    case HksPreset::Explicit:
-      return "explicit";
-  }
-  return "?";
-}
-
-HksPreset hks_preset_from_string(const std::string& name) {
-  for (auto preset : {HksPreset::Seed, HksPreset::Log, HksPreset::Explicit})
-    if (name == to_string(preset)) return preset;
-  throw InvalidInput("unknown HKS preset '" + name + "' (expected seed, log or explicit)");
-}
-
 HksOptions hks_options_from_string(const std::string& spec) {
   HksOptions options;
   if (spec == "seed") return options;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "isc/core/enum_table.h"
 #include "isc/spectral/spectrum.h"
 
 namespace isc {
@@ -24,10 +25,15 @@ enum class HksPreset {
   /// Times given by the caller, no normalization.
   Explicit,
 };
-
-std::string to_string(HksPreset preset);  ///< "seed", "log", "explicit"
-/// Inverse of to_string; throws InvalidInput listing the valid names.
-HksPreset hks_preset_from_string(const std::string& name);
+template <>
+struct EnumTable<HksPreset> {
+  static constexpr const char* what = "HKS preset";
+  static constexpr EnumEntry<HksPreset> entries[] = {
+      {HksPreset::Seed, "seed", ""},
+      {HksPreset::Log, "log", ""},
+      {HksPreset::Explicit, "explicit", ""},
+  };
+};
 
 struct HksOptions {
   HksPreset preset = HksPreset::Seed;

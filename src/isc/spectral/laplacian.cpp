@@ -11,27 +11,6 @@
 
 namespace isc {
 
-std::string to_string(LaplacianKind kind) {
-  switch (kind) {
-    case LaplacianKind::Graph:
-      return "graph";
-    case LaplacianKind::Normalized:
-      return "normalized";
-    case LaplacianKind::Cotan:
-      return "cotan";
-    case LaplacianKind::IntrinsicCotan:
-      return "idt";
-  }
-  return "?";
-}
-
-LaplacianKind laplacian_kind_from_string(const std::string& name) {
-  for (auto kind :
-       {LaplacianKind::Graph, LaplacianKind::Normalized, LaplacianKind::Cotan, LaplacianKind::IntrinsicCotan})
-    if (name == to_string(kind)) return kind;
-  throw InvalidInput("unknown Laplacian '" + name + "' (expected graph, normalized, cotan or idt)");
-}
-
 namespace {
 
 using Triplets = std::vector<Eigen::Triplet<double>>;

@@ -10,6 +10,7 @@
 #include <Eigen/SparseCore>
 #include <string>
 
+#include "isc/core/enum_table.h"
 #include "isc/core/mesh.h"
 
 namespace isc {
@@ -32,11 +33,17 @@ enum class LaplacianKind {
   /// area). The robust default.
   IntrinsicCotan,
 };
-
-/// "graph", "normalized", "cotan", "idt".
-std::string to_string(LaplacianKind kind);
-/// Inverse of to_string; throws InvalidInput listing the valid names.
-LaplacianKind laplacian_kind_from_string(const std::string& name);
+template <>
+struct EnumTable<LaplacianKind> {
+  static constexpr const char* what = "Laplacian";
+  static constexpr EnumEntry<LaplacianKind> entries[] = {
+      {LaplacianKind::Graph, "graph", "D - A"},
+      {LaplacianKind::Normalized, "normalized", "I - D^-1/2 A D^-1/2"},
+      {LaplacianKind::Cotan, "cotan", "cotangent weights, Meyer's mixed Voronoi mass"},
+      {LaplacianKind::IntrinsicCotan, "idt",
+       "cotan on the intrinsic Delaunay triangulation: robust on skinny triangles"},
+  };
+};
 
 struct Laplacian {
   LaplacianKind kind = LaplacianKind::Cotan;

@@ -15,14 +15,6 @@
 
 namespace isc {
 
-std::string to_string(EigenSolverKind kind) { return kind == EigenSolverKind::Spectra ? "spectra" : "dense"; }
-
-EigenSolverKind eigen_solver_from_string(const std::string& name) {
-  if (name == "spectra") return EigenSolverKind::Spectra;
-  if (name == "dense") return EigenSolverKind::Dense;
-  throw InvalidInput("unknown eigensolver '" + name + "' (expected spectra or dense)");
-}
-
 namespace {
 
 /// y = ((A − σI) / unit)⁻ᵖ x for a symmetric sparse A: a sparse Cholesky

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "isc/core/enum_table.h"
 #include "isc/spectral/laplacian.h"
 
 namespace isc {
@@ -19,9 +20,14 @@ enum class EigenSolverKind {
   /// report's approach; O(n³), for validation).
   Dense,
 };
-
-std::string to_string(EigenSolverKind kind);  ///< "spectra", "dense"
-EigenSolverKind eigen_solver_from_string(const std::string& name);
+template <>
+struct EnumTable<EigenSolverKind> {
+  static constexpr const char* what = "eigensolver";
+  static constexpr EnumEntry<EigenSolverKind> entries[] = {
+      {EigenSolverKind::Spectra, "spectra", "shift-invert Lanczos"},
+      {EigenSolverKind::Dense, "dense", "full decomposition"},
+  };
+};
 
 struct SpectrumOptions {
   /// Number of eigenpairs; must be between 1 and #V − 1 for Spectra and at
