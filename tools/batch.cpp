@@ -168,18 +168,17 @@ std::string default_bank_path() {
 
 std::vector<std::string> given_descriptor_options(const CLI::App& app) {
   std::vector<std::string> given;
-  for (const char* name : {"laplacian", "eigenpairs", "times", "field", "time-index", "geodesic", "samples", "radii",
-                           "absolute-radii", "angular-bins", "order", "quantiles"}) {
-    const CLI::Option* option = app.get_option_no_throw(std::string("--") + name);
-    if (option && option->count() > 0) given.emplace_back(name);
-  }
+  for_each_parameter([&](const auto& p) {
+    const CLI::Option* option = app.get_option_no_throw(std::string("--") + p.name);
+    if (option && option->count() > 0) given.emplace_back(p.name);
+  });
   return given;
 }
 
 void conform_to_bank(const std::string& bank_path, const TemplateBank& bank, const CLI::App& app,
-                     const DescriptorCliOptions& descriptor, MeshOptions& intake) {
+                     const DescriptorOptions& descriptor, MeshOptions& intake) {
   const std::vector<std::string> given = given_descriptor_options(app);
-  const auto have = option_items(bank.options), want = option_items(to_descriptor_options(descriptor));
+  const auto have = option_items(bank.options), want = option_items(checked_descriptor_options(descriptor));
   std::string differences;
   for (const auto& name : given) {
     std::string a, b;

@@ -64,7 +64,7 @@ std::vector<std::string> given_descriptor_options(const CLI::App& app);
 /// differs from what the bank was built with, then sets intake.vertices to
 /// the bank's.
 void conform_to_bank(const std::string& bank_path, const TemplateBank& bank, const CLI::App& app,
-                     const DescriptorCliOptions& descriptor, MeshOptions& intake);
+                     const DescriptorOptions& descriptor, MeshOptions& intake);
 
 /// Indices of `names` in `classes`; throws InvalidInput naming `where` and
 /// the first unknown class.

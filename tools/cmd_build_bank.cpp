@@ -26,7 +26,7 @@ struct BuildBankOptions {
   bool skip_failed = false;
   std::string png_dir;
   MeshOptions intake;
-  DescriptorCliOptions descriptor;
+  DescriptorOptions descriptor;
   BatchOptions batch;
 };
 
@@ -90,11 +90,11 @@ Command make_build_bank_command(CLI::App& parent) {
                 "When some meshes fail, build the bank from the others (still exit status 1); without it, no bank "
                 "is written unless every mesh worked");
   add_mesh_options(*app, options->intake);
-  add_descriptor_options(*app, options->descriptor, false);
+  add_descriptor_options(*app, options->descriptor);
   add_batch_options(*app, options->batch);
   return {app, [options] {
             const BuildBankOptions& o = *options;
-            const DescriptorOptions descriptor = to_descriptor_options(o.descriptor);
+            const DescriptorOptions descriptor = checked_descriptor_options(o.descriptor);
             BankSettings settings;
             settings.mode = o.mode;
             settings.normalization = o.normalization;

@@ -21,7 +21,7 @@ struct ClassifyOptions {
   std::string by = "template";
   bool json = false;
   MeshOptions intake;
-  DescriptorCliOptions descriptor;
+  DescriptorOptions descriptor;
   BatchOptions batch;
 };
 
@@ -47,7 +47,7 @@ Command make_classify_command(CLI::App& parent) {
   app->add_flag("--json", options->json,
                 "Print [{\"file\", \"predictions\": {\"<metric>\": {\"class\", \"score\"}}}] as JSON");
   add_mesh_options(*app, options->intake);
-  add_descriptor_options(*app, options->descriptor, false);
+  add_descriptor_options(*app, options->descriptor);
   add_batch_options(*app, options->batch);
   return {
       app, [options, app] {

@@ -35,7 +35,7 @@ struct CompareOptions {
   std::string plot_dir;
   std::string predictions_csv;
   MeshOptions intake;
-  DescriptorCliOptions descriptor;
+  DescriptorOptions descriptor;
   BatchOptions batch;
 };
 
@@ -201,7 +201,7 @@ Command make_compare_metrics_command(CLI::App& parent) {
   app->add_option("--plot", options->plot_dir, "Write error_rates.png and confusion_<metric>.png into this folder");
   app->add_option("--predictions", options->predictions_csv, "Also write the per-mesh predictions to this CSV file");
   add_mesh_options(*app, options->intake);
-  add_descriptor_options(*app, options->descriptor, false);
+  add_descriptor_options(*app, options->descriptor);
   add_batch_options(*app, options->batch);
   return {app, [options, app] {
             CompareOptions o = *options;
@@ -212,7 +212,7 @@ Command make_compare_metrics_command(CLI::App& parent) {
             DescriptorOptions descriptor;
             BankSettings settings;
             if (!o.loo.empty()) {
-              descriptor = to_descriptor_options(o.descriptor);
+              descriptor = checked_descriptor_options(o.descriptor);
               settings.mode = o.mode;
               settings.normalization = o.normalization;
               settings.points = o.points;

@@ -25,7 +25,8 @@ struct DescribeOptions {
   std::string output_dir;
   bool json = false;
   MeshOptions intake;
-  DescriptorCliOptions descriptor;
+  DescriptorOptions descriptor;
+  int chart_threads = 0;
   int chart_vertex = -1;
   std::string chart_ply;
 };
@@ -94,11 +95,12 @@ Command make_describe_command(CLI::App& parent) {
   app->add_flag("--json", options->json, "Print [{\"file\", \"rows\", \"cols\", \"output\"}] as JSON");
   add_mesh_options(*app, options->intake);
   add_descriptor_options(*app, options->descriptor);
+  add_chart_threads_option(*app, options->chart_threads);
   app->add_option("--chart-vertex", options->chart_vertex, "Vertex of the resampled mesh to draw the chart of");
   app->add_option("--chart-ply", options->chart_ply, "Write the chart around --chart-vertex, coloured by bin (.ply)");
   return {app, [options] {
             const DescribeOptions& o = *options;
-            const DescriptorOptions descriptor = to_descriptor_options(o.descriptor);
+            const DescriptorOptions descriptor = checked_descriptor_options(o.descriptor);
             if (!o.chart_ply.empty() || o.chart_vertex >= 0) {
               if (o.chart_ply.empty() || o.chart_vertex < 0)
                 throw UsageError("--chart-vertex and --chart-ply go together");
@@ -134,7 +136,7 @@ Command make_describe_command(CLI::App& parent) {
               try {
                 const TriMesh mesh = prepare_mesh(path, o.intake);
                 DescriptorRecord record;
-                with_file(path, [&] { record.descriptor = describe(mesh, descriptor, o.descriptor.threads); });
+                with_file(path, [&] { record.descriptor = describe(mesh, descriptor, o.chart_threads); });
                 record.options = descriptor;
                 record.vertices = o.intake.vertices;
                 record.source = path;

@@ -33,7 +33,7 @@ struct EvaluateOptions {
   int threads = 0;
   bool dense = false;
   MeshOptions intake;
-  DescriptorCliOptions descriptor;
+  DescriptorOptions descriptor;
 };
 
 struct PairResult {
@@ -103,7 +103,7 @@ Command make_evaluate_matches_command(CLI::App& parent) {
       ->check(CLI::Range(0, kMaxThreads))
       ->capture_default_str();
   add_mesh_options(*app, options->intake);
-  add_point_descriptor_options(*app, options->descriptor, options->dense, false);
+  add_point_descriptor_options(*app, options->descriptor, options->dense);
   return {
       app, [options] {
         const EvaluateOptions& o = *options;

@@ -28,7 +28,8 @@ struct MatchCliOptions {
   bool json = false;
   bool dense = false;
   MeshOptions intake;
-  DescriptorCliOptions descriptor;
+  DescriptorOptions descriptor;
+  int chart_threads = 0;
 };
 
 /// Shortest text that reads back as the same double.
@@ -116,18 +117,18 @@ Command make_match_command(CLI::App& parent) {
                 "Print {\"a\", \"b\", \"matches\": [{\"a\", \"b\", \"cost\"}], \"total_cost\", \"pairs\"} as JSON "
                 "(total_cost and pairs count every pair, matches only the --top ones)");
   add_mesh_options(*app, options->intake);
-  add_point_descriptor_options(*app, options->descriptor, options->dense, true);
+  add_point_descriptor_options(*app, options->descriptor, options->dense);
+  add_chart_threads_option(*app, options->chart_threads);
   return {app, [options] {
             const MatchCliOptions& o = *options;
             const DescriptorOptions descriptor = to_point_descriptor_options(o.descriptor);
             if (!o.ply.empty() && mesh_format_from_path(o.ply) != MeshFormat::Ply)
               throw UsageError(o.ply + ": the side-by-side picture must be written as .ply");
             check_outputs({{"-o", o.output}, {"--ply", o.ply}}, {o.a, o.b});
-            const PointShape a = describe_points(o.a, o.intake, descriptor, o.dense, o.descriptor.threads);
-            const PointShape b = describe_points(o.b, o.intake, descriptor, o.dense, o.descriptor.threads);
+            const PointShape a = describe_points(o.a, o.intake, descriptor, o.dense, o.chart_threads);
+            const PointShape b = describe_points(o.b, o.intake, descriptor, o.dense, o.chart_threads);
             PointMatching matching;
-            with_file(o.a,
-                      [&] { matching = match_points(a.descriptor.matrix, b.descriptor.matrix, o.descriptor.threads); });
+            with_file(o.a, [&] { matching = match_points(a.descriptor.matrix, b.descriptor.matrix, o.chart_threads); });
 
             std::vector<Pair> pairs;
             for (const auto& m : matching.matches)

@@ -138,83 +138,74 @@ TriMesh prepare_mesh(const std::string& path, const MeshOptions& options) {
   return mesh;
 }
 
-namespace {
-void add_laplacian_option(CLI::App& app, std::string& laplacian) {
-  app.add_option("--laplacian", laplacian,
-                 "Laplace-Beltrami operator: graph (D - A), normalized (I - D^-1/2 A D^-1/2), cotan "
-                 "(cotangent weights, Meyer's mixed Voronoi mass), idt (cotan on the intrinsic Delaunay "
-                 "triangulation: robust on skinny triangles)")
-      ->check(CLI::IsMember({"graph", "normalized", "cotan", "idt"}))
-      ->capture_default_str();
-}
-}  // namespace
-
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
-void add_descriptor_options(CLI::App& app, DescriptorCliOptions& o, bool chart_threads) {
-  add_laplacian_option(app, o.laplacian);
-  app.add_option("-k,--eigenpairs", o.eigenpairs, "Eigenpairs for the HKS (capped at vertices - 1)")
-      ->check(CLI::Range(2, kMaxEigenpairs))
-      ->capture_default_str();
-  app.add_option("--times", o.times, "HKS times: seed, log (100 log-spaced), log:N (N log-spaced), or a list t1,t2,...")
-      ->capture_default_str();
-  app.add_option("--field", o.field,
-                 "Field averaged over the bins: mean (normalized HKS averaged over the times), single "
-                 "(one time, see --time-index), all (every time as its own columns)")
-      ->check(CLI::IsMember({"mean", "single", "all"}))
-      ->capture_default_str();
-  app.add_option("--time-index", o.time_index, "Time used by --field single (0-based)")->capture_default_str();
-  app.add_option("--geodesic", o.geodesic, "Geodesic distances: heat (CGAL heat method) or exact")
-      ->check(CLI::IsMember({"heat", "exact"}))
-      ->capture_default_str();
-  app.add_option("--samples", o.samples, "Farthest-point samples (descriptor rows)")
-      ->check(CLI::Range(1, kMaxSamples))
-      ->capture_default_str();
-  app.add_option("--radii", o.radii,
-                 "Outer radii of the rings, increasing: fractions of sqrt(area), or mesh units with "
-                 "--absolute-radii")
-      ->delimiter(',')
-      ->capture_default_str();
-  app.add_flag("--absolute-radii", o.absolute_radii, "Radii are in mesh units (the report used 10,20,30)");
-  app.add_option("--angular-bins", o.angular_bins, "Angular bins per ring")
-      ->check(CLI::Range(1, kMaxAngularBins))
-      ->capture_default_str();
-  app.add_option("--order", o.order,
-                 "Row order: sampling (farthest-point order), canonical (rows sorted by the field at the "
-                 "sample), sorted (each column sorted on its own)")
-      ->check(CLI::IsMember({"sampling", "canonical", "sorted"}))
-      ->capture_default_str();
-  app.add_option("--quantiles", o.quantiles,
-                 "With --order sorted: keep this many rows, each column's quantiles at evenly spaced ranks "
-                 "(0: one row per sample)")
-      ->capture_default_str();
-  if (chart_threads)
-    app.add_option("--threads", o.threads, "Threads for the charts (0: one per core); the output is the same for any")
-        ->check(whole_number())
-        ->check(CLI::Range(0, kMaxThreads))
-        ->capture_default_str();
+namespace {
+
+/// Adds the command-line option of one descriptor parameter.
+class ParameterOption {
+ public:
+  ParameterOption(CLI::App& app, DescriptorOptions& options) : app_(app), options_(options) {}
+
+  void operator()(const DescriptorParameter<int>& p) {
+    CLI::Option* option = app_.add_option(flags(p), options_.*p.member, p.help)->capture_default_str();
+    if (p.min <= p.max) option->check(CLI::Range(static_cast<int>(p.min), static_cast<int>(p.max)));
+  }
+  void operator()(const DescriptorParameter<bool>& p) { app_.add_flag(flags(p), options_.*p.member, p.help); }
+  void operator()(const DescriptorParameter<std::vector<double>>& p) {
+    app_.add_option(flags(p), options_.*p.member, p.help)->delimiter(',')->capture_default_str();
+  }
+  void operator()(const DescriptorParameter<HksOptions>& p) {
+    HksOptions& hks = options_.*p.member;
+    const CLI::Validator parses(
+        [](std::string& text) {
+          try {
+            hks_options_from_string(text);
+            return std::string();
+          } catch (const InvalidInput& e) {
+            return std::string(e.what());
+          }
+        },
+        "");
+    app_.add_option_function<std::string>(
+            flags(p), [&hks](const std::string& text) { hks = hks_options_from_string(text); }, p.help)
+        ->check(parses)
+        ->default_str(parameter_text(hks));
+  }
+  template <typename E>
+  void operator()(const DescriptorParameter<E>& p) {
+    add_enum_option(app_, flags(p), options_.*p.member, p.help);
+  }
+
+ private:
+  template <typename T>
+  static std::string flags(const DescriptorParameter<T>& p) {
+    return (p.alias != nullptr ? "-" + std::string(p.alias) + "," : std::string()) + "--" + p.name;
+  }
+  CLI::App& app_;
+  DescriptorOptions& options_;
+};
+
+}  // namespace
+
+void add_descriptor_options(CLI::App& app, DescriptorOptions& options) {
+  for_each_parameter(ParameterOption(app, options));
 }
 
-DescriptorOptions to_descriptor_options(const DescriptorCliOptions& c) {
-  DescriptorOptions o;
+void add_chart_threads_option(CLI::App& app, int& threads) {
+  app.add_option("--threads", threads, "Threads for the charts (0: one per core); the output is the same for any")
+      ->check(whole_number())
+      ->check(CLI::Range(0, kMaxThreads))
+      ->capture_default_str();
+}
+
+DescriptorOptions checked_descriptor_options(const DescriptorOptions& options) {
   try {
-    o.laplacian = from_string<LaplacianKind>(c.laplacian);
-    o.eigenpairs = c.eigenpairs;
-    o.hks = hks_options_from_string(c.times);
-    o.field = from_string<FieldMode>(c.field);
-    o.time_index = c.time_index;
-    o.geodesic = from_string<GeodesicMethod>(c.geodesic);
-    o.samples = c.samples;
-    o.radii = c.radii;
-    o.absolute_radii = c.absolute_radii;
-    o.angular_bins = c.angular_bins;
-    o.order = from_string<RowOrder>(c.order);
-    o.quantiles = c.quantiles;
-    o.validate();
+    options.validate();
   } catch (const InvalidInput& e) {
     throw UsageError(e.what());
   }
-  return o;
+  return options;
 }
 
 void add_spectral_options(CLI::App& app, SpectralOptions& options, bool allow_auto) {

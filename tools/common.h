@@ -79,28 +79,15 @@ void add_spectral_options(CLI::App& app, SpectralOptions& options, bool allow_au
 Spectrum mesh_spectrum(const std::string& path, const TriMesh& mesh, const SpectralOptions& options,
                        double t_min = 0.0);
 
-/// Descriptor options as given on the command line (strings where the
-/// library type needs parsing); see descriptor.h for their meaning.
-struct DescriptorCliOptions {
-  std::string laplacian = "idt";
-  int eigenpairs = 300;
-  std::string times = "log";
-  std::string field = "mean";
-  int time_index = 0;
-  std::string geodesic = "heat";
-  int samples = 500;
-  std::vector<double> radii = {0.1, 0.2, 0.3};
-  bool absolute_radii = false;
-  int angular_bins = 4;
-  std::string order = "sorted";
-  int quantiles = 0;
-  int threads = 0;  ///< chart threads (0: one per core); not a descriptor parameter
-};
-/// chart_threads: also offer --threads for the charts of one mesh (batch
-/// commands have their own --threads across meshes).
-void add_descriptor_options(CLI::App& app, DescriptorCliOptions& options, bool chart_threads = true);
-/// Parses and validates; throws UsageError for a bad value.
-DescriptorOptions to_descriptor_options(const DescriptorCliOptions& options);
+/// An option per descriptor parameter (for_each_parameter in
+/// isc/descriptor/descriptor_options.h: its flag, help and range), each
+/// setting its member of `options` as it is parsed; the defaults shown are
+/// `options`' values.
+void add_descriptor_options(CLI::App& app, DescriptorOptions& options);
+/// --threads for the charts of one mesh (0: one per core).
+void add_chart_threads_option(CLI::App& app, int& threads);
+/// `options` once validated; a bad combination is a UsageError.
+DescriptorOptions checked_descriptor_options(const DescriptorOptions& options);
 
 /// An option that takes one of E's names (isc/core/enum_table.h) and sets
 /// `value`: the choices are checked, the help is `intro` followed by each

@@ -30,9 +30,9 @@ PointShape describe_points(const std::string& path, const MeshOptions& intake, c
 
 /// Descriptor options for per-point matching: those of describe, with
 /// --order defaulting to sampling (sorted is refused later), plus --dense.
-void add_point_descriptor_options(CLI::App& app, DescriptorCliOptions& options, bool& dense, bool chart_threads);
+void add_point_descriptor_options(CLI::App& app, DescriptorOptions& options, bool& dense);
 
-/// to_descriptor_options, refusing (UsageError) the sorted row order.
-DescriptorOptions to_point_descriptor_options(const DescriptorCliOptions& options);
+/// checked_descriptor_options, refusing (UsageError) the sorted row order.
+DescriptorOptions to_point_descriptor_options(const DescriptorOptions& options);
 
 }  // namespace isc::cli

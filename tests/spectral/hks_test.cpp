@@ -71,7 +71,7 @@ TEST(Hks, SeedPresetScalesEachColumnToUnitRange) {
   SpectrumOptions options;
   options.k = 40;
   const Spectrum s = spectrum(laplacian(mesh, LaplacianKind::Graph), options);
-  const Eigen::MatrixXd h = heat_kernel_signature(s, HksOptions{});
+  const Eigen::MatrixXd h = heat_kernel_signature(s, HksOptions{HksPreset::Seed, 100, {}});
   ASSERT_EQ(h.cols(), 10);
   for (Eigen::Index j = 0; j < h.cols(); ++j) {
     // Every column varies, so it spans exactly [0, 1].
@@ -84,7 +84,7 @@ TEST(Hks, SeedPresetNeverGivesNaNWhenHeatHasDiffused) {
   // On a large cotangent eigenvalue scale every seed time is "infinite": all
   // columns are constant, and must come out as zeros, not 0/0.
   const TriMesh mesh = test::icosphere(2, 0.01);
-  const Eigen::MatrixXd h = heat_kernel_signature(torus_spectrum(mesh, 20), HksOptions{});
+  const Eigen::MatrixXd h = heat_kernel_signature(torus_spectrum(mesh, 20), HksOptions{HksPreset::Seed, 100, {}});
   EXPECT_TRUE(h.allFinite());
   EXPECT_EQ(h.cwiseAbs().maxCoeff(), 0.0);
 }

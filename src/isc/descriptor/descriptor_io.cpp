@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -81,40 +82,56 @@ void check_vertices(const std::string& path, std::size_t vertices, const Descrip
                   " vertices");
 }
 
+namespace {
+
+// A parameter's nodes (DescriptorParameter::key): numbers as numbers, a flag
+// as 0 or 1, an enum by its name, the HKS times as preset, count and list.
+void write_value(cv::FileStorage& fs, const std::string& key, int value) { fs << key << value; }
+void write_value(cv::FileStorage& fs, const std::string& key, bool value) { fs << key << static_cast<int>(value); }
+void write_value(cv::FileStorage& fs, const std::string& key, const std::vector<double>& values) {
+  fs << key << values;
+}
+void write_value(cv::FileStorage& fs, const std::string& key, const HksOptions& hks) {
+  fs << key + "_preset" << to_string(hks.preset);
+  fs << key + "_count" << hks.count;
+  fs << key + "_times" << hks.times;
+}
+template <typename E, typename = std::enable_if_t<has_enum_table<E>>>
+void write_value(cv::FileStorage& fs, const std::string& key, E value) {
+  fs << key << to_string(value);
+}
+
+void read_value(const cv::FileNode& root, const std::string& key, const std::string& path, int& value) {
+  value = read_node<int>(root[key], path, key.c_str());
+}
+void read_value(const cv::FileNode& root, const std::string& key, const std::string& path, bool& value) {
+  value = read_node<int>(root[key], path, key.c_str()) != 0;
+}
+void read_value(const cv::FileNode& root, const std::string& key, const std::string& path,
+                std::vector<double>& values) {
+  values = read_doubles(root[key], path, key.c_str());
+}
+void read_value(const cv::FileNode& root, const std::string& key, const std::string& path, HksOptions& hks) {
+  const std::string preset = key + "_preset", count = key + "_count", times = key + "_times";
+  hks.preset = from_string<HksPreset>(read_node<std::string>(root[preset], path, preset.c_str()));
+  hks.count = read_node<int>(root[count], path, count.c_str());
+  if (hks.preset == HksPreset::Explicit) hks.times = read_doubles(root[times], path, times.c_str());
+}
+template <typename E, typename = std::enable_if_t<has_enum_table<E>>>
+void read_value(const cv::FileNode& root, const std::string& key, const std::string& path, E& value) {
+  value = from_string<E>(read_node<std::string>(root[key], path, key.c_str()));
+}
+
+}  // namespace
+
 void write_descriptor_options(cv::FileStorage& fs, const DescriptorOptions& o) {
-  fs << "laplacian" << to_string(o.laplacian);
-  fs << "eigenpairs" << o.eigenpairs;
-  fs << "hks_preset" << to_string(o.hks.preset);
-  fs << "hks_count" << o.hks.count;
-  fs << "hks_times" << o.hks.times;
-  fs << "field" << to_string(o.field);
-  fs << "time_index" << o.time_index;
-  fs << "geodesic" << to_string(o.geodesic);
-  fs << "samples_count" << o.samples;
-  fs << "radii" << o.radii;
-  fs << "absolute_radii" << static_cast<int>(o.absolute_radii);
-  fs << "angular_bins" << o.angular_bins;
-  fs << "row_order" << to_string(o.order);
-  fs << "quantiles" << o.quantiles;
+  for_each_parameter([&](const auto& p) { write_value(fs, p.key, o.*p.member); });
 }
 
 DescriptorOptions read_descriptor_options(const cv::FileNode& root, const std::string& path) {
   DescriptorOptions o;
   try {
-    o.laplacian = from_string<LaplacianKind>(read_node<std::string>(root["laplacian"], path, "laplacian"));
-    o.eigenpairs = read_node<int>(root["eigenpairs"], path, "eigenpairs");
-    o.hks.preset = from_string<HksPreset>(read_node<std::string>(root["hks_preset"], path, "hks_preset"));
-    o.hks.count = read_node<int>(root["hks_count"], path, "hks_count");
-    if (o.hks.preset == HksPreset::Explicit) o.hks.times = read_doubles(root["hks_times"], path, "hks_times");
-    o.field = from_string<FieldMode>(read_node<std::string>(root["field"], path, "field"));
-    o.time_index = read_node<int>(root["time_index"], path, "time_index");
-    o.geodesic = from_string<GeodesicMethod>(read_node<std::string>(root["geodesic"], path, "geodesic"));
-    o.samples = read_node<int>(root["samples_count"], path, "samples_count");
-    o.radii = read_doubles(root["radii"], path, "radii");
-    o.absolute_radii = read_node<int>(root["absolute_radii"], path, "absolute_radii") != 0;
-    o.angular_bins = read_node<int>(root["angular_bins"], path, "angular_bins");
-    o.order = from_string<RowOrder>(read_node<std::string>(root["row_order"], path, "row_order"));
-    o.quantiles = read_node<int>(root["quantiles"], path, "quantiles");
+    for_each_parameter([&](const auto& p) { read_value(root, p.key, path, o.*p.member); });
     o.validate();
   } catch (const InvalidInput& e) {
     throw IoError(path + ": malformed parameters (" + e.what() + ")");

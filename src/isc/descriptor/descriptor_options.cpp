@@ -1,7 +1,9 @@
 #include "isc/descriptor/descriptor_options.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <type_traits>
 
 #include "isc/core/exceptions.h"
 
@@ -24,33 +26,57 @@ long long DescriptorOptions::columns() const {
   return static_cast<long long>(radii.size()) * angular_bins * fields;
 }
 
-void DescriptorOptions::validate() const {
-  const auto range = [](const char* what, long long value, long long lo, long long hi) {
-    if (value < lo || value > hi)
-      throw InvalidInput(std::string("descriptor: ") + what + " must be between " + std::to_string(lo) + " and " +
-                         std::to_string(hi) + ", not " + std::to_string(value));
-  };
-  range("eigenpairs", eigenpairs, 2, kMaxEigenpairs);
+namespace {
+
+void check_range(const std::string& what, long long value, long long lo, long long hi) {
+  if (value < lo || value > hi)
+    throw InvalidInput("descriptor: " + what + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) +
+                       ", not " + std::to_string(value));
+}
+
+/// The checks of one parameter on its own (validate() adds those between
+/// parameters).
+template <typename T>
+void check_parameter(const DescriptorParameter<T>& p, const DescriptorOptions& o) {
+  if constexpr (std::is_same_v<T, int>) {
+    if (p.min <= p.max) {
+      std::string what = p.name;
+      std::replace(what.begin(), what.end(), '-', ' ');
+      check_range(what, o.*p.member, p.min, p.max);
+    }
+  }
+}
+
+void check_parameter(const DescriptorParameter<HksOptions>& p, const DescriptorOptions& o) {
+  const HksOptions& hks = o.*p.member;
   switch (hks.preset) {
     case HksPreset::Seed:
       break;
     case HksPreset::Log:
-      range("the number of HKS times (log:N)", hks.count, 1, kMaxHksTimes);
+      check_range("the number of HKS times (log:N)", hks.count, 1, kMaxHksTimes);
       break;
     case HksPreset::Explicit:
-      range("the number of HKS times", static_cast<long long>(hks.times.size()), 1, kMaxHksTimes);
+      check_range("the number of HKS times", static_cast<long long>(hks.times.size()), 1, kMaxHksTimes);
       for (double t : hks.times)
         if (!(t > 0.0) || !std::isfinite(t)) throw InvalidInput("descriptor: HKS times must be positive and finite");
       break;
   }
-  range("samples", samples, 1, kMaxSamples);
-  range("angular bins", angular_bins, 1, kMaxAngularBins);
-  range("the number of radii", static_cast<long long>(radii.size()), 1, kMaxRings);
-  const double largest = absolute_radii ? kMaxAbsoluteRadius : kMaxRelativeRadius;
+}
+
+void check_parameter(const DescriptorParameter<std::vector<double>>& p, const DescriptorOptions& o) {
+  const std::vector<double>& radii = o.*p.member;
+  check_range("the number of radii", static_cast<long long>(radii.size()), 1, kMaxRings);
+  const double largest = o.absolute_radii ? kMaxAbsoluteRadius : kMaxRelativeRadius;
   for (std::size_t i = 0; i < radii.size(); ++i)
     if (!(radii[i] > 0.0) || !(radii[i] <= largest) || (i > 0 && !(radii[i] > radii[i - 1])))
       throw InvalidInput(std::string("descriptor: radii must be positive, increasing and at most ") +
-                         (absolute_radii ? "1e50 (absolute)" : "100 (fractions of sqrt(area))"));
+                         (o.absolute_radii ? "1e50 (absolute)" : "100 (fractions of sqrt(area))"));
+}
+
+}  // namespace
+
+void DescriptorOptions::validate() const {
+  for_each_parameter([this](const auto& p) { check_parameter(p, *this); });
   if (field == FieldMode::Single && (time_index < 0 || time_index >= time_count()))
     throw InvalidInput("descriptor: time index " + std::to_string(time_index) + " out of range (" +
                        std::to_string(time_count()) + " times)");
@@ -61,9 +87,11 @@ void DescriptorOptions::validate() const {
                        "), or 0");
 }
 
-namespace {
+std::string parameter_text(int value) { return std::to_string(value); }
 
-std::string join_numbers(const std::vector<double>& values) {
+std::string parameter_text(bool value) { return value ? "yes" : "no"; }
+
+std::string parameter_text(const std::vector<double>& values) {
   std::string out;
   for (std::size_t i = 0; i < values.size(); ++i) {
     // Shortest text that reads back as the same double.
@@ -74,35 +102,23 @@ std::string join_numbers(const std::vector<double>& values) {
   return out;
 }
 
-}  // namespace
+std::string parameter_text(const HksOptions& hks) {
+  switch (hks.preset) {
+    case HksPreset::Seed:
+      return "seed";
+    case HksPreset::Log:
+      return "log:" + std::to_string(hks.count);
+    case HksPreset::Explicit:
+      return parameter_text(hks.times);
+  }
+  return "?";
+}
 
 std::vector<std::pair<std::string, std::string>> option_items(const DescriptorOptions& o) {
-  std::string times;
-  switch (o.hks.preset) {
-    case HksPreset::Seed:
-      times = "seed";
-      break;
-    case HksPreset::Log:
-      times = "log:" + std::to_string(o.hks.count);
-      break;
-    case HksPreset::Explicit:
-      times = join_numbers(o.hks.times);
-      break;
-  }
-  std::vector<std::pair<std::string, std::string>> items = {
-      {"laplacian", to_string(o.laplacian)},
-      {"eigenpairs", std::to_string(o.eigenpairs)},
-      {"times", times},
-      {"field", to_string(o.field)},
-  };
-  if (o.field == FieldMode::Single) items.emplace_back("time-index", std::to_string(o.time_index));
-  items.emplace_back("geodesic", to_string(o.geodesic));
-  items.emplace_back("samples", std::to_string(o.samples));
-  items.emplace_back("radii", join_numbers(o.radii));
-  items.emplace_back("absolute-radii", o.absolute_radii ? "yes" : "no");
-  items.emplace_back("angular-bins", std::to_string(o.angular_bins));
-  items.emplace_back("order", to_string(o.order));
-  if (o.quantiles != 0) items.emplace_back("quantiles", std::to_string(o.quantiles));
+  std::vector<std::pair<std::string, std::string>> items;
+  for_each_parameter([&](const auto& p) {
+    if (p.applies == nullptr || p.applies(o)) items.emplace_back(p.name, parameter_text(o.*p.member));
+  });
   return items;
 }
 

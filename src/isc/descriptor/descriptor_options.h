@@ -4,6 +4,7 @@
 // the ranges every reader of them enforces.
 
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -74,7 +75,7 @@ struct DescriptorOptions {
   /// Eigenpairs for the HKS (Kokkinos et al. use 300); capped at #V − 1.
   int eigenpairs = 300;
   /// Diffusion times and their normalization (hks.h).
-  HksOptions hks = hks_options_from_string("log");
+  HksOptions hks;
   FieldMode field = FieldMode::Mean;
   int time_index = 0;  ///< for FieldMode::Single, 0-based
   GeodesicMethod geodesic = GeodesicMethod::Heat;
@@ -118,8 +119,78 @@ struct DescriptorOptions {
   void validate() const;
 };
 
-/// Every parameter as (name, value), names as the command line spells its
-/// options ("laplacian", "times", "angular-bins", ...), values without spaces.
+/// One parameter of DescriptorOptions, as for_each_parameter declares it:
+/// the one place that names it. T is the member's type: int, bool, an enum
+/// with an EnumTable, std::vector<double> (the radii) or HksOptions.
+template <typename T>
+struct DescriptorParameter {
+  /// The command line's --name, and the name in option_items(), the cache
+  /// key and messages ("angular-bins").
+  const char* name;
+  /// The node that holds it in descriptor and bank files ("angular_bins");
+  /// HksOptions take three nodes, key + "_preset", "_count", "_times".
+  const char* key;
+  const char* help;  ///< the command line's help (an enum's values are explained after it)
+  T DescriptorOptions::*member;
+  /// Whole numbers: the range validate() and the command line enforce;
+  /// none when min > max (time-index and quantiles are checked against
+  /// other parameters instead).
+  long long min = 1, max = 0;
+  /// Whether it applies: a parameter that does not (time-index without
+  /// FieldMode::Single, quantiles 0) is left out of option_items(). Null:
+  /// always.
+  bool (*applies)(const DescriptorOptions&) = nullptr;
+  const char* alias = nullptr;  ///< a one-letter flag of the command line ("k" for -k)
+};
+
+/// Calls visit(parameter) for each parameter of DescriptorOptions in order,
+/// with a DescriptorParameter<T> of the member's type. The order is that of
+/// the command line's options, option_items() and the files' nodes.
+template <typename Visit>
+void for_each_parameter(Visit&& visit) {
+  using O = DescriptorOptions;
+  visit(DescriptorParameter<LaplacianKind>{"laplacian", "laplacian", "Laplace-Beltrami operator", &O::laplacian});
+  visit(DescriptorParameter<int>{"eigenpairs", "eigenpairs", "Eigenpairs for the HKS (capped at vertices - 1)",
+                                 &O::eigenpairs, 2, kMaxEigenpairs, nullptr, "k"});
+  visit(DescriptorParameter<HksOptions>{
+      "times", "hks", "HKS times: seed, log (100 log-spaced), log:N (N log-spaced), or a list t1,t2,...", &O::hks});
+  visit(DescriptorParameter<FieldMode>{"field", "field", "Field averaged over the bins", &O::field});
+  visit(DescriptorParameter<int>{"time-index", "time_index", "Time used by --field single (0-based)", &O::time_index, 1,
+                                 0, [](const O& o) { return o.field == FieldMode::Single; }});
+  visit(DescriptorParameter<GeodesicMethod>{"geodesic", "geodesic", "Geodesic distances", &O::geodesic});
+  visit(DescriptorParameter<int>{"samples", "samples_count", "Farthest-point samples (descriptor rows)", &O::samples, 1,
+                                 kMaxSamples});
+  visit(DescriptorParameter<std::vector<double>>{
+      "radii", "radii",
+      "Outer radii of the rings, increasing: fractions of sqrt(area), or mesh units with --absolute-radii", &O::radii});
+  visit(DescriptorParameter<bool>{"absolute-radii", "absolute_radii",
+                                  "Radii are in mesh units (the report used 10,20,30)", &O::absolute_radii});
+  visit(DescriptorParameter<int>{"angular-bins", "angular_bins", "Angular bins per ring", &O::angular_bins, 1,
+                                 kMaxAngularBins});
+  visit(DescriptorParameter<RowOrder>{"order", "row_order", "Row order", &O::order});
+  visit(DescriptorParameter<int>{
+      "quantiles", "quantiles",
+      "With --order sorted: keep this many rows, each column's quantiles at evenly spaced ranks (0: one row per "
+      "sample)",
+      &O::quantiles, 1, 0, [](const O& o) { return o.quantiles != 0; }});
+}
+
+/// A parameter's value as option_items() spells it, without spaces: the
+/// number, "yes"/"no", the enum's name, radii as "0.1,0.2,0.3" (shortest
+/// text that reads back as the same double), times as "seed", "log:N" or
+/// the list.
+std::string parameter_text(int value);
+std::string parameter_text(bool value);
+std::string parameter_text(const std::vector<double>& values);
+std::string parameter_text(const HksOptions& hks);
+template <typename E, typename = std::enable_if_t<has_enum_table<E>>>
+std::string parameter_text(E value) {
+  return to_string(value);
+}
+
+/// Every parameter that applies as (name, value), in for_each_parameter's
+/// order and spelling ("laplacian", "times", "angular-bins", ...; values
+/// from parameter_text).
 std::vector<std::pair<std::string, std::string>> option_items(const DescriptorOptions& options);
 
 /// Every parameter on one line in the command line's spelling

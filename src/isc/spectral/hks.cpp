@@ -11,9 +11,8 @@ namespace isc {
 
 HksOptions hks_options_from_string(const std::string& spec) {
   HksOptions options;
-  if (spec == "seed") return options;
-  if (spec == "log") {
-    options.preset = HksPreset::Log;
+  if (spec == "seed" || spec == "log") {
+    options.preset = from_string<HksPreset>(spec);
     return options;
   }
   if (spec.rfind("log:", 0) == 0) {

@@ -36,7 +36,7 @@ struct EnumTable<HksPreset> {
 };
 
 struct HksOptions {
-  HksPreset preset = HksPreset::Seed;
+  HksPreset preset = HksPreset::Log;  ///< the command line's default too
   /// Log: number of times (Sun et al. use 100).
   int count = 100;
   /// Explicit: the times, each > 0.
