@@ -154,9 +154,12 @@ void PolarChartBuilder::march(const std::vector<char>& allowed, const std::vecto
   }
 }
 
-PolarChart PolarChartBuilder::chart(int center, const Eigen::VectorXd& distance, const Eigen::VectorXd& key,
-                                    const std::vector<double>& radii, int angular_bins) const {
-  const auto n = static_cast<int>(V_.rows());
+namespace {
+
+/// Throws InvalidInput unless the arguments of PolarChartBuilder::chart fit
+/// a mesh of n vertices (see chart.h).
+void check_chart_arguments(int n, int center, const Eigen::VectorXd& distance, const Eigen::VectorXd& key,
+                           const std::vector<double>& radii, int angular_bins) {
   if (center < 0 || center >= n) throw InvalidInput("polar chart: centre " + std::to_string(center) + " out of range");
   if (distance.size() != n || key.size() != n)
     throw InvalidInput("polar chart: distance and key fields must have one value per vertex");
@@ -164,10 +167,12 @@ PolarChart PolarChartBuilder::chart(int center, const Eigen::VectorXd& distance,
   for (std::size_t i = 0; i < radii.size(); ++i)
     if (!(radii[i] > 0.0) || !std::isfinite(radii[i]) || (i > 0 && !(radii[i] > radii[i - 1])))
       throw InvalidInput("polar chart: radii must be positive and increasing");
+}
 
-  const auto R = static_cast<int>(radii.size());
-  const int A = angular_bins;
-  const double r_max = radii.back();
+/// Step 1, the chart: in_chart[v] for d ≤ r_max, and for the centre. Throws
+/// InvalidInput if no vertex lies beyond r_max.
+std::vector<char> chart_vertices(const Eigen::VectorXd& distance, double r_max, int center) {
+  const auto n = static_cast<int>(distance.size());
   std::vector<char> in_chart(n);
   bool outside = false;
   for (int v = 0; v < n; ++v) {
@@ -179,21 +184,25 @@ PolarChart PolarChartBuilder::chart(int center, const Eigen::VectorXd& distance,
                        std::to_string(center) + " (radii larger than the shape)");
   }
   in_chart[center] = 1;
+  return in_chart;
+}
 
-  auto ring_of = [&](double d) {
-    int i = 0;
-    while (i < R - 1 && d > radii[i]) ++i;
-    return i;
-  };
-  // Borders: chart vertices within r_i that touch a vertex beyond r_i.
+/// Step 1, the borders: border i holds the chart vertices within r_i that
+/// touch (CSR adjacency) a vertex beyond r_i, in vertex order. An empty
+/// outermost border gets the centre.
+std::vector<std::vector<int>> ring_borders(const std::vector<char>& in_chart, const Eigen::VectorXd& distance,
+                                           const std::vector<double>& radii, const std::vector<int>& offsets,
+                                           const std::vector<int>& neighbours, int center) {
+  const auto n = static_cast<int>(in_chart.size());
+  const auto R = static_cast<int>(radii.size());
   std::vector<std::vector<int>> border(R);
   for (int v = 0; v < n; ++v) {
     if (!in_chart[v]) continue;
     for (int i = 0; i < R; ++i) {
       const double r = radii[i];
       if (distance[v] > r) continue;
-      for (int k = offsets_[v]; k < offsets_[v + 1]; ++k)
-        if (distance[neighbours_[k]] > r) {
+      for (int k = offsets[v]; k < offsets[v + 1]; ++k)
+        if (distance[neighbours[k]] > r) {
           border[i].push_back(v);
           break;
         }
@@ -201,13 +210,28 @@ PolarChart PolarChartBuilder::chart(int center, const Eigen::VectorXd& distance,
   }
   auto& outer = border.back();
   if (outer.empty()) outer.push_back(center);
+  return border;
+}
+
+/// The outermost ring's landmarks in the order chosen, each with its
+/// in-chart distance field (exact on the borders).
+struct OuterLandmarks {
+  std::vector<int> chosen;
+  std::vector<std::vector<double>> field;
+};
+
+/// Step 2: A landmarks on the outermost border, N (largest key) first, then
+/// farthest-first. march(sources, needed, dist, label) marches inside the chart.
+template <class March>
+OuterLandmarks outer_landmarks(const std::vector<std::vector<int>>& border, const Eigen::VectorXd& distance,
+                               const Eigen::VectorXd& key, int A, const March& march) {
+  const auto n = static_cast<int>(distance.size());
+  const auto& outer = border.back();
   // The landmark fields are read on the borders only.
   std::vector<int> on_borders;
   for (const auto& b : border) on_borders.insert(on_borders.end(), b.begin(), b.end());
 
-  // Outer landmarks, farthest first, with the edge-path distance field of each.
-  std::vector<int> chosen;
-  std::vector<std::vector<double>> field_of_landmark;
+  OuterLandmarks result;
   std::vector<double> nearest(n, kInf), dist(n);
   std::vector<int> label(n);
   auto better = [&](int a, int b, double score_a, double score_b) {  // is a a better pick than b?
@@ -228,21 +252,25 @@ PolarChart PolarChartBuilder::chart(int center, const Eigen::VectorXd& distance,
         pick_score = score;
       }
     }
-    chosen.push_back(pick);
-    march(in_chart, {pick}, on_borders, dist, label);
+    result.chosen.push_back(pick);
+    march({pick}, on_borders, dist, label);
     for (int v = 0; v < n; ++v) nearest[v] = std::min(nearest[v], dist[v]);
-    field_of_landmark.push_back(dist);
+    result.field.push_back(dist);
   }
+  return result;
+}
 
-  // Cyclic order by angle in the tangent plane at the centre, starting at N.
+/// Step 3: the order of the chosen landmarks by angle around the centre c in
+/// its tangent plane (normal: `normal`, unnormalized), starting at chosen[0].
+std::vector<int> cyclic_order(const std::vector<int>& chosen, const Vertices& V, int center, Eigen::Vector3d normal) {
+  const auto A = static_cast<int>(chosen.size());
   std::vector<int> order(A);
   std::iota(order.begin(), order.end(), 0);
   if (A > 1) {
-    Eigen::Vector3d normal = normals_.row(center).transpose();
     if (normal.norm() > 0.0) normal.normalize();
-    const Eigen::Vector3d c = V_.row(center).transpose();
+    const Eigen::Vector3d c = V.row(center).transpose();
     auto project = [&](int v) {
-      const Eigen::Vector3d q = V_.row(v).transpose() - c;
+      const Eigen::Vector3d q = V.row(v).transpose() - c;
       return Eigen::Vector3d(q - q.dot(normal) * normal);
     };
     Eigen::Vector3d e1 = project(chosen[0]);
@@ -258,37 +286,80 @@ PolarChart PolarChartBuilder::chart(int center, const Eigen::VectorXd& distance,
     }
     std::stable_sort(order.begin() + 1, order.end(), [&](int x, int y) { return angle[x] < angle[y]; });
   }
+  return order;
+}
 
-  PolarChart chart;
-  chart.center = center;
-  chart.rings = R;
-  chart.angular_bins = A;
-  chart.landmarks.assign((R * A), center);
+/// Step 4: all R·A landmarks, index ring·A + a: the outer ring's in cyclic
+/// order, and on each inner border the vertex nearest to the outer landmark a
+/// (ties to the lower index; the centre if the border is empty).
+std::vector<int> all_landmarks(const OuterLandmarks& outer, const std::vector<int>& order,
+                               const std::vector<std::vector<int>>& border, int center) {
+  const auto R = static_cast<int>(border.size());
+  const auto A = static_cast<int>(order.size());
+  std::vector<int> landmarks(R * A, center);
   for (int a = 0; a < A; ++a) {
     const int slot = order[a];
-    chart.landmarks[((R - 1) * A + a)] = chosen[slot];
-    const auto& from_outer = field_of_landmark[slot];
+    landmarks[((R - 1) * A + a)] = outer.chosen[slot];
+    const auto& from_outer = outer.field[slot];
     for (int i = 0; i < R - 1; ++i) {
       const auto& b = border[i];
       int best = center;
       for (int v : b)
         if (best == center || from_outer[v] < from_outer[best] || (from_outer[v] == from_outer[best] && v < best))
           best = v;
-      chart.landmarks[(i * A + a)] = best;
+      landmarks[(i * A + a)] = best;
     }
   }
+  return landmarks;
+}
 
-  // Bins: each ring's vertices go to their nearest landmark of that ring.
-  chart.bin.assign(n, -1);
+/// Step 5: the bin ring·A + a of each chart vertex, a its nearest landmark of
+/// its ring (−1 outside the chart or unreached). march as for outer_landmarks.
+template <class March>
+std::vector<int> assign_bins(const std::vector<char>& in_chart, const Eigen::VectorXd& distance,
+                             const std::vector<double>& radii, const std::vector<int>& landmarks, int A,
+                             const March& march) {
+  const auto n = static_cast<int>(in_chart.size());
+  const auto R = static_cast<int>(radii.size());
+  auto ring_of = [&](double d) {
+    int i = 0;
+    while (i < R - 1 && d > radii[i]) ++i;
+    return i;
+  };
+  std::vector<int> bin(n, -1);
   std::vector<std::vector<int>> ring(R);
   for (int v = 0; v < n; ++v)
     if (in_chart[v]) ring[ring_of(distance[v])].push_back(v);
+  std::vector<double> dist(n);
+  std::vector<int> label(n);
   for (int i = 0; i < R; ++i) {
-    const std::vector<int> sources(chart.landmarks.begin() + i * A, chart.landmarks.begin() + (i + 1) * A);
-    march(in_chart, sources, ring[i], dist, label);
+    const std::vector<int> sources(landmarks.begin() + i * A, landmarks.begin() + (i + 1) * A);
+    march(sources, ring[i], dist, label);
     for (int v : ring[i])
-      if (label[v] >= 0) chart.bin[v] = i * A + label[v];
+      if (label[v] >= 0) bin[v] = i * A + label[v];
   }
+  return bin;
+}
+
+}  // namespace
+
+PolarChart PolarChartBuilder::chart(int center, const Eigen::VectorXd& distance, const Eigen::VectorXd& key,
+                                    const std::vector<double>& radii, int angular_bins) const {
+  const auto n = static_cast<int>(V_.rows());
+  check_chart_arguments(n, center, distance, key, radii, angular_bins);
+  const std::vector<char> in_chart = chart_vertices(distance, radii.back(), center);
+  const std::vector<std::vector<int>> border = ring_borders(in_chart, distance, radii, offsets_, neighbours_, center);
+  auto march_in_chart = [&](const std::vector<int>& sources, const std::vector<int>& needed, std::vector<double>& dist,
+                            std::vector<int>& label) { march(in_chart, sources, needed, dist, label); };
+  const OuterLandmarks outer = outer_landmarks(border, distance, key, angular_bins, march_in_chart);
+  const std::vector<int> order = cyclic_order(outer.chosen, V_, center, normals_.row(center).transpose());
+
+  PolarChart chart;
+  chart.center = center;
+  chart.rings = static_cast<int>(radii.size());
+  chart.angular_bins = angular_bins;
+  chart.landmarks = all_landmarks(outer, order, border, center);
+  chart.bin = assign_bins(in_chart, distance, radii, chart.landmarks, angular_bins, march_in_chart);
   return chart;
 }
 

@@ -222,19 +222,10 @@ class Link {
   std::vector<Slot> slots_;
 };
 
-}  // namespace
-
-MeshReport check_mesh(const TriMesh& mesh) {
-  check_indices(mesh);
-  const Vertices& V = mesh.V;
-  const Faces& F = mesh.F;
+/// Vertex pass: counts the non-finite vertices and sets the bounding box of
+/// the finite ones.
+void check_vertices(const Vertices& V, MeshReport& r) {
   const auto nv = static_cast<std::size_t>(V.rows());
-  const auto nf = static_cast<std::size_t>(F.rows());
-  MeshReport r;
-  r.vertices = nv;
-  r.faces = nf;
-
-  // Vertices: finiteness, bounding box, exact duplicates.
   bool any_finite = false;
   for (std::size_t v = 0; v < nv; ++v) {
     const auto p = V.row(static_cast<Index>(v));
@@ -249,33 +240,42 @@ MeshReport check_mesh(const TriMesh& mesh) {
     r.bbox_min = r.bbox_min.cwiseMin(p.transpose());
     r.bbox_max = r.bbox_max.cwiseMax(p.transpose());
   }
-  {
-    const std::vector<int> rep = merge_representatives(mesh);
-    for (std::size_t v = 0; v < nv; ++v) r.duplicate_vertices += rep[v] != static_cast<int>(v);
-  }
+}
 
-  // Faces: geometry, components (over all faces), and the corners of proper
-  // faces bucketed by vertex. Corner h = 3f + k is corner k of face f; the
-  // bucket trick below leaves vertex v's corners, in face order, at
-  // corners[first[v] .. first[v + 1]).
-  // The volume is summed about a point amid the faces, for conditioning:
-  // the centre of the box of the vertices faces use (an unused vertex far
-  // away would move the whole box's centre off the surface). Areas take
-  // differences of the corners themselves.
+/// The number of vertices merge_representatives() would merge onto another.
+std::size_t count_duplicate_vertices(const TriMesh& mesh) {
+  const std::vector<int> rep = merge_representatives(mesh);
+  std::size_t duplicates = 0;
+  for (std::size_t v = 0; v < rep.size(); ++v) duplicates += rep[v] != static_cast<int>(v);
+  return duplicates;
+}
+
+/// The point the volume is summed about, for conditioning: the centre of the
+/// box of the finite vertices faces use (an unused vertex far away would
+/// move the whole box's centre off the surface), or the origin if none.
+Eigen::Vector3d volume_centre(const Vertices& V, const Faces& F) {
   Eigen::Vector3d used_min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d used_max = -used_min;
   for (Index f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
-      const int v = F(f, k);  // in range: check_indices above
+      const int v = F(f, k);  // in range: check_indices
       if (!V.row(v).allFinite()) continue;
       used_min = used_min.cwiseMin(V.row(v).transpose());
       used_max = used_max.cwiseMax(V.row(v).transpose());
     }
-  const Eigen::Vector3d centre =
-      used_min.allFinite() ? Eigen::Vector3d(0.5 * (used_min + used_max)) : Eigen::Vector3d::Zero();
-  std::vector<char> used(nv, 0);
-  std::vector<int> first(nv + 2, 0);
-  UnionFind vertex_sets(nv);
+  return used_min.allFinite() ? Eigen::Vector3d(0.5 * (used_min + used_max)) : Eigen::Vector3d::Zero();
+}
+
+/// Face pass, over all faces in order: counts degenerate faces and sums the
+/// area and signed volume into r; marks used[v], unites each face's vertices
+/// in vertex_sets, and counts the corners of proper faces at v in first[v + 2].
+void check_faces(const TriMesh& mesh, MeshReport& r, std::vector<char>& used, std::vector<int>& first,
+                 UnionFind& vertex_sets) {
+  const Vertices& V = mesh.V;
+  const Faces& F = mesh.F;
+  const auto nf = static_cast<std::size_t>(F.rows());
+  // Areas take differences of the corners themselves.
+  const Eigen::Vector3d centre = volume_centre(V, F);
   double volume6 = 0.0;
   auto finite = [&](int v) { return V.row(v).allFinite(); };
   for (std::size_t f = 0; f < nf; ++f) {
@@ -298,19 +298,32 @@ MeshReport check_mesh(const TriMesh& mesh) {
       volume6 += a.dot(b.cross(c));
   }
   r.signed_volume = volume6 / 6.0;
-  for (std::size_t v = 0; v < nv; ++v) {
+}
+
+/// Counts the isolated vertices (not used) and the components (one per
+/// root of vertex_sets among the used vertices) into r.
+void count_components(const std::vector<char>& used, UnionFind& vertex_sets, MeshReport& r) {
+  for (std::size_t v = 0; v < used.size(); ++v) {
     if (!used[v])
       ++r.isolated_vertices;
     else if (vertex_sets.find(static_cast<int>(v)) == static_cast<int>(v))
       ++r.components;
   }
-  std::partial_sum(first.begin(), first.end(), first.begin());
-  // Each corner keeps the two other vertices of its face, so that the pass
-  // over vertices below reads memory in order.
-  struct Corner {
-    int half_edge, out, in;
-  };
-  std::vector<Corner> corners(static_cast<std::size_t>(first[nv + 1]));
+}
+
+/// A corner of a proper face: its half-edge h = 3f + k (corner k of face f)
+/// and the two other vertices of the face, so that the pass over vertices
+/// reads memory in order.
+struct Corner {
+  int half_edge, out, in;
+};
+
+/// The corners of proper faces bucketed by vertex, in face order. `first`
+/// comes in as the prefix sum of check_faces()' counts and leaves with vertex
+/// v's corners at [first[v] .. first[v + 1]).
+std::vector<Corner> bucket_corners(const Faces& F, std::vector<int>& first) {
+  const auto nf = static_cast<std::size_t>(F.rows());
+  std::vector<Corner> corners(static_cast<std::size_t>(first.back()));
   for (std::size_t f = 0; f < nf; ++f) {
     const Face t = face_at(F, static_cast<Index>(f));
     if (!is_proper(t)) continue;
@@ -318,15 +331,162 @@ MeshReport check_mesh(const TriMesh& mesh) {
       corners[static_cast<std::size_t>(first[static_cast<std::size_t>(t[k]) + 1]++)] = {static_cast<int>(3 * f + k),
                                                                                         t[(k + 1) % 3], t[(k + 2) % 3]};
   }
+  return corners;
+}
 
-  // Everything about edges is read off the link of each vertex (see Link):
-  // one face on an edge makes it a boundary edge, two an interior one
-  // (consistent if one runs out and one in), more a non-manifold one. Each
-  // edge is counted at its lower end. Corners sharing an edge are in the same
-  // fan; boundary edges at v are chained to the first boundary edge of their
-  // fan, and the chains, joined over all vertices, are the boundary loops.
-  // A boundary edge is named by its one half-edge (3f + k runs from corner k
-  // of face f to corner k + 1).
+/// a[i], for the int indices of the link.
+int at(const std::vector<int>& a, int i) { return a[static_cast<std::size_t>(i)]; }
+
+/// One vertex with its corners and its grouped link (entry e belongs to
+/// corner e / 2; see Link): what the per-vertex passes of check_mesh read.
+struct Star {
+  int self;
+  const Corner* corner;
+  int degree;
+  const Link& link;
+
+  /// The number of link entries, two per corner.
+  int entries() const { return 2 * degree; }
+  /// The number of faces on entry e's edge.
+  int size_of(int e) const { return at(link.count, at(link.leader, e)); }
+  /// For an edge with two faces, the other entry on it.
+  int partner(int e) const { return at(link.leader, e) == e ? at(link.next, e) : at(link.leader, e); }
+  /// The half-edge of the face of entry e that runs along e's edge.
+  int boundary_half_edge(int e) const {
+    const int h = corner[e / 2].half_edge;
+    return (e & 1) ? h - h % 3 + (h % 3 + 2) % 3 : h;  // an in-entry's edge ends the face
+  }
+};
+
+/// What count_edges() saw at one vertex.
+struct EdgesAtVertex {
+  bool simple = true;  // every edge at v has one face, or two oriented consistently
+  int alone = 0;       // entries of boundary edges
+};
+
+/// Counts the edges at the star's vertex whose lower end it is into r
+/// (boundary, inconsistent, non-manifold), appending each boundary edge's
+/// half-edge to `boundary`.
+EdgesAtVertex count_edges(const Star& s, MeshReport& r, std::vector<int>& boundary) {
+  const Link& link = s.link;
+  EdgesAtVertex edges;
+  for (int e = 0; e < s.entries(); ++e) {
+    if (at(link.leader, e) != e) continue;
+    const int n = at(link.count, e);
+    const bool consistent = n == 2 && (e & 1) != (at(link.next, e) & 1);
+    edges.simple = edges.simple && (n == 1 || consistent);
+    edges.alone += n == 1;
+    if (s.self > at(link.w, e)) continue;
+    if (n == 1) {
+      ++r.boundary_edges;
+      boundary.push_back(s.boundary_half_edge(e));
+    } else if (n == 2) {
+      r.inconsistent_edges += !consistent;
+    } else {
+      ++r.non_manifold_edges;
+    }
+  }
+  return edges;
+}
+
+/// The usual case of the fan pass: a walk around the vertex, where the face
+/// after corner c (across its out-edge) is the corner whose in-edge that is.
+/// Returns whether one walk reached every corner (one fan), then chaining its
+/// two boundary edges, if any; false, changing nothing, if the walk cannot tell.
+bool walk_single_fan(const Star& s, const EdgesAtVertex& edges, std::vector<std::pair<int, int>>& chains) {
+  if (!(edges.simple && (edges.alone == 0 || edges.alone == 2))) return false;
+  const int degree = s.degree;
+  int reached = 1, c = 0, forward_end = -1, backward_end = -1;
+  for (; reached <= degree; ++reached) {
+    if (s.size_of(2 * c) == 1) {
+      forward_end = 2 * c;
+      break;
+    }
+    c = s.partner(2 * c) / 2;
+    if (c == 0) break;
+  }
+  if (forward_end >= 0) {
+    for (c = 0; reached <= degree; ++reached) {
+      if (s.size_of(2 * c + 1) == 1) {
+        backward_end = 2 * c + 1;
+        break;
+      }
+      c = s.partner(2 * c + 1) / 2;
+    }
+  }
+  const bool walked = reached == degree && (edges.alone == 0) == (forward_end < 0);
+  if (walked && forward_end >= 0)
+    chains.emplace_back(s.boundary_half_edge(forward_end), s.boundary_half_edge(backward_end));
+  return walked;
+}
+
+/// The general case of the fan pass: corners sharing an edge are in the same
+/// fan; counts the vertex as non-manifold in r if it has several fans, and
+/// chains the boundary edges of each fan to its first one. fan and
+/// fan_boundary are scratch space.
+void split_fans(const Star& s, UnionFind& fan, std::vector<int>& fan_boundary, MeshReport& r,
+                std::vector<std::pair<int, int>>& chains) {
+  const int degree = s.degree, entries = s.entries();
+  fan.reset(static_cast<std::size_t>(degree));
+  for (int e = 0; e < entries; ++e) fan.unite(e / 2, at(s.link.leader, e) / 2);
+  std::size_t fans = 0;
+  for (int i = 0; i < degree; ++i) fans += fan.find(i) == i;
+  if (fans > 1) ++r.non_manifold_vertices;
+  fan_boundary.assign(static_cast<std::size_t>(degree), -1);
+  for (int e = 0; e < entries; ++e) {
+    if (s.size_of(e) != 1) continue;
+    int& chain = fan_boundary[static_cast<std::size_t>(fan.find(e / 2))];
+    if (chain < 0)
+      chain = s.boundary_half_edge(e);
+    else
+      chains.emplace_back(chain, s.boundary_half_edge(e));
+  }
+}
+
+/// Counts into r the faces whose lowest vertex is the star's that are
+/// duplicates: an earlier face on one of their edges there has the same two
+/// other vertices.
+void count_duplicate_faces(const Star& s, MeshReport& r) {
+  const Link& link = s.link;
+  const Corner* corner = s.corner;
+  for (int i = 0; i < s.degree; ++i) {
+    const int out = corner[i].out, in = corner[i].in, f = corner[i].half_edge / 3;
+    if (out < s.self || in < s.self) continue;
+    for (int x = at(link.leader, 2 * i); x >= 0; x = at(link.next, x)) {
+      const int j = x / 2;
+      const int other = at(link.w, (x & 1) ? 2 * j : 2 * j + 1);  // corner j's vertex that is not `out`
+      if (corner[j].half_edge / 3 < f && other == in) {
+        ++r.duplicate_faces;
+        break;
+      }
+    }
+  }
+}
+
+/// The number of boundary loops: classes of the boundary half-edges joined by
+/// chains. Sorts `boundary`.
+std::size_t count_boundary_loops(std::vector<int>& boundary, const std::vector<std::pair<int, int>>& chains) {
+  std::sort(boundary.begin(), boundary.end());
+  UnionFind loops(boundary.size());
+  auto boundary_index = [&](int half_edge) {
+    return static_cast<int>(std::lower_bound(boundary.begin(), boundary.end(), half_edge) - boundary.begin());
+  };
+  for (const auto& [a, b] : chains) loops.unite(boundary_index(a), boundary_index(b));
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < boundary.size(); ++i) count += loops.find(static_cast<int>(i)) == static_cast<int>(i);
+  return count;
+}
+
+/// Edge and fan pass, vertex by vertex over its link (see Link): one face on
+/// an edge makes it a boundary edge, two an interior one (consistent if one
+/// runs out and one in), more a non-manifold one. Each edge is counted at its
+/// lower end. Corners sharing an edge are in the same fan; boundary edges at
+/// v are chained to the first boundary edge of their fan, and the chains,
+/// joined over all vertices, are the boundary loops. A boundary edge is named
+/// by its one half-edge (3f + k runs from corner k of face f to corner k + 1).
+/// Fills the edge, fan, duplicate-face and loop counts of r.
+void check_links(const std::vector<int>& first, const std::vector<Corner>& corners, MeshReport& r) {
+  const std::size_t nv = first.size() - 2;
   Link link(nv);
   UnionFind fan;                            // over the corners of v; reused
   std::vector<int> fan_boundary;            // per fan root: a boundary half-edge of it, or -1
@@ -337,110 +497,40 @@ MeshReport check_mesh(const TriMesh& mesh) {
     if (degree == 0) continue;
     const int self = static_cast<int>(v);
     const Corner* corner = corners.data() + begin;
-    auto at = [](const std::vector<int>& a, int i) { return a[static_cast<std::size_t>(i)]; };
     link.w.clear();
     for (int i = 0; i < degree; ++i) {
       link.w.push_back(corner[i].out);
       link.w.push_back(corner[i].in);
     }
     link.group(self);
-    const int entries = 2 * degree;
-    auto size_of = [&](int e) { return at(link.count, at(link.leader, e)); };
-    auto partner = [&](int e) { return at(link.leader, e) == e ? at(link.next, e) : at(link.leader, e); };
-    auto boundary_half_edge = [&](int e) {
-      const int h = corner[e / 2].half_edge;
-      return (e & 1) ? h - h % 3 + (h % 3 + 2) % 3 : h;  // an in-entry's edge ends the face
-    };
-
-    // Edges at v, each counted at its lower end.
-    bool simple = true;  // every edge at v has one face, or two oriented consistently
-    int alone = 0;       // entries of boundary edges
-    for (int e = 0; e < entries; ++e) {
-      if (at(link.leader, e) != e) continue;
-      const int n = at(link.count, e);
-      const bool consistent = n == 2 && (e & 1) != (at(link.next, e) & 1);
-      simple = simple && (n == 1 || consistent);
-      alone += n == 1;
-      if (self > at(link.w, e)) continue;
-      if (n == 1) {
-        ++r.boundary_edges;
-        boundary.push_back(boundary_half_edge(e));
-      } else if (n == 2) {
-        r.inconsistent_edges += !consistent;
-      } else {
-        ++r.non_manifold_edges;
-      }
-    }
-
-    // Fans. Usually a walk around v settles it: the face after corner c
-    // (across its out-edge) is the corner whose in-edge that is. One walk
-    // reaching every corner means one fan, with its two boundary edges (if
-    // any) adjacent in a loop.
-    bool walked = false;
-    if (simple && (alone == 0 || alone == 2)) {
-      int reached = 1, c = 0, forward_end = -1, backward_end = -1;
-      for (; reached <= degree; ++reached) {
-        if (size_of(2 * c) == 1) {
-          forward_end = 2 * c;
-          break;
-        }
-        c = partner(2 * c) / 2;
-        if (c == 0) break;
-      }
-      if (forward_end >= 0) {
-        for (c = 0; reached <= degree; ++reached) {
-          if (size_of(2 * c + 1) == 1) {
-            backward_end = 2 * c + 1;
-            break;
-          }
-          c = partner(2 * c + 1) / 2;
-        }
-      }
-      walked = reached == degree && (alone == 0) == (forward_end < 0);
-      if (walked && forward_end >= 0)
-        chains.emplace_back(boundary_half_edge(forward_end), boundary_half_edge(backward_end));
-    }
-    if (!walked) {
-      // Anything else: corners sharing an edge are in the same fan, and the
-      // boundary edges of a fan are chained to its first one.
-      fan.reset(static_cast<std::size_t>(degree));
-      for (int e = 0; e < entries; ++e) fan.unite(e / 2, at(link.leader, e) / 2);
-      std::size_t fans = 0;
-      for (int i = 0; i < degree; ++i) fans += fan.find(i) == i;
-      if (fans > 1) ++r.non_manifold_vertices;
-      fan_boundary.assign(static_cast<std::size_t>(degree), -1);
-      for (int e = 0; e < entries; ++e) {
-        if (size_of(e) != 1) continue;
-        int& chain = fan_boundary[static_cast<std::size_t>(fan.find(e / 2))];
-        if (chain < 0)
-          chain = boundary_half_edge(e);
-        else
-          chains.emplace_back(chain, boundary_half_edge(e));
-      }
-    }
-    // A face is a duplicate if an earlier face on one of its edges at its
-    // lowest vertex has the same two other vertices.
-    for (int i = 0; i < degree; ++i) {
-      const int out = corner[i].out, in = corner[i].in, f = corner[i].half_edge / 3;
-      if (out < self || in < self) continue;
-      for (int x = at(link.leader, 2 * i); x >= 0; x = at(link.next, x)) {
-        const int j = x / 2;
-        const int other = at(link.w, (x & 1) ? 2 * j : 2 * j + 1);  // corner j's vertex that is not `out`
-        if (corner[j].half_edge / 3 < f && other == in) {
-          ++r.duplicate_faces;
-          break;
-        }
-      }
-    }
+    const Star star{self, corner, degree, link};
+    const EdgesAtVertex edges = count_edges(star, r, boundary);
+    if (!walk_single_fan(star, edges, chains)) split_fans(star, fan, fan_boundary, r, chains);
+    count_duplicate_faces(star, r);
   }
-  std::sort(boundary.begin(), boundary.end());
-  UnionFind loops(boundary.size());
-  auto boundary_index = [&](int half_edge) {
-    return static_cast<int>(std::lower_bound(boundary.begin(), boundary.end(), half_edge) - boundary.begin());
-  };
-  for (const auto& [a, b] : chains) loops.unite(boundary_index(a), boundary_index(b));
-  for (std::size_t i = 0; i < boundary.size(); ++i)
-    r.boundary_loops += loops.find(static_cast<int>(i)) == static_cast<int>(i);
+  r.boundary_loops += count_boundary_loops(boundary, chains);
+}
+
+}  // namespace
+
+MeshReport check_mesh(const TriMesh& mesh) {
+  check_indices(mesh);
+  const auto nv = static_cast<std::size_t>(mesh.V.rows());
+  MeshReport r;
+  r.vertices = nv;
+  r.faces = static_cast<std::size_t>(mesh.F.rows());
+  check_vertices(mesh.V, r);
+  r.duplicate_vertices += count_duplicate_vertices(mesh);
+  // Corners of proper faces per vertex, in first[v + 2] and then, after the
+  // prefix sum and bucket_corners(), as the bucket bounds [first[v], first[v + 1]).
+  std::vector<char> used(nv, 0);
+  std::vector<int> first(nv + 2, 0);
+  UnionFind vertex_sets(nv);
+  check_faces(mesh, r, used, first, vertex_sets);
+  count_components(used, vertex_sets, r);
+  std::partial_sum(first.begin(), first.end(), first.begin());
+  const std::vector<Corner> corners = bucket_corners(mesh.F, first);
+  check_links(first, corners, r);
   return r;
 }
 
@@ -629,30 +719,36 @@ std::string join(const std::vector<std::string>& parts, const char* separator) {
   return out;
 }
 
-}  // namespace
-
-RepairResult repair_mesh(const TriMesh& mesh, const RepairOptions& options) {
+/// The problems check_mesh() finds in a mesh to repair. Throws InvalidInput
+/// for a mesh no repair can fix (no faces, non-finite coordinates, a size
+/// out of range), and with options.strict for any problem.
+std::vector<std::string> problems_to_repair(const TriMesh& mesh, const RepairOptions& options) {
   if (mesh.F.rows() == 0) throw InvalidInput("mesh has no faces");
   const MeshReport report = check_mesh(mesh);
   if (report.nonfinite_vertices > 0)
     throw InvalidInput("mesh has " + counted(report.nonfinite_vertices, "vertex", "vertices") +
                        " with NaN or infinite coordinates");
   if (!report.size_in_range()) throw InvalidInput("mesh has " + report.size_problem());
-  const std::vector<std::string> problems = report.problems();
-  if (problems.empty()) return {mesh, {}};
-  if (options.strict) throw InvalidInput("mesh has problems (--strict): " + join(problems, "; "));
+  std::vector<std::string> problems = report.problems();
+  if (!problems.empty() && options.strict) throw InvalidInput("mesh has problems (--strict): " + join(problems, "; "));
+  return problems;
+}
 
-  RepairResult result;
-  std::vector<std::string>& notes = result.notes;
-
-  // 1. Merge exact duplicates onto the lowest index.
-  const std::vector<int> rep = merge_representatives(mesh);
+/// Step 1: rep[v], the vertex v merges onto (see merge_representatives),
+/// with a note if any merge.
+std::vector<int> merge_duplicate_vertices(const TriMesh& mesh, std::vector<std::string>& notes) {
+  std::vector<int> rep = merge_representatives(mesh);
   std::size_t merged = 0;
   for (std::size_t v = 0; v < rep.size(); ++v) merged += rep[v] != static_cast<int>(v);
   if (merged > 0) notes.push_back("merged " + counted(merged, "duplicate vertex", "duplicate vertices"));
+  return rep;
+}
 
-  // 2. Faces with a repeated corner (after merging) go, as do repeats of an
-  //    earlier face's vertex set (in either orientation).
+/// Step 2, faces: mesh's faces with their corners mapped through rep, less
+/// those with a repeated corner and repeats of an earlier face's vertex set
+/// (in either orientation), in order, with a note for each kind removed.
+std::vector<Face> proper_unique_faces(const TriMesh& mesh, const std::vector<int>& rep,
+                                      std::vector<std::string>& notes) {
   std::vector<Face> faces;
   std::vector<std::pair<Face, std::size_t>> keyed;
   std::size_t repeated = 0;
@@ -678,55 +774,80 @@ RepairResult repair_mesh(const TriMesh& mesh, const RepairOptions& options) {
     }
   if (repeated > 0) notes.push_back("removed " + counted(repeated, "face", "faces") + " with a repeated corner");
   if (duplicates > 0) notes.push_back("removed " + counted(duplicates, "duplicate face", "duplicate faces"));
-  {
-    std::vector<Face> unique;
-    unique.reserve(faces.size() - duplicates);
-    for (std::size_t f = 0; f < faces.size(); ++f)
-      if (!drop[f]) unique.push_back(faces[f]);
-    faces.swap(unique);
-  }
-  TriMesh work = with_faces(mesh.V, faces);
-  if (faces.empty()) throw InvalidInput("mesh has no faces left after removing degenerate and duplicate faces");
-  {
-    std::vector<char> used(rep.size(), 0);
-    for (const Face& t : faces)
-      for (int v : t) used[static_cast<std::size_t>(v)] = 1;
-    std::size_t unused = 0;
-    for (std::size_t v = 0; v < rep.size(); ++v) unused += !used[v] && rep[v] == static_cast<int>(v);
-    if (unused > 0) notes.push_back("removed " + counted(unused, "unused vertex", "unused vertices"));
-  }
+  std::vector<Face> unique;
+  unique.reserve(faces.size() - duplicates);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    if (!drop[f]) unique.push_back(faces[f]);
+  return unique;
+}
 
-  // 3. Orientation and manifoldness; 4. the largest component; 5. zero-area
-  //    faces. Should CGAL fail to remove some zero-area faces they are cut
-  //    out (a tiny hole) and steps 3-4 run again on what is left.
+/// Step 2, vertices: a note for the vertices that neither `faces` use nor were
+/// merged onto another (compact() removes them at the end).
+void note_unused_vertices(const std::vector<int>& rep, const std::vector<Face>& faces,
+                          std::vector<std::string>& notes) {
+  std::vector<char> used(rep.size(), 0);
+  for (const Face& t : faces)
+    for (int v : t) used[static_cast<std::size_t>(v)] = 1;
+  std::size_t unused = 0;
+  for (std::size_t v = 0; v < rep.size(); ++v) unused += !used[v] && rep[v] == static_cast<int>(v);
+  if (unused > 0) notes.push_back("removed " + counted(unused, "unused vertex", "unused vertices"));
+}
+
+/// Steps 3 and 4, once: makes orientation consistent and splits non-manifold
+/// edges and vertices if needed, then keeps the largest component, with
+/// notes. Returns how many faces end up reversed (the orientation most of
+/// them had wins).
+std::size_t orient_and_keep_largest(TriMesh& work, std::vector<std::string>& notes) {
+  std::vector<char> reversed(static_cast<std::size_t>(work.F.rows()), 0);
+  MeshReport now = check_mesh(work);
+  if (now.non_manifold_edges > 0 || now.non_manifold_vertices > 0 || now.inconsistent_edges > 0) {
+    const std::size_t split = orient(work, reversed);
+    if (split > 0)
+      notes.push_back("split non-manifold edges and vertices by duplicating " + counted(split, "vertex", "vertices"));
+    now.components = 0;  // splitting may have separated parts
+  }
+  if (now.components != 1) {
+    const ComponentChoice choice = keep_largest_component(work, reversed);
+    if (choice.components > 1)
+      notes.push_back("kept the largest of " + std::to_string(choice.components) + " components (" +
+                      std::to_string(choice.kept_faces) + " of " + std::to_string(choice.total_faces) + " faces)");
+  }
+  // CGAL propagates orientation from each component's first face; keep the
+  // orientation most of the faces had instead.
+  std::size_t flipped = static_cast<std::size_t>(std::count(reversed.begin(), reversed.end(), 1));
+  if (2 * flipped > reversed.size()) {
+    for (Index f = 0; f < work.F.rows(); ++f) std::swap(work.F(f, 1), work.F(f, 2));
+    flipped = reversed.size() - flipped;
+  }
+  return flipped;
+}
+
+/// Step 5's fallback: cuts out the zero-area faces (`degenerate` of them, for
+/// the note), leaving a tiny hole. Throws InvalidInput if no face is left.
+void cut_out_zero_area_faces(TriMesh& work, std::size_t degenerate, std::vector<std::string>& notes) {
+  std::vector<Face> nondegenerate;
+  for (Index f = 0; f < work.F.rows(); ++f) {
+    const Face t = face_at(work.F, f);
+    if (!CGAL::collinear(to_point(work.V, t[0]), to_point(work.V, t[1]), to_point(work.V, t[2])))
+      nondegenerate.push_back(t);
+  }
+  if (nondegenerate.empty()) throw InvalidInput("mesh has only zero-area faces");
+  notes.push_back("cut out " + counted(degenerate, "zero-area face", "zero-area faces") +
+                  " that could not be collapsed");
+  work = with_faces(work.V, nondegenerate);
+}
+
+/// Steps 3-5: orientation and manifoldness, the largest component, then
+/// zero-area faces. Should CGAL fail to remove some zero-area faces they are
+/// cut out and steps 3-4 run again on what is left. Returns the faces
+/// reversed in all. Throws InvalidInput if nothing or no clean mesh is left.
+std::size_t orient_and_remove_zero_area_faces(TriMesh& work, std::vector<std::string>& notes) {
   std::size_t total_reversed = 0;
   bool tried_cgal = false;
   for (int pass = 0;; ++pass) {
     if (pass == 4) throw InvalidInput("mesh could not be repaired (zero-area faces keep coming back)");
-    std::vector<char> reversed(static_cast<std::size_t>(work.F.rows()), 0);
-    MeshReport now = check_mesh(work);
-    if (now.non_manifold_edges > 0 || now.non_manifold_vertices > 0 || now.inconsistent_edges > 0) {
-      const std::size_t split = orient(work, reversed);
-      if (split > 0)
-        notes.push_back("split non-manifold edges and vertices by duplicating " + counted(split, "vertex", "vertices"));
-      now.components = 0;  // splitting may have separated parts
-    }
-    if (now.components != 1) {
-      const ComponentChoice choice = keep_largest_component(work, reversed);
-      if (choice.components > 1)
-        notes.push_back("kept the largest of " + std::to_string(choice.components) + " components (" +
-                        std::to_string(choice.kept_faces) + " of " + std::to_string(choice.total_faces) + " faces)");
-    }
-    // CGAL propagates orientation from each component's first face; keep the
-    // orientation most of the faces had instead.
-    std::size_t flipped = static_cast<std::size_t>(std::count(reversed.begin(), reversed.end(), 1));
-    if (2 * flipped > reversed.size()) {
-      for (Index f = 0; f < work.F.rows(); ++f) std::swap(work.F(f, 1), work.F(f, 2));
-      flipped = reversed.size() - flipped;
-    }
-    total_reversed += flipped;
-
-    now = check_mesh(work);
+    total_reversed += orient_and_keep_largest(work, notes);
+    const MeshReport now = check_mesh(work);
     if (now.degenerate_faces == 0) break;
     if (!tried_cgal) {
       tried_cgal = true;
@@ -738,27 +859,37 @@ RepairResult repair_mesh(const TriMesh& mesh, const RepairOptions& options) {
         continue;
       }
     }
-    std::vector<Face> nondegenerate;
-    for (Index f = 0; f < work.F.rows(); ++f) {
-      const Face t = face_at(work.F, f);
-      if (!CGAL::collinear(to_point(work.V, t[0]), to_point(work.V, t[1]), to_point(work.V, t[2])))
-        nondegenerate.push_back(t);
-    }
-    if (nondegenerate.empty()) throw InvalidInput("mesh has only zero-area faces");
-    notes.push_back("cut out " + counted(now.degenerate_faces, "zero-area face", "zero-area faces") +
-                    " that could not be collapsed");
-    work = with_faces(work.V, nondegenerate);
+    cut_out_zero_area_faces(work, now.degenerate_faces, notes);
   }
-  if (total_reversed > 0)
-    notes.push_back("reversed " + counted(total_reversed, "face", "faces") + " to make the orientation consistent");
+  return total_reversed;
+}
 
-  // 6. Outward normals for closed meshes.
+/// Step 6: drops unused vertices, then reverses every face of a closed mesh
+/// with a negative signed volume, with a note.
+void orient_outward(TriMesh& work, std::vector<std::string>& notes) {
   compact(work);
   const MeshReport final_report = check_mesh(work);
   if (final_report.closed() && final_report.signed_volume < 0) {
     for (Index f = 0; f < work.F.rows(); ++f) std::swap(work.F(f, 1), work.F(f, 2));
     notes.push_back("reversed all faces to point outward (the signed volume was negative)");
   }
+}
+
+}  // namespace
+
+RepairResult repair_mesh(const TriMesh& mesh, const RepairOptions& options) {
+  if (problems_to_repair(mesh, options).empty()) return {mesh, {}};
+  RepairResult result;
+  std::vector<std::string>& notes = result.notes;
+  const std::vector<int> rep = merge_duplicate_vertices(mesh, notes);
+  const std::vector<Face> faces = proper_unique_faces(mesh, rep, notes);
+  TriMesh work = with_faces(mesh.V, faces);
+  if (faces.empty()) throw InvalidInput("mesh has no faces left after removing degenerate and duplicate faces");
+  note_unused_vertices(rep, faces, notes);
+  const std::size_t total_reversed = orient_and_remove_zero_area_faces(work, notes);
+  if (total_reversed > 0)
+    notes.push_back("reversed " + counted(total_reversed, "face", "faces") + " to make the orientation consistent");
+  orient_outward(work, notes);
   result.mesh = std::move(work);
   return result;
 }

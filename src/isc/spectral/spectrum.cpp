@@ -103,9 +103,9 @@ void check_result(const Spectrum& s, LaplacianKind kind, double scale) {
   }
 }
 
-}  // namespace
-
-Spectrum spectrum(const Laplacian& laplacian, const SpectrumOptions& options) {
+/// Throws InvalidInput unless W is square, M has one positive, finite entry
+/// per row of W, and 1 <= k <= the most eigenpairs the solver can return.
+void validate(const Laplacian& laplacian, const SpectrumOptions& options) {
   const Eigen::Index n = laplacian.W.rows();
   const int k = options.k;
   if (n == 0 || laplacian.W.cols() != n || laplacian.M.size() != n)
@@ -117,93 +117,136 @@ Spectrum spectrum(const Laplacian& laplacian, const SpectrumOptions& options) {
     throw InvalidInput("spectrum: k = " + std::to_string(k) + " is out of range: a mesh of " + std::to_string(n) +
                        " vertices allows 1 to " + std::to_string(k_max) + " eigenpairs with the " +
                        to_string(options.solver) + " solver");
+}
 
-  // Symmetric form A = M^−1/2 W M^−1/2: same eigenvalues, ψ = M^1/2 φ.
-  const Eigen::VectorXd m_inv_sqrt = laplacian.M.cwiseSqrt().cwiseInverse();
+/// The symmetric form A = M^−1/2 W M^−1/2 (same eigenvalues, ψ = M^1/2 φ),
+/// made exactly symmetric and compressed.
+Eigen::SparseMatrix<double> symmetric_form(const Laplacian& laplacian, const Eigen::VectorXd& m_inv_sqrt) {
   Eigen::SparseMatrix<double> A = m_inv_sqrt.asDiagonal() * laplacian.W * m_inv_sqrt.asDiagonal();
   A = 0.5 * (A + Eigen::SparseMatrix<double>(A.transpose()));  // exact symmetry
   A.makeCompressed();
+  return A;
+}
 
+/// The k smallest eigenpairs of A, ascending, by a dense decomposition.
+/// Throws SolverError if it does not converge.
+Spectrum dense_eigenpairs(const Eigen::SparseMatrix<double>& A, int k) {
+  Spectrum result;
+  const Eigen::MatrixXd dense = Eigen::MatrixXd(A);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(dense);
+  if (solver.info() != Eigen::Success) throw SolverError("spectrum: dense eigensolver did not converge");
+  result.values = solver.eigenvalues().head(k);
+  result.vectors = solver.eigenvectors().leftCols(k);
+  return result;
+}
+
+/// One shift-invert Lanczos solve for k eigenpairs of A with shift sigma and
+/// the given unit (see ShiftInvertPower). Returns Spectra's status; on
+/// success, result holds the eigenvectors ψ and their Rayleigh quotients ψᵀAψ.
+Spectra::CompInfo lanczos_pass(const Eigen::SparseMatrix<double>& A, int k, Eigen::Index ncv, double sigma, double unit,
+                               const SpectrumOptions& options, Spectrum& result) {
+  constexpr int kPower = 4;
+  ShiftInvertPower op(A, sigma, unit, kPower);
+  Spectra::SymEigsSolver<ShiftInvertPower> solver(op, k, ncv);
+  solver.init();
+  // Largest magnitude: an even power keeps every value positive, and
+  // nearest σ stays the rule (a negative eigenvalue close to zero is
+  // found, then refused by check_result).
+  solver.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.tolerance,
+                 Spectra::SortRule::LargestMagn);
+  const Spectra::CompInfo info = solver.info();
+  if (info != Spectra::CompInfo::Successful) return info;
+  result.vectors = solver.eigenvectors();
+  if (result.vectors.cols() != k) throw SolverError("spectrum: Spectra returned too few eigenpairs");
+  // Rayleigh quotients ψᵀAψ (ψ orthonormal): accurate to the square of
+  // the vector error, and independent of the power and the shift.
+  // One column at a time: no second #V × k matrix to allocate.
+  result.values.resize(k);
+  Eigen::VectorXd Av(A.rows());
+  for (Eigen::Index j = 0; j < k; ++j) {
+    Av.noalias() = A * result.vectors.col(j);
+    result.values[j] = result.vectors.col(j).dot(Av);
+  }
+  return info;
+}
+
+/// The k smallest eigenpairs of A by shift-invert Lanczos, in Spectra's
+/// order (see sort_ascending). Throws InvalidInput for bad options,
+/// SolverError if the factorization or the iteration fails.
+Spectrum shift_invert_eigenpairs(const Eigen::SparseMatrix<double>& A, const SpectrumOptions& options) {
+  const Eigen::Index n = A.rows();
+  const int k = options.k;
+  if (options.tolerance <= 0.0 || options.max_iterations < 1)
+    throw InvalidInput("spectrum: tolerance must be > 0 and max_iterations >= 1");
+  // 1.5 k: with the 4th power (lanczos_pass), the first Lanczos pass of 1.5 k–1.6 k
+  // steps already converges on 2000-vertex meshes for k = 50 to 300
+  // (BENCHMARKS.md); if it does not, Spectra restarts, which costs 10–25%.
+  Eigen::Index ncv = options.ncv > 0 ? options.ncv : std::max<Eigen::Index>(k + k / 2, k + 32);
+  ncv = std::min(ncv, n);
+  if (ncv <= k) throw InvalidInput("spectrum: ncv = " + std::to_string(ncv) + " must exceed k = " + std::to_string(k));
+  // The scale of λ_k, from Weyl's law (λ_k grows linearly in k on a
+  // surface): the mean diagonal of A, a λ_max-like scale, times k / n. It
+  // sets the shift and normalizes the operator; it need not be accurate.
+  const double scale = A.diagonal().cwiseAbs().mean();
+  double unit = std::max(scale * static_cast<double>(k) / static_cast<double>(n), 1e-300);
+  Spectrum result;
+  Spectra::CompInfo info = Spectra::CompInfo::NotComputed;
+  // A second pass only if the estimate was far too small (see
+  // ShiftInvertPower: the wanted values would approach Spectra's floor).
+  for (int pass = 0; pass < 2; ++pass) {
+    // A shift below zero, a twentieth of the λ_k scale: A − σI stays
+    // positive definite, the wanted (smallest) eigenvalues are the largest
+    // of the operator, and the operator's range (λ_k − σ)ᵖ / (0 − σ)ᵖ stays
+    // moderate (10⁵ to 10⁷ on the meshes measured) however small λ_1 is.
+    const double sigma = -0.05 * unit;
+    info = lanczos_pass(A, k, ncv, sigma, unit, options, result);
+    if (info != Spectra::CompInfo::Successful) break;
+    const double top = (result.values.array() - sigma).abs().maxCoeff();
+    if (pass == 0 && top > 20.0 * unit && std::isfinite(top)) {
+      unit = top;
+      continue;
+    }
+    break;
+  }
+  if (info != Spectra::CompInfo::Successful)
+    throw SolverError("spectrum: Spectra did not converge to " + std::to_string(k) + " eigenpairs within " +
+                      std::to_string(options.max_iterations) + " restarts (ncv = " + std::to_string(ncv) + ")");
+  return result;
+}
+
+/// Puts the eigenpairs in ascending order of eigenvalue (stable on ties, so
+/// deterministic).
+void sort_ascending(Spectrum& result) {
+  const auto k = result.values.size();
+  // Spectra's order (decreasing operator value) is already ascending unless
+  // an eigenvalue lies below σ, so the copy is usually skipped.
+  if (std::is_sorted(result.values.data(), result.values.data() + k)) return;
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(k));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](Eigen::Index a, Eigen::Index b) { return result.values[a] < result.values[b]; });
+  Spectrum sorted;
+  sorted.values.resize(k);
+  sorted.vectors.resize(result.vectors.rows(), k);
+  for (Eigen::Index j = 0; j < k; ++j) {
+    sorted.values[j] = result.values[order[static_cast<std::size_t>(j)]];
+    sorted.vectors.col(j) = result.vectors.col(order[static_cast<std::size_t>(j)]);
+  }
+  result = std::move(sorted);
+}
+
+}  // namespace
+
+Spectrum spectrum(const Laplacian& laplacian, const SpectrumOptions& options) {
+  validate(laplacian, options);
+  const Eigen::VectorXd m_inv_sqrt = laplacian.M.cwiseSqrt().cwiseInverse();
+  const Eigen::SparseMatrix<double> A = symmetric_form(laplacian, m_inv_sqrt);
   Spectrum result;
   if (options.solver == EigenSolverKind::Dense) {
-    const Eigen::MatrixXd dense = Eigen::MatrixXd(A);
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(dense);
-    if (solver.info() != Eigen::Success) throw SolverError("spectrum: dense eigensolver did not converge");
-    result.values = solver.eigenvalues().head(k);
-    result.vectors = solver.eigenvectors().leftCols(k);
+    result = dense_eigenpairs(A, options.k);
   } else {
-    if (options.tolerance <= 0.0 || options.max_iterations < 1)
-      throw InvalidInput("spectrum: tolerance must be > 0 and max_iterations >= 1");
-    // 1.5 k: with the 4th power below, the first Lanczos pass of 1.5 k–1.6 k
-    // steps already converges on 2000-vertex meshes for k = 50 to 300
-    // (BENCHMARKS.md); if it does not, Spectra restarts, which costs 10–25%.
-    Eigen::Index ncv = options.ncv > 0 ? options.ncv : std::max<Eigen::Index>(k + k / 2, k + 32);
-    ncv = std::min(ncv, n);
-    if (ncv <= k)
-      throw InvalidInput("spectrum: ncv = " + std::to_string(ncv) + " must exceed k = " + std::to_string(k));
-    // The scale of λ_k, from Weyl's law (λ_k grows linearly in k on a
-    // surface): the mean diagonal of A, a λ_max-like scale, times k / n. It
-    // sets the shift and normalizes the operator; it need not be accurate.
-    const double scale = A.diagonal().cwiseAbs().mean();
-    double unit = std::max(scale * static_cast<double>(k) / static_cast<double>(n), 1e-300);
-    constexpr int kPower = 4;
-    Spectra::CompInfo info = Spectra::CompInfo::NotComputed;
-    // A second pass only if the estimate was far too small (see
-    // ShiftInvertPower: the wanted values would approach Spectra's floor).
-    for (int pass = 0; pass < 2; ++pass) {
-      // A shift below zero, a twentieth of the λ_k scale: A − σI stays
-      // positive definite, the wanted (smallest) eigenvalues are the largest
-      // of the operator, and the operator's range (λ_k − σ)ᵖ / (0 − σ)ᵖ stays
-      // moderate (10⁵ to 10⁷ on the meshes measured) however small λ_1 is.
-      const double sigma = -0.05 * unit;
-      ShiftInvertPower op(A, sigma, unit, kPower);
-      Spectra::SymEigsSolver<ShiftInvertPower> solver(op, k, ncv);
-      solver.init();
-      // Largest magnitude: an even power keeps every value positive, and
-      // nearest σ stays the rule (a negative eigenvalue close to zero is
-      // found, then refused by check_result).
-      solver.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.tolerance,
-                     Spectra::SortRule::LargestMagn);
-      info = solver.info();
-      if (info != Spectra::CompInfo::Successful) break;
-      result.vectors = solver.eigenvectors();
-      if (result.vectors.cols() != k) throw SolverError("spectrum: Spectra returned too few eigenpairs");
-      // Rayleigh quotients ψᵀAψ (ψ orthonormal): accurate to the square of
-      // the vector error, and independent of the power and the shift.
-      // One column at a time: no second #V × k matrix to allocate.
-      result.values.resize(k);
-      Eigen::VectorXd Av(n);
-      for (Eigen::Index j = 0; j < k; ++j) {
-        Av.noalias() = A * result.vectors.col(j);
-        result.values[j] = result.vectors.col(j).dot(Av);
-      }
-      const double top = (result.values.array() - sigma).abs().maxCoeff();
-      if (pass == 0 && top > 20.0 * unit && std::isfinite(top)) {
-        unit = top;
-        continue;
-      }
-      break;
-    }
-    if (info != Spectra::CompInfo::Successful)
-      throw SolverError("spectrum: Spectra did not converge to " + std::to_string(k) + " eigenpairs within " +
-                        std::to_string(options.max_iterations) + " restarts (ncv = " + std::to_string(ncv) + ")");
-    // Ascending eigenvalues (stable on ties, so deterministic). Spectra's
-    // order (decreasing operator value) is already ascending unless an
-    // eigenvalue lies below σ, so the copy is usually skipped.
-    if (!std::is_sorted(result.values.data(), result.values.data() + k)) {
-      std::vector<Eigen::Index> order(static_cast<std::size_t>(k));
-      std::iota(order.begin(), order.end(), Eigen::Index{0});
-      std::stable_sort(order.begin(), order.end(),
-                       [&](Eigen::Index a, Eigen::Index b) { return result.values[a] < result.values[b]; });
-      Spectrum sorted;
-      sorted.values.resize(k);
-      sorted.vectors.resize(n, k);
-      for (Eigen::Index j = 0; j < k; ++j) {
-        sorted.values[j] = result.values[order[static_cast<std::size_t>(j)]];
-        sorted.vectors.col(j) = result.vectors.col(order[static_cast<std::size_t>(j)]);
-      }
-      result = std::move(sorted);
-    }
+    result = shift_invert_eigenpairs(A, options);
+    sort_ascending(result);
   }
   result.vectors = m_inv_sqrt.asDiagonal() * result.vectors;
   fix_signs(result.vectors);
