@@ -33,30 +33,6 @@ std::string default_cache_folder() {
   return "";
 }
 
-namespace {
-
-/// The cache holds sampling-order descriptors: the column-sorted form is
-/// cv::sort of it, then column_quantiles (describe() does exactly that), so
-/// both orders and every quantile count share one entry. Canonical keeps its
-/// own.
-DescriptorOptions cached_form(const DescriptorOptions& options) {
-  DescriptorOptions base = options;
-  if (base.order == RowOrder::ColumnSorted) {
-    base.order = RowOrder::Sampling;
-    base.quantiles = 0;
-  }
-  return base;
-}
-
-cv::Mat finish(const cv::Mat& cached, const DescriptorOptions& options) {
-  if (options.order != RowOrder::ColumnSorted) return cached;
-  cv::Mat sorted;
-  cv::sort(cached, sorted, cv::SORT_EVERY_COLUMN | cv::SORT_ASCENDING);
-  return options.quantiles != 0 ? column_quantiles(sorted, options.quantiles) : sorted;
-}
-
-}  // namespace
-
 BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOptions& intake,
                             const DescriptorOptions& options, const BatchOptions& batch, int points) {
   const std::size_t n = paths.size();
@@ -64,7 +40,9 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
   result.descriptors.resize(n);
   result.errors.resize(n);
   result.points.resize(n);
-  const DescriptorOptions base = cached_form(options);
+  // The cache holds the sampling form (sampling_form), so that both orders
+  // and every quantile count share one entry.
+  const DescriptorOptions base = sampling_form(options);
   if (points < 0 || points > options.samples)
     throw UsageError("--points must be between 0 and the number of samples (" + std::to_string(options.samples) + ")");
   if (points > 0 && base.order != RowOrder::Sampling)
@@ -103,7 +81,7 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
                                    "strict=" + std::to_string(intake.strict) +
                                        " max-input-vertices=" + std::to_string(intake.max_input_vertices));
         if (auto hit = cache.load(key, intake.vertices, base)) {
-          matrix = finish(hit->matrix, options);
+          matrix = from_sampling_form(hit->matrix, options);
           if (points > 0) point_rows = hit->matrix.rowRange(0, points).clone();
         }
       }
@@ -123,7 +101,7 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
             warn(std::string("cache not written: ") + e.what());
           }
         }
-        matrix = finish(record.descriptor.matrix, options);
+        matrix = from_sampling_form(record.descriptor.matrix, options);
         if (points > 0) point_rows = record.descriptor.matrix.rowRange(0, points).clone();
       }
     } catch (const Error& e) {

@@ -104,6 +104,24 @@ TEST(Descriptor, RowOrders) {
   }
 }
 
+TEST(Descriptor, EveryRowOrderComesFromTheSamplingForm) {
+  const TriMesh mesh = bumpy_torus();
+  DescriptorOptions options;
+  options.samples = 150;
+  for (const RowOrder order : enum_values<RowOrder>())
+    for (const int quantiles : {0, 40}) {
+      if (quantiles != 0 && order != RowOrder::ColumnSorted) continue;
+      options.order = order;
+      options.quantiles = quantiles;
+      const DescriptorOptions base = sampling_form(options);
+      EXPECT_EQ(base.order, order == RowOrder::ColumnSorted ? RowOrder::Sampling : order);
+      EXPECT_EQ(base.quantiles, 0);
+      const cv::Mat made = from_sampling_form(describe(mesh, base).matrix, options);
+      EXPECT_TRUE(same_bytes(made, describe(mesh, options).matrix)) << to_string(order) << " " << quantiles;
+      EXPECT_EQ(made.rows, options.rows());
+    }
+}
+
 TEST(Descriptor, AnyRingsAndBinsAndAllTimesAsColumns) {
   const TriMesh mesh = bumpy_torus();
   DescriptorOptions options;

@@ -72,6 +72,22 @@ std::vector<float> ring_spectra(const Eigen::MatrixXd& bin_means, int rings, int
   return row;
 }
 
+DescriptorOptions sampling_form(const DescriptorOptions& options) {
+  DescriptorOptions base = options;
+  if (base.order == RowOrder::ColumnSorted) {
+    base.order = RowOrder::Sampling;
+    base.quantiles = 0;
+  }
+  return base;
+}
+
+cv::Mat from_sampling_form(const cv::Mat& matrix, const DescriptorOptions& options) {
+  if (options.order != RowOrder::ColumnSorted) return matrix;
+  cv::Mat sorted;
+  cv::sort(matrix, sorted, cv::SORT_EVERY_COLUMN | cv::SORT_ASCENDING);
+  return options.quantiles != 0 ? column_quantiles(sorted, options.quantiles) : sorted;
+}
+
 cv::Mat column_quantiles(const cv::Mat& sorted, int q) {
   if (q < 2) throw InvalidInput("quantiles: need at least 2");
   if (sorted.type() != CV_32FC1 || sorted.rows < 1) throw InvalidInput("quantiles: expected a CV_32FC1 matrix");
@@ -149,8 +165,7 @@ Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options, int t
       break;
     }
     case RowOrder::ColumnSorted:
-      cv::sort(matrix, d.matrix, cv::SORT_EVERY_COLUMN | cv::SORT_ASCENDING);
-      if (options.quantiles != 0) d.matrix = column_quantiles(d.matrix, options.quantiles);
+      d.matrix = from_sampling_form(matrix, options);
       break;
   }
   return d;

@@ -29,6 +29,18 @@ struct Descriptor {
 /// when the spectrum fails.
 Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options = {}, int threads = 1);
 
+/// The options of the descriptor that `options`' row order is made from
+/// without describing again: for RowOrder::ColumnSorted the sampling order
+/// without quantiles (from_sampling_form sorts it), else `options` itself.
+/// Lets one stored descriptor serve both orders and every quantile count.
+DescriptorOptions sampling_form(const DescriptorOptions& options);
+
+/// The row-order step: what describe(mesh, options) returns, from the matrix
+/// describe(mesh, sampling_form(options)) returned. For ColumnSorted each
+/// column sorted ascending, then with options.quantiles read at that many
+/// ranks (column_quantiles); for the other orders `matrix` as it is.
+cv::Mat from_sampling_form(const cv::Mat& matrix, const DescriptorOptions& options);
+
 /// Each column of a column-sorted matrix (rows ascending) read at q evenly
 /// spaced ranks, linearly interpolated: row i is rank i·(rows − 1)/(q − 1).
 /// Throws InvalidInput unless 2 ≤ q.
