@@ -43,7 +43,7 @@ run() {
   local status=0
   (cd "$out" && "$isc" "$@") >"$out/$name.stdout" 2>"$out/$name.stderr" || status=$?
   echo "$status" >"$out/$name.status"
-  sed -i -e "s#$out#OUT#g" -e "s#$data#DATA#g" "$out/$name.stdout" "$out/$name.stderr"
+  sed -i -e "s#$out#OUT#g" -e "s#$data#DATA#g" -e "s#$isc#ISC#g" "$out/$name.stdout" "$out/$name.stderr"
 }
 
 # A small labelled set: three classes of four meshes.

@@ -38,42 +38,9 @@ struct EvaluateOptions {
 
 struct PairResult {
   std::size_t a = 0, b = 0;  ///< manifest rows
-  std::vector<double> errors, chance;
+  PairScore score;
   std::string error;  ///< non-empty when the pair failed
 };
-
-/// Scores one pair: errors of the matching and of the matching with B's
-/// partners shuffled (the chance level). Geodesics on the resampled B; the
-/// true partner (input vertex of B) is carried to its nearest resampled vertex.
-PairResult score_pair(const PointShape& a, const PointShape& b, unsigned long long seed) {
-  PairResult r;
-  // Shared numbering means one vertex count: checked both ways, not only
-  // when A's ids happen to run past B's end.
-  if (a.input.V.rows() != b.input.V.rows())
-    throw InvalidInput(b.path + ": has " + std::to_string(b.input.V.rows()) + " vertices and " + a.path + " " +
-                       std::to_string(a.input.V.rows()) + " (classes must share their vertex numbering)");
-  const PointMatching matching = match_points(a.descriptor.matrix, b.descriptor.matrix, 1);
-  std::vector<int> matched, truth_input;
-  for (const auto& m : matching.matches) {
-    const int t = a.input_ids[static_cast<std::size_t>(m.a)];
-    if (t >= b.input.V.rows())
-      throw InvalidInput(b.path + ": has " + std::to_string(b.input.V.rows()) + " vertices, so no partner for vertex " +
-                         std::to_string(t) + " of " + a.path + " (classes must share their vertex numbering)");
-    matched.push_back(b.descriptor.samples[static_cast<std::size_t>(m.b)]);
-    truth_input.push_back(t);
-  }
-  Vertices truth_points(static_cast<Eigen::Index>(truth_input.size()), 3);
-  for (std::size_t i = 0; i < truth_input.size(); ++i)
-    truth_points.row(static_cast<Eigen::Index>(i)) = b.input.V.row(truth_input[i]);
-  const std::vector<int> truth = nearest_vertices(truth_points, b.mesh.V);
-  const GeodesicSolver geodesics(b.mesh, GeodesicMethod::Heat);
-  r.errors = geodesic_errors(b.mesh, geodesics, matched, truth);
-  const std::vector<int> perm = seeded_permutation(static_cast<int>(matched.size()), seed);
-  std::vector<int> shuffled(matched.size());
-  for (std::size_t i = 0; i < matched.size(); ++i) shuffled[i] = matched[static_cast<std::size_t>(perm[i])];
-  r.chance = geodesic_errors(b.mesh, geodesics, shuffled, truth);
-  return r;
-}
 
 std::string fixed(double v, int decimals) {
   char buffer[32];
@@ -110,10 +77,9 @@ Command make_evaluate_matches_command(CLI::App& parent) {
         const DescriptorOptions descriptor = to_point_descriptor_options(o.descriptor);
         check_outputs({{"--plot", o.plot}}, {o.manifest});
         const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
-        std::vector<std::pair<std::size_t, std::size_t>> pairs;
-        for (std::size_t i = 0; i < entries.size(); ++i)
-          for (std::size_t j = i + 1; j < entries.size(); ++j)
-            if (entries[i].label == entries[j].label) pairs.emplace_back(i, j);
+        std::vector<std::string> labels;
+        for (const auto& entry : entries) labels.push_back(entry.label);
+        const std::vector<std::pair<std::size_t, std::size_t>> pairs = same_class_pairs(labels);
         if (pairs.empty()) throw InvalidInput(o.manifest + ": no two meshes share a class, so nothing to match");
         std::vector<std::size_t> used;
         for (std::size_t i = 0; i < entries.size(); ++i)
@@ -135,7 +101,8 @@ Command make_evaluate_matches_command(CLI::App& parent) {
           std::optional<PointShape> shape;
           std::string error;
           try {
-            shape = describe_points(entries[i].file, o.intake, descriptor, o.dense, chart_threads);
+            shape = describe_points(entries[i].file, o.intake, descriptor, o.dense, chart_threads,
+                                    repair_warnings(entries[i].file));
           } catch (const Error& e) {
             error = e.what();
           } catch (const std::bad_alloc&) {
@@ -160,7 +127,7 @@ Command make_evaluate_matches_command(CLI::App& parent) {
           PairResult r;
           if (shapes[i] && shapes[j]) {
             try {
-              r = score_pair(*shapes[i], *shapes[j], o.seed + k);
+              r.score = score_pair(*shapes[i], *shapes[j], o.seed + k);
             } catch (const Error& e) {
               r.error = e.what();
             }
@@ -187,8 +154,8 @@ Command make_evaluate_matches_command(CLI::App& parent) {
             ++failed_pairs;
             continue;
           }
-          all.insert(all.end(), r.errors.begin(), r.errors.end());
-          all_chance.insert(all_chance.end(), r.chance.begin(), r.chance.end());
+          all.insert(all.end(), r.score.errors.begin(), r.score.errors.end());
+          all_chance.insert(all_chance.end(), r.score.chance.begin(), r.score.chance.end());
         }
         if (all.empty()) throw Error(o.manifest + ": every pair failed");
         const ErrorCurve curve = error_curve(all), chance = error_curve(all_chance);
@@ -211,7 +178,7 @@ Command make_evaluate_matches_command(CLI::App& parent) {
             if (!r.error.empty()) {
               item["error"] = r.error;
             } else {
-              const ErrorCurve c = error_curve(r.errors), h = error_curve(r.chance);
+              const ErrorCurve c = error_curve(r.score.errors), h = error_curve(r.score.chance);
               item["matches"] = c.count;
               item["curve"] = c.fraction;
               item["mean"] = c.mean_fraction;
@@ -247,7 +214,7 @@ Command make_evaluate_matches_command(CLI::App& parent) {
               std::cout << "\tfailed: " << r.error << '\n';
               continue;
             }
-            const ErrorCurve c = error_curve(r.errors), h = error_curve(r.chance);
+            const ErrorCurve c = error_curve(r.score.errors), h = error_curve(r.score.chance);
             std::cout << '\t' << fixed(c.fraction.back(), 3) << '\t' << fixed(c.mean_fraction, 3) << '\t'
                       << fixed(c.mean_error, 3) << '\t' << fixed(h.mean_fraction, 3) << '\n';
           }

@@ -87,24 +87,6 @@ void check_outputs(const std::vector<std::pair<std::string, std::string>>& outpu
   }
 }
 
-void with_file(const std::string& path, const std::function<void()>& f) {
-  auto prefixed = [&](const std::exception& e) {
-    const std::string what = e.what();
-    return what.rfind(path + ":", 0) == 0 ? what : path + ": " + what;
-  };
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(prefixed(e));
-  } catch (const SolverError& e) {
-    throw SolverError(prefixed(e));
-  } catch (const IoError& e) {
-    throw IoError(prefixed(e));
-  } catch (const Error& e) {
-    throw Error(prefixed(e));
-  }
-}
-
 void add_mesh_options(CLI::App& app, MeshOptions& options) {
   app.add_option("--vertices", options.vertices,
                  "Resample to this many vertices with CGAL's quadric edge collapse (0 keeps the mesh)")
@@ -119,23 +101,12 @@ void add_mesh_options(CLI::App& app, MeshOptions& options) {
       ->capture_default_str();
 }
 
+RepairNotes repair_warnings(const std::string& path) {
+  return [path](const std::string& note) { warn(path + ": " + note); };
+}
+
 TriMesh prepare_mesh(const std::string& path, const MeshOptions& options) {
-  TriMesh mesh;
-  with_file(path, [&] {
-    const TriMesh raw = read_mesh(path);
-    const auto n = static_cast<std::size_t>(raw.V.rows());
-    if (options.max_input_vertices != 0 && n > options.max_input_vertices)
-      throw InvalidInput(std::to_string(n) + " vertices, more than the maximum of " +
-                         std::to_string(options.max_input_vertices) + " (--max-input-vertices)");
-    RepairOptions repair_options;
-    repair_options.strict = options.strict;
-    RepairResult repaired = repair_mesh(raw, repair_options);
-    for (const auto& note : repaired.notes) warn(path + ": " + note);
-    ResampleOptions resample_options;
-    resample_options.vertices = options.vertices;
-    mesh = resample(repaired.mesh, resample_options);
-  });
-  return mesh;
+  return intake_mesh(path, options, repair_warnings(path));
 }
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }

@@ -14,6 +14,7 @@
 #include "isc/core/exceptions.h"
 #include "isc/core/mesh.h"
 #include "isc/descriptor/descriptor.h"
+#include "isc/mesh/intake.h"
 #include "isc/spectral/hks.h"
 #include "isc/spectral/laplacian.h"
 #include "isc/spectral/spectrum.h"
@@ -37,20 +38,15 @@ Command make_compare_metrics_command(CLI::App& parent);
 Command make_match_command(CLI::App& parent);
 Command make_evaluate_matches_command(CLI::App& parent);
 
-/// Read → check/repair → resample.
-struct MeshOptions {
-  std::size_t vertices = 2000;  ///< resampling target; 0 keeps the mesh
-  bool strict = false;          ///< refuse meshes with problems instead of repairing
-  /// Inputs with more vertices are refused before any computation: the
-  /// documented maximum (README, "Mesh intake"). Peak memory is about
-  /// 0.5 KB per input vertex (BENCHMARKS.md, "Scale"), so 10 million
-  /// vertices stay near 5 GB. 0: no limit.
-  std::size_t max_input_vertices = 10'000'000;
-};
+/// The intake options (isc/mesh/intake.h) as the commands that compute name them.
+using MeshOptions = IntakeOptions;
 void add_mesh_options(CLI::App& app, MeshOptions& options);
 
-/// Reads, repairs (warning on stderr for each repair) and resamples a mesh.
-/// Errors carry the file name.
+/// Shows each repair made to `path` as a warning on stderr ("isc: warning:
+/// <path>: <note>").
+RepairNotes repair_warnings(const std::string& path);
+
+/// intake_mesh with repair_warnings.
 TriMesh prepare_mesh(const std::string& path, const MeshOptions& options);
 
 /// A wrong combination of arguments found after parsing: exit status 2.
@@ -153,9 +149,5 @@ void warn(const std::string& message);
 /// same file through a link: UsageError). `outputs`: {option name, path}.
 void check_outputs(const std::vector<std::pair<std::string, std::string>>& outputs,
                    const std::vector<std::string>& inputs = {});
-
-/// Runs f; an isc::Error whose message does not already name `path` is
-/// rethrown as the same type with "<path>: " in front.
-void with_file(const std::string& path, const std::function<void()>& f);
 
 }  // namespace isc::cli

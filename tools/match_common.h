@@ -1,32 +1,15 @@
 #pragma once
-// What match and evaluate-matches share: a mesh described per point, with
-// each descriptor row carried back to a vertex id of the input file.
+// What match and evaluate-matches share: their descriptor options.
 
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
 #include "common.h"
-#include "isc/core/mesh.h"
+#include "isc/correspondence/evaluation.h"
 #include "isc/descriptor/descriptor.h"
 
 namespace isc::cli {
-
-/// A mesh as the matching commands use it.
-struct PointShape {
-  std::string path;
-  TriMesh input;          ///< the file as read (its vertex ids are the ones reported)
-  TriMesh mesh;           ///< repaired and resampled: what was described
-  Descriptor descriptor;  ///< per-point rows; descriptor.samples[r]: vertex of `mesh`
-  /// Per row r: the input vertex nearest (Euclidean) to the row's resampled
-  /// vertex, an id valid in the file. Exact with --vertices 0 on a clean mesh.
-  std::vector<int> input_ids;
-};
-
-/// Reads, prepares, describes per point (point_descriptor) and maps rows to
-/// input ids. Errors carry the file name.
-PointShape describe_points(const std::string& path, const MeshOptions& intake, const DescriptorOptions& options,
-                           bool every_vertex, int threads);
 
 /// Descriptor options for per-point matching: those of describe, with
 /// --order defaulting to sampling (sorted is refused later), plus --dense.

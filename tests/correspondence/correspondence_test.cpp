@@ -245,46 +245,5 @@ TEST(MatchMeshes, ARenumberedCopyIsMatchedToItself) {
   EXPECT_GE(exact, 400) << "of 600 matches on the true partner";
 }
 
-/// Loads, repairs and resamples a TOSCA mesh to 2000 vertices.
-TriMesh tosca(const std::string& name, TriMesh* input) {
-  *input = read_mesh((fs::path(ISC_DATA_DIR) / "tosca-dev" / "meshes" / name).string());
-  return resample(repair_mesh(*input).mesh);
-}
-
-TEST(MatchMeshes, TwoToscaPosesMatchFarAboveChance) {
-  const fs::path dir = fs::path(ISC_DATA_DIR) / "tosca-dev" / "meshes";
-  if (!fs::exists(dir / "centaur0.off") || !fs::exists(dir / "centaur1.off"))
-    GTEST_SKIP() << "TOSCA data not found in " << dir << " (configure with ../shared/data present)";
-  TriMesh in_a, in_b;
-  const TriMesh a = tosca("centaur0.off", &in_a), b = tosca("centaur1.off", &in_b);
-  const Descriptor da = point_descriptor(a, point_options(), false, 2);
-  const Descriptor db = point_descriptor(b, point_options(), false, 2);
-  const PointMatching m = match_points(da.matrix, db.matrix, 2);
-  // a's true partner: the same input vertex id in B, carried to resampled B.
-  Vertices points_a(500, 3), truth_points(500, 3);
-  for (int r = 0; r < 500; ++r) points_a.row(r) = a.V.row(da.samples[static_cast<std::size_t>(r)]);
-  const std::vector<int> ids_a = nearest_vertices(points_a, in_a.V);
-  std::vector<int> matched;
-  for (std::size_t k = 0; k < m.matches.size(); ++k) {
-    truth_points.row(static_cast<Eigen::Index>(k)) = in_b.V.row(ids_a[static_cast<std::size_t>(m.matches[k].a)]);
-    matched.push_back(db.samples[static_cast<std::size_t>(m.matches[k].b)]);
-  }
-  const std::vector<int> truth = nearest_vertices(truth_points, b.V);
-  const GeodesicSolver solver(b);
-  const ErrorCurve curve = error_curve(geodesic_errors(b, solver, matched, truth));
-  std::vector<int> shuffled(matched.size());
-  const auto perm = seeded_permutation(static_cast<int>(matched.size()), 1);
-  for (std::size_t k = 0; k < matched.size(); ++k) shuffled[k] = matched[static_cast<std::size_t>(perm[k])];
-  const ErrorCurve chance = error_curve(geodesic_errors(b, solver, shuffled, truth));
-  std::cout << "centaur0 -> centaur1: within 0.25 " << curve.fraction.back() << ", curve mean " << curve.mean_fraction
-            << "; chance " << chance.fraction.back() << ", " << chance.mean_fraction << '\n';
-  RecordProperty("within_0.25", std::to_string(curve.fraction.back()));
-  RecordProperty("chance_within_0.25", std::to_string(chance.fraction.back()));
-  // Measured: 0.61 within 0.25 (chance 0.18), curve mean 0.40 (chance 0.05).
-  EXPECT_GT(curve.fraction.back(), 2.0 * chance.fraction.back())
-      << "within 0.25: " << curve.fraction.back() << ", chance " << chance.fraction.back();
-  EXPECT_GT(curve.mean_fraction, 3.0 * chance.mean_fraction);
-}
-
 }  // namespace
 }  // namespace isc

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace isc {
 
@@ -33,5 +34,27 @@ class SolverError : public Error {
  public:
   using Error::Error;
 };
+
+/// Runs f() and returns what it returns; an Error whose message does not
+/// already begin with "<path>:" is rethrown as the same type with
+/// "<path>: " in front, so that every message names its file once.
+template <typename F>
+decltype(auto) with_file(const std::string& path, F&& f) {
+  const auto prefixed = [&](const std::exception& e) {
+    const std::string what = e.what();
+    return what.rfind(path + ":", 0) == 0 ? what : path + ": " + what;
+  };
+  try {
+    return std::forward<F>(f)();
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(prefixed(e));
+  } catch (const SolverError& e) {
+    throw SolverError(prefixed(e));
+  } catch (const IoError& e) {
+    throw IoError(prefixed(e));
+  } catch (const Error& e) {
+    throw Error(prefixed(e));
+  }
+}
 
 }  // namespace isc

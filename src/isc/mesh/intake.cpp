@@ -1,0 +1,28 @@
+#include "isc/mesh/intake.h"
+
+#include "isc/core/exceptions.h"
+#include "isc/io/mesh_io.h"
+#include "isc/mesh/mesh_check.h"
+#include "isc/mesh/resample.h"
+
+namespace isc {
+
+TriMesh intake_mesh(const std::string& path, const IntakeOptions& options, const RepairNotes& notes) {
+  return with_file(path, [&] {
+    const TriMesh raw = read_mesh(path);
+    const auto n = static_cast<std::size_t>(raw.V.rows());
+    if (options.max_input_vertices != 0 && n > options.max_input_vertices)
+      throw InvalidInput(std::to_string(n) + " vertices, more than the maximum of " +
+                         std::to_string(options.max_input_vertices) + " (--max-input-vertices)");
+    RepairOptions repair_options;
+    repair_options.strict = options.strict;
+    RepairResult repaired = repair_mesh(raw, repair_options);
+    if (notes)
+      for (const auto& note : repaired.notes) notes(note);
+    ResampleOptions resample_options;
+    resample_options.vertices = options.vertices;
+    return resample(repaired.mesh, resample_options);
+  });
+}
+
+}  // namespace isc

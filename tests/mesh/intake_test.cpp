@@ -1,0 +1,86 @@
+#include "isc/mesh/intake.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "isc/core/exceptions.h"
+#include "isc/io/mesh_io.h"
+#include "isc/mesh/mesh_check.h"
+#include "isc/mesh/resample.h"
+#include "support/shapes.h"
+
+namespace isc {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string written(const std::string& name, const TriMesh& mesh) {
+  const fs::path dir = fs::path(ISC_TEST_TMP_DIR) / "intake";
+  fs::create_directories(dir);
+  const std::string path = (dir / name).string();
+  write_mesh(path, mesh);
+  return path;
+}
+
+bool same_mesh(const TriMesh& a, const TriMesh& b) { return a.V == b.V && a.F == b.F; }
+
+TEST(Intake, IsReadRepairResampleInOneCall) {
+  const std::string path = written("two_spheres.off", test::two_spheres());
+  IntakeOptions options;
+  options.vertices = 100;
+  std::vector<std::string> notes;
+  const TriMesh mesh = intake_mesh(path, options, [&](const std::string& note) { notes.push_back(note); });
+  // The same stages called one by one give the same mesh, bit for bit.
+  const RepairResult repaired = repair_mesh(read_mesh(path));
+  ResampleOptions resampling;
+  resampling.vertices = 100;
+  EXPECT_TRUE(same_mesh(mesh, resample(repaired.mesh, resampling)));
+  EXPECT_EQ(mesh.V.rows(), 100);
+  EXPECT_EQ(notes, repaired.notes);
+  ASSERT_FALSE(notes.empty()) << "two components: the smaller one is dropped, and said";
+  EXPECT_EQ(notes[0].find(path), std::string::npos) << "notes come without the file name: " << notes[0];
+}
+
+TEST(Intake, VerticesZeroKeepsTheRepairedMesh) {
+  const TriMesh sphere = test::icosphere(2);
+  const std::string path = written("sphere.off", sphere);
+  IntakeOptions options;
+  options.vertices = 0;
+  std::vector<std::string> notes;
+  const TriMesh mesh = intake_mesh(path, options, [&](const std::string& note) { notes.push_back(note); });
+  EXPECT_EQ(mesh.V.rows(), sphere.V.rows());
+  EXPECT_EQ(mesh.F.rows(), sphere.F.rows());
+  EXPECT_TRUE(notes.empty()) << "a clean mesh needs no repair";
+}
+
+TEST(Intake, RefusesLargeInputsAndStrictRefusesProblemsNamingTheFile) {
+  const std::string path = written("strict.off", test::two_spheres());
+  IntakeOptions small;
+  small.max_input_vertices = 203;  // two_spheres has 162 + 42 = 204
+  try {
+    intake_mesh(path, small);
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path + ": 204 vertices, more than the maximum of 203 (--max-input-vertices)");
+  }
+  small.max_input_vertices = 204;
+  small.vertices = 0;
+  EXPECT_NO_THROW(intake_mesh(path, small));
+  IntakeOptions strict;
+  strict.strict = true;
+  try {
+    intake_mesh(path, strict);
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).find(path, 1), std::string::npos) << "the file is named once: " << e.what();
+  }
+  EXPECT_THROW(intake_mesh(path + ".missing", IntakeOptions{}), IoError);
+}
+
+}  // namespace
+}  // namespace isc
