@@ -19,6 +19,7 @@
 #include "isc/correspondence/correspondence.h"
 #include "isc/correspondence/evaluation.h"
 #include "isc/descriptor/chart.h"
+#include "isc/descriptor/describe_file.h"
 #include "isc/descriptor/descriptor.h"
 #include "isc/descriptor/descriptor_cache.h"
 #include "isc/descriptor/descriptor_io.h"

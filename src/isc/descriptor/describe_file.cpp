@@ -1,0 +1,47 @@
+#include "isc/descriptor/describe_file.h"
+
+#include <optional>
+
+#include "isc/core/exceptions.h"
+
+namespace isc {
+
+std::string intake_key_text(const IntakeOptions& intake) {
+  return "strict=" + std::to_string(intake.strict) + " max-input-vertices=" + std::to_string(intake.max_input_vertices);
+}
+
+FileDescriptor describe_file(const std::string& path, const IntakeOptions& intake, const DescriptorOptions& options,
+                             const DescriptorCache* cache, int threads, const RepairNotes& notes,
+                             const std::function<void(const std::string&)>& store_failed) {
+  const DescriptorOptions base = sampling_form(options);
+  FileDescriptor result;
+  std::string key;
+  if (cache != nullptr) {
+    key = DescriptorCache::key(path, intake.vertices, base, intake_key_text(intake));
+    if (std::optional<Descriptor> hit = cache->load(key, intake.vertices, base)) {
+      result.descriptor = std::move(*hit);
+      result.from_cache = true;
+    }
+  }
+  if (!result.from_cache) {
+    DescriptorRecord record;
+    const TriMesh mesh = intake_mesh(path, intake, notes);
+    with_file(path, [&] { record.descriptor = describe(mesh, base, threads); });
+    record.options = base;
+    record.vertices = intake.vertices;
+    record.source = path;
+    if (cache != nullptr) {
+      try {
+        cache->store(key, record);
+      } catch (const IoError& e) {
+        if (store_failed) store_failed(e.what());
+      }
+    }
+    result.descriptor = std::move(record.descriptor);
+  }
+  result.sampling_rows = result.descriptor.matrix;
+  result.descriptor.matrix = from_sampling_form(result.sampling_rows, options);
+  return result;
+}
+
+}  // namespace isc

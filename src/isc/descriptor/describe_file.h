@@ -1,0 +1,47 @@
+#pragma once
+// The descriptor pipeline for a mesh file: intake (read, check/repair,
+// resample) and describe(), through a descriptor cache when one is given.
+
+#include <functional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "isc/descriptor/descriptor.h"
+#include "isc/descriptor/descriptor_cache.h"
+#include "isc/mesh/intake.h"
+
+namespace isc {
+
+/// The intake settings that decide whether a mesh is taken at all, as text
+/// for a cache key ("strict=0 max-input-vertices=10000000"): a cached run
+/// must refuse what an uncached one refuses. The resampling target is keyed
+/// on its own.
+std::string intake_key_text(const IntakeOptions& intake);
+
+/// What describe_file gives.
+struct FileDescriptor {
+  /// What describe() gives for `options`: the matrix in their row order,
+  /// CV_32FC1, and the sample vertices of the resampled mesh.
+  Descriptor descriptor;
+  /// The sampling-form descriptor it was made from (sampling_form): for the
+  /// sampling and sorted orders the rows in farthest-point order, so its
+  /// first P rows are a P-point farthest-point sampling's.
+  cv::Mat sampling_rows;
+  bool from_cache = false;  ///< taken from the cache rather than computed
+};
+
+/// Describes the mesh in `path`: intake_mesh(path, intake, notes), then
+/// describe() with sampling_form(options) on `threads` threads, then
+/// from_sampling_form. With a cache, the sampling form is looked up first
+/// (DescriptorCache::key of the file's bytes, intake.vertices, the sampling
+/// form and intake_key_text) and stored after it is computed, so that both
+/// row orders and every quantile count share one entry; a failed store is
+/// passed to `store_failed` (its IoError's message) and is no error.
+/// Results do not depend on the cache or the thread count. Throws what
+/// intake and describe() throw, messages beginning with "<path>: ".
+FileDescriptor describe_file(const std::string& path, const IntakeOptions& intake, const DescriptorOptions& options,
+                             const DescriptorCache* cache = nullptr, int threads = 1, const RepairNotes& notes = {},
+                             const std::function<void(const std::string&)>& store_failed = {});
+
+}  // namespace isc

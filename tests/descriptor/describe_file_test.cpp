@@ -1,0 +1,107 @@
+#include "isc/descriptor/describe_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "isc/core/exceptions.h"
+#include "isc/io/mesh_io.h"
+#include "support/shapes.h"
+
+namespace isc {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
+  return a.size == b.size && a.type() == b.type() && a.isContinuous() && b.isContinuous() &&
+         std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
+}
+
+struct DescribeFile : ::testing::Test {
+  void SetUp() override {
+    dir = fs::path(ISC_TEST_TMP_DIR) / "describe_file";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    mesh = (dir / "torus.off").string();
+    write_mesh(mesh, test::torus(24, 12, 1.0, 0.4));
+    intake.vertices = 0;
+    options.samples = 60;
+    options.eigenpairs = 60;
+    options.quantiles = 12;
+  }
+  fs::path dir;
+  std::string mesh;
+  IntakeOptions intake;
+  DescriptorOptions options;  // column-sorted, 12 quantiles
+};
+
+TEST_F(DescribeFile, IsIntakeThenDescribeAndTheCacheGivesTheSameBytes) {
+  const Descriptor expected = describe(intake_mesh(mesh, intake), options);
+  const FileDescriptor plain = describe_file(mesh, intake, options);
+  EXPECT_FALSE(plain.from_cache);
+  EXPECT_TRUE(same_bytes(plain.descriptor.matrix, expected.matrix));
+  EXPECT_EQ(plain.descriptor.samples, expected.samples);
+  EXPECT_EQ(plain.sampling_rows.rows, 60) << "the sampling form keeps a row per sample";
+
+  const DescriptorCache cache((dir / "cache").string());
+  const FileDescriptor stored = describe_file(mesh, intake, options, &cache, 2);
+  EXPECT_FALSE(stored.from_cache);
+  const FileDescriptor hit = describe_file(mesh, intake, options, &cache, 1);
+  EXPECT_TRUE(hit.from_cache);
+  EXPECT_TRUE(same_bytes(hit.descriptor.matrix, expected.matrix));
+  EXPECT_TRUE(same_bytes(hit.sampling_rows, plain.sampling_rows));
+  EXPECT_EQ(hit.descriptor.samples, expected.samples);
+
+  // Both row orders and every quantile count share the one entry.
+  DescriptorOptions sampling = options;
+  sampling.order = RowOrder::Sampling;
+  sampling.quantiles = 0;
+  const FileDescriptor other = describe_file(mesh, intake, sampling, &cache);
+  EXPECT_TRUE(other.from_cache);
+  EXPECT_TRUE(same_bytes(other.descriptor.matrix, plain.sampling_rows));
+  // Stricter intake settings are another key: never served from a looser run.
+  IntakeOptions strict = intake;
+  strict.strict = true;
+  EXPECT_FALSE(describe_file(mesh, strict, options, &cache).from_cache);
+  EXPECT_EQ(intake_key_text(intake), "strict=0 max-input-vertices=10000000");
+}
+
+TEST_F(DescribeFile, AStoreThatFailsIsReportedAndTheResultStillGiven) {
+  const fs::path blocker = dir / "not-a-folder";
+  std::ofstream(blocker) << "a file where the cache folder should be";
+  const DescriptorCache cache((blocker / "cache").string());
+  std::vector<std::string> failures;
+  const FileDescriptor d =
+      describe_file(mesh, intake, options, &cache, 1, {}, [&](const std::string& why) { failures.push_back(why); });
+  EXPECT_FALSE(d.from_cache);
+  EXPECT_EQ(d.descriptor.matrix.rows, 12);
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_NE(failures[0].find("not-a-folder"), std::string::npos) << failures[0];
+}
+
+TEST_F(DescribeFile, ErrorsNameTheFile) {
+  const std::string missing = (dir / "missing.off").string();
+  try {
+    describe_file(missing, intake, options);
+    FAIL() << "expected IoError";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(missing + ": ", 0), 0u) << e.what();
+  }
+  DescriptorOptions too_many = options;
+  too_many.samples = 100000;
+  too_many.quantiles = 0;
+  try {
+    describe_file(mesh, intake, too_many);
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(mesh + ": ", 0), 0u) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace isc
