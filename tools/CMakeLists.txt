@@ -4,6 +4,7 @@
 add_executable(isc
   main.cpp
   common.cpp
+  progress.cpp
   cmd_info.cpp
   cmd_simplify.cpp
   cmd_spectrum.cpp
@@ -21,7 +22,7 @@ target_link_libraries(isc PRIVATE isc::isc CLI11::CLI11 nlohmann_json::nlohmann_
 # Parsing CLI11, nlohmann-json, OpenCV and Eigen is most of each subcommand's
 # compile time: compile the front end as two unity sources (one per core of
 # the 2-core machines it is built on) instead of fourteen.
-set_target_properties(isc PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+set_target_properties(isc PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 set_target_properties(isc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # `isc --version` names the commit it was built from: a header rewritten at

@@ -10,7 +10,8 @@
 
 #include "isc/core/exceptions.h"
 #include "isc/core/parallel.h"
-#include "isc/descriptor/descriptor_cache.h"
+#include "isc/descriptor/describe_file.h"
+#include "progress.h"
 
 namespace isc::cli {
 
@@ -40,8 +41,6 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
   result.descriptors.resize(n);
   result.errors.resize(n);
   result.points.resize(n);
-  // The cache holds the sampling form (sampling_form), so that both orders
-  // and every quantile count share one entry.
   const DescriptorOptions base = sampling_form(options);
   if (points < 0 || points > options.samples)
     throw UsageError("--points must be between 0 and the number of samples (" + std::to_string(options.samples) + ")");
@@ -59,70 +58,33 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
   // Threads left over when there are fewer meshes than threads go to the charts.
   const int chart_threads = std::max(1, threads / std::max(1, workers));
 
-  const bool progress = stderr_is_terminal() && n > 1;
-  std::mutex lock;  // guards stderr, `done`, `failed`
-  std::size_t done = 0;
-  auto show = [&] {
-    if (progress)
-      std::cerr << "\r\033[Kisc: described " << done << "/" << n << (result.failed ? ", " : "")
-                << (result.failed ? std::to_string(result.failed) + " failed" : "") << std::flush;
-  };
+  Progress progress("described", n);
+  std::mutex lock;  // guards `result`
   parallel_for(n, workers, [&](std::size_t i) {
     const std::string& path = paths[i];
-    std::optional<cv::Mat> matrix;
-    cv::Mat point_rows;
+    std::optional<FileDescriptor> described;
     std::string error;
     try {
-      std::string key;
-      if (!no_cache) {
-        // --strict and --max-input-vertices decide whether the mesh is taken
-        // at all: part of the key, so that a cached run never skips them.
-        key = DescriptorCache::key(path, intake.vertices, base,
-                                   "strict=" + std::to_string(intake.strict) +
-                                       " max-input-vertices=" + std::to_string(intake.max_input_vertices));
-        if (auto hit = cache.load(key, intake.vertices, base)) {
-          matrix = from_sampling_form(hit->matrix, options);
-          if (points > 0) point_rows = hit->matrix.rowRange(0, points).clone();
-        }
-      }
-      if (!matrix) {
-        DescriptorRecord record;
-        const TriMesh mesh = prepare_mesh(path, intake);
-        with_file(path, [&] { record.descriptor = describe(mesh, base, chart_threads); });
-        record.options = base;
-        record.vertices = intake.vertices;
-        record.source = path;
-        if (!no_cache) {
-          try {
-            cache.store(key, record);
-          } catch (const IoError& e) {
-            std::lock_guard<std::mutex> guard(lock);
-            if (progress) std::cerr << "\r\033[K";
-            warn(std::string("cache not written: ") + e.what());
-          }
-        }
-        matrix = from_sampling_form(record.descriptor.matrix, options);
-        if (points > 0) point_rows = record.descriptor.matrix.rowRange(0, points).clone();
-      }
+      described =
+          describe_file(path, intake, options, no_cache ? nullptr : &cache, chart_threads, repair_warnings(path),
+                        [](const std::string& why) { warn("cache not written: " + why); });
     } catch (const Error& e) {
       error = e.what();
     } catch (const std::bad_alloc&) {
       error = path + ": out of memory";
     }
-    std::lock_guard<std::mutex> guard(lock);
-    if (matrix) {
-      result.descriptors[i] = std::move(*matrix);
-      result.points[i] = point_rows;
-    } else {
-      result.errors[i] = error;
-      ++result.failed;
-      if (progress) std::cerr << "\r\033[K";
-      report(error);
+    {
+      std::lock_guard<std::mutex> guard(lock);
+      if (described) {
+        result.descriptors[i] = std::move(described->descriptor.matrix);
+        if (points > 0) result.points[i] = described->sampling_rows.rowRange(0, points).clone();
+      } else {
+        result.errors[i] = error;
+        ++result.failed;
+      }
     }
-    ++done;
-    show();
+    progress.finish(error);
   });
-  if (progress) std::cerr << "\r\033[K" << std::flush;
   return result;
 }
 
@@ -144,18 +106,23 @@ std::string default_bank_path() {
                 " or " + built.parent_path().string() + "; give --bank BANK or set ISC_TEMPLATES_DIR");
 }
 
-std::vector<std::string> given_descriptor_options(const CLI::App& app) {
+bool BatchOptions::was_given(const std::string& name) const {
+  return std::find(given.begin(), given.end(), name) != given.end();
+}
+
+std::vector<std::string> given_options(const CLI::App& app) {
   std::vector<std::string> given;
-  for_each_parameter([&](const auto& p) {
-    const CLI::Option* option = app.get_option_no_throw(std::string("--") + p.name);
-    if (option && option->count() > 0) given.emplace_back(p.name);
-  });
+  for (const CLI::Option* option : app.get_options())
+    if (option->count() > 0 && !option->get_lnames().empty()) given.push_back(option->get_lnames().front());
   return given;
 }
 
-void conform_to_bank(const std::string& bank_path, const TemplateBank& bank, const CLI::App& app,
+void conform_to_bank(const std::string& bank_path, const TemplateBank& bank, const BatchOptions& batch,
                      const DescriptorOptions& descriptor, MeshOptions& intake) {
-  const std::vector<std::string> given = given_descriptor_options(app);
+  std::vector<std::string> given;
+  for_each_parameter([&](const auto& p) {
+    if (batch.was_given(p.name)) given.emplace_back(p.name);
+  });
   const auto have = option_items(bank.options), want = option_items(checked_descriptor_options(descriptor));
   std::string differences;
   for (const auto& name : given) {
@@ -169,8 +136,7 @@ void conform_to_bank(const std::string& bank_path, const TemplateBank& bank, con
   if (!differences.empty())
     throw UsageError(bank_path + ": the bank's templates were described with other parameters: " + differences +
                      "; drop the option or build a bank with it");
-  const CLI::Option* vertices = app.get_option_no_throw("--vertices");
-  if (vertices && vertices->count() > 0 && intake.vertices != bank.vertices)
+  if (batch.was_given("vertices") && intake.vertices != bank.vertices)
     throw UsageError(bank_path + ": the bank's meshes were resampled to " + std::to_string(bank.vertices) +
                      " vertices, not " + std::to_string(intake.vertices));
   intake.vertices = bank.vertices;

@@ -20,6 +20,10 @@ struct BatchOptions {
   std::string cache;      ///< cache folder; empty: default_cache_folder()
   bool no_cache = false;  ///< describe everything afresh, store nothing
   int threads = 0;        ///< meshes described at once (0: one per core)
+  /// Long names (without "--") of the options given on the command line,
+  /// set from the parsed subcommand (given_options) before it runs.
+  std::vector<std::string> given;
+  bool was_given(const std::string& name) const;
 };
 void add_batch_options(CLI::App& app, BatchOptions& options);
 
@@ -55,15 +59,14 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
 /// Throws IoError saying where it looked when neither holds the bank.
 std::string default_bank_path();
 
-/// The descriptor options the user set explicitly on the command line
-/// (CLI11 options of add_descriptor_options that were given).
-std::vector<std::string> given_descriptor_options(const CLI::App& app);
+/// Long names (without "--") of the options of `app` that were given.
+std::vector<std::string> given_options(const CLI::App& app);
 
 /// Makes queries be prepared like the bank's templates: refuses
-/// (UsageError) an explicitly given descriptor option or --vertices that
+/// (UsageError) a descriptor option or --vertices given (batch.given) that
 /// differs from what the bank was built with, then sets intake.vertices to
 /// the bank's.
-void conform_to_bank(const std::string& bank_path, const TemplateBank& bank, const CLI::App& app,
+void conform_to_bank(const std::string& bank_path, const TemplateBank& bank, const BatchOptions& batch,
                      const DescriptorOptions& descriptor, MeshOptions& intake);
 
 /// Indices of `names` in `classes`; throws InvalidInput naming `where` and

@@ -10,6 +10,7 @@
 #include "isc/core/atomic_file.h"
 #include "isc/descriptor/descriptor_io.h"
 #include "isc/io/manifest.h"
+#include "progress.h"
 
 namespace isc::cli {
 
@@ -71,6 +72,53 @@ std::string png_name(const TemplateBank& bank, std::size_t t) {
   return name + ".png";
 }
 
+void run_build_bank(const BuildBankOptions& o) {
+  const DescriptorOptions descriptor = checked_descriptor_options(o.descriptor);
+  BankSettings settings;
+  settings.mode = o.mode;
+  settings.normalization = o.normalization;
+  settings.points = o.points;
+  check_outputs({{"-o", o.output}}, {o.manifest});  // a bad destination fails before any work
+  if (!o.png_dir.empty()) check_output_folder(o.png_dir);
+  const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
+  const std::vector<std::string> classes = manifest_classes(entries);
+
+  std::vector<std::string> paths;
+  for (const auto& e : entries) paths.push_back(e.file);
+  const BatchResult described = describe_meshes(paths, o.intake, descriptor, o.batch, o.points);
+  std::vector<LabelledDescriptor> members;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    if (!described.descriptors[i]) continue;
+    const int label = static_cast<int>(std::find(classes.begin(), classes.end(), entries[i].label) - classes.begin());
+    members.push_back({*described.descriptors[i], label, entries[i].file, described.points[i]});
+  }
+  if (members.empty() && entries.size() == 1) throw AlreadyReported(described.errors.front());
+  if (members.empty()) throw Error(o.manifest + ": every mesh failed; no bank written");
+  // A bank short of some members is a different bank (a class may
+  // be missing altogether): only on request. The others' descriptors
+  // are in the cache, so a second run after a fix is quick.
+  if (described.failed > 0 && !o.skip_failed)
+    throw Error(failure_summary(o.manifest, described.failed, entries.size(), "meshes",
+                                "; no bank written (--skip-failed builds it from the others)"));
+  const TemplateBank bank = build_bank(classes, members, descriptor, o.intake.vertices, settings);
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    bool has = false;
+    for (const auto& t : bank.templates) has = has || t.label == static_cast<int>(c);
+    if (!has) warn("class '" + classes[c] + "' has no template: all its meshes failed");
+  }
+  if (!o.png_dir.empty()) {  // pictures first: the bank is the result a failure must not leave
+    make_output_folder(o.png_dir);
+    for (std::size_t t = 0; t < bank.templates.size(); ++t)
+      write_descriptor_png((fs::path(o.png_dir) / png_name(bank, t)).string(), bank.templates[t].matrix);
+  }
+  write_bank(o.output, bank);
+  std::cerr << "isc: wrote " << o.output << " (" << classes.size() << " classes, " << bank.templates.size()
+            << " templates, mode " << to_string(o.mode) << ", from " << members.size() << " meshes)\n";
+  if (described.failed > 0)
+    throw Error(failure_summary(o.manifest, described.failed, entries.size(), "meshes",
+                                "; the bank was built from the others"));
+}
+
 }  // namespace
 
 Command make_build_bank_command(CLI::App& parent) {
@@ -92,55 +140,7 @@ Command make_build_bank_command(CLI::App& parent) {
   add_mesh_options(*app, options->intake);
   add_descriptor_options(*app, options->descriptor);
   add_batch_options(*app, options->batch);
-  return {app, [options] {
-            const BuildBankOptions& o = *options;
-            const DescriptorOptions descriptor = checked_descriptor_options(o.descriptor);
-            BankSettings settings;
-            settings.mode = o.mode;
-            settings.normalization = o.normalization;
-            settings.points = o.points;
-            check_outputs({{"-o", o.output}}, {o.manifest});  // a bad destination fails before any work
-            if (!o.png_dir.empty()) check_output_folder(o.png_dir);
-            const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
-            const std::vector<std::string> classes = manifest_classes(entries);
-
-            std::vector<std::string> paths;
-            for (const auto& e : entries) paths.push_back(e.file);
-            const BatchResult described = describe_meshes(paths, o.intake, descriptor, o.batch, o.points);
-            std::vector<LabelledDescriptor> members;
-            for (std::size_t i = 0; i < entries.size(); ++i) {
-              if (!described.descriptors[i]) continue;
-              const int label =
-                  static_cast<int>(std::find(classes.begin(), classes.end(), entries[i].label) - classes.begin());
-              members.push_back({*described.descriptors[i], label, entries[i].file, described.points[i]});
-            }
-            if (members.empty() && entries.size() == 1) throw AlreadyReported(described.errors.front());
-            if (members.empty()) throw Error(o.manifest + ": every mesh failed; no bank written");
-            // A bank short of some members is a different bank (a class may
-            // be missing altogether): only on request. The others' descriptors
-            // are in the cache, so a second run after a fix is quick.
-            if (described.failed > 0 && !o.skip_failed)
-              throw Error(o.manifest + ": " + std::to_string(described.failed) + " of " +
-                          std::to_string(entries.size()) +
-                          " meshes failed; no bank written (--skip-failed builds it from the others)");
-            const TemplateBank bank = build_bank(classes, members, descriptor, o.intake.vertices, settings);
-            for (std::size_t c = 0; c < classes.size(); ++c) {
-              bool has = false;
-              for (const auto& t : bank.templates) has = has || t.label == static_cast<int>(c);
-              if (!has) warn("class '" + classes[c] + "' has no template: all its meshes failed");
-            }
-            if (!o.png_dir.empty()) {  // pictures first: the bank is the result a failure must not leave
-              make_output_folder(o.png_dir);
-              for (std::size_t t = 0; t < bank.templates.size(); ++t)
-                write_descriptor_png((fs::path(o.png_dir) / png_name(bank, t)).string(), bank.templates[t].matrix);
-            }
-            write_bank(o.output, bank);
-            std::cerr << "isc: wrote " << o.output << " (" << classes.size() << " classes, " << bank.templates.size()
-                      << " templates, mode " << to_string(o.mode) << ", from " << members.size() << " meshes)\n";
-            if (described.failed > 0)
-              throw Error(o.manifest + ": " + std::to_string(described.failed) + " of " +
-                          std::to_string(entries.size()) + " meshes failed; the bank was built from the others");
-          }};
+  return {app, [options] { run_build_bank(*options); }};
 }
 
 }  // namespace isc::cli

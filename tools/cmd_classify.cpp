@@ -9,6 +9,7 @@
 #include "batch.h"
 #include "isc/classify/classify.h"
 #include "isc/classify/template_bank.h"
+#include "progress.h"
 
 namespace isc::cli {
 
@@ -31,6 +32,67 @@ std::string format_score(double score) {
   return out.str();
 }
 
+/// The metrics asked for (none with --by matching).
+std::vector<MatchMetric> chosen_metrics(const ClassifyOptions& o, bool by_matching) {
+  if (by_matching) return {};
+  if (o.metric == "all") return all_metrics();
+  return {from_string<MatchMetric>(o.metric)};
+}
+
+/// Prints each prediction of one mesh (unless --json) and returns them as
+/// JSON {"<method>": {"class", "score"}}.
+nlohmann::json show_predictions(const ClassifyOptions& o, const TemplateBank& bank, const std::string& mesh,
+                                const std::vector<std::pair<std::string, Prediction>>& results) {
+  nlohmann::json predictions = nlohmann::json::object();
+  for (const auto& [method, p] : results) {
+    const std::string& name = bank.classes[static_cast<std::size_t>(p.label)];
+    predictions[method] = {{"class", name}, {"score", p.score}};
+    if (o.json) continue;
+    if (results.size() == 1)
+      std::cout << mesh << ": " << name << " (" << method << " " << format_score(p.score) << ")\n";
+    else
+      std::cout << mesh << "  " << std::left << std::setw(14) << method << std::setw(12) << name
+                << format_score(p.score) << '\n';
+  }
+  return predictions;
+}
+
+void run_classify(ClassifyOptions o) {
+  const std::string bank_path = o.bank.empty() ? default_bank_path() : o.bank;
+  const TemplateBank bank = read_bank(bank_path);
+  // Descriptors are computed with the bank's parameters; an explicit
+  // option that disagrees is refused rather than silently ignored.
+  conform_to_bank(bank_path, bank, o.batch, o.descriptor, o.intake);
+  const bool by_matching = o.by == "matching";
+  if (by_matching && o.batch.was_given("metric")) throw UsageError("--metric goes with --by template");
+  if (by_matching && bank.point_sets.empty())
+    throw UsageError(bank_path +
+                     ": the bank holds no per-point descriptors for --by matching (build it "
+                     "with --points N)");
+  const std::vector<MatchMetric> metrics = chosen_metrics(o, by_matching);
+
+  const BatchResult described =
+      describe_meshes(o.meshes, o.intake, bank.options, o.batch, by_matching ? bank.settings.points : 0);
+  nlohmann::json report = nlohmann::json::array();
+  for (std::size_t i = 0; i < o.meshes.size(); ++i) {
+    if (!described.descriptors[i]) {
+      report.push_back({{"file", o.meshes[i]}, {"error", described.errors[i]}});
+      continue;
+    }
+    std::vector<std::pair<std::string, Prediction>> results;
+    if (by_matching) {
+      results.emplace_back(kMatchingName, classify_by_matching(bank, described.points[i], o.batch.threads));
+    } else {
+      const std::vector<Prediction> all = classify_all(bank, *described.descriptors[i]);
+      for (MatchMetric m : metrics) results.emplace_back(to_string(m), all[static_cast<std::size_t>(m)]);
+    }
+    report.push_back({{"file", o.meshes[i]}, {"predictions", show_predictions(o, bank, o.meshes[i], results)}});
+  }
+  if (o.json) print_json(report);
+  if (described.failed > 0 && o.meshes.size() == 1) throw AlreadyReported(described.errors.front());
+  if (described.failed > 0) throw Error(failure_summary("", described.failed, o.meshes.size()));
+}
+
 }  // namespace
 
 Command make_classify_command(CLI::App& parent) {
@@ -49,62 +111,10 @@ Command make_classify_command(CLI::App& parent) {
   add_mesh_options(*app, options->intake);
   add_descriptor_options(*app, options->descriptor);
   add_batch_options(*app, options->batch);
-  return {
-      app, [options, app] {
-        ClassifyOptions o = *options;
-        const std::string bank_path = o.bank.empty() ? default_bank_path() : o.bank;
-        const TemplateBank bank = read_bank(bank_path);
-        // Descriptors are computed with the bank's parameters; an explicit
-        // option that disagrees is refused rather than silently ignored.
-        conform_to_bank(bank_path, bank, *app, o.descriptor, o.intake);
-
-        const bool by_matching = o.by == "matching";
-        if (by_matching && app->get_option("--metric")->count()) throw UsageError("--metric goes with --by template");
-        if (by_matching && bank.point_sets.empty())
-          throw UsageError(bank_path +
-                           ": the bank holds no per-point descriptors for --by matching (build it "
-                           "with --points N)");
-        std::vector<MatchMetric> metrics;
-        if (by_matching)
-          metrics.clear();
-        else if (o.metric == "all")
-          metrics = all_metrics();
-        else
-          metrics.push_back(from_string<MatchMetric>(o.metric));
-
-        const BatchResult described =
-            describe_meshes(o.meshes, o.intake, bank.options, o.batch, by_matching ? bank.settings.points : 0);
-        nlohmann::json report = nlohmann::json::array();
-        for (std::size_t i = 0; i < o.meshes.size(); ++i) {
-          if (!described.descriptors[i]) {
-            report.push_back({{"file", o.meshes[i]}, {"error", described.errors[i]}});
-            continue;
-          }
-          std::vector<std::pair<std::string, Prediction>> results;
-          if (by_matching) {
-            results.emplace_back(kMatchingName, classify_by_matching(bank, described.points[i], o.batch.threads));
-          } else {
-            const std::vector<Prediction> all = classify_all(bank, *described.descriptors[i]);
-            for (MatchMetric m : metrics) results.emplace_back(to_string(m), all[static_cast<std::size_t>(m)]);
-          }
-          nlohmann::json predictions = nlohmann::json::object();
-          for (const auto& [method, p] : results) {
-            const std::string& name = bank.classes[static_cast<std::size_t>(p.label)];
-            predictions[method] = {{"class", name}, {"score", p.score}};
-            if (o.json) continue;
-            if (results.size() == 1)
-              std::cout << o.meshes[i] << ": " << name << " (" << method << " " << format_score(p.score) << ")\n";
-            else
-              std::cout << o.meshes[i] << "  " << std::left << std::setw(14) << method << std::setw(12) << name
-                        << format_score(p.score) << '\n';
-          }
-          report.push_back({{"file", o.meshes[i]}, {"predictions", predictions}});
-        }
-        if (o.json) print_json(report);
-        if (described.failed > 0 && o.meshes.size() == 1) throw AlreadyReported(described.errors.front());
-        if (described.failed > 0)
-          throw Error(std::to_string(described.failed) + " of " + std::to_string(o.meshes.size()) + " meshes failed");
-      }};
+  return {app, [options, app] {
+            options->batch.given = given_options(*app);
+            run_classify(*options);
+          }};
 }
 
 }  // namespace isc::cli

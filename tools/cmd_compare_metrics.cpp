@@ -16,6 +16,7 @@
 #include "isc/core/atomic_file.h"
 #include "isc/io/manifest.h"
 #include "isc/report/plot.h"
+#include "progress.h"
 
 namespace isc::cli {
 
@@ -55,9 +56,10 @@ std::string csv(const std::string& s) {
 
 struct Run {
   Evaluation evaluation;
-  std::vector<std::string> files;   ///< per evaluated item
-  std::vector<std::string> truths;  ///< per evaluated item
-  std::string description;          ///< "leave-one-out on X" / "bank B on X"
+  std::vector<std::string> files;    ///< per evaluated item
+  std::vector<std::string> truths;   ///< per evaluated item
+  std::string description;           ///< "leave-one-out on X" / "bank B on X"
+  std::vector<std::string> classes;  ///< the bank's, or the manifest's for leave-one-out
   std::size_t listed = 0, failed = 0;
 };
 
@@ -174,6 +176,93 @@ void write_plots(const Run& run, const std::string& dir) {
                                 m.name + ": error " + percent(m.error_rate) + " (n = " + std::to_string(e.n) + ")"));
 }
 
+/// What a run tests: leave-one-out with these settings, or a bank file.
+struct Setup {
+  DescriptorOptions descriptor;
+  BankSettings settings;  ///< leave-one-out's banks
+  TemplateBank bank;      ///< --bank: the bank file
+};
+
+Setup set_up(CompareOptions& o) {
+  if (o.loo.empty() && o.test.empty())
+    throw UsageError("compare-metrics needs --loo MANIFEST or --bank BANK --test MANIFEST");
+  Setup setup;
+  if (!o.loo.empty()) {
+    setup.descriptor = checked_descriptor_options(o.descriptor);
+    setup.settings.mode = o.mode;
+    setup.settings.normalization = o.normalization;
+    setup.settings.points = o.points;
+    return setup;
+  }
+  if (o.batch.was_given("mode") || o.batch.was_given("normalization") || o.batch.was_given("points"))
+    throw UsageError("--mode, --normalization and --points go with --loo (a bank has its own)");
+  setup.bank = read_bank(o.bank);
+  conform_to_bank(o.bank, setup.bank, o.batch, o.descriptor, o.intake);
+  setup.descriptor = setup.bank.options;
+  return setup;
+}
+
+/// Describes the manifest's meshes; the run's items are those that worked.
+std::vector<LabelledDescriptor> describe_items(const CompareOptions& o, const Setup& setup, const std::string& manifest,
+                                               Run& run) {
+  const std::vector<ManifestEntry> entries = read_manifest(manifest);
+  const std::vector<std::string> classes = o.loo.empty() ? setup.bank.classes : manifest_classes(entries);
+  std::vector<std::string> names, where, paths;
+  for (const auto& e : entries) {
+    names.push_back(e.label);
+    where.push_back(manifest + ":" + std::to_string(e.line));
+    paths.push_back(e.file);
+  }
+  const std::vector<int> labels = labels_in(classes, names, where);
+  const int points = o.loo.empty() ? setup.bank.settings.points : setup.settings.points;
+  const BatchResult described = describe_meshes(paths, o.intake, setup.descriptor, o.batch, points);
+  std::vector<LabelledDescriptor> items;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    if (!described.descriptors[i]) continue;
+    items.push_back({*described.descriptors[i], labels[i], entries[i].file, described.points[i]});
+    run.files.push_back(entries[i].file);
+    run.truths.push_back(entries[i].label);
+  }
+  run.classes = classes;
+  run.listed = entries.size();
+  run.failed = described.failed;
+  if (items.empty() && entries.size() == 1) throw AlreadyReported(described.errors.front());
+  if (items.empty()) throw Error(manifest + ": every mesh failed");
+  return items;
+}
+
+void run_compare_metrics(CompareOptions o) {
+  const Setup setup = set_up(o);
+  // Before any work, and never over an input.
+  check_outputs({{"--predictions", o.predictions_csv}}, {o.loo, o.test, o.bank});
+  if (!o.plot_dir.empty()) check_output_folder(o.plot_dir);
+  const std::string manifest = o.loo.empty() ? o.test : o.loo;
+  Run run;
+  const std::vector<LabelledDescriptor> items = describe_items(o, setup, manifest, run);
+  if (!o.loo.empty()) {
+    if (items.size() < 2) throw Error(manifest + ": leave-one-out needs at least two meshes that work");
+    run.evaluation = evaluate_leave_one_out(run.classes, items, setup.descriptor, o.intake.vertices, setup.settings,
+                                            o.batch.threads);
+    run.description = "leave-one-out, bank mode " + to_string(o.mode) + ", " + to_string(o.normalization);
+  } else {
+    run.evaluation = evaluate(setup.bank, items, o.batch.threads);
+    run.description = "bank " + fs::path(o.bank).filename().string() + " (" + to_string(setup.bank.settings.mode) + ")";
+  }
+  if (o.json)
+    print_run_json(run);
+  else if (o.markdown)
+    print_markdown(run);
+  else
+    print_text(run);
+  if (!o.plot_dir.empty()) write_plots(run, o.plot_dir);
+  if (!o.predictions_csv.empty()) {
+    const std::string text = predictions_csv(run);
+    write_atomically(o.predictions_csv, [&](std::ostream& out) { out << text; });
+  }
+  if (run.failed > 0)
+    throw Error(failure_summary(manifest, run.failed, run.listed, "meshes", "; the table covers the others"));
+}
+
 }  // namespace
 
 Command make_compare_metrics_command(CLI::App& parent) {
@@ -204,78 +293,8 @@ Command make_compare_metrics_command(CLI::App& parent) {
   add_descriptor_options(*app, options->descriptor);
   add_batch_options(*app, options->batch);
   return {app, [options, app] {
-            CompareOptions o = *options;
-            if (o.loo.empty() && o.test.empty())
-              throw UsageError("compare-metrics needs --loo MANIFEST or --bank BANK --test MANIFEST");
-            Run run;
-            TemplateBank bank_file;
-            DescriptorOptions descriptor;
-            BankSettings settings;
-            if (!o.loo.empty()) {
-              descriptor = checked_descriptor_options(o.descriptor);
-              settings.mode = o.mode;
-              settings.normalization = o.normalization;
-              settings.points = o.points;
-            } else {
-              if (app->get_option("--mode")->count() || app->get_option("--normalization")->count() ||
-                  app->get_option("--points")->count())
-                throw UsageError("--mode, --normalization and --points go with --loo (a bank has its own)");
-              bank_file = read_bank(o.bank);
-              conform_to_bank(o.bank, bank_file, *app, o.descriptor, o.intake);
-              descriptor = bank_file.options;
-            }
-            // Before any work, and never over an input.
-            check_outputs({{"--predictions", o.predictions_csv}}, {o.loo, o.test, o.bank});
-            if (!o.plot_dir.empty()) check_output_folder(o.plot_dir);
-            const std::string manifest = o.loo.empty() ? o.test : o.loo;
-            const std::vector<ManifestEntry> entries = read_manifest(manifest);
-            std::vector<std::string> classes = o.loo.empty() ? bank_file.classes : manifest_classes(entries);
-            std::vector<std::string> names, where;
-            for (const auto& e : entries) {
-              names.push_back(e.label);
-              where.push_back(manifest + ":" + std::to_string(e.line));
-            }
-            const std::vector<int> labels = labels_in(classes, names, where);
-
-            std::vector<std::string> paths;
-            for (const auto& e : entries) paths.push_back(e.file);
-            const int points = o.loo.empty() ? bank_file.settings.points : settings.points;
-            const BatchResult described = describe_meshes(paths, o.intake, descriptor, o.batch, points);
-            std::vector<LabelledDescriptor> items;
-            for (std::size_t i = 0; i < entries.size(); ++i) {
-              if (!described.descriptors[i]) continue;
-              items.push_back({*described.descriptors[i], labels[i], entries[i].file, described.points[i]});
-              run.files.push_back(entries[i].file);
-              run.truths.push_back(entries[i].label);
-            }
-            run.listed = entries.size();
-            run.failed = described.failed;
-            if (items.empty() && entries.size() == 1) throw AlreadyReported(described.errors.front());
-            if (items.empty()) throw Error(manifest + ": every mesh failed");
-            if (!o.loo.empty()) {
-              if (items.size() < 2) throw Error(manifest + ": leave-one-out needs at least two meshes that work");
-              run.evaluation =
-                  evaluate_leave_one_out(classes, items, descriptor, o.intake.vertices, settings, o.batch.threads);
-              run.description = "leave-one-out, bank mode " + to_string(o.mode) + ", " + to_string(o.normalization);
-            } else {
-              run.evaluation = evaluate(bank_file, items, o.batch.threads);
-              run.description =
-                  "bank " + fs::path(o.bank).filename().string() + " (" + to_string(bank_file.settings.mode) + ")";
-            }
-            if (o.json)
-              print_run_json(run);
-            else if (o.markdown)
-              print_markdown(run);
-            else
-              print_text(run);
-            if (!o.plot_dir.empty()) write_plots(run, o.plot_dir);
-            if (!o.predictions_csv.empty()) {
-              const std::string text = predictions_csv(run);
-              write_atomically(o.predictions_csv, [&](std::ostream& out) { out << text; });
-            }
-            if (run.failed > 0)
-              throw Error(manifest + ": " + std::to_string(run.failed) + " of " + std::to_string(run.listed) +
-                          " meshes failed; the table covers the others");
+            options->batch.given = given_options(*app);
+            run_compare_metrics(*options);
           }};
 }
 

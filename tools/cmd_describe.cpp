@@ -10,9 +10,11 @@
 
 #include "common.h"
 #include "isc/core/atomic_file.h"
+#include "isc/descriptor/describe_file.h"
 #include "isc/descriptor/descriptor_io.h"
 #include "isc/io/mesh_io.h"
 #include "isc/report/colormap.h"
+#include "progress.h"
 
 namespace isc::cli {
 
@@ -84,6 +86,64 @@ void run_chart(const DescribeOptions& o, const DescriptorOptions& descriptor) {
             << " of the resampled mesh)\n";
 }
 
+void run_describe(const DescribeOptions& o) {
+  const DescriptorOptions descriptor = checked_descriptor_options(o.descriptor);
+  if (!o.chart_ply.empty() || o.chart_vertex >= 0) {
+    if (o.chart_ply.empty() || o.chart_vertex < 0) throw UsageError("--chart-vertex and --chart-ply go together");
+    run_chart(o, descriptor);
+    return;
+  }
+  if (o.output_dir.empty()) throw UsageError("describe needs -o DIR");
+  std::set<std::string> stems;
+  for (const auto& m : o.meshes)
+    if (!stems.insert(stem_of(m)).second)
+      throw UsageError("two meshes share the name '" + stem_of(m) + "': their outputs would collide");
+  std::error_code ec;
+  const bool existed = fs::exists(o.output_dir, ec);
+  fs::create_directories(o.output_dir, ec);
+  if (ec || !fs::is_directory(o.output_dir)) throw IoError(o.output_dir + ": cannot create output folder");
+  // A run that writes nothing leaves no trace, not even the folder.
+  struct RemoveIfEmpty {
+    std::string dir;
+    bool keep;
+    ~RemoveIfEmpty() {
+      std::error_code ignored;
+      if (!keep && fs::is_empty(dir, ignored)) fs::remove(dir, ignored);
+    }
+  } cleanup{o.output_dir, existed};
+
+  nlohmann::json report = nlohmann::json::array();
+  Progress progress("described", o.meshes.size());
+  for (const auto& path : o.meshes) {
+    std::string error;
+    try {
+      DescriptorRecord record;
+      record.descriptor =
+          describe_file(path, o.intake, descriptor, nullptr, o.chart_threads, repair_warnings(path)).descriptor;
+      record.options = descriptor;
+      record.vertices = o.intake.vertices;
+      record.source = path;
+      const std::string base = (fs::path(o.output_dir) / stem_of(path)).string();
+      // The pair appears together or not at all.
+      AtomicFile yml(base + ".yml.gz"), png(base + ".png");
+      write_descriptor(yml.temp_path(), record);
+      write_descriptor_png(png.temp_path(), record.descriptor.matrix);
+      png.commit();
+      yml.commit();
+      report.push_back({{"file", path},
+                        {"rows", record.descriptor.matrix.rows},
+                        {"cols", record.descriptor.matrix.cols},
+                        {"output", base + ".yml.gz"}});
+    } catch (const Error& e) {
+      if (o.meshes.size() == 1) throw;
+      error = e.what();
+    }
+    progress.finish(error);
+  }
+  if (o.json) print_json(report);
+  if (progress.failed() > 0) throw Error(failure_summary("", progress.failed(), o.meshes.size()));
+}
+
 }  // namespace
 
 Command make_describe_command(CLI::App& parent) {
@@ -98,72 +158,7 @@ Command make_describe_command(CLI::App& parent) {
   add_chart_threads_option(*app, options->chart_threads);
   app->add_option("--chart-vertex", options->chart_vertex, "Vertex of the resampled mesh to draw the chart of");
   app->add_option("--chart-ply", options->chart_ply, "Write the chart around --chart-vertex, coloured by bin (.ply)");
-  return {app, [options] {
-            const DescribeOptions& o = *options;
-            const DescriptorOptions descriptor = checked_descriptor_options(o.descriptor);
-            if (!o.chart_ply.empty() || o.chart_vertex >= 0) {
-              if (o.chart_ply.empty() || o.chart_vertex < 0)
-                throw UsageError("--chart-vertex and --chart-ply go together");
-              run_chart(o, descriptor);
-              return;
-            }
-            if (o.output_dir.empty()) throw UsageError("describe needs -o DIR");
-            std::set<std::string> stems;
-            for (const auto& m : o.meshes)
-              if (!stems.insert(stem_of(m)).second)
-                throw UsageError("two meshes share the name '" + stem_of(m) + "': their outputs would collide");
-            std::error_code ec;
-            const bool existed = fs::exists(o.output_dir, ec);
-            fs::create_directories(o.output_dir, ec);
-            if (ec || !fs::is_directory(o.output_dir)) throw IoError(o.output_dir + ": cannot create output folder");
-            // A run that writes nothing leaves no trace, not even the folder.
-            struct RemoveIfEmpty {
-              std::string dir;
-              bool keep;
-              ~RemoveIfEmpty() {
-                std::error_code ignored;
-                if (!keep && fs::is_empty(dir, ignored)) fs::remove(dir, ignored);
-              }
-            } cleanup{o.output_dir, existed};
-
-            nlohmann::json report = nlohmann::json::array();
-            std::size_t failed = 0, done = 0;
-            const bool progress = stderr_is_terminal() && o.meshes.size() > 1;
-            for (const auto& path : o.meshes) {
-              if (progress)
-                std::cerr << "\r\033[Kisc: [" << done + 1 << "/" << o.meshes.size() << "] " << one_line(path)
-                          << std::flush;
-              try {
-                const TriMesh mesh = prepare_mesh(path, o.intake);
-                DescriptorRecord record;
-                with_file(path, [&] { record.descriptor = describe(mesh, descriptor, o.chart_threads); });
-                record.options = descriptor;
-                record.vertices = o.intake.vertices;
-                record.source = path;
-                const std::string base = (fs::path(o.output_dir) / stem_of(path)).string();
-                // The pair appears together or not at all.
-                AtomicFile yml(base + ".yml.gz"), png(base + ".png");
-                write_descriptor(yml.temp_path(), record);
-                write_descriptor_png(png.temp_path(), record.descriptor.matrix);
-                png.commit();
-                yml.commit();
-                report.push_back({{"file", path},
-                                  {"rows", record.descriptor.matrix.rows},
-                                  {"cols", record.descriptor.matrix.cols},
-                                  {"output", base + ".yml.gz"}});
-              } catch (const Error& e) {
-                if (o.meshes.size() == 1) throw;
-                if (progress) std::cerr << "\r\033[K";
-                isc::cli::report(e.what());
-                ++failed;
-              }
-              ++done;
-            }
-            if (progress) std::cerr << "\r\033[K";
-            if (o.json) print_json(report);
-            if (failed > 0)
-              throw Error(std::to_string(failed) + " of " + std::to_string(o.meshes.size()) + " meshes failed");
-          }};
+  return {app, [options] { run_describe(*options); }};
 }
 
 }  // namespace isc::cli

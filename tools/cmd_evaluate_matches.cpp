@@ -20,6 +20,7 @@
 #include "isc/report/curve_plot.h"
 #include "isc/report/plot.h"
 #include "match_common.h"
+#include "progress.h"
 
 namespace isc::cli {
 
@@ -48,6 +49,181 @@ std::string fixed(double v, int decimals) {
   return buffer;
 }
 
+/// The meshes of `entries` that some pair uses, described per point on
+/// `threads` threads (left-over threads go to the charts); empty where one
+/// failed (reported as it happens).
+std::vector<std::optional<PointShape>> describe_used(const EvaluateOptions& o, const DescriptorOptions& descriptor,
+                                                     const std::vector<ManifestEntry>& entries,
+                                                     const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                                                     int threads) {
+  std::vector<std::size_t> used;
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    for (const auto& p : pairs)
+      if (p.first == i || p.second == i) {
+        used.push_back(i);
+        break;
+      }
+  std::vector<std::optional<PointShape>> shapes(entries.size());
+  const int chart_threads = std::max(1, threads / static_cast<int>(std::max<std::size_t>(used.size(), 1)));
+  Progress progress("described", used.size());
+  parallel_for(used.size(), threads, [&](std::size_t k) {
+    const std::size_t i = used[k];
+    std::string error;
+    try {
+      shapes[i] = describe_points(entries[i].file, o.intake, descriptor, o.dense, chart_threads,
+                                  repair_warnings(entries[i].file));
+    } catch (const Error& e) {
+      error = e.what();
+    } catch (const std::bad_alloc&) {
+      error = entries[i].file + ": out of memory";
+    }
+    progress.finish(error);
+  });
+  return shapes;
+}
+
+/// Every pair scored (pair k with seed + k); a pair whose mesh failed is
+/// "skipped", one that fails itself is reported as it happens.
+std::vector<PairResult> score_pairs(const EvaluateOptions& o, const std::vector<ManifestEntry>& entries,
+                                    const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                                    const std::vector<std::optional<PointShape>>& shapes, int threads) {
+  std::vector<PairResult> results(pairs.size());
+  Progress progress("matched pairs:", pairs.size());
+  parallel_for(pairs.size(), threads, [&](std::size_t k) {
+    const auto [i, j] = pairs[k];
+    PairResult& r = results[k];
+    r.a = i;
+    r.b = j;
+    if (shapes[i] && shapes[j]) {
+      try {
+        r.score = score_pair(*shapes[i], *shapes[j], o.seed + k);
+      } catch (const Error& e) {
+        r.error = e.what();
+      }
+    } else {
+      r.error = "skipped: " + (shapes[i] ? entries[j].file : entries[i].file) + " failed";
+    }
+    progress.finish(r.error.rfind("skipped", 0) == 0 ? std::string() : r.error);
+  });
+  return results;
+}
+
+/// The curves over every match of the pairs that worked.
+struct Pooled {
+  ErrorCurve curve, chance;
+  std::size_t failed_pairs = 0;
+};
+
+Pooled pool(const std::vector<PairResult>& results, const std::string& manifest) {
+  std::vector<double> all, all_chance;
+  Pooled pooled;
+  for (const auto& r : results) {
+    if (!r.error.empty()) {
+      ++pooled.failed_pairs;
+      continue;
+    }
+    all.insert(all.end(), r.score.errors.begin(), r.score.errors.end());
+    all_chance.insert(all_chance.end(), r.score.chance.begin(), r.score.chance.end());
+  }
+  if (all.empty()) throw Error(manifest + ": every pair failed");
+  pooled.curve = error_curve(all);
+  pooled.chance = error_curve(all_chance);
+  return pooled;
+}
+
+void write_plot(const std::string& path, const Pooled& p, std::size_t pairs) {
+  const cv::Mat image =
+      line_chart(p.curve.thresholds,
+                 {{"isc match (mean " + fixed(p.curve.mean_fraction, 3) + ")", p.curve.fraction},
+                  {"chance: partners shuffled (mean " + fixed(p.chance.mean_fraction, 3) + ")", p.chance.fraction}},
+                 "Geodesic error of " + std::to_string(p.curve.count) + " matches, " +
+                     std::to_string(pairs - p.failed_pairs) + " pairs",
+                 "geodesic error / sqrt(area)", "fraction of matches");
+  write_png(path, image);
+}
+
+void print_json_report(const EvaluateOptions& o, const DescriptorOptions& descriptor,
+                       const std::vector<ManifestEntry>& entries, const std::vector<PairResult>& results,
+                       const Pooled& p) {
+  nlohmann::json per_pair = nlohmann::json::array();
+  for (const auto& r : results) {
+    nlohmann::json item = {{"a", entries[r.a].file}, {"b", entries[r.b].file}, {"class", entries[r.a].label}};
+    if (!r.error.empty()) {
+      item["error"] = r.error;
+    } else {
+      const ErrorCurve c = error_curve(r.score.errors), h = error_curve(r.score.chance);
+      item["matches"] = c.count;
+      item["curve"] = c.fraction;
+      item["mean"] = c.mean_fraction;
+      item["mean_error"] = c.mean_error;
+      item["chance_mean"] = h.mean_fraction;
+    }
+    per_pair.push_back(item);
+  }
+  const nlohmann::json report = {{"manifest", o.manifest},
+                                 {"settings", to_string(descriptor)},
+                                 {"vertices", o.intake.vertices},
+                                 {"dense", o.dense},
+                                 {"thresholds", p.curve.thresholds},
+                                 {"curve", p.curve.fraction},
+                                 {"chance", p.chance.fraction},
+                                 {"mean", p.curve.mean_fraction},
+                                 {"chance_mean", p.chance.mean_fraction},
+                                 {"mean_error", p.curve.mean_error},
+                                 {"chance_mean_error", p.chance.mean_error},
+                                 {"matches", p.curve.count},
+                                 {"pairs", per_pair}};
+  print_json(report);
+}
+
+void print_text_report(const EvaluateOptions& o, const DescriptorOptions& descriptor,
+                       const std::vector<ManifestEntry>& entries, const std::vector<PairResult>& results,
+                       const Pooled& p) {
+  const ErrorCurve &curve = p.curve, &chance = p.chance;
+  std::cout << "# " << results.size() - p.failed_pairs << " unordered same-class pairs (A the earlier manifest row), "
+            << curve.count << " matches; error = geodesic distance on resampled B / sqrt(area B)\n";
+  std::cout << "# " << to_string(descriptor) << " vertices=" << o.intake.vertices << (o.dense ? " dense" : "") << "\n";
+  std::cout << "pair\twithin 0.25\tmean\tmean error\tchance mean\n";
+  for (const auto& r : results) {
+    std::cout << entries[r.a].file << " -> " << entries[r.b].file;
+    if (!r.error.empty()) {
+      std::cout << "\tfailed: " << r.error << '\n';
+      continue;
+    }
+    const ErrorCurve c = error_curve(r.score.errors), h = error_curve(r.score.chance);
+    std::cout << '\t' << fixed(c.fraction.back(), 3) << '\t' << fixed(c.mean_fraction, 3) << '\t'
+              << fixed(c.mean_error, 3) << '\t' << fixed(h.mean_fraction, 3) << '\n';
+  }
+  std::cout << "\nerror\tmatches\tchance\n";
+  for (std::size_t k = 0; k < curve.thresholds.size(); ++k)
+    std::cout << fixed(curve.thresholds[k], 2) << '\t' << fixed(curve.fraction[k], 3) << '\t'
+              << fixed(chance.fraction[k], 3) << '\n';
+  std::cout << "mean\t" << fixed(curve.mean_fraction, 3) << '\t' << fixed(chance.mean_fraction, 3) << '\n';
+  std::cout << "mean error\t" << fixed(curve.mean_error, 3) << '\t' << fixed(chance.mean_error, 3) << '\n';
+}
+
+void run_evaluate_matches(const EvaluateOptions& o) {
+  const DescriptorOptions descriptor = to_point_descriptor_options(o.descriptor);
+  check_outputs({{"--plot", o.plot}}, {o.manifest});
+  const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
+  std::vector<std::string> labels;
+  for (const auto& entry : entries) labels.push_back(entry.label);
+  const std::vector<std::pair<std::size_t, std::size_t>> pairs = same_class_pairs(labels);
+  if (pairs.empty()) throw InvalidInput(o.manifest + ": no two meshes share a class, so nothing to match");
+
+  const int threads = resolve_threads(o.threads);
+  const std::vector<std::optional<PointShape>> shapes = describe_used(o, descriptor, entries, pairs, threads);
+  const std::vector<PairResult> results = score_pairs(o, entries, pairs, shapes, threads);
+  const Pooled pooled = pool(results, o.manifest);
+  if (!o.plot.empty()) write_plot(o.plot, pooled, pairs.size());
+  if (o.json)
+    print_json_report(o, descriptor, entries, results, pooled);
+  else
+    print_text_report(o, descriptor, entries, results, pooled);
+  // A failed mesh fails (skips) its pairs.
+  if (pooled.failed_pairs > 0) throw Error(failure_summary(o.manifest, pooled.failed_pairs, pairs.size(), "pairs"));
+}
+
 }  // namespace
 
 Command make_evaluate_matches_command(CLI::App& parent) {
@@ -71,164 +247,7 @@ Command make_evaluate_matches_command(CLI::App& parent) {
       ->capture_default_str();
   add_mesh_options(*app, options->intake);
   add_point_descriptor_options(*app, options->descriptor, options->dense);
-  return {
-      app, [options] {
-        const EvaluateOptions& o = *options;
-        const DescriptorOptions descriptor = to_point_descriptor_options(o.descriptor);
-        check_outputs({{"--plot", o.plot}}, {o.manifest});
-        const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
-        std::vector<std::string> labels;
-        for (const auto& entry : entries) labels.push_back(entry.label);
-        const std::vector<std::pair<std::size_t, std::size_t>> pairs = same_class_pairs(labels);
-        if (pairs.empty()) throw InvalidInput(o.manifest + ": no two meshes share a class, so nothing to match");
-        std::vector<std::size_t> used;
-        for (std::size_t i = 0; i < entries.size(); ++i)
-          for (const auto& p : pairs)
-            if (p.first == i || p.second == i) {
-              used.push_back(i);
-              break;
-            }
-
-        const int threads = resolve_threads(o.threads);
-        const bool progress = stderr_is_terminal();
-        std::mutex lock;
-        std::size_t done = 0, failed_meshes = 0;
-        std::vector<std::optional<PointShape>> shapes(entries.size());
-        // Threads left over when there are fewer meshes than threads go to the charts.
-        const int chart_threads = std::max(1, threads / static_cast<int>(std::max<std::size_t>(used.size(), 1)));
-        parallel_for(used.size(), threads, [&](std::size_t k) {
-          const std::size_t i = used[k];
-          std::optional<PointShape> shape;
-          std::string error;
-          try {
-            shape = describe_points(entries[i].file, o.intake, descriptor, o.dense, chart_threads,
-                                    repair_warnings(entries[i].file));
-          } catch (const Error& e) {
-            error = e.what();
-          } catch (const std::bad_alloc&) {
-            error = entries[i].file + ": out of memory";
-          }
-          std::lock_guard<std::mutex> guard(lock);
-          if (shape) {
-            shapes[i] = std::move(*shape);
-          } else {
-            ++failed_meshes;
-            if (progress) std::cerr << "\r\033[K";
-            report(error);
-          }
-          ++done;
-          if (progress) std::cerr << "\r\033[Kisc: described " << done << "/" << used.size() << std::flush;
-        });
-
-        std::vector<PairResult> results(pairs.size());
-        done = 0;
-        parallel_for(pairs.size(), threads, [&](std::size_t k) {
-          const auto [i, j] = pairs[k];
-          PairResult r;
-          if (shapes[i] && shapes[j]) {
-            try {
-              r.score = score_pair(*shapes[i], *shapes[j], o.seed + k);
-            } catch (const Error& e) {
-              r.error = e.what();
-            }
-          } else {
-            r.error = "skipped: " + (shapes[i] ? entries[j].file : entries[i].file) + " failed";
-          }
-          r.a = i;
-          r.b = j;
-          std::lock_guard<std::mutex> guard(lock);
-          if (!r.error.empty() && r.error.rfind("skipped", 0) != 0) {
-            if (progress) std::cerr << "\r\033[K";
-            report(r.error);
-          }
-          results[k] = std::move(r);
-          ++done;
-          if (progress) std::cerr << "\r\033[Kisc: matched " << done << "/" << pairs.size() << " pairs" << std::flush;
-        });
-        if (progress) std::cerr << "\r\033[K" << std::flush;
-
-        std::vector<double> all, all_chance;
-        std::size_t failed_pairs = 0;
-        for (const auto& r : results) {
-          if (!r.error.empty()) {
-            ++failed_pairs;
-            continue;
-          }
-          all.insert(all.end(), r.score.errors.begin(), r.score.errors.end());
-          all_chance.insert(all_chance.end(), r.score.chance.begin(), r.score.chance.end());
-        }
-        if (all.empty()) throw Error(o.manifest + ": every pair failed");
-        const ErrorCurve curve = error_curve(all), chance = error_curve(all_chance);
-
-        if (!o.plot.empty()) {
-          const cv::Mat image =
-              line_chart(curve.thresholds,
-                         {{"isc match (mean " + fixed(curve.mean_fraction, 3) + ")", curve.fraction},
-                          {"chance: partners shuffled (mean " + fixed(chance.mean_fraction, 3) + ")", chance.fraction}},
-                         "Geodesic error of " + std::to_string(curve.count) + " matches, " +
-                             std::to_string(pairs.size() - failed_pairs) + " pairs",
-                         "geodesic error / sqrt(area)", "fraction of matches");
-          write_png(o.plot, image);
-        }
-
-        if (o.json) {
-          nlohmann::json per_pair = nlohmann::json::array();
-          for (const auto& r : results) {
-            nlohmann::json item = {{"a", entries[r.a].file}, {"b", entries[r.b].file}, {"class", entries[r.a].label}};
-            if (!r.error.empty()) {
-              item["error"] = r.error;
-            } else {
-              const ErrorCurve c = error_curve(r.score.errors), h = error_curve(r.score.chance);
-              item["matches"] = c.count;
-              item["curve"] = c.fraction;
-              item["mean"] = c.mean_fraction;
-              item["mean_error"] = c.mean_error;
-              item["chance_mean"] = h.mean_fraction;
-            }
-            per_pair.push_back(item);
-          }
-          const nlohmann::json report = {{"manifest", o.manifest},
-                                         {"settings", to_string(descriptor)},
-                                         {"vertices", o.intake.vertices},
-                                         {"dense", o.dense},
-                                         {"thresholds", curve.thresholds},
-                                         {"curve", curve.fraction},
-                                         {"chance", chance.fraction},
-                                         {"mean", curve.mean_fraction},
-                                         {"chance_mean", chance.mean_fraction},
-                                         {"mean_error", curve.mean_error},
-                                         {"chance_mean_error", chance.mean_error},
-                                         {"matches", curve.count},
-                                         {"pairs", per_pair}};
-          print_json(report);
-        } else {
-          std::cout << "# " << pairs.size() - failed_pairs
-                    << " unordered same-class pairs (A the earlier manifest row), " << curve.count
-                    << " matches; error = geodesic distance on resampled B / sqrt(area B)\n";
-          std::cout << "# " << to_string(descriptor) << " vertices=" << o.intake.vertices << (o.dense ? " dense" : "")
-                    << "\n";
-          std::cout << "pair\twithin 0.25\tmean\tmean error\tchance mean\n";
-          for (const auto& r : results) {
-            std::cout << entries[r.a].file << " -> " << entries[r.b].file;
-            if (!r.error.empty()) {
-              std::cout << "\tfailed: " << r.error << '\n';
-              continue;
-            }
-            const ErrorCurve c = error_curve(r.score.errors), h = error_curve(r.score.chance);
-            std::cout << '\t' << fixed(c.fraction.back(), 3) << '\t' << fixed(c.mean_fraction, 3) << '\t'
-                      << fixed(c.mean_error, 3) << '\t' << fixed(h.mean_fraction, 3) << '\n';
-          }
-          std::cout << "\nerror\tmatches\tchance\n";
-          for (std::size_t k = 0; k < curve.thresholds.size(); ++k)
-            std::cout << fixed(curve.thresholds[k], 2) << '\t' << fixed(curve.fraction[k], 3) << '\t'
-                      << fixed(chance.fraction[k], 3) << '\n';
-          std::cout << "mean\t" << fixed(curve.mean_fraction, 3) << '\t' << fixed(chance.mean_fraction, 3) << '\n';
-          std::cout << "mean error\t" << fixed(curve.mean_error, 3) << '\t' << fixed(chance.mean_error, 3) << '\n';
-        }
-        if (failed_meshes > 0 || failed_pairs > 0)
-          throw Error(o.manifest + ": " + std::to_string(failed_pairs) + " of " + std::to_string(pairs.size()) +
-                      " pairs failed");
-      }};
+  return {app, [options] { run_evaluate_matches(*options); }};
 }
 
 }  // namespace isc::cli

@@ -41,6 +41,42 @@ void write_csv(const std::string& path, const std::vector<double>& times, const 
     }
   });
 }
+
+void run_hks(const HksCommandOptions& o) {
+  // Refuse bad arguments before the expensive part.
+  if (mesh_format_from_path(o.output) != MeshFormat::Ply)
+    throw InvalidInput(o.output + ": the coloured mesh must be a .ply file");
+  check_outputs({{"-o", o.output}, {"--csv", o.csv}}, {o.mesh});
+  const HksOptions hks_options = hks_options_from_string(o.times);
+  double t_min = 0.0;
+  if (o.spectral.k == "auto") {
+    if (hks_options.preset == HksPreset::Log)
+      throw UsageError("-k auto needs times that do not depend on the spectrum (seed or a list), not log");
+    const std::vector<double> given = hks_times(Spectrum{}, hks_options);
+    t_min = *std::min_element(given.begin(), given.end());
+  }
+  const TriMesh mesh = prepare_mesh(o.mesh, o.intake);
+  const Spectrum s = mesh_spectrum(o.mesh, mesh, o.spectral, t_min);
+  if (o.spectral.k == "auto") std::cerr << "isc: -k auto chose k = " << s.values.size() << '\n';
+  std::vector<double> times;
+  Eigen::MatrixXd h;
+  with_file(o.mesh, [&] {
+    times = hks_times(s, hks_options);
+    h = heat_kernel_signature(s, hks_options);
+  });
+  const RgbColors colors = blue_green_yellow_red(hks_mean_normalized(h));
+  // Both files appear together or not at all.
+  AtomicFile ply(o.output);
+  write_mesh(ply.temp_path(), mesh, &colors);
+  if (!o.csv.empty()) {
+    AtomicFile csv(o.csv);
+    write_csv(csv.temp_path(), times, h);
+    csv.commit();
+  }
+  ply.commit();
+  std::cerr << "isc: wrote " << o.output << " (" << mesh.V.rows() << " vertices, " << times.size() << " times)\n";
+}
+
 }  // namespace
 
 Command make_hks_command(CLI::App& parent) {
@@ -58,41 +94,7 @@ Command make_hks_command(CLI::App& parent) {
       ->capture_default_str();
   add_mesh_options(*app, options->intake);
   add_spectral_options(*app, options->spectral, /*allow_auto=*/true);
-  return {app, [options] {
-            // Refuse bad arguments before the expensive part.
-            if (mesh_format_from_path(options->output) != MeshFormat::Ply)
-              throw InvalidInput(options->output + ": the coloured mesh must be a .ply file");
-            check_outputs({{"-o", options->output}, {"--csv", options->csv}}, {options->mesh});
-            const HksOptions hks_options = hks_options_from_string(options->times);
-            double t_min = 0.0;
-            if (options->spectral.k == "auto") {
-              if (hks_options.preset == HksPreset::Log)
-                throw UsageError("-k auto needs times that do not depend on the spectrum (seed or a list), not log");
-              const std::vector<double> given = hks_times(Spectrum{}, hks_options);
-              t_min = *std::min_element(given.begin(), given.end());
-            }
-            const TriMesh mesh = prepare_mesh(options->mesh, options->intake);
-            const Spectrum s = mesh_spectrum(options->mesh, mesh, options->spectral, t_min);
-            if (options->spectral.k == "auto") std::cerr << "isc: -k auto chose k = " << s.values.size() << '\n';
-            std::vector<double> times;
-            Eigen::MatrixXd h;
-            with_file(options->mesh, [&] {
-              times = hks_times(s, hks_options);
-              h = heat_kernel_signature(s, hks_options);
-            });
-            const RgbColors colors = blue_green_yellow_red(hks_mean_normalized(h));
-            // Both files appear together or not at all.
-            AtomicFile ply(options->output);
-            write_mesh(ply.temp_path(), mesh, &colors);
-            if (!options->csv.empty()) {
-              AtomicFile csv(options->csv);
-              write_csv(csv.temp_path(), times, h);
-              csv.commit();
-            }
-            ply.commit();
-            std::cerr << "isc: wrote " << options->output << " (" << mesh.V.rows() << " vertices, " << times.size()
-                      << " times)\n";
-          }};
+  return {app, [options] { run_hks(*options); }};
 }
 
 }  // namespace isc::cli

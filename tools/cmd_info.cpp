@@ -59,6 +59,16 @@ void print_text(const std::string& path, const MeshReport& r) {
     for (const auto& p : problems) std::cout << "  - " << p << '\n';
   }
 }
+
+void run_info(const InfoOptions& o) {
+  MeshReport report;
+  with_file(o.mesh, [&] { report = check_mesh(read_mesh(o.mesh)); });
+  if (o.json)
+    print_json(to_json(o.mesh, report));
+  else
+    print_text(o.mesh, report);
+}
+
 }  // namespace
 
 Command make_info_command(CLI::App& parent) {
@@ -66,14 +76,7 @@ Command make_info_command(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand("info", "Report a mesh's size, topology and problems");
   app->add_option("mesh", options->mesh, "Mesh file (.off, .ply, .obj, .stl)")->required();
   app->add_flag("--json", options->json, "Print the report as JSON");
-  return {app, [options] {
-            MeshReport report;
-            with_file(options->mesh, [&] { report = check_mesh(read_mesh(options->mesh)); });
-            if (options->json)
-              print_json(to_json(options->mesh, report));
-            else
-              print_text(options->mesh, report);
-          }};
+  return {app, [options] { run_info(*options); }};
 }
 
 }  // namespace isc::cli

@@ -98,6 +98,55 @@ void write_side_by_side(const std::string& path, const PointShape& a, const Poin
   write_mesh(path, both, &colors);
 }
 
+void run_match(const MatchCliOptions& o) {
+  const DescriptorOptions descriptor = to_point_descriptor_options(o.descriptor);
+  if (!o.ply.empty() && mesh_format_from_path(o.ply) != MeshFormat::Ply)
+    throw UsageError(o.ply + ": the side-by-side picture must be written as .ply");
+  check_outputs({{"-o", o.output}, {"--ply", o.ply}}, {o.a, o.b});
+  const PointShape a = describe_points(o.a, o.intake, descriptor, o.dense, o.chart_threads, repair_warnings(o.a));
+  const PointShape b = describe_points(o.b, o.intake, descriptor, o.dense, o.chart_threads, repair_warnings(o.b));
+  PointMatching matching;
+  with_file(o.a, [&] { matching = match_points(a.descriptor.matrix, b.descriptor.matrix, o.chart_threads); });
+
+  std::vector<Pair> pairs;
+  for (const auto& m : matching.matches)
+    pairs.push_back({a.input_ids[static_cast<std::size_t>(m.a)], b.input_ids[static_cast<std::size_t>(m.b)], m.cost});
+  // Cheapest first; ties (also between rows that land on one input
+  // vertex) by a id, then b id.
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
+    if (x.cost != y.cost) return x.cost < y.cost;
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
+  const std::size_t total = pairs.size();
+  if (o.top > 0 && static_cast<std::size_t>(o.top) < pairs.size()) pairs.resize(static_cast<std::size_t>(o.top));
+
+  // Both files appear together or not at all.
+  std::unique_ptr<AtomicFile> csv, ply;
+  if (!o.output.empty()) {
+    csv = std::make_unique<AtomicFile>(o.output);
+    std::ofstream out(csv->temp_path(), std::ios::binary);
+    write_csv(out, pairs);
+    out.close();
+    if (!out) throw IoError(o.output + ": cannot write");
+  }
+  if (!o.ply.empty()) {
+    ply = std::make_unique<AtomicFile>(o.ply);
+    write_side_by_side(ply->temp_path(), a, b, pairs);
+  }
+  if (ply) ply->commit();
+  if (csv) csv->commit();
+
+  if (o.json) {
+    nlohmann::json matches = nlohmann::json::array();
+    for (const auto& p : pairs) matches.push_back({{"a", p.a}, {"b", p.b}, {"cost", p.cost}});
+    nlohmann::json report = {
+        {"a", o.a}, {"b", o.b}, {"matches", matches}, {"total_cost", matching.total_cost}, {"pairs", total}};
+    print_json(report);
+  } else if (o.output.empty()) {
+    write_csv(std::cout, pairs);
+  }
+}
+
 }  // namespace
 
 Command make_match_command(CLI::App& parent) {
@@ -119,57 +168,7 @@ Command make_match_command(CLI::App& parent) {
   add_mesh_options(*app, options->intake);
   add_point_descriptor_options(*app, options->descriptor, options->dense);
   add_chart_threads_option(*app, options->chart_threads);
-  return {
-      app, [options] {
-        const MatchCliOptions& o = *options;
-        const DescriptorOptions descriptor = to_point_descriptor_options(o.descriptor);
-        if (!o.ply.empty() && mesh_format_from_path(o.ply) != MeshFormat::Ply)
-          throw UsageError(o.ply + ": the side-by-side picture must be written as .ply");
-        check_outputs({{"-o", o.output}, {"--ply", o.ply}}, {o.a, o.b});
-        const PointShape a = describe_points(o.a, o.intake, descriptor, o.dense, o.chart_threads, repair_warnings(o.a));
-        const PointShape b = describe_points(o.b, o.intake, descriptor, o.dense, o.chart_threads, repair_warnings(o.b));
-        PointMatching matching;
-        with_file(o.a, [&] { matching = match_points(a.descriptor.matrix, b.descriptor.matrix, o.chart_threads); });
-
-        std::vector<Pair> pairs;
-        for (const auto& m : matching.matches)
-          pairs.push_back(
-              {a.input_ids[static_cast<std::size_t>(m.a)], b.input_ids[static_cast<std::size_t>(m.b)], m.cost});
-        // Cheapest first; ties (also between rows that land on one input
-        // vertex) by a id, then b id.
-        std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
-          if (x.cost != y.cost) return x.cost < y.cost;
-          return x.a != y.a ? x.a < y.a : x.b < y.b;
-        });
-        const std::size_t total = pairs.size();
-        if (o.top > 0 && static_cast<std::size_t>(o.top) < pairs.size()) pairs.resize(static_cast<std::size_t>(o.top));
-
-        // Both files appear together or not at all.
-        std::unique_ptr<AtomicFile> csv, ply;
-        if (!o.output.empty()) {
-          csv = std::make_unique<AtomicFile>(o.output);
-          std::ofstream out(csv->temp_path(), std::ios::binary);
-          write_csv(out, pairs);
-          out.close();
-          if (!out) throw IoError(o.output + ": cannot write");
-        }
-        if (!o.ply.empty()) {
-          ply = std::make_unique<AtomicFile>(o.ply);
-          write_side_by_side(ply->temp_path(), a, b, pairs);
-        }
-        if (ply) ply->commit();
-        if (csv) csv->commit();
-
-        if (o.json) {
-          nlohmann::json matches = nlohmann::json::array();
-          for (const auto& p : pairs) matches.push_back({{"a", p.a}, {"b", p.b}, {"cost", p.cost}});
-          nlohmann::json report = {
-              {"a", o.a}, {"b", o.b}, {"matches", matches}, {"total_cost", matching.total_cost}, {"pairs", total}};
-          print_json(report);
-        } else if (o.output.empty()) {
-          write_csv(std::cout, pairs);
-        }
-      }};
+  return {app, [options] { run_match(*options); }};
 }
 
 }  // namespace isc::cli

@@ -13,6 +13,15 @@ struct SimplifyOptions {
   std::string output;
   MeshOptions intake;
 };
+
+void run_simplify(const SimplifyOptions& o) {
+  mesh_format_from_path(o.output);  // refuse a bad extension or destination before any work
+  check_outputs({{"-o", o.output}}, {o.mesh});
+  const TriMesh mesh = prepare_mesh(o.mesh, o.intake);
+  write_mesh(o.output, mesh);
+  std::cerr << "isc: wrote " << o.output << " (" << mesh.V.rows() << " vertices, " << mesh.F.rows() << " faces)\n";
+}
+
 }  // namespace
 
 Command make_simplify_command(CLI::App& parent) {
@@ -27,14 +36,7 @@ Command make_simplify_command(CLI::App& parent) {
   app->add_option("--max-input-vertices", options->intake.max_input_vertices,
                   "Refuse an input mesh with more vertices than this (0: no limit)")
       ->capture_default_str();
-  return {app, [options] {
-            mesh_format_from_path(options->output);  // refuse a bad extension or destination before any work
-            check_outputs({{"-o", options->output}}, {options->mesh});
-            const TriMesh mesh = prepare_mesh(options->mesh, options->intake);
-            write_mesh(options->output, mesh);
-            std::cerr << "isc: wrote " << options->output << " (" << mesh.V.rows() << " vertices, " << mesh.F.rows()
-                      << " faces)\n";
-          }};
+  return {app, [options] { run_simplify(*options); }};
 }
 
 }  // namespace isc::cli

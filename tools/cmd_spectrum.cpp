@@ -15,6 +15,23 @@ struct SpectrumCommandOptions {
   SpectralOptions spectral;
   bool json = false;
 };
+
+void run_spectrum(const SpectrumCommandOptions& o) {
+  const TriMesh mesh = prepare_mesh(o.mesh, o.intake);
+  const Spectrum s = mesh_spectrum(o.mesh, mesh, o.spectral);
+  if (o.json) {
+    nlohmann::json j;
+    j["file"] = o.mesh;
+    j["vertices"] = mesh.V.rows();
+    j["laplacian"] = to_string(o.spectral.laplacian);
+    j["solver"] = to_string(o.spectral.solver);
+    j["eigenvalues"] = std::vector<double>(s.values.data(), s.values.data() + s.values.size());
+    print_json(j);
+  } else {
+    for (Eigen::Index i = 0; i < s.values.size(); ++i) std::printf("%.17g\n", s.values[i]);
+  }
+}
+
 }  // namespace
 
 Command make_spectrum_command(CLI::App& parent) {
@@ -26,21 +43,7 @@ Command make_spectrum_command(CLI::App& parent) {
   add_spectral_options(*app, options->spectral);
   app->add_flag("--json", options->json,
                 "Print {\"file\", \"vertices\", \"laplacian\", \"solver\", \"eigenvalues\"} as JSON");
-  return {app, [options] {
-            const TriMesh mesh = prepare_mesh(options->mesh, options->intake);
-            const Spectrum s = mesh_spectrum(options->mesh, mesh, options->spectral);
-            if (options->json) {
-              nlohmann::json j;
-              j["file"] = options->mesh;
-              j["vertices"] = mesh.V.rows();
-              j["laplacian"] = to_string(options->spectral.laplacian);
-              j["solver"] = to_string(options->spectral.solver);
-              j["eigenvalues"] = std::vector<double>(s.values.data(), s.values.data() + s.values.size());
-              print_json(j);
-            } else {
-              for (Eigen::Index i = 0; i < s.values.size(); ++i) std::printf("%.17g\n", s.values[i]);
-            }
-          }};
+  return {app, [options] { run_spectrum(*options); }};
 }
 
 }  // namespace isc::cli

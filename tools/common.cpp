@@ -10,6 +10,7 @@
 #include "isc/io/mesh_io.h"
 #include "isc/mesh/mesh_check.h"
 #include "isc/mesh/resample.h"
+#include "progress.h"
 
 namespace isc::cli {
 
@@ -53,7 +54,7 @@ std::string one_line(const std::string& message) {
   return out;
 }
 
-void report(const std::string& message) { std::cerr << "isc: " << one_line(message) << '\n'; }
+void report(const std::string& message) { Progress::print("isc: " + one_line(message)); }
 
 void print_json(const nlohmann::json& j) {
   std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';

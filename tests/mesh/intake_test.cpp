@@ -64,8 +64,7 @@ TEST(Intake, RefusesLargeInputsAndStrictRefusesProblemsNamingTheFile) {
     intake_mesh(path, small);
     FAIL() << "expected InvalidInput";
   } catch (const InvalidInput& e) {
-    EXPECT_EQ(std::string(e.what()),
-              path + ": 204 vertices, more than the maximum of 203 (--max-input-vertices)");
+    EXPECT_EQ(std::string(e.what()), path + ": 204 vertices, more than the maximum of 203 (--max-input-vertices)");
   }
   small.max_input_vertices = 204;
   small.vertices = 0;
