@@ -37,6 +37,7 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
 isc_test(test_atomic_file SOURCES core/atomic_file_test.cpp DEPS isc_core)
 isc_test(test_parallel SOURCES core/parallel_test.cpp DEPS isc_core)
+isc_test(test_mesh SOURCES core/mesh_test.cpp DEPS isc_core)
 isc_test(test_mesh_io SOURCES io/mesh_io_test.cpp DEPS isc_io)
 isc_test(test_mesh_check SOURCES mesh/mesh_check_test.cpp DEPS isc_mesh isc_io)
 isc_test(test_resample SOURCES mesh/resample_test.cpp DEPS isc_mesh isc_io)

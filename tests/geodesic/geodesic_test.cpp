@@ -368,7 +368,7 @@ TEST(GeodesicInputTest, DisconnectedOrIsolated) {
 TEST(GeodesicInputTest, NonFiniteCoordinates) {
   TriMesh mesh = tetrahedron();
   mesh.V(2, 1) = std::nan("");
-  expect_invalid(mesh, "non-finite");
+  expect_invalid(mesh, "NaN or infinite coordinates");
 }
 
 /// The unit tetrahedron stretched along x by `stretch` and thinned in y and z

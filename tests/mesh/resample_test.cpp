@@ -82,7 +82,12 @@ TEST(Resample, TargetAlreadyMet) {
 
 TEST(Resample, Refusals) {
   for (std::size_t target : {1u, 2u, 3u}) EXPECT_THROW(resample(test::icosphere(2), {target}), InvalidInput);
-  EXPECT_THROW(resample(TriMesh{}, {100}), InvalidInput);
+  try {
+    resample(TriMesh{}, {100});
+    FAIL() << "no exception";
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(), "resample: the mesh has no faces");
+  }
   TriMesh bowtie;
   bowtie.V.resize(5, 3);
   bowtie.V << 0, 0, 0, 1, 1, 0, 1, -1, 0, -1, 1, 0, -1, -1, 0;
@@ -92,6 +97,16 @@ TEST(Resample, Refusals) {
   TriMesh flipped = test::icosphere(2);
   std::swap(flipped.F(0, 1), flipped.F(0, 2));
   EXPECT_THROW(resample(flipped, {100}), InvalidInput);
+}
+
+TEST(Resample, UnusedVerticesAreDropped) {
+  const TriMesh m = test::icosphere(2);
+  TriMesh extra = m;
+  extra.V.conservativeResize(m.V.rows() + 2, 3);
+  extra.V.bottomRows(2).setConstant(7.0);
+  const TriMesh a = resample(m, {100}), b = resample(extra, {100});
+  EXPECT_EQ(a.V, b.V);
+  EXPECT_EQ(a.F, b.F);
 }
 
 /// An open cone: apex 0 above a ring of n vertices, n triangles at the apex.

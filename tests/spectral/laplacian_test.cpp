@@ -187,6 +187,16 @@ TEST(Laplacian, RefusesBadMeshes) {
   flat.V.row(flat.F(0, 2)) = flat.V.row(flat.F(0, 0));  // a zero-area face
   EXPECT_THROW(laplacian(flat, LaplacianKind::Cotan), InvalidInput);
   EXPECT_THROW(laplacian(TriMesh{}, LaplacianKind::Graph), InvalidInput);
+  // The shared checks (require_pipeline_mesh) under the stage's prefix.
+  try {
+    laplacian(unused, LaplacianKind::Graph);
+    FAIL() << "no exception";
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(), "laplacian: vertex 42 is used by no face (see repair_mesh)");
+  }
+  TriMesh nan = test::icosphere(1);
+  nan.V(0, 0) = std::nan("");
+  EXPECT_THROW(mixed_voronoi_area(nan), InvalidInput);
 }
 
 }  // namespace

@@ -61,6 +61,10 @@ std::string bank_checksum(const TemplateBank& bank) {
 
 }  // namespace
 
+// BankSettings' defaults (mode all, z-scored columns) come from
+// leave-one-out runs on the shared SHREC 2007 set (docs/RESULTS.md): every
+// exemplar and z-scored columns gave the lowest error; with z-scored columns
+// the six metrics rank templates alike.
 TemplateBank build_bank(const std::vector<std::string>& classes, const std::vector<LabelledDescriptor>& members,
                         const DescriptorOptions& options, std::size_t vertices, const BankSettings& settings) {
   if (members.empty()) throw InvalidInput("bank: no members");

@@ -36,9 +36,8 @@ struct EnumTable<BankMode> {
   };
 };
 
-/// Defaults from leave-one-out runs on the shared SHREC 2007 set
-/// (docs/RESULTS.md): every exemplar and z-scored columns gave the lowest
-/// error; with z-scored columns the six metrics rank templates alike.
+/// How a bank is built. The defaults were chosen by leave-one-out
+/// (docs/RESULTS.md; details in template_bank.cpp).
 struct BankSettings {
   BankMode mode = BankMode::All;
   ColumnNormalization normalization = ColumnNormalization::ZScore;

@@ -1,6 +1,9 @@
 #include "isc/core/mesh.h"
 
 #include <Eigen/Geometry>
+#include <vector>
+
+#include "isc/core/exceptions.h"
 
 namespace isc {
 
@@ -11,6 +14,40 @@ double surface_area(const TriMesh& mesh) {
     area += 0.5 * (q - p).cross(r - p).norm();
   }
   return area;
+}
+
+void require_pipeline_mesh(const TriMesh& mesh, const std::string& stage, UnusedVertices unused) {
+  const std::string prefix = stage + ": ";
+  if (mesh.F.rows() == 0) throw InvalidInput(prefix + "the mesh has no faces");
+
+  const Eigen::Index n = mesh.V.rows();
+  std::vector<char> used(static_cast<std::size_t>(n), 0);
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const int v = mesh.F(f, c);
+      if (v < 0 || v >= n)
+        throw InvalidInput(prefix + "face " + std::to_string(f) + " has index " + std::to_string(v) +
+                           " out of range (" + std::to_string(n) + " vertices)");
+      used[static_cast<std::size_t>(v)] = 1;
+    }
+
+  std::size_t nonfinite = 0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!mesh.V.row(i).allFinite()) ++nonfinite;
+  if (nonfinite > 0)
+    throw InvalidInput(prefix + "the mesh has " + std::to_string(nonfinite) +
+                       (nonfinite == 1 ? " vertex" : " vertices") + " with NaN or infinite coordinates");
+
+  if (unused == UnusedVertices::Allow) return;
+  Eigen::Index first = -1;
+  std::size_t count = 0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!used[static_cast<std::size_t>(i)] && count++ == 0) first = i;
+  if (count == 1)
+    throw InvalidInput(prefix + "vertex " + std::to_string(first) + " is used by no face (see repair_mesh)");
+  if (count > 1)
+    throw InvalidInput(prefix + "vertex " + std::to_string(first) + " and " + std::to_string(count - 1) +
+                       (count == 2 ? " other vertex" : " other vertices") + " are used by no face (see repair_mesh)");
 }
 
 }  // namespace isc

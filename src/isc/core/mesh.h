@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <string>
 
 namespace isc {
 
@@ -25,5 +26,29 @@ struct TriMesh {
 /// Sum of the triangle areas (mesh units squared). Faces must index valid
 /// vertices.
 double surface_area(const TriMesh& mesh);
+
+/// Whether require_pipeline_mesh() refuses vertices that no face uses.
+enum class UnusedVertices {
+  Refuse,  ///< every vertex must be a corner of some face
+  Allow,   ///< for stages that drop unused vertices themselves (resample)
+};
+
+/// The precondition every mesh-consuming stage shares (laplacian, geodesic,
+/// resample, polar chart). Throws InvalidInput, the message starting with
+/// "<stage>: ", for the first of these that fails, checked in this order:
+///   1. at least one face: "the mesh has no faces";
+///   2. every face index in [0, #V), faces and corners in order:
+///      "face <f> has index <i> out of range (<#V> vertices)";
+///   3. every coordinate finite:
+///      "the mesh has <n> vertex|vertices with NaN or infinite coordinates";
+///   4. unless `unused` is Allow, every vertex a corner of some face:
+///      "vertex <i> is used by no face (see repair_mesh)", or with several,
+///      "vertex <i> and <n> other vertex|vertices are used by no face (see
+///      repair_mesh)", <i> the lowest unused one.
+/// A mesh that repair_mesh() returns always passes. What only one stage
+/// needs (manifoldness, orientation, connectivity, non-degenerate or not too
+/// thin triangles) is checked by that stage. Linear in #V + #F.
+void require_pipeline_mesh(const TriMesh& mesh, const std::string& stage,
+                           UnusedVertices unused = UnusedVertices::Refuse);
 
 }  // namespace isc

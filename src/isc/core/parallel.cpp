@@ -6,6 +6,9 @@
 #include <thread>
 #include <vector>
 
+// Plain std::thread per call, no pool: the calls that use these run for
+// milliseconds to minutes, so a pool would save nothing measurable.
+
 namespace isc {
 
 int resolve_threads(int threads) {

@@ -2,8 +2,7 @@
 // Running work on a few threads so that the result does not depend on how
 // many: every item (or every thread's share) writes only its own output, and
 // of several errors the one of the lowest item (or thread) is rethrown.
-// Threads are plain std::thread, started per call; the calls that use them
-// run for milliseconds to minutes, so a pool would save nothing measurable.
+// Threads are plain std::thread, started per call (no pool).
 
 #include <cstddef>
 #include <functional>

@@ -8,6 +8,10 @@
 
 #include "isc/core/exceptions.h"
 
+// Written here because Debian packages no maintained C++ solver for real
+// costs: dlib's max_cost_assignment takes square integer matrices only,
+// and LEMON and OR-tools are not packaged.
+
 namespace isc {
 
 Assignment min_cost_assignment(const CostMatrix& cost) {

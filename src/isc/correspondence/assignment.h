@@ -2,10 +2,6 @@
 // Minimum-cost one-to-one assignment (the linear assignment problem): the
 // Hungarian method in its shortest-augmenting-path form (Jonker–Volgenant;
 // the variant of Crouse 2016, which SciPy's linear_sum_assignment uses).
-//
-// Written here because Debian packages no maintained C++ solver for real
-// costs: dlib's max_cost_assignment takes square integer matrices only,
-// and LEMON and OR-tools are not packaged.
 
 #include <Eigen/Core>
 #include <vector>

@@ -27,14 +27,11 @@ using MinHeap = std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::grea
 }  // namespace
 
 PolarChartBuilder::PolarChartBuilder(const TriMesh& mesh) : V_(mesh.V) {
+  require_pipeline_mesh(mesh, "polar chart");
   const auto n = static_cast<int>(mesh.V.rows());
   std::vector<std::vector<int>> adjacent(n);
   normals_ = Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(n, 3);
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    for (int c = 0; c < 3; ++c) {
-      const int v = mesh.F(f, c);
-      if (v < 0 || v >= n) throw InvalidInput("polar chart: face " + std::to_string(f) + " has an index out of range");
-    }
     const Eigen::Vector3d p = mesh.V.row(mesh.F(f, 0)), q = mesh.V.row(mesh.F(f, 1)), r = mesh.V.row(mesh.F(f, 2));
     const Eigen::RowVector3d area_normal = 0.5 * (q - p).cross(r - p).transpose();  // |.| = area
     for (int c = 0; c < 3; ++c) {

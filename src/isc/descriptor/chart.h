@@ -55,7 +55,9 @@ struct PolarChart {
 /// computed once. chart() is const and safe to call from several threads.
 class PolarChartBuilder {
  public:
-  /// Requires every face index in range; throws InvalidInput otherwise.
+  /// Requires a mesh require_pipeline_mesh() accepts (faces, indices in
+  /// range, finite coordinates, no unused vertex); throws InvalidInput
+  /// ("polar chart: ...") otherwise.
   explicit PolarChartBuilder(const TriMesh& mesh);
 
   /// The chart around `center`. distance: #V geodesic distances from the

@@ -199,7 +199,9 @@ namespace {
 /// Bounds the nesting and line length of YAML text fed to it in chunks.
 /// OpenCV's parser
 /// recurses once per level of nesting, so text nested some ten thousand deep
-/// overflows the stack (a crash, not an exception). Counted, outside quoted
+/// overflows the stack (a crash, not an exception). It also takes seconds
+/// over one line of hundreds of megabytes (a gzip bomb of blanks under the
+/// size limit), which kMaxStorageLine refuses after the first MiB. Counted, outside quoted
 /// strings: flow depth ('[' and '{' not yet closed) and, outside brackets,
 /// the indentation of each line, leading "- " of one-line sequences
 /// included. Quotes open a string only where a token starts, as in YAML; the
@@ -282,6 +284,12 @@ class NestingScan {
 
 }  // namespace
 
+// The prefix check comes first because OpenCV's parser can loop forever on
+// some mangled headers (found by fuzzing). The size limit, kMaxStorageBytes,
+// is not lower for real banks: a member costs about 126 KB of text (the
+// shipped 20-class bank: 240 members, 30 MB), 248 KB with --points 50 (the
+// 3-class bank: 36 members, 8.9 MB), so 2 000 meshes in mode all with
+// --points 50 make some 500 MB.
 void check_storage(const std::string& path, const std::string& prefix, const std::string& what, std::uint64_t limit) {
   const bool gz = path.size() >= 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
   std::string head(prefix.size(), '\0');

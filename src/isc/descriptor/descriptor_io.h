@@ -36,25 +36,21 @@ DescriptorRecord read_descriptor(const std::string& path);
 /// matrix (the caller checks). Throws IoError "<path>: <what> ..." otherwise.
 cv::Mat read_matrix(const cv::FileNode& node, const std::string& path, const std::string& what);
 
-/// Largest text a descriptor or bank file may hold, after decompression:
-/// OpenCV's FileStorage reads a whole file into memory, so a small .gz that
-/// inflates to gigabytes (a "gzip bomb") must be refused before it is
-/// parsed. Not lower, for real banks: a member costs about 126 KB of text
-/// (the shipped 20-class bank: 240 members, 30 MB), 248 KB with --points 50
-/// (the 3-class bank: 36 members, 8.9 MB), so 2 000 meshes in mode all with
-/// --points 50 make some 500 MB.
+/// Largest text a descriptor or bank file may hold, after decompression
+/// (1 GiB): OpenCV's FileStorage reads a whole file into memory, so a small
+/// .gz that inflates to gigabytes (a "gzip bomb") must be refused before it
+/// is parsed. Room enough for banks of some 2 000 meshes in mode all with
+/// --points 50 (member sizes in descriptor_io.cpp).
 constexpr std::uint64_t kMaxStorageBytes = std::uint64_t{1} << 30;
 
 /// Deepest nesting an isc file may have: brackets ('[', '{') open at once,
 /// and columns of indentation (leading "- " included) outside brackets. isc
-/// writes 1 and 9; OpenCV's parser recurses per level and overflows its
-/// stack some ten thousand levels down.
+/// writes 1 and 9; OpenCV's parser recurses per level, so deep nesting
+/// would overflow its stack.
 constexpr std::uint64_t kMaxStorageNesting = 64;
 constexpr std::uint64_t kMaxStorageIndent = 256;
-/// Longest line an isc file may have. OpenCV wraps long lists and caps a
-/// string at 4096 characters, so isc's lines stay under some 8 KiB; the
-/// parser takes seconds over one line of hundreds of megabytes (a gzip bomb
-/// of blanks under the size limit), which this refuses after the first MiB.
+/// Longest line an isc file may have (1 MiB). OpenCV wraps long lists and
+/// caps a string at 4096 characters, so isc's lines stay under some 8 KiB.
 constexpr std::uint64_t kMaxStorageLine = std::uint64_t{1} << 20;
 
 /// Checks a descriptor or bank file before OpenCV's FileStorage parses it,
@@ -65,9 +61,9 @@ constexpr std::uint64_t kMaxStorageLine = std::uint64_t{1} << 20;
 /// more than N deep)" (or "indented more than N columns deep", "a line
 /// longer than N bytes") past kMaxStorageNesting, kMaxStorageIndent or
 /// kMaxStorageLine; nesting counts outside quoted strings. isc's
-/// files begin with "%YAML:1.0\n---\nformat: <kind>\n"; the parser can loop
-/// forever on some mangled headers (found by fuzzing). A damaged gzip stream
-/// past the prefix is left to the parser, which names it.
+/// files begin with "%YAML:1.0\n---\nformat: <kind>\n", so anything else
+/// never reaches the parser. A damaged gzip stream past the prefix is left
+/// to the parser, which names it.
 void check_storage(const std::string& path, const std::string& prefix, const std::string& what,
                    std::uint64_t limit = kMaxStorageBytes);
 

@@ -80,6 +80,14 @@ double smallest_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const 
 
 /// Refuses a mesh with triangles too thin for double precision, see
 /// kMinGeodesicAngle in geodesic.h.
+///
+/// Where the limit comes from, measured on stretched spheres and needle
+/// tetrahedra (smallest angle θ): the heat method flips forever for
+/// θ <= 5e-9 (or fails a CGAL assertion near 1e-9), exact shortest paths
+/// find "no path" for θ <= 2.1e-7 and crash (SIGSEGV) for θ <= 1e-16; both
+/// work at θ >= 3.5e-7. Real meshes are far above the limit: the smallest
+/// angle over the SHREC 2007 and TOSCA dev sets is 2.9e-4 rad, as given and
+/// after resampling to 2000 vertices (next: 3.2e-3).
 void check_angles(const TriMesh& mesh) {
   std::size_t thin = 0;
   double worst = kMinGeodesicAngle;
@@ -108,9 +116,8 @@ void check_angles(const TriMesh& mesh) {
 // everything both CGAL algorithms silently assume (in Release builds CGAL's
 // own preconditions are compiled out, so a bad mesh would give garbage).
 SurfaceMesh to_surface_mesh(const TriMesh& mesh) {
+  require_pipeline_mesh(mesh, "geodesic");  // faces, indices in range, finite, no unused vertex
   const Eigen::Index nv = mesh.V.rows(), nf = mesh.F.rows();
-  if (nv == 0 || nf == 0) throw InvalidInput("geodesic: the mesh has no faces");
-  if (!mesh.V.allFinite()) throw InvalidInput("geodesic: the mesh has non-finite vertex coordinates");
 
   SurfaceMesh out;
   out.reserve(static_cast<SurfaceMesh::size_type>(nv), static_cast<SurfaceMesh::size_type>(3 * nf / 2 + 3),
@@ -122,9 +129,6 @@ SurfaceMesh to_surface_mesh(const TriMesh& mesh) {
     VertexIndex corner[3];
     for (int c = 0; c < 3; ++c) {
       const int v = mesh.F(f, c);
-      if (v < 0 || v >= nv)
-        throw InvalidInput("geodesic: " + face_text(mesh, f) + " has a vertex index out of range [0, " +
-                           std::to_string(nv) + ")");
       corner[c] = VertexIndex(static_cast<SurfaceMesh::size_type>(v));
       ++uses[static_cast<std::size_t>(v)];
     }
@@ -138,8 +142,6 @@ SurfaceMesh to_surface_mesh(const TriMesh& mesh) {
                          " makes the mesh non-manifold or inconsistently oriented (see repair_mesh)");
   }
   for (Eigen::Index i = 0; i < nv; ++i) {
-    if (uses[static_cast<std::size_t>(i)] == 0)
-      throw InvalidInput("geodesic: vertex " + std::to_string(i) + " is used by no face (see repair_mesh)");
     // One umbrella: the halfedge cycle around the vertex meets every face
     // using it and at most one border (PMP::is_non_manifold_vertex tests the
     // same but is linear per vertex).

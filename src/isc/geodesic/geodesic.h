@@ -33,18 +33,15 @@ struct EnumTable<GeodesicMethod> {
 /// solvers work from double-precision edge lengths: the heat method's
 /// intrinsic Delaunay flips recompute lengths by the law of cosines, whose
 /// relative error grows as 1e-16 / angle², and its flip loop has no
-/// iteration cap. Measured on stretched spheres and needle tetrahedra
-/// (smallest angle θ): the heat method flips forever for θ <= 5e-9 (or
-/// fails a CGAL assertion near 1e-9), exact shortest paths find "no path"
-/// for θ <= 2.1e-7 and crash (SIGSEGV) for θ <= 1e-16; both work at
-/// θ >= 3.5e-7. Real meshes are far above the limit: the smallest angle over
-/// the SHREC 2007 and TOSCA dev sets is 2.9e-4 rad, as given and after
-/// resampling to 2000 vertices (next: 3.2e-3).
+/// iteration cap. On thinner triangles the solvers loop forever, fail or
+/// crash; real meshes are far above the limit (thresholds and dataset
+/// figures beside check_angles in geodesic.cpp).
 constexpr double kMinGeodesicAngle = 5e-7;
 
 /// Distance fields over one fixed mesh. Build once, query many sources: the
-/// heat method's factorization is reused for every source (measured on 2000
-/// vertices: ~0.02 s to build, ~0.6 ms per heat source, ~0.1 s per exact one).
+/// heat method's factorization is made at construction and reused for every
+/// source (two sparse solves per query); an exact query costs far more
+/// (timings: BENCHMARKS.md, "Geodesics").
 ///
 /// Vertex i of the mesh is vertex i of every distance field.
 ///
@@ -55,10 +52,11 @@ constexpr double kMinGeodesicAngle = 5e-7;
 /// or destroyed.
 class GeodesicSolver {
  public:
-  /// Requires a repaired mesh (see repair_mesh): at least one face, finite
-  /// coordinates, face indices in range, no degenerate faces (a repeated
-  /// corner or three exactly collinear corners), edge-manifold and
-  /// consistently oriented, manifold vertices, no unused vertices, one
+  /// Requires a repaired mesh (see repair_mesh): what require_pipeline_mesh()
+  /// checks (at least one face, face indices in range, finite coordinates,
+  /// no unused vertices; its messages, with "geodesic: "), then no degenerate
+  /// faces (a repeated corner or three exactly collinear corners),
+  /// edge-manifold and consistently oriented, manifold vertices, one
   /// connected component, every triangle angle at least kMinGeodesicAngle.
   /// Boundaries are allowed. Throws InvalidInput naming the first offending
   /// face or vertex otherwise (for thin triangles: how many, and the worst),

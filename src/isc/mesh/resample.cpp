@@ -283,17 +283,15 @@ TriMesh resample(const TriMesh& input, const ResampleOptions& options) {
   const std::size_t target = options.vertices;
   if (target == 0) return input;
   if (target < 4) throw InvalidInput("resample: target vertex count " + std::to_string(target) + " is below 4");
+  // kMaxResampleVertices: the descriptors of a million-vertex mesh take
+  // hours, and subdividing towards a far larger target would exhaust memory.
   if (target > kMaxResampleVertices)
     throw InvalidInput("resample: target vertex count " + std::to_string(target) + " is above " +
                        std::to_string(kMaxResampleVertices));
-  if (input.V.rows() == 0 || input.F.rows() == 0) throw InvalidInput("resample: the mesh is empty");
-
   // Both collapses need a finite, oriented manifold; say so rather than
-  // fail inside CGAL (check_mesh also throws for indices out of range).
+  // fail inside CGAL. Unused vertices are fine: compact() drops them.
+  require_pipeline_mesh(input, "resample", UnusedVertices::Allow);
   const MeshReport report = check_mesh(input);
-  if (report.nonfinite_vertices > 0)
-    throw InvalidInput("resample: the mesh has " + std::to_string(report.nonfinite_vertices) +
-                       " vertices with NaN or infinite coordinates");
   if (report.non_manifold_edges > 0 || report.non_manifold_vertices > 0 || report.inconsistent_edges > 0)
     throw InvalidInput("resample: the mesh must be an oriented manifold (repair it first): " +
                        std::to_string(report.non_manifold_edges) + " non-manifold edges, " +
@@ -302,7 +300,12 @@ TriMesh resample(const TriMesh& input, const ResampleOptions& options) {
   Soup soup = compact(input);
   const std::size_t start = soup.points.size();
   if (start == target) return to_trimesh(soup);
-  {  // see kMaxResampleValence: refuse rather than run for minutes
+  // kMaxResampleValence: refuse rather than run for minutes. One vertex of
+  // valence d costs about d³, measured on a cone, target 50 vertices:
+  // d = 250 0.5 s, 500 3.3 s, 1000 24 s. Real meshes stay far below: the
+  // largest valence in the SHREC 2007 and TOSCA sets is 27; a UV sphere's
+  // pole has one per segment.
+  {
     std::vector<std::size_t> valence(static_cast<std::size_t>(input.V.rows()), 0);
     for (Index f = 0; f < input.F.rows(); ++f)
       for (int c = 0; c < 3; ++c) ++valence[static_cast<std::size_t>(input.F(f, c))];

@@ -11,14 +11,11 @@ namespace isc {
 /// The most triangles one vertex of a mesh to resample may have. After each
 /// collapse next to a vertex, CGAL's edge collapse re-evaluates every edge
 /// of that vertex, each at a cost proportional to its valence, so one vertex
-/// of valence d costs about d³ (measured on a cone, target 50 vertices:
-/// d = 250 0.5 s, 500 3.3 s, 1000 24 s). Real meshes stay far below: the
-/// largest valence in the SHREC 2007 and TOSCA sets is 27; a UV sphere's
-/// pole has one per segment.
+/// of valence d costs about d³; real meshes stay far below the limit
+/// (timings and dataset figures beside the check in resample.cpp).
 constexpr std::size_t kMaxResampleValence = 256;
 
-/// Largest resampling target: the descriptors of a million-vertex mesh take
-/// hours, and subdividing towards a far larger target would exhaust memory.
+/// Largest resampling target (why: beside the check in resample.cpp).
 constexpr std::size_t kMaxResampleVertices = 1'000'000;
 
 struct ResampleOptions {
@@ -46,9 +43,11 @@ struct ResampleOptions {
 /// whole is deterministic.
 ///
 /// Throws InvalidInput for a target below 4 or above kMaxResampleVertices,
-/// an empty mesh, one that is not a finite oriented manifold, or one with a
-/// vertex in more than kMaxResampleValence triangles; SolverError if the count cannot be
-/// reached within 1%.
+/// a mesh require_pipeline_mesh() refuses with unused vertices allowed (no
+/// faces, an index out of range, non-finite coordinates; its messages, with
+/// "resample: "), one that is not an oriented manifold, or one with a vertex
+/// in more than kMaxResampleValence triangles; SolverError if the count
+/// cannot be reached within 1%.
 TriMesh resample(const TriMesh& mesh, const ResampleOptions& options = {});
 
 }  // namespace isc

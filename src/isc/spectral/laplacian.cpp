@@ -15,24 +15,6 @@ namespace {
 
 using Triplets = std::vector<Eigen::Triplet<double>>;
 
-void validate(const TriMesh& mesh) {
-  const auto n = static_cast<int>(mesh.V.rows());
-  if (n == 0 || mesh.F.rows() == 0) throw InvalidInput("laplacian: empty mesh");
-  std::vector<char> used(static_cast<std::size_t>(n), 0);
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-    for (int c = 0; c < 3; ++c) {
-      const int v = mesh.F(f, c);
-      if (v < 0 || v >= n)
-        throw InvalidInput("laplacian: face " + std::to_string(f) + " has index " + std::to_string(v) +
-                           " out of range (" + std::to_string(n) + " vertices)");
-      used[static_cast<std::size_t>(v)] = 1;
-    }
-  const auto unused = std::count(used.begin(), used.end(), 0);
-  if (unused > 0)
-    throw InvalidInput("laplacian: " + std::to_string(unused) +
-                       " vertices are used by no face (repair the mesh first)");
-}
-
 /// Lengths of the three edges of every face: column c is the edge opposite
 /// corner c, i.e. from corner c+1 to corner c+2.
 using FaceLengths = Eigen::Matrix<double, Eigen::Dynamic, 3>;
@@ -300,7 +282,7 @@ Laplacian graph_laplacian(const TriMesh& mesh, bool normalized) {
 }  // namespace
 
 Eigen::VectorXd mixed_voronoi_area(const TriMesh& mesh) {
-  validate(mesh);
+  require_pipeline_mesh(mesh, "laplacian");
   Eigen::SparseMatrix<double> W;
   Eigen::VectorXd M;
   cotan_from_lengths(static_cast<int>(mesh.V.rows()), mesh.F, face_lengths(mesh), W, M);
@@ -308,7 +290,7 @@ Eigen::VectorXd mixed_voronoi_area(const TriMesh& mesh) {
 }
 
 Laplacian laplacian(const TriMesh& mesh, LaplacianKind kind) {
-  validate(mesh);
+  require_pipeline_mesh(mesh, "laplacian");
   const auto n = static_cast<int>(mesh.V.rows());
   switch (kind) {
     case LaplacianKind::Graph:

@@ -52,11 +52,16 @@ struct Laplacian {
 };
 
 /// Builds the operator. Requires a triangle mesh whose faces are not
-/// degenerate (see repair_mesh); throws InvalidInput for an empty mesh, an
-/// index out of range, or a vertex used by no face (its row would be empty).
+/// degenerate (see repair_mesh); throws InvalidInput ("laplacian: ...") for
+/// a mesh require_pipeline_mesh() refuses (no faces, an index out of range,
+/// non-finite coordinates, a vertex used by no face: its row would be
+/// empty), for a zero-area face (cotangent operators), and for a mesh that
+/// is not edge-manifold and consistently oriented (IntrinsicCotan, "laplacian
+/// idt: ...").
 Laplacian laplacian(const TriMesh& mesh, LaplacianKind kind);
 
 /// Meyer et al.'s mixed Voronoi area per vertex (sums to the surface area).
+/// Throws InvalidInput as laplacian() does for the Cotan kind.
 Eigen::VectorXd mixed_voronoi_area(const TriMesh& mesh);
 
 }  // namespace isc

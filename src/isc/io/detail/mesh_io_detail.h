@@ -120,8 +120,10 @@ struct FaceRef {
 /// spent instead of stalling the reader.
 class Triangulator {
  public:
-  /// Polygons with at most this many corners split as before (a convex one
-  /// into the fan from corner 0); larger ones without a high-valence corner.
+  /// Polygons with at most this many corners are clipped ear by ear from
+  /// corner 1 (a convex one becomes the fan from corner 0); larger ones skip
+  /// a corner after each ear (a convex one then splits like a balanced
+  /// binary tree, no corner getting more than about 2·log2(n) edges).
   static constexpr std::size_t kMaxFanCorners = 12;
   /// Positions are read from `xyz` (3 per vertex) when triangulating.
   explicit Triangulator(const std::vector<double>& xyz) : xyz_(xyz) {}

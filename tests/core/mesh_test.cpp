@@ -1,0 +1,104 @@
+// require_pipeline_mesh: what every mesh-consuming stage refuses, in which
+// order, with which message.
+
+#include "isc/core/mesh.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "isc/core/exceptions.h"
+
+namespace isc {
+namespace {
+
+/// A closed tetrahedron, outward faces: passes every check.
+TriMesh tetrahedron() {
+  TriMesh m;
+  m.V.resize(4, 3);
+  m.V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1;
+  m.F.resize(4, 3);
+  m.F << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3;
+  return m;
+}
+
+/// The message require_pipeline_mesh throws for `mesh`, or "" if it accepts it.
+std::string refusal(const TriMesh& mesh, const std::string& stage = "stage",
+                    UnusedVertices unused = UnusedVertices::Refuse) {
+  try {
+    require_pipeline_mesh(mesh, stage, unused);
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RequirePipelineMesh, AcceptsACleanMesh) {
+  EXPECT_EQ(refusal(tetrahedron()), "");
+  EXPECT_EQ(refusal(tetrahedron(), "stage", UnusedVertices::Allow), "");
+}
+
+TEST(RequirePipelineMesh, RefusesAMeshWithoutFaces) {
+  EXPECT_EQ(refusal(TriMesh{}, "laplacian"), "laplacian: the mesh has no faces");
+  TriMesh points = tetrahedron();
+  points.F.resize(0, 3);
+  EXPECT_EQ(refusal(points, "geodesic"), "geodesic: the mesh has no faces");
+  EXPECT_EQ(refusal(points, "resample", UnusedVertices::Allow), "resample: the mesh has no faces");
+}
+
+TEST(RequirePipelineMesh, RefusesTheFirstIndexOutOfRange) {
+  TriMesh m = tetrahedron();
+  m.F(2, 1) = 4;
+  m.F(3, 0) = -1;
+  EXPECT_EQ(refusal(m, "laplacian"), "laplacian: face 2 has index 4 out of range (4 vertices)");
+  m.F(2, 1) = 3;
+  EXPECT_EQ(refusal(m, "polar chart"), "polar chart: face 3 has index -1 out of range (4 vertices)");
+  TriMesh no_vertices = tetrahedron();
+  no_vertices.V.resize(0, 3);
+  EXPECT_EQ(refusal(no_vertices, "stage", UnusedVertices::Allow),
+            "stage: face 0 has index 0 out of range (0 vertices)");
+}
+
+TEST(RequirePipelineMesh, RefusesNonFiniteCoordinates) {
+  TriMesh m = tetrahedron();
+  m.V(2, 1) = std::nan("");
+  EXPECT_EQ(refusal(m, "geodesic"), "geodesic: the mesh has 1 vertex with NaN or infinite coordinates");
+  m.V(0, 0) = std::numeric_limits<double>::infinity();
+  m.V(0, 2) = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(refusal(m, "resample", UnusedVertices::Allow),
+            "resample: the mesh has 2 vertices with NaN or infinite coordinates");
+}
+
+TEST(RequirePipelineMesh, RefusesUnusedVerticesUnlessAllowed) {
+  TriMesh m = tetrahedron();
+  m.V.conservativeResize(7, 3);
+  m.V.bottomRows(3).setConstant(3.0);
+  TriMesh one = m;
+  one.V.conservativeResize(5, 3);
+  EXPECT_EQ(refusal(one, "laplacian"), "laplacian: vertex 4 is used by no face (see repair_mesh)");
+  TriMesh two = m;
+  two.V.conservativeResize(6, 3);
+  EXPECT_EQ(refusal(two, "geodesic"), "geodesic: vertex 4 and 1 other vertex are used by no face (see repair_mesh)");
+  EXPECT_EQ(refusal(m, "geodesic"), "geodesic: vertex 4 and 2 other vertices are used by no face (see repair_mesh)");
+  // The lowest unused vertex is named, wherever it is.
+  TriMesh first = m;
+  first.F = first.F.array() + 3;  // vertices 0..2 unused, 3..6 used
+  EXPECT_EQ(refusal(first, "stage"), "stage: vertex 0 and 2 other vertices are used by no face (see repair_mesh)");
+  EXPECT_EQ(refusal(m, "resample", UnusedVertices::Allow), "");
+}
+
+TEST(RequirePipelineMesh, ChecksInOrderFacesIndicesFinitenessUse) {
+  TriMesh m = tetrahedron();
+  m.V.conservativeResize(5, 3);
+  m.V.row(4).setConstant(std::nan(""));  // unused and not finite: finiteness first
+  EXPECT_EQ(refusal(m), "stage: the mesh has 1 vertex with NaN or infinite coordinates");
+  m.F(0, 0) = 9;  // and an index out of range: that first
+  EXPECT_EQ(refusal(m), "stage: face 0 has index 9 out of range (5 vertices)");
+  m.F.resize(0, 3);  // and no faces: that first
+  EXPECT_EQ(refusal(m), "stage: the mesh has no faces");
+}
+
+}  // namespace
+}  // namespace isc
