@@ -48,22 +48,15 @@ void run_hks(const HksCommandOptions& o) {
     throw InvalidInput(o.output + ": the coloured mesh must be a .ply file");
   check_outputs({{"-o", o.output}, {"--csv", o.csv}}, {o.mesh});
   const HksOptions hks_options = hks_options_from_string(o.times);
-  double t_min = 0.0;
-  if (o.spectral.k == "auto") {
-    if (hks_options.preset == HksPreset::Log)
-      throw UsageError("-k auto needs times that do not depend on the spectrum (seed or a list), not log");
-    const std::vector<double> given = hks_times(Spectrum{}, hks_options);
-    t_min = *std::min_element(given.begin(), given.end());
-  }
+  const bool auto_k = o.spectral.k == "auto";
+  if (auto_k && hks_options.preset == HksPreset::Log)
+    throw UsageError("-k auto needs times that do not depend on the spectrum (seed or a list), not log");
   const TriMesh mesh = prepare_mesh(o.mesh, o.intake);
-  const Spectrum s = mesh_spectrum(o.mesh, mesh, o.spectral, t_min);
-  if (o.spectral.k == "auto") std::cerr << "isc: -k auto chose k = " << s.values.size() << '\n';
-  std::vector<double> times;
-  Eigen::MatrixXd h;
-  with_file(o.mesh, [&] {
-    times = hks_times(s, hks_options);
-    h = heat_kernel_signature(s, hks_options);
-  });
+  const MeshHks signature =
+      with_file(o.mesh, [&] { return mesh_hks(mesh, mesh_spectrum_options(o.spectral), hks_options, auto_k); });
+  if (auto_k) std::cerr << "isc: -k auto chose k = " << signature.spectrum.values.size() << '\n';
+  const std::vector<double>& times = signature.times;
+  const Eigen::MatrixXd& h = signature.signature;
   const RgbColors colors = blue_green_yellow_red(hks_mean_normalized(h));
   // Both files appear together or not at all.
   AtomicFile ply(o.output);

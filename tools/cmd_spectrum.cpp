@@ -18,7 +18,7 @@ struct SpectrumCommandOptions {
 
 void run_spectrum(const SpectrumCommandOptions& o) {
   const TriMesh mesh = prepare_mesh(o.mesh, o.intake);
-  const Spectrum s = mesh_spectrum(o.mesh, mesh, o.spectral);
+  const Spectrum s = with_file(o.mesh, [&] { return mesh_spectrum(mesh, mesh_spectrum_options(o.spectral)); });
   if (o.json) {
     nlohmann::json j;
     j["file"] = o.mesh;

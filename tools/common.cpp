@@ -200,20 +200,12 @@ void add_spectral_options(CLI::App& app, SpectralOptions& options, bool allow_au
   add_enum_option(app, "--solver", options.solver, "Eigensolver");
 }
 
-Spectrum mesh_spectrum(const std::string& path, const TriMesh& mesh, const SpectralOptions& options, double t_min) {
-  Spectrum result;
-  with_file(path, [&] {
-    const Laplacian L = laplacian(mesh, options.laplacian);
-    SpectrumOptions spectrum_options;
-    spectrum_options.solver = options.solver;
-    if (options.k == "auto") {
-      result = spectrum_for_hks(L, t_min, spectrum_options);
-    } else {
-      spectrum_options.k = std::stoi(options.k);
-      result = spectrum(L, spectrum_options);
-    }
-  });
-  return result;
+MeshSpectrumOptions mesh_spectrum_options(const SpectralOptions& options) {
+  MeshSpectrumOptions o;
+  o.laplacian = options.laplacian;
+  o.spectrum.solver = options.solver;
+  if (options.k != "auto") o.spectrum.k = std::stoi(options.k);
+  return o;
 }
 
 }  // namespace isc::cli

@@ -17,6 +17,7 @@
 #include "isc/mesh/intake.h"
 #include "isc/spectral/hks.h"
 #include "isc/spectral/laplacian.h"
+#include "isc/spectral/mesh_hks.h"
 #include "isc/spectral/spectrum.h"
 
 namespace isc::cli {
@@ -70,10 +71,9 @@ struct SpectralOptions {
 /// error at the shortest time is below 1e-6).
 void add_spectral_options(CLI::App& app, SpectralOptions& options, bool allow_auto = false);
 
-/// Builds the Laplacian and solves the spectrum; errors carry the file name.
-/// With k = "auto", t_min (> 0) is the shortest diffusion time to serve.
-Spectrum mesh_spectrum(const std::string& path, const TriMesh& mesh, const SpectralOptions& options,
-                       double t_min = 0.0);
+/// The library's options for `options` (k = "auto" leaves the count to
+/// mesh_hks).
+MeshSpectrumOptions mesh_spectrum_options(const SpectralOptions& options);
 
 /// An option per descriptor parameter (for_each_parameter in
 /// isc/descriptor/descriptor_options.h: its flag, help and range), each

@@ -7,8 +7,8 @@
 namespace isc::cli {
 
 namespace {
-std::mutex stderr_lock;           // guards the stream and `live`
-const Progress* live = nullptr;   // the Progress whose line is at the bottom of stderr
+std::mutex stderr_lock;          // guards the stream and `live`
+const Progress* live = nullptr;  // the Progress whose line is at the bottom of stderr
 }  // namespace
 
 Progress::Progress(std::string verb, std::size_t total)
@@ -50,8 +50,8 @@ void Progress::print(const std::string& line) {
   if (redraw) live->draw();
 }
 
-std::string failure_summary(const std::string& where, std::size_t failed, std::size_t total,
-                            const std::string& things, const std::string& tail) {
+std::string failure_summary(const std::string& where, std::size_t failed, std::size_t total, const std::string& things,
+                            const std::string& tail) {
   return (where.empty() ? "" : where + ": ") + std::to_string(failed) + " of " + std::to_string(total) + " " + things +
          " failed" + tail;
 }

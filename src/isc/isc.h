@@ -37,4 +37,5 @@
 #include "isc/report/png.h"
 #include "isc/spectral/hks.h"
 #include "isc/spectral/laplacian.h"
+#include "isc/spectral/mesh_hks.h"
 #include "isc/spectral/spectrum.h"
