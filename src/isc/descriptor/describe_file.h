@@ -3,9 +3,8 @@
 // resample) and describe(), through a descriptor cache when one is given.
 
 #include <functional>
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "isc/descriptor/descriptor.h"
 #include "isc/descriptor/descriptor_cache.h"
