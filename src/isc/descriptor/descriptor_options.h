@@ -87,9 +87,7 @@ struct DescriptorOptions {
   bool absolute_radii = false;
   /// A, angular bins per ring (the report: 4).
   int angular_bins = 4;
-  /// ColumnSorted by default: on resampled TOSCA poses (12 meshes, 6
-  /// classes) it made every mesh's nearest neighbour one of its own class
-  /// under TM_CCOEFF_NORMED, against 11 of 12 for Canonical.
+  /// How the rows are ordered (why ColumnSorted: descriptor_options.cpp).
   RowOrder order = RowOrder::ColumnSorted;
   /// ColumnSorted only: keep this many rows, each column's quantile function
   /// read (linearly interpolated) at evenly spaced ranks from the smallest to
