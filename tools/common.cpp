@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 
 #include "isc/core/atomic_file.h"
 #include "isc/io/mesh_io.h"
@@ -89,17 +90,16 @@ void check_outputs(const std::vector<std::pair<std::string, std::string>>& outpu
 }
 
 void add_mesh_options(CLI::App& app, MeshOptions& options) {
-  app.add_option("--vertices", options.vertices,
-                 "Resample to this many vertices with CGAL's quadric edge collapse (0 keeps the mesh)")
-      ->check(CLI::Range(std::size_t{0}, kMaxResampleVertices))
-      ->capture_default_str();
-  app.add_flag("--strict", options.strict,
-               "Refuse a mesh with problems (several components, non-manifold, degenerate faces, ...) "
-               "instead of repairing it");
-  app.add_option("--max-input-vertices", options.max_input_vertices,
-                 "Refuse an input mesh with more vertices than this (peak memory is about 0.5 KB per input "
-                 "vertex; 0: no limit)")
-      ->capture_default_str();
+  for_each_intake_parameter([&](const auto& p) {
+    auto& value = options.*p.member;
+    if constexpr (std::is_same_v<std::decay_t<decltype(value)>, bool>) {
+      app.add_flag("--" + std::string(p.name), value, p.help);
+    } else {
+      CLI::Option* option = app.add_option("--" + std::string(p.name), value, p.help);
+      if (p.max != 0) option->check(CLI::Range(std::size_t{0}, p.max));
+      option->capture_default_str();
+    }
+  });
 }
 
 RepairNotes repair_warnings(const std::string& path) {

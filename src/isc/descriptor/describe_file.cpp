@@ -6,10 +6,6 @@
 
 namespace isc {
 
-std::string intake_key_text(const IntakeOptions& intake) {
-  return "strict=" + std::to_string(intake.strict) + " max-input-vertices=" + std::to_string(intake.max_input_vertices);
-}
-
 FileDescriptor describe_file(const std::string& path, const IntakeOptions& intake, const DescriptorOptions& options,
                              const DescriptorCache* cache, int threads, const RepairNotes& notes,
                              const std::function<void(const std::string&)>& store_failed) {

@@ -12,12 +12,6 @@
 
 namespace isc {
 
-/// The intake settings that decide whether a mesh is taken at all, as text
-/// for a cache key ("strict=0 max-input-vertices=10000000"): a cached run
-/// must refuse what an uncached one refuses. The resampling target is keyed
-/// on its own.
-std::string intake_key_text(const IntakeOptions& intake);
-
 /// What describe_file gives.
 struct FileDescriptor {
   /// What describe() gives for `options`: the matrix in their row order,

@@ -7,6 +7,14 @@
 
 namespace isc {
 
+std::string intake_key_text(const IntakeOptions& intake) {
+  std::string text;
+  for_each_intake_parameter([&](const auto& p) {
+    if (p.keyed) text += (text.empty() ? "" : " ") + std::string(p.name) + "=" + std::to_string(intake.*p.member);
+  });
+  return text;
+}
+
 TriMesh intake_mesh(const std::string& path, const IntakeOptions& options, const RepairNotes& notes) {
   return with_file(path, [&] {
     const TriMesh raw = read_mesh(path);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "isc/core/mesh.h"
+#include "isc/mesh/resample.h"
 
 namespace isc {
 
@@ -21,6 +22,44 @@ struct IntakeOptions {
   /// 0: no limit.
   std::size_t max_input_vertices = 10'000'000;
 };
+
+/// One parameter of IntakeOptions, as for_each_intake_parameter declares it:
+/// its name (the command line's --name, the name in intake_key_text), its
+/// help, and for counts the largest value accepted (0: no limit). T is
+/// std::size_t or bool.
+template <typename T>
+struct IntakeParameter {
+  const char* name;
+  const char* help;
+  T IntakeOptions::*member;
+  std::size_t max = 0;
+  /// Part of intake_key_text: it decides whether a mesh is taken at all
+  /// (the resampling target is keyed on its own).
+  bool keyed = true;
+};
+
+/// Calls visit(parameter) for each parameter of IntakeOptions, in the
+/// command line's order.
+template <typename Visit>
+void for_each_intake_parameter(Visit&& visit) {
+  visit(IntakeParameter<std::size_t>{
+      "vertices", "Resample to this many vertices with CGAL's quadric edge collapse (0 keeps the mesh)",
+      &IntakeOptions::vertices, kMaxResampleVertices, false});
+  visit(IntakeParameter<bool>{"strict",
+                              "Refuse a mesh with problems (several components, non-manifold, degenerate faces, ...) "
+                              "instead of repairing it",
+                              &IntakeOptions::strict});
+  visit(IntakeParameter<std::size_t>{"max-input-vertices",
+                                     "Refuse an input mesh with more vertices than this (peak memory is about 0.5 KB "
+                                     "per input vertex; 0: no limit)",
+                                     &IntakeOptions::max_input_vertices});
+}
+
+/// The keyed parameters as "name=value" separated by spaces, values as
+/// decimal numbers (a flag is 0 or 1): "strict=0 max-input-vertices=10000000",
+/// the text a descriptor cache key takes, so that a cached run refuses what
+/// an uncached one refuses.
+std::string intake_key_text(const IntakeOptions& intake);
 
 /// Receives each repair made to a mesh, as one line without the file name
 /// ("merged 3 duplicate vertices").
