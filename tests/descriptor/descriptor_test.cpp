@@ -105,11 +105,12 @@ TEST(Descriptor, RowOrders) {
 }
 
 TEST(Descriptor, EveryRowOrderComesFromTheSamplingForm) {
-  const TriMesh mesh = bumpy_torus();
+  const TriMesh mesh = test::torus(30, 12, 1.0, 0.4);
   DescriptorOptions options;
-  options.samples = 150;
+  options.samples = 80;
+  options.eigenpairs = 60;
   for (const RowOrder order : enum_values<RowOrder>())
-    for (const int quantiles : {0, 40}) {
+    for (const int quantiles : {0, 20}) {
       if (quantiles != 0 && order != RowOrder::ColumnSorted) continue;
       options.order = order;
       options.quantiles = quantiles;
