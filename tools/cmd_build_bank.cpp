@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "batch.h"
 #include "isc/classify/template_bank.h"
@@ -112,8 +113,10 @@ void run_build_bank(const BuildBankOptions& o) {
       write_descriptor_png((fs::path(o.png_dir) / png_name(bank, t)).string(), bank.templates[t].matrix);
   }
   write_bank(o.output, bank);
-  std::cerr << "isc: wrote " << o.output << " (" << classes.size() << " classes, " << bank.templates.size()
-            << " templates, mode " << to_string(o.mode) << ", from " << members.size() << " meshes)\n";
+  std::ostringstream line;
+  line << "wrote " << o.output << " (" << classes.size() << " classes, " << bank.templates.size() << " templates, mode "
+       << to_string(o.mode) << ", from " << members.size() << " meshes)";
+  report(line.str());
   if (described.failed > 0)
     throw Error(failure_summary(o.manifest, described.failed, entries.size(), "meshes",
                                 "; the bank was built from the others"));

@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "batch.h"
@@ -158,8 +160,13 @@ void print_run_json(const Run& run) {
   print_json(out);
 }
 
-void write_plots(const Run& run, const std::string& dir) {
-  make_output_folder(dir);
+/// The plots, each written to a temporary file in `dir` and left in
+/// `pending` to be committed with the run's other outputs.
+void write_plots(const Run& run, const std::string& dir, std::vector<std::unique_ptr<AtomicFile>>& pending) {
+  const auto stage = [&](const std::string& name, const cv::Mat& image) {
+    pending.push_back(std::make_unique<AtomicFile>((fs::path(dir) / name).string()));
+    write_png(pending.back()->temp_path(), image);
+  };
   const Evaluation& e = run.evaluation;
   std::vector<std::string> names;
   std::vector<double> rates;
@@ -167,13 +174,12 @@ void write_plots(const Run& run, const std::string& dir) {
     names.push_back(m.name);
     rates.push_back(m.error_rate);
   }
-  write_png(
-      (fs::path(dir) / "error_rates.png").string(),
-      bar_chart(names, rates, "Error rate per metric, " + run.description + " (n = " + std::to_string(e.n) + ")"));
+  stage("error_rates.png",
+        bar_chart(names, rates, "Error rate per metric, " + run.description + " (n = " + std::to_string(e.n) + ")"));
   for (const auto& m : e.metrics)
-    write_png((fs::path(dir) / ("confusion_" + m.name + ".png")).string(),
-              confusion_heatmap(e.classes, m.confusion,
-                                m.name + ": error " + percent(m.error_rate) + " (n = " + std::to_string(e.n) + ")"));
+    stage("confusion_" + m.name + ".png",
+          confusion_heatmap(e.classes, m.confusion,
+                            m.name + ": error " + percent(m.error_rate) + " (n = " + std::to_string(e.n) + ")"));
 }
 
 /// What a run tests: leave-one-out with these settings, or a bank file.
@@ -254,11 +260,19 @@ void run_compare_metrics(CompareOptions o) {
     print_markdown(run);
   else
     print_text(run);
-  if (!o.plot_dir.empty()) write_plots(run, o.plot_dir);
+  // The plots and the predictions appear together or not at all: the plots
+  // wait in temporary files until the predictions are written.
+  std::optional<OutputFolder> plot_folder;
+  std::vector<std::unique_ptr<AtomicFile>> plots;
+  if (!o.plot_dir.empty()) {
+    plot_folder.emplace(o.plot_dir);
+    write_plots(run, o.plot_dir, plots);
+  }
   if (!o.predictions_csv.empty()) {
     const std::string text = predictions_csv(run);
     write_atomically(o.predictions_csv, [&](std::ostream& out) { out << text; });
   }
+  for (const auto& plot : plots) plot->commit();
   if (run.failed > 0)
     throw Error(failure_summary(manifest, run.failed, run.listed, "meshes", "; the table covers the others"));
 }

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 #include "common.h"
 #include "isc/core/atomic_file.h"
@@ -82,8 +83,9 @@ void run_chart(const DescribeOptions& o, const DescriptorOptions& descriptor) {
   with_file(path, [&] { chart = descriptor_chart(mesh, o.chart_vertex, descriptor); });
   const RgbColors colors = chart_colors(chart);
   write_mesh(o.chart_ply, mesh, &colors);
-  std::cerr << "isc: wrote " << o.chart_ply << " (chart around vertex " << o.chart_vertex
-            << " of the resampled mesh)\n";
+  std::ostringstream line;
+  line << "wrote " << o.chart_ply << " (chart around vertex " << o.chart_vertex << " of the resampled mesh)";
+  report(line.str());
 }
 
 void run_describe(const DescribeOptions& o) {
@@ -98,19 +100,8 @@ void run_describe(const DescribeOptions& o) {
   for (const auto& m : o.meshes)
     if (!stems.insert(stem_of(m)).second)
       throw UsageError("two meshes share the name '" + stem_of(m) + "': their outputs would collide");
-  std::error_code ec;
-  const bool existed = fs::exists(o.output_dir, ec);
-  fs::create_directories(o.output_dir, ec);
-  if (ec || !fs::is_directory(o.output_dir)) throw IoError(o.output_dir + ": cannot create output folder");
-  // A run that writes nothing leaves no trace, not even the folder.
-  struct RemoveIfEmpty {
-    std::string dir;
-    bool keep;
-    ~RemoveIfEmpty() {
-      std::error_code ignored;
-      if (!keep && fs::is_empty(dir, ignored)) fs::remove(dir, ignored);
-    }
-  } cleanup{o.output_dir, existed};
+  // A run that writes nothing leaves no trace, not even the folders.
+  const OutputFolder folder(o.output_dir);
 
   nlohmann::json report = nlohmann::json::array();
   Progress progress("described", o.meshes.size());

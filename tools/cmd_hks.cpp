@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 #include "common.h"
 #include "isc/core/atomic_file.h"
@@ -67,7 +68,9 @@ void run_hks(const HksCommandOptions& o) {
     csv.commit();
   }
   ply.commit();
-  std::cerr << "isc: wrote " << o.output << " (" << mesh.V.rows() << " vertices, " << times.size() << " times)\n";
+  std::ostringstream line;
+  line << "wrote " << o.output << " (" << mesh.V.rows() << " vertices, " << times.size() << " times)";
+  report(line.str());
 }
 
 }  // namespace

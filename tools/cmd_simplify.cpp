@@ -1,6 +1,7 @@
 // isc simplify MESH -n N -o OUT: resample a mesh to N vertices and write it.
 
 #include <iostream>
+#include <sstream>
 
 #include "common.h"
 #include "isc/io/mesh_io.h"
@@ -19,7 +20,9 @@ void run_simplify(const SimplifyOptions& o) {
   check_outputs({{"-o", o.output}}, {o.mesh});
   const TriMesh mesh = prepare_mesh(o.mesh, o.intake);
   write_mesh(o.output, mesh);
-  std::cerr << "isc: wrote " << o.output << " (" << mesh.V.rows() << " vertices, " << mesh.F.rows() << " faces)\n";
+  std::ostringstream line;
+  line << "wrote " << o.output << " (" << mesh.V.rows() << " vertices, " << mesh.F.rows() << " faces)";
+  report(line.str());
 }
 
 }  // namespace

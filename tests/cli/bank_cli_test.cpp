@@ -4,7 +4,11 @@
 // disagree with a bank are refused, outputs do not depend on --threads.
 
 #include <gtest/gtest.h>
+#include <sys/mount.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -147,6 +151,34 @@ TEST_F(BankCli, DamagedBanksAreRefusedWithOneLine) {
     EXPECT_EQ(r.err.rfind("isc: " + bank + ": ", 0), 0u) << r.err;
     EXPECT_TRUE(r.out.empty());
   }
+}
+
+TEST_F(BankCli, CompareMetricsWritesItsPlotsOnlyWithItsPredictions) {
+  // The predictions fail on a full disk (a 4 KiB tmpfs, filled): the plots,
+  // written first, must not stay behind, nor the folders made for them.
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to mount a small tmpfs";
+  const fs::path full = file("full");
+  fs::create_directories(full);
+  if (::mount("tmpfs", full.c_str(), "tmpfs", 0, "size=4k") != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
+  struct Unmount {
+    fs::path at;
+    ~Unmount() { ::umount2(at.c_str(), MNT_DETACH); }
+  } unmount{full};
+  write_text("full/filler", std::string(16384, 'x'));  // as much as fits
+  write_two_classes();
+  const RunResult r =
+      isc("compare-metrics --loo train.csv --plot new/plots --predictions full/p.csv" + kFast + cache());
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("isc: full/p.csv: ", 0), 0u) << r.err;
+  EXPECT_FALSE(fs::exists(file("new"))) << "plots kept without their predictions";
+  EXPECT_FALSE(fs::exists(full / "p.csv"));
+  // With room for both, both appear.
+  const RunResult ok = isc("compare-metrics --loo train.csv --plot new/plots --predictions p.csv" + kFast + cache());
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_TRUE(fs::exists(file("new/plots/error_rates.png")));
+  EXPECT_TRUE(fs::exists(file("p.csv")));
 }
 
 TEST_F(BankCli, CompareMetricsReportsEveryMetricAndGoesOnAfterAFailure) {

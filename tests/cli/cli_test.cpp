@@ -340,6 +340,32 @@ TEST_F(Cli, SimplifyWritesTheRequestedVertexCount) {
   EXPECT_FALSE(fs::exists(file("small.stl")));
 }
 
+TEST_F(Cli, AFailedDescribeLeavesNoFoldersBehind) {
+  // -o x/y/z makes three folders; a run that writes nothing removes all
+  // three, and leaves a folder that was there before.
+  write_text("broken.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n");  // truncated
+  fs::create_directories(file("there"));
+  for (const std::string out : {"x/y/z", "there/y/z"}) {
+    const RunResult r = isc("describe broken.off -o " + out);
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(file("x")));
+  EXPECT_TRUE(fs::exists(file("there")));
+  EXPECT_FALSE(fs::exists(file("there/y")));
+}
+
+TEST_F(Cli, WroteLinesAreOneLineWhateverTheName) {
+  // A name holding a line break or an escape sequence is shown escaped, as
+  // every other report is, not as a second line or a terminal command.
+  write_mesh(file("sphere.off").string(), test::icosphere(3));
+  const RunResult r = isc("simplify sphere.off -n 200 -o \"$(printf 'two\\nlines\\033[2J.ply')\"");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(file("two\nlines\x1b[2J.ply")));
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("isc: wrote two\\nlines\\x1b[2J.ply (", 0), 0u) << r.err;
+}
+
 TEST_F(Cli, HksWritesAColouredPlyAndCsv) {
   write_mesh(file("torus.off").string(), test::torus(40, 16));
   const RunResult r = isc("hks torus.off --vertices 300 -k 50 -o hks.ply --csv hks.csv");

@@ -80,6 +80,22 @@ void make_output_folder(const std::string& dir) {
     throw IoError(dir + ": cannot create folder" + (std::filesystem::exists(dir, ec) ? " (a file is in the way)" : ""));
 }
 
+OutputFolder::OutputFolder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (fs::path p = fs::path(dir).lexically_normal(); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    created_.push_back(p.string());
+    if (p == p.parent_path()) break;
+  }
+  make_output_folder(dir);
+}
+
+OutputFolder::~OutputFolder() {
+  std::error_code ignored;
+  for (const std::string& dir : created_)
+    if (std::filesystem::is_empty(dir, ignored)) std::filesystem::remove(dir, ignored);
+}
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), temp_(make_temp_name(path_)) {
   check_output_path(path_);  // before anything is written: several files commit none then
 }

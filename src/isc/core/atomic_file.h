@@ -6,6 +6,7 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace isc {
 
@@ -22,6 +23,21 @@ void check_output_folder(const std::string& dir);
 /// Creates the folder `dir` (and its parents) if missing; throws IoError
 /// naming it if it cannot be made or a file is in the way.
 void make_output_folder(const std::string& dir);
+
+/// A folder made for one run's outputs: the constructor creates `dir` and
+/// its missing parents (make_output_folder); the destructor removes those it
+/// created that are empty by then, deepest first, so that a run that wrote
+/// nothing there, failed or not, leaves no folders behind.
+class OutputFolder {
+ public:
+  explicit OutputFolder(const std::string& dir);
+  ~OutputFolder();
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+
+ private:
+  std::vector<std::string> created_;  // deepest first
+};
 
 /// A temporary file beside `path` that becomes `path` on commit().
 /// Destroying it uncommitted removes the temporary file. Use it with writers
