@@ -474,8 +474,9 @@ TEST_F(HostileManifest, MalformedManifestsAreRefusedWithOneLineAndNoOutput) {
       {"header_only.csv", "file,class\n", "lists no meshes"},
       {"missing.csv", "file,class\na.off,sphere\nnope.off,torus\n", "does not exist"},
       {"duplicated.csv", "file,class\na.off,sphere\nb.off,torus\n./a.off,sphere\n", "listed twice"},
-      {"folder.csv", "file,class\na.off,sphere\n.,torus\n", "does not exist"},
-      {"dangling.csv", "file,class\na.off,sphere\nlink.off,torus\n", "does not exist"},
+      {"folder.csv", "file,class\na.off,sphere\n.,torus\n", "mesh file '.' is a folder, not a mesh file"},
+      {"dangling.csv", "file,class\na.off,sphere\nlink.off,torus\n", "mesh file 'link.off' is a link to nothing"},
+      {"device.csv", "file,class\na.off,sphere\n/dev/null,torus\n", "mesh file '/dev/null' is not a regular file"},
       {"quote.csv", "file,class\n\"a.off,sphere\n", "unterminated quote"},
       {"short_row.csv", "file,class,pose\na.off,sphere\n", "expected 3 fields"},
   };

@@ -49,6 +49,23 @@ std::string trim(const std::string& s) {
 
 }  // namespace
 
+namespace {
+
+/// Why `path` is not a mesh file one can read: "does not exist", "is a
+/// folder", "is a link to nothing" or "is not a regular file" (a device,
+/// a FIFO, a socket).
+std::string not_a_file(const fs::path& path) {
+  std::error_code ec;
+  const fs::file_status link = fs::symlink_status(path, ec);
+  if (ec || !fs::exists(link)) return "does not exist";
+  const fs::file_status target = fs::status(path, ec);
+  if (fs::is_symlink(link) && (ec || !fs::exists(target))) return "is a link to nothing";
+  if (fs::is_directory(target)) return "is a folder, not a mesh file";
+  return "is not a regular file";
+}
+
+}  // namespace
+
 std::vector<ManifestEntry> read_manifest(const std::string& path) {
   // Read whole first: a folder, a device or a pipe nobody writes to is
   // refused or ends instead of blocking.
@@ -95,7 +112,7 @@ std::vector<ManifestEntry> read_manifest(const std::string& path) {
     const fs::path resolved = fs::path(file).is_absolute() ? fs::path(file) : folder / file;
     e.file = resolved.string();
     std::error_code ec;
-    if (!fs::is_regular_file(resolved, ec)) fail(number, "mesh file '" + file + "' does not exist");
+    if (!fs::is_regular_file(resolved, ec)) fail(number, "mesh file '" + file + "' " + not_a_file(resolved));
     // One file by two names (absolute and relative, or through a link) is
     // still one file.
     fs::path same = fs::weakly_canonical(fs::absolute(resolved, ec), ec);
