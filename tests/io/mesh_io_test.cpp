@@ -280,6 +280,30 @@ TEST(WriteMesh, StlAndUnknownExtensionsAreRejected) {
 // ---------------------------------------------------------------------------
 // OFF
 
+TEST(ReadOff, AByteOrderMarkAndALowerCaseKeywordAreRead) {
+  const std::string tri = "3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  for (const std::string& head : {std::string("\xEF\xBB\xBFOFF\n"), std::string("off\n"), std::string("coff\n")}) {
+    const TriMesh m = read_mesh(write_file("variant.off", head + tri));
+    EXPECT_EQ(m.V.rows(), 3) << head;
+    EXPECT_EQ(m.F.rows(), 1) << head;
+  }
+  const TriMesh obj = read_mesh(write_file("bom.obj", "\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  EXPECT_EQ(obj.F.rows(), 1);
+  error_for("mixed.off", "Off\n" + tri, "bad header: expected OFF, COFF, NOFF or NCOFF, found 'Off'");
+}
+
+TEST(ReadOff, SeveralVerticesOnALineAreExplained) {
+  // Read as one vertex with six extra values: the file then looks truncated,
+  // and the message says why.
+  error_for("one_line.off", "OFF\n3 1 0\n0 0 0 1 0 0 0 1 0\n3 0 1 2\n",
+            "(a vertex line holds 9 numbers: OFF takes one vertex per line and skips the rest of it)");
+  // Colours after a vertex (three or four values) explain nothing when the
+  // file is whole, and it reads.
+  EXPECT_EQ(read_mesh(write_file("colours.off", "COFF\n3 1 0\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n0 1 0 0 0 1 1\n3 0 1 2\n"))
+                .F.rows(),
+            1);
+}
+
 TEST(ReadOff, CountsOnHeaderLineCommentsAndCrLf) {
   const std::string path = write_file("header_line.off",
                                       "# leading comment\r\n"

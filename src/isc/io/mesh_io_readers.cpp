@@ -46,9 +46,21 @@ namespace {
 
 /// Whether `word` is "OFF" with only the prefixes that add per-vertex data
 /// we skip (ST texture coordinates, C colours, N normals).
+/// OFF, COFF, NOFF, NCOFF, STOFF, ... in upper case, or all in lower case
+/// (as some writers spell it).
 bool is_off_keyword(std::string_view word) {
-  if (word.size() < 3 || word.substr(word.size() - 3) != "OFF") return false;
-  return word.substr(0, word.size() - 3).find_first_not_of("STCN") == std::string_view::npos;
+  std::string upper(word);
+  const bool lower = upper.find_first_not_of("stcnof") == std::string::npos;
+  if (lower)
+    for (char& c : upper) c = static_cast<char>(c - 'a' + 'A');
+  if (upper.size() < 3 || upper.substr(upper.size() - 3) != "OFF") return false;
+  return upper.substr(0, upper.size() - 3).find_first_not_of("STCN") == std::string::npos;
+}
+
+/// The text without a UTF-8 byte-order mark in front (some editors write
+/// one): the file's first token is its keyword.
+std::string_view without_bom(std::string_view data) {
+  return data.substr(0, 3) == "\xEF\xBB\xBF" ? data.substr(3) : data;
 }
 
 long long off_count(TextCursor& cur, std::string_view token, const char* what) {
@@ -62,7 +74,7 @@ long long off_count(TextCursor& cur, std::string_view token, const char* what) {
 
 TriMesh read_off(const std::string& path, std::string_view data) {
   reject_nul(path, data);
-  TextCursor cur(path, data, '#');
+  TextCursor cur(path, without_bom(data), '#');
   const std::string_view keyword = cur.token();
   if (keyword.empty()) fail(path, "empty file (only whitespace and comments)");
   if (!is_off_keyword(keyword)) {
@@ -88,22 +100,38 @@ TriMesh read_off(const std::string& path, std::string_view data) {
 
   MeshBuilder mesh(path);
   mesh.declare_vertices(unv);
+  // The most values after x y z on one vertex line: colours, normals and
+  // texture coordinates are skipped, and so would be further vertices on the
+  // same line, which a truncation then explains.
+  std::size_t most_extra = 0;
+  const auto explain = [&](const std::string& message) {
+    if (most_extra < 3) return message;
+    return message + " (a vertex line holds " + std::to_string(3 + most_extra) +
+           " numbers: OFF takes one vertex per line and skips the rest of it)";
+  };
   for (long long i = 0; i < nv; ++i) {
     double p[3];
     for (double& x : p) {
       const std::string_view t = cur.token();
-      if (t.empty()) truncated(path, count_of(unv, "vertex", "vertices"), static_cast<std::uint64_t>(i));
+      if (t.empty())
+        fail(path, explain("truncated: expected " + count_of(unv, "vertex", "vertices") + ", file ends after " +
+                           std::to_string(i)));
       x = cur.to_double(t);
     }
     mesh.add_vertex(p[0], p[1], p[2]);
-    cur.next_line();  // colours, normals, texture coordinates
+    std::size_t extra = 0;
+    while (!cur.token_on_line().empty()) ++extra;
+    most_extra = std::max(most_extra, extra);
+    cur.next_line();
   }
 
   mesh.reserve_triangles(std::min(unf, tokens - 3 * unv));
   std::vector<long long> corners;
   for (long long k = 0; k < nf; ++k) {
     const std::string_view t = cur.token();
-    if (t.empty()) truncated(path, count_of(unf, "face", "faces"), static_cast<std::uint64_t>(k));
+    if (t.empty())
+      fail(path,
+           explain("truncated: expected " + count_of(unf, "face", "faces") + ", file ends after " + std::to_string(k)));
     const std::size_t line = cur.line();
     const long long n = cur.to_integer(t);
     if (n < 0) cur.fail("face " + std::to_string(k) + " has a negative corner count " + std::to_string(n));
@@ -441,7 +469,7 @@ long long obj_corner(const TextCursor& cur, std::string_view corner, long long n
 
 TriMesh read_obj(const std::string& path, std::string_view data) {
   reject_nul(path, data);
-  TextCursor cur(path, data, '#');
+  TextCursor cur(path, without_bom(data), '#');
   MeshBuilder mesh(path, 1);
   std::vector<long long> corners;
   std::uint64_t faces = 0;
