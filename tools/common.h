@@ -1,6 +1,7 @@
 #pragma once
-// What every `isc` subcommand shares: the mesh intake options and pipeline,
-// spectral options, warnings, and attaching the file name to errors.
+// What every `isc` subcommand shares: the options of mesh intake,
+// descriptors and spectra as command-line options, warnings and one-line
+// reports, and the checks of output paths.
 
 #include <CLI/CLI.hpp>
 #include <functional>
