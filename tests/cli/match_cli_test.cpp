@@ -16,16 +16,6 @@
 namespace isc {
 namespace {
 
-/// A 600-vertex torus with bumps, so that it has no symmetry.
-TriMesh bumpy_torus() {
-  TriMesh mesh = test::torus(30, 20);
-  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) {
-    const double x = mesh.V(i, 0), y = mesh.V(i, 1);
-    mesh.V.row(i) *= 1.0 + 0.08 * std::sin(3.0 * std::atan2(y, x)) + 0.03 * std::cos(5.0 * x);
-  }
-  return mesh;
-}
-
 // Small and quick: the meshes as they are, 100 samples, 60 eigenpairs.
 const std::string kQuick = " --vertices 0 --samples 100 -k 60 --threads 2";
 
@@ -55,7 +45,7 @@ class MatchCli : public Cli {
  protected:
   void SetUp() override {
     Cli::SetUp();
-    mesh_ = bumpy_torus();
+    mesh_ = test::bumpy_torus(30, 20);
     write_mesh(file("a.off").string(), mesh_);
     write_mesh(file("b.off").string(), test::renumber(mesh_, 3, &perm_));
   }

@@ -10,19 +10,10 @@
 #include <string>
 
 #include "isc/core/exceptions.h"
+#include "support/shapes.h"
 
 namespace isc {
 namespace {
-
-/// A closed tetrahedron, outward faces: passes every check.
-TriMesh tetrahedron() {
-  TriMesh m;
-  m.V.resize(4, 3);
-  m.V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1;
-  m.F.resize(4, 3);
-  m.F << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3;
-  return m;
-}
 
 /// The message require_pipeline_mesh throws for `mesh`, or "" if it accepts it.
 std::string refusal(const TriMesh& mesh, const std::string& stage = "stage",
@@ -36,33 +27,33 @@ std::string refusal(const TriMesh& mesh, const std::string& stage = "stage",
 }
 
 TEST(RequirePipelineMesh, AcceptsACleanMesh) {
-  EXPECT_EQ(refusal(tetrahedron()), "");
-  EXPECT_EQ(refusal(tetrahedron(), "stage", UnusedVertices::Allow), "");
+  EXPECT_EQ(refusal(test::tetrahedron()), "");
+  EXPECT_EQ(refusal(test::tetrahedron(), "stage", UnusedVertices::Allow), "");
 }
 
 TEST(RequirePipelineMesh, RefusesAMeshWithoutFaces) {
   EXPECT_EQ(refusal(TriMesh{}, "laplacian"), "laplacian: the mesh has no faces");
-  TriMesh points = tetrahedron();
+  TriMesh points = test::tetrahedron();
   points.F.resize(0, 3);
   EXPECT_EQ(refusal(points, "geodesic"), "geodesic: the mesh has no faces");
   EXPECT_EQ(refusal(points, "resample", UnusedVertices::Allow), "resample: the mesh has no faces");
 }
 
 TEST(RequirePipelineMesh, RefusesTheFirstIndexOutOfRange) {
-  TriMesh m = tetrahedron();
+  TriMesh m = test::tetrahedron();
   m.F(2, 1) = 4;
   m.F(3, 0) = -1;
   EXPECT_EQ(refusal(m, "laplacian"), "laplacian: face 2 has index 4 out of range (4 vertices)");
   m.F(2, 1) = 3;
   EXPECT_EQ(refusal(m, "polar chart"), "polar chart: face 3 has index -1 out of range (4 vertices)");
-  TriMesh no_vertices = tetrahedron();
+  TriMesh no_vertices = test::tetrahedron();
   no_vertices.V.resize(0, 3);
   EXPECT_EQ(refusal(no_vertices, "stage", UnusedVertices::Allow),
             "stage: face 0 has index 0 out of range (0 vertices)");
 }
 
 TEST(RequirePipelineMesh, RefusesNonFiniteCoordinates) {
-  TriMesh m = tetrahedron();
+  TriMesh m = test::tetrahedron();
   m.V(2, 1) = std::nan("");
   EXPECT_EQ(refusal(m, "geodesic"), "geodesic: the mesh has 1 vertex with NaN or infinite coordinates");
   m.V(0, 0) = std::numeric_limits<double>::infinity();
@@ -72,7 +63,7 @@ TEST(RequirePipelineMesh, RefusesNonFiniteCoordinates) {
 }
 
 TEST(RequirePipelineMesh, RefusesUnusedVerticesUnlessAllowed) {
-  TriMesh m = tetrahedron();
+  TriMesh m = test::tetrahedron();
   m.V.conservativeResize(7, 3);
   m.V.bottomRows(3).setConstant(3.0);
   TriMesh one = m;
@@ -90,7 +81,7 @@ TEST(RequirePipelineMesh, RefusesUnusedVerticesUnlessAllowed) {
 }
 
 TEST(RequirePipelineMesh, ChecksInOrderFacesIndicesFinitenessUse) {
-  TriMesh m = tetrahedron();
+  TriMesh m = test::tetrahedron();
   m.V.conservativeResize(5, 3);
   m.V.row(4).setConstant(std::nan(""));  // unused and not finite: finiteness first
   EXPECT_EQ(refusal(m), "stage: the mesh has 1 vertex with NaN or infinite coordinates");

@@ -194,16 +194,6 @@ TEST(GeodesicErrors, ZeroOnTruthAndAQuarterCircleOnTheSphere) {
   EXPECT_THROW(geodesic_errors(sphere, solver, {-1}, {0}), InvalidInput);
 }
 
-/// A torus with bumps so that it has no symmetry (as in descriptor_test).
-TriMesh bumpy_torus(int nu, int nv) {
-  TriMesh mesh = test::torus(nu, nv);
-  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) {
-    const double x = mesh.V(i, 0), y = mesh.V(i, 1);
-    mesh.V.row(i) *= 1.0 + 0.08 * std::sin(3.0 * std::atan2(y, x)) + 0.03 * std::cos(5.0 * x);
-  }
-  return mesh;
-}
-
 DescriptorOptions point_options() {
   DescriptorOptions o;
   o.order = RowOrder::Sampling;
@@ -227,7 +217,7 @@ TEST(MatchMeshes, ARenumberedCopyIsMatchedToItself) {
   // One row per vertex, so that every true partner is among B's rows (with
   // farthest-point samples the two copies' samples drift apart once a
   // near-tie in the distances falls the other way).
-  const TriMesh mesh = bumpy_torus(30, 20);
+  const TriMesh mesh = test::bumpy_torus(30, 20);
   std::vector<int> perm;
   const TriMesh copy = test::renumber(mesh, 11, &perm);  // perm[old] = new
   DescriptorOptions o = point_options();

@@ -20,17 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// A torus of 2000 vertices with bumps, so that it has no symmetry that would
-/// make samples or landmarks ties.
-TriMesh bumpy_torus() {
-  TriMesh mesh = test::torus(50, 40);
-  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) {
-    const double x = mesh.V(i, 0), y = mesh.V(i, 1);
-    mesh.V.row(i) *= 1.0 + 0.08 * std::sin(3.0 * std::atan2(y, x)) + 0.03 * std::cos(5.0 * x);
-  }
-  return mesh;
-}
-
 /// Normalized correlation coefficient of two equal-size descriptors, by
 /// OpenCV's matchTemplate (what classification uses).
 double ccoeff_normed(const cv::Mat& a, const cv::Mat& b) {
@@ -45,7 +34,7 @@ bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
 }
 
 TEST(Descriptor, DefaultShapeIs500By12AndDeterministic) {
-  const TriMesh mesh = bumpy_torus();
+  const TriMesh mesh = test::bumpy_torus(50, 40);
   const Descriptor a = describe(mesh);
   EXPECT_EQ(a.matrix.rows, 500);
   EXPECT_EQ(a.matrix.cols, 12);
@@ -59,7 +48,7 @@ TEST(Descriptor, DefaultShapeIs500By12AndDeterministic) {
 }
 
 TEST(Descriptor, InvariantUnderRigidMotionScalingAndRenumbering) {
-  const TriMesh mesh = bumpy_torus();
+  const TriMesh mesh = test::bumpy_torus(50, 40);
   const Descriptor reference = describe(mesh);
   const TriMesh moved = test::renumber(test::rigid_motion(mesh, 21, 3.7), 5);
   const Descriptor other = describe(moved);
@@ -75,7 +64,7 @@ TEST(Descriptor, InvariantUnderRigidMotionScalingAndRenumbering) {
 }
 
 TEST(Descriptor, RowOrders) {
-  const TriMesh mesh = bumpy_torus();
+  const TriMesh mesh = test::bumpy_torus(50, 40);
   DescriptorOptions options;
   options.samples = 200;
   options.order = RowOrder::Sampling;
@@ -124,7 +113,7 @@ TEST(Descriptor, EveryRowOrderComesFromTheSamplingForm) {
 }
 
 TEST(Descriptor, AnyRingsAndBinsAndAllTimesAsColumns) {
-  const TriMesh mesh = bumpy_torus();
+  const TriMesh mesh = test::bumpy_torus(50, 40);
   DescriptorOptions options;
   options.samples = 100;
   options.radii = {0.05, 0.1, 0.15, 0.2, 0.25};
@@ -165,7 +154,7 @@ TEST(DescriptorIo, RoundTripAndPicture) {
   record.options.radii = {0.12, 0.25};
   record.options.hks = hks_options_from_string("5,50");
   record.options.order = RowOrder::ColumnSorted;
-  record.descriptor = describe(bumpy_torus(), record.options);
+  record.descriptor = describe(test::bumpy_torus(50, 40), record.options);
   record.vertices = 2000;
   record.source = "torus.off";
   const std::string path = (dir / "torus.yml.gz").string();

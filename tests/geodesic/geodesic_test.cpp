@@ -279,17 +279,8 @@ void expect_invalid(const TriMesh& mesh, const std::string& words) {
   }
 }
 
-TriMesh tetrahedron() {
-  TriMesh m;
-  m.V.resize(4, 3);
-  m.V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1;
-  m.F.resize(4, 3);
-  m.F << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3;
-  return m;
-}
-
 TEST(GeodesicInputTest, SourceOutOfRange) {
-  const TriMesh mesh = tetrahedron();
+  const TriMesh mesh = test::tetrahedron();
   for (GeodesicMethod m : kMethods) {
     const GeodesicSolver solver(mesh, m);
     EXPECT_THROW(solver.distances(-1), InvalidInput);
@@ -300,13 +291,13 @@ TEST(GeodesicInputTest, SourceOutOfRange) {
 
 TEST(GeodesicInputTest, EmptyMesh) {
   expect_invalid(TriMesh{}, "no faces");
-  TriMesh no_faces = tetrahedron();
+  TriMesh no_faces = test::tetrahedron();
   no_faces.F.resize(0, 3);
   expect_invalid(no_faces, "no faces");
 }
 
 TEST(GeodesicInputTest, IndexOutOfRange) {
-  TriMesh mesh = tetrahedron();
+  TriMesh mesh = test::tetrahedron();
   mesh.F(2, 1) = 4;
   expect_invalid(mesh, "out of range");
   mesh.F(2, 1) = -1;
@@ -324,7 +315,7 @@ TEST(GeodesicInputTest, NonManifoldEdge) {
 }
 
 TEST(GeodesicInputTest, InconsistentOrientation) {
-  TriMesh mesh = tetrahedron();
+  TriMesh mesh = test::tetrahedron();
   mesh.F.row(3) << 1, 3, 2;
   expect_invalid(mesh, "inconsistently oriented");
 }
@@ -341,7 +332,7 @@ TEST(GeodesicInputTest, NonManifoldVertex) {
 }
 
 TEST(GeodesicInputTest, DegenerateFace) {
-  TriMesh mesh = tetrahedron();
+  TriMesh mesh = test::tetrahedron();
   mesh.F(1, 2) = 1;  // repeated corner
   expect_invalid(mesh, "degenerate");
   TriMesh flat;  // three collinear corners
@@ -353,20 +344,20 @@ TEST(GeodesicInputTest, DegenerateFace) {
 }
 
 TEST(GeodesicInputTest, DisconnectedOrIsolated) {
-  TriMesh two = tetrahedron();
+  TriMesh two = test::tetrahedron();
   two.V.conservativeResize(8, 3);
   two.V.bottomRows(4) = two.V.topRows(4).array() + 5.0;
   two.F.conservativeResize(8, 3);
   two.F.bottomRows(4) = two.F.topRows(4).array() + 4;
   expect_invalid(two, "2 connected components");
-  TriMesh isolated = tetrahedron();
+  TriMesh isolated = test::tetrahedron();
   isolated.V.conservativeResize(5, 3);
   isolated.V.row(4) << 3, 3, 3;
   expect_invalid(isolated, "used by no face");
 }
 
 TEST(GeodesicInputTest, NonFiniteCoordinates) {
-  TriMesh mesh = tetrahedron();
+  TriMesh mesh = test::tetrahedron();
   mesh.V(2, 1) = std::nan("");
   expect_invalid(mesh, "NaN or infinite coordinates");
 }
@@ -374,7 +365,7 @@ TEST(GeodesicInputTest, NonFiniteCoordinates) {
 /// The unit tetrahedron stretched along x by `stretch` and thinned in y and z
 /// by `1 / stretch`: its smallest angle is about 1 / stretch².
 TriMesh needle(double stretch) {
-  TriMesh m = tetrahedron();
+  TriMesh m = test::tetrahedron();
   m.V.col(0) *= stretch;
   m.V.rightCols(2) /= stretch;
   return m;

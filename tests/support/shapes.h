@@ -138,6 +138,27 @@ inline TriMesh join(const TriMesh& a, const TriMesh& b) {
   return both;
 }
 
+/// A closed tetrahedron on the origin and the unit points, faces outward.
+inline TriMesh tetrahedron() {
+  TriMesh m;
+  m.V.resize(4, 3);
+  m.V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1;
+  m.F.resize(4, 3);
+  m.F << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3;
+  return m;
+}
+
+/// torus(nu, nv) with bumps of three and five waves, so that it has no
+/// symmetry: no two points look alike to an intrinsic descriptor.
+inline TriMesh bumpy_torus(int nu, int nv) {
+  TriMesh mesh = torus(nu, nv);
+  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) {
+    const double x = mesh.V(i, 0), y = mesh.V(i, 1);
+    mesh.V.row(i) *= 1.0 + 0.08 * std::sin(3.0 * std::atan2(y, x)) + 0.03 * std::cos(5.0 * x);
+  }
+  return mesh;
+}
+
 /// Two components: the unit icosphere(2) (162 vertices) and, 5 units along
 /// x, a sphere of radius 0.3 (icosphere(1), 42 vertices).
 inline TriMesh two_spheres() {
