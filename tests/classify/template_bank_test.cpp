@@ -1,12 +1,9 @@
 #include "isc/classify/template_bank.h"
 
 #include <gtest/gtest.h>
-#include <sys/mount.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -16,6 +13,7 @@
 #include "isc/classify/classify.h"
 #include "isc/core/exceptions.h"
 #include "isc/descriptor/descriptor_io.h"
+#include "support/files.h"
 
 namespace isc {
 namespace {
@@ -346,15 +344,9 @@ TEST_F(BankFile, AFullDiskIsAnErrorAndLeavesNothing) {
   // OpenCV's own writer ignored failed writes: on a full disk a truncated
   // bank was renamed into place and build-bank said "wrote". A 4 KiB tmpfs
   // stands in for the full disk.
-  if (::geteuid() != 0) GTEST_SKIP() << "needs root to mount a small tmpfs";
   const fs::path full = dir_ / "full";
-  fs::create_directories(full);
-  if (::mount("tmpfs", full.c_str(), "tmpfs", 0, "size=4k") != 0)
-    GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
-  struct Unmount {
-    fs::path at;
-    ~Unmount() { ::umount2(at.c_str(), MNT_DETACH); }
-  } unmount{full};
+  const test::SmallTmpfs tmpfs(full);
+  if (!tmpfs.mounted()) GTEST_SKIP() << tmpfs.why_not();
   const TemplateBank bank = sample_bank();
   write_bank(path("big.yml"), bank);
   ASSERT_GT(fs::file_size(path("big.yml")), 8192u);

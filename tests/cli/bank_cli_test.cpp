@@ -4,16 +4,13 @@
 // disagree with a bank are refused, outputs do not depend on --threads.
 
 #include <gtest/gtest.h>
-#include <sys/mount.h>
-#include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "isc/io/mesh_io.h"
 #include "support/cli_fixture.h"
+#include "support/files.h"
 #include "support/shapes.h"
 
 namespace isc {
@@ -156,15 +153,9 @@ TEST_F(BankCli, DamagedBanksAreRefusedWithOneLine) {
 TEST_F(BankCli, CompareMetricsWritesItsPlotsOnlyWithItsPredictions) {
   // The predictions fail on a full disk (a 4 KiB tmpfs, filled): the plots,
   // written first, must not stay behind, nor the folders made for them.
-  if (::geteuid() != 0) GTEST_SKIP() << "needs root to mount a small tmpfs";
   const fs::path full = file("full");
-  fs::create_directories(full);
-  if (::mount("tmpfs", full.c_str(), "tmpfs", 0, "size=4k") != 0)
-    GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
-  struct Unmount {
-    fs::path at;
-    ~Unmount() { ::umount2(at.c_str(), MNT_DETACH); }
-  } unmount{full};
+  const test::SmallTmpfs tmpfs(full);
+  if (!tmpfs.mounted()) GTEST_SKIP() << tmpfs.why_not();
   write_text("full/filler", std::string(16384, 'x'));  // as much as fits
   write_two_classes();
   const RunResult r =

@@ -12,6 +12,7 @@
 #include "isc/core/exceptions.h"
 #include "isc/correspondence/correspondence.h"
 #include "isc/io/mesh_io.h"
+#include "support/files.h"
 #include "support/shapes.h"
 
 namespace isc {
@@ -23,14 +24,6 @@ DescriptorOptions point_options() {
   DescriptorOptions o;
   o.order = RowOrder::Sampling;
   return o;
-}
-
-std::string written(const std::string& name, const TriMesh& mesh) {
-  const fs::path dir = fs::path(ISC_TEST_TMP_DIR) / "evaluation";
-  fs::create_directories(dir);
-  const std::string path = (dir / name).string();
-  write_mesh(path, mesh);
-  return path;
 }
 
 double mean(const std::vector<double>& values) {
@@ -46,7 +39,7 @@ TEST(SameClassPairs, EveryUnorderedPairOfALabelInRowOrder) {
 
 TEST(DescribePoints, WithoutResamplingTheRowsCarryTheirOwnVertexIds) {
   const TriMesh mesh = test::torus(24, 12);
-  const std::string path = written("torus.off", mesh);
+  const std::string path = test::write_test_mesh("evaluation", "torus.off", mesh);
   IntakeOptions intake;
   intake.vertices = 0;
   DescriptorOptions o = point_options();
@@ -60,7 +53,7 @@ TEST(DescribePoints, WithoutResamplingTheRowsCarryTheirOwnVertexIds) {
 }
 
 TEST(ScorePair, AShapeMatchedToItselfScoresNearZeroAndFarBelowChance) {
-  const std::string path = written("self.off", test::torus(30, 14, 1.0, 0.4));
+  const std::string path = test::write_test_mesh("evaluation", "self.off", test::torus(30, 14, 1.0, 0.4));
   IntakeOptions intake;
   intake.vertices = 0;
   DescriptorOptions o = point_options();
@@ -87,8 +80,8 @@ TEST(ScorePair, RefusesMeshesOfDifferentVertexCountsNamingBoth) {
   DescriptorOptions o = point_options();
   o.samples = 20;
   o.eigenpairs = 20;
-  const std::string small = written("small.off", test::icosphere(2));
-  const std::string large = written("large.off", test::icosphere(3));
+  const std::string small = test::write_test_mesh("evaluation", "small.off", test::icosphere(2));
+  const std::string large = test::write_test_mesh("evaluation", "large.off", test::icosphere(3));
   const PointShape a = describe_points(small, intake, o, false, 1), b = describe_points(large, intake, o, false, 1);
   for (const auto& [x, y] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
     try {

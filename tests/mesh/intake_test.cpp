@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -10,25 +9,16 @@
 #include "isc/io/mesh_io.h"
 #include "isc/mesh/mesh_check.h"
 #include "isc/mesh/resample.h"
+#include "support/files.h"
 #include "support/shapes.h"
 
 namespace isc {
 namespace {
 
-namespace fs = std::filesystem;
-
-std::string written(const std::string& name, const TriMesh& mesh) {
-  const fs::path dir = fs::path(ISC_TEST_TMP_DIR) / "intake";
-  fs::create_directories(dir);
-  const std::string path = (dir / name).string();
-  write_mesh(path, mesh);
-  return path;
-}
-
 bool same_mesh(const TriMesh& a, const TriMesh& b) { return a.V == b.V && a.F == b.F; }
 
 TEST(Intake, IsReadRepairResampleInOneCall) {
-  const std::string path = written("two_spheres.off", test::two_spheres());
+  const std::string path = test::write_test_mesh("intake", "two_spheres.off", test::two_spheres());
   IntakeOptions options;
   options.vertices = 100;
   std::vector<std::string> notes;
@@ -46,7 +36,7 @@ TEST(Intake, IsReadRepairResampleInOneCall) {
 
 TEST(Intake, VerticesZeroKeepsTheRepairedMesh) {
   const TriMesh sphere = test::icosphere(2);
-  const std::string path = written("sphere.off", sphere);
+  const std::string path = test::write_test_mesh("intake", "sphere.off", sphere);
   IntakeOptions options;
   options.vertices = 0;
   std::vector<std::string> notes;
@@ -57,7 +47,7 @@ TEST(Intake, VerticesZeroKeepsTheRepairedMesh) {
 }
 
 TEST(Intake, RefusesLargeInputsAndStrictRefusesProblemsNamingTheFile) {
-  const std::string path = written("strict.off", test::two_spheres());
+  const std::string path = test::write_test_mesh("intake", "strict.off", test::two_spheres());
   IntakeOptions small;
   small.max_input_vertices = 203;  // two_spheres has 162 + 42 = 204
   try {

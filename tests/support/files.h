@@ -1,0 +1,57 @@
+#pragma once
+// Files for tests: meshes written into the build tree's scratch folder, and
+// a small tmpfs that stands in for a full disk.
+
+#include <sys/mount.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include "isc/core/mesh.h"
+#include "isc/io/mesh_io.h"
+
+namespace isc::test {
+
+/// `mesh` written as ISC_TEST_TMP_DIR/<folder>/<name> (the folder made if
+/// missing); returns the file's path.
+inline std::string write_test_mesh(const std::string& folder, const std::string& name, const TriMesh& mesh) {
+  const std::filesystem::path dir = std::filesystem::path(ISC_TEST_TMP_DIR) / folder;
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / name).string();
+  write_mesh(path, mesh);
+  return path;
+}
+
+/// A 4 KiB tmpfs mounted at `at` (created if missing) while the object
+/// lives, for tests of writes to a full disk. Mounting needs root: when it
+/// cannot be done, mounted() is false and why_not() says why, for the test
+/// to skip with.
+class SmallTmpfs {
+ public:
+  explicit SmallTmpfs(const std::filesystem::path& at) : at_(at) {
+    if (::geteuid() != 0) {
+      why_not_ = "needs root to mount a small tmpfs";
+      return;
+    }
+    std::filesystem::create_directories(at_);
+    if (::mount("tmpfs", at_.c_str(), "tmpfs", 0, "size=4k") != 0)
+      why_not_ = std::string("cannot mount a tmpfs here: ") + std::strerror(errno);
+  }
+  ~SmallTmpfs() {
+    if (mounted()) ::umount2(at_.c_str(), MNT_DETACH);
+  }
+  SmallTmpfs(const SmallTmpfs&) = delete;
+  SmallTmpfs& operator=(const SmallTmpfs&) = delete;
+
+  bool mounted() const { return why_not_.empty(); }
+  const std::string& why_not() const { return why_not_; }
+
+ private:
+  std::filesystem::path at_;
+  std::string why_not_;
+};
+
+}  // namespace isc::test
