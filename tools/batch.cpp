@@ -55,8 +55,7 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
   const int threads = resolve_threads(batch.threads);
   const int workers =
       static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(n, 1)));
-  // Threads left over when there are fewer meshes than threads go to the charts.
-  const int chart_threads = std::max(1, threads / std::max(1, workers));
+  const int chart_threads = threads_per_item(threads, n);
 
   Progress progress("described", n);
   std::mutex lock;  // guards `result`

@@ -64,7 +64,7 @@ std::vector<std::optional<PointShape>> describe_used(const EvaluateOptions& o, c
         break;
       }
   std::vector<std::optional<PointShape>> shapes(entries.size());
-  const int chart_threads = std::max(1, threads / static_cast<int>(std::max<std::size_t>(used.size(), 1)));
+  const int chart_threads = threads_per_item(threads, used.size());
   Progress progress("described", used.size());
   parallel_for(used.size(), threads, [&](std::size_t k) {
     const std::size_t i = used[k];

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -108,6 +109,11 @@ RepairNotes repair_warnings(const std::string& path) {
 
 TriMesh prepare_mesh(const std::string& path, const MeshOptions& options) {
   return intake_mesh(path, options, repair_warnings(path));
+}
+
+int threads_per_item(int threads, std::size_t items) {
+  const std::size_t busy = std::min(std::max<std::size_t>(items, 1), static_cast<std::size_t>(std::max(threads, 1)));
+  return std::max(1, threads / static_cast<int>(busy));
 }
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }

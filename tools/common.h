@@ -109,6 +109,11 @@ CLI::Option* add_enum_text_option(CLI::App& app, const std::string& flag, std::s
   return app.add_option(flag, value, help)->check(CLI::IsMember(names))->capture_default_str();
 }
 
+/// The threads each of `items` jobs may use when `threads` run them at
+/// once: the threads left over when there are fewer jobs than threads go to
+/// each job (the charts of one mesh); at least 1.
+int threads_per_item(int threads, std::size_t items);
+
 /// True when stderr is a terminal (progress is shown only then).
 bool stderr_is_terminal();
 
