@@ -148,13 +148,29 @@ inline TriMesh tetrahedron() {
   return m;
 }
 
-/// torus(nu, nv) with bumps of three and five waves, so that it has no
-/// symmetry: no two points look alike to an intrinsic descriptor.
+/// torus(nu, nv) with bumps of three and five waves, so that no two points
+/// look alike to the ISC-HKS descriptor. It keeps the mirror symmetry
+/// z → −z, and the bumps leave it near a half turn's symmetry, which the
+/// smooth probes of the functional maps barely see: match it to a
+/// renumbered copy of itself and either answer is as good.
 inline TriMesh bumpy_torus(int nu, int nv) {
   TriMesh mesh = torus(nu, nv);
   for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) {
     const double x = mesh.V(i, 0), y = mesh.V(i, 1);
     mesh.V.row(i) *= 1.0 + 0.08 * std::sin(3.0 * std::atan2(y, x)) + 0.03 * std::cos(5.0 * x);
+  }
+  return mesh;
+}
+
+/// An egg stretched along x (icosphere(3), 642 vertices), symmetric under
+/// x → −x and under nothing else: the only isometries are the identity and
+/// that mirror, so a map that preserves orientation is unique.
+inline TriMesh mirror_symmetric_egg() {
+  TriMesh mesh = icosphere(3);
+  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) {
+    const double x = mesh.V(i, 0), y = mesh.V(i, 1), z = mesh.V(i, 2);
+    const double s = 1.0 + 0.3 * y + 0.25 * z * z * z + 0.2 * x * x;
+    mesh.V.row(i) << 1.6 * x * s, y * s, 0.8 * z * s;
   }
   return mesh;
 }
