@@ -32,9 +32,9 @@ struct EvaluateOptions {
   std::string plot;
   unsigned long long seed = 1;
   int threads = 0;
-  bool dense = false;
+  std::size_t samples = 0;
   MeshOptions intake;
-  DescriptorOptions descriptor;
+  MatchOptions match;
 };
 
 struct PairResult {
@@ -49,13 +49,14 @@ std::string fixed(double v, int decimals) {
   return buffer;
 }
 
-/// The meshes of `entries` that some pair uses, described per point on
-/// `threads` threads (left-over threads go to the charts); empty where one
-/// failed (reported as it happens).
-std::vector<std::optional<PointShape>> describe_used(const EvaluateOptions& o, const DescriptorOptions& descriptor,
-                                                     const std::vector<ManifestEntry>& entries,
-                                                     const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
-                                                     int threads) {
+/// The meshes of `entries` that some pair uses, prepared by
+/// describe(file, threads per mesh) on `threads` threads (left-over
+/// threads go to each mesh); empty where one failed (reported as it
+/// happens).
+template <typename Shape, typename Describe>
+std::vector<std::optional<Shape>> describe_used(const std::vector<ManifestEntry>& entries,
+                                                const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                                                int threads, const Describe& describe) {
   std::vector<std::size_t> used;
   for (std::size_t i = 0; i < entries.size(); ++i)
     for (const auto& p : pairs)
@@ -63,15 +64,14 @@ std::vector<std::optional<PointShape>> describe_used(const EvaluateOptions& o, c
         used.push_back(i);
         break;
       }
-  std::vector<std::optional<PointShape>> shapes(entries.size());
+  std::vector<std::optional<Shape>> shapes(entries.size());
   const int chart_threads = threads_per_item(threads, used.size());
   Progress progress("described", used.size());
   parallel_for(used.size(), threads, [&](std::size_t k) {
     const std::size_t i = used[k];
     std::string error;
     try {
-      shapes[i] = describe_points(entries[i].file, o.intake, descriptor, o.dense, chart_threads,
-                                  repair_warnings(entries[i].file));
+      shapes[i] = describe(entries[i].file, chart_threads);
     } catch (const Error& e) {
       error = e.what();
     } catch (const std::bad_alloc&) {
@@ -82,11 +82,13 @@ std::vector<std::optional<PointShape>> describe_used(const EvaluateOptions& o, c
   return shapes;
 }
 
-/// Every pair scored (pair k with seed + k); a pair whose mesh failed is
-/// "skipped", one that fails itself is reported as it happens.
+/// Every pair scored by score(A, B, seed + k) for pair k; a pair whose
+/// mesh failed is "skipped", one that fails itself is reported as it
+/// happens.
+template <typename Shape, typename Score>
 std::vector<PairResult> score_pairs(const EvaluateOptions& o, const std::vector<ManifestEntry>& entries,
                                     const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
-                                    const std::vector<std::optional<PointShape>>& shapes, int threads) {
+                                    const std::vector<std::optional<Shape>>& shapes, int threads, const Score& score) {
   std::vector<PairResult> results(pairs.size());
   Progress progress("matched pairs:", pairs.size());
   parallel_for(pairs.size(), threads, [&](std::size_t k) {
@@ -96,7 +98,7 @@ std::vector<PairResult> score_pairs(const EvaluateOptions& o, const std::vector<
     r.b = j;
     if (shapes[i] && shapes[j]) {
       try {
-        r.score = score_pair(*shapes[i], *shapes[j], o.seed + k);
+        r.score = score(*shapes[i], *shapes[j], o.seed + k);
       } catch (const Error& e) {
         r.error = e.what();
       }
@@ -142,9 +144,8 @@ void write_plot(const std::string& path, const Pooled& p, std::size_t pairs) {
   write_png(path, image);
 }
 
-void print_json_report(const EvaluateOptions& o, const DescriptorOptions& descriptor,
-                       const std::vector<ManifestEntry>& entries, const std::vector<PairResult>& results,
-                       const Pooled& p) {
+void print_json_report(const EvaluateOptions& o, const std::vector<ManifestEntry>& entries,
+                       const std::vector<PairResult>& results, const Pooled& p) {
   nlohmann::json per_pair = nlohmann::json::array();
   for (const auto& r : results) {
     nlohmann::json item = {{"a", entries[r.a].file}, {"b", entries[r.b].file}, {"class", entries[r.a].label}};
@@ -161,9 +162,10 @@ void print_json_report(const EvaluateOptions& o, const DescriptorOptions& descri
     per_pair.push_back(item);
   }
   const nlohmann::json report = {{"manifest", o.manifest},
-                                 {"settings", to_string(descriptor)},
+                                 {"method", to_string(o.match.method)},
+                                 {"settings", match_settings(o.match)},
                                  {"vertices", o.intake.vertices},
-                                 {"dense", o.dense},
+                                 {"samples", o.samples},
                                  {"thresholds", p.curve.thresholds},
                                  {"curve", p.curve.fraction},
                                  {"chance", p.chance.fraction},
@@ -176,13 +178,12 @@ void print_json_report(const EvaluateOptions& o, const DescriptorOptions& descri
   print_json(report);
 }
 
-void print_text_report(const EvaluateOptions& o, const DescriptorOptions& descriptor,
-                       const std::vector<ManifestEntry>& entries, const std::vector<PairResult>& results,
-                       const Pooled& p) {
+void print_text_report(const EvaluateOptions& o, const std::vector<ManifestEntry>& entries,
+                       const std::vector<PairResult>& results, const Pooled& p) {
   const ErrorCurve &curve = p.curve, &chance = p.chance;
   std::cout << "# " << results.size() - p.failed_pairs << " unordered same-class pairs (A the earlier manifest row), "
             << curve.count << " matches; error = geodesic distance on resampled B / sqrt(area B)\n";
-  std::cout << "# " << to_string(descriptor) << " vertices=" << o.intake.vertices << (o.dense ? " dense" : "") << "\n";
+  std::cout << "# " << match_settings(o.match) << " vertices=" << o.intake.vertices << "\n";
   std::cout << "pair\twithin 0.25\tmean\tmean error\tchance mean\n";
   for (const auto& r : results) {
     std::cout << entries[r.a].file << " -> " << entries[r.b].file;
@@ -203,7 +204,7 @@ void print_text_report(const EvaluateOptions& o, const DescriptorOptions& descri
 }
 
 void run_evaluate_matches(const EvaluateOptions& o) {
-  const DescriptorOptions descriptor = to_point_descriptor_options(o.descriptor);
+  const DescriptorOptions descriptor = checked_match_options(o.match);
   check_outputs({{"--plot", o.plot}}, {o.manifest});
   const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
   std::vector<std::string> labels;
@@ -212,14 +213,28 @@ void run_evaluate_matches(const EvaluateOptions& o) {
   if (pairs.empty()) throw InvalidInput(o.manifest + ": no two meshes share a class, so nothing to match");
 
   const int threads = resolve_threads(o.threads);
-  const std::vector<std::optional<PointShape>> shapes = describe_used(o, descriptor, entries, pairs, threads);
-  const std::vector<PairResult> results = score_pairs(o, entries, pairs, shapes, threads);
+  std::vector<PairResult> results;
+  if (o.match.method == MatchMethod::FunctionalMap) {
+    const auto shapes = describe_used<DenseShape>(entries, pairs, threads, [&](const std::string& file, int) {
+      return read_dense_shape(file, o.intake, o.match.dense, repair_warnings(file));
+    });
+    const int pair_threads = threads_per_item(threads, pairs.size());
+    results = score_pairs(
+        o, entries, pairs, shapes, threads, [&](const DenseShape& a, const DenseShape& b, unsigned long long seed) {
+          return score_dense_map(a, b, dense_match(a, b, o.match.dense, pair_threads), o.samples, seed);
+        });
+  } else {
+    const auto shapes = describe_used<PointShape>(entries, pairs, threads, [&](const std::string& file, int chart) {
+      return describe_points(file, o.intake, descriptor, o.match.dense_rows, chart, repair_warnings(file));
+    });
+    results = score_pairs(o, entries, pairs, shapes, threads, score_pair);
+  }
   const Pooled pooled = pool(results, o.manifest);
   if (!o.plot.empty()) write_plot(o.plot, pooled, pairs.size());
   if (o.json)
-    print_json_report(o, descriptor, entries, results, pooled);
+    print_json_report(o, entries, results, pooled);
   else
-    print_text_report(o, descriptor, entries, results, pooled);
+    print_text_report(o, entries, results, pooled);
   // A failed mesh fails (skips) its pairs.
   if (pooled.failed_pairs > 0) throw Error(failure_summary(o.manifest, pooled.failed_pairs, pairs.size(), "pairs"));
 }
@@ -245,8 +260,11 @@ Command make_evaluate_matches_command(CLI::App& parent) {
       ->check(whole_number())
       ->check(CLI::Range(0, kMaxThreads))
       ->capture_default_str();
+  app->add_option("--error-samples", options->samples,
+                  "fmap: score this many input vertices of A per pair, drawn with --seed (0: every vertex)")
+      ->capture_default_str();
   add_mesh_options(*app, options->intake);
-  add_point_descriptor_options(*app, options->descriptor, options->dense);
+  add_match_options(*app, options->match);
   return {app, [options] { run_evaluate_matches(*options); }};
 }
 

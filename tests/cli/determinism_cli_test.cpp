@@ -86,7 +86,10 @@ TEST_F(Determinism, BuildBankClassifyAndCompareMetrics) {
 
 TEST_F(Determinism, Match) {
   expect_same_everywhere(
-      "match sphere0.off sphere1.off -o OUT/m.csv --ply OUT/m.ply --json --vertices 0 --samples 60 -k 40", false);
+      "match sphere0.off sphere1.off -o OUT/m.csv --ply OUT/m.ply --json --vertices 0 --samples 60 -k 40 --method "
+      "assignment",
+      false);
+  expect_same_everywhere("match sphere0.off torus1.off -o OUT/m.csv --ply OUT/m.ply --json --vertices 0", false);
 }
 
 }  // namespace

@@ -415,8 +415,10 @@ TEST_F(Cli, BadDestinationsAreRefusedBeforeAnythingIsWritten) {
   const struct {
     std::string args, named;
   } cases[] = {
-      {"match a.off b.off -o folder --ply out.ply" + kDescribe + "--order sampling", "folder"},
-      {"match a.off b.off -o out.csv --ply folder" + kDescribe + "--order sampling", "folder"},
+      {"match a.off b.off -o folder --ply out.ply" + kDescribe + "--order sampling --method assignment", "folder"},
+      {"match a.off b.off -o out.csv --ply folder" + kDescribe + "--order sampling --method assignment", "folder"},
+      {"match a.off b.off -o folder --ply out.ply --vertices 200", "folder"},
+      {"match a.off b.off -o out.csv --ply folder --vertices 200", "folder"},
       {"hks a.off -o out.ply --csv folder" + kSmall + "-k 10", "folder"},
       {"simplify a.off -o folder" + kSmall, "folder"},
       {"simplify a.off -o nowhere/out.ply" + kSmall, "nowhere/out.ply"},
@@ -424,7 +426,8 @@ TEST_F(Cli, BadDestinationsAreRefusedBeforeAnythingIsWritten) {
       {"build-bank two.csv -o folder --no-cache" + kDescribe, "folder"},
       {"compare-metrics --loo two.csv --predictions out.csv --plot plain/sub --no-cache" + kDescribe, "plain/sub"},
       {"compare-metrics --loo two.csv --predictions folder --plot out --no-cache" + kDescribe, "folder"},
-      {"evaluate-matches two.csv --plot folder" + kDescribe + "--order sampling", "folder"},
+      {"evaluate-matches two.csv --plot folder" + kDescribe + "--order sampling --method assignment", "folder"},
+      {"evaluate-matches two.csv --plot folder --vertices 200", "folder"},
   };
   for (const auto& c : cases) {
     const RunResult r = isc_bounded(c.args, {10});
@@ -435,7 +438,7 @@ TEST_F(Cli, BadDestinationsAreRefusedBeforeAnythingIsWritten) {
   }
   // Two options naming one file: a usage error.
   for (const std::string& args : {"hks a.off -o out.ply --csv ./out.ply" + kSmall + "-k 10",
-                                  "match a.off b.off -o out.ply --ply out.ply" + kDescribe + "--order sampling"}) {
+                                  std::string("match a.off b.off -o out.ply --ply out.ply --vertices 200")}) {
     const RunResult r = isc_bounded(args, {10});
     EXPECT_EQ(r.status, 2) << args << ":\n" << r.err;
     EXPECT_NE(r.err.find("name the same file"), std::string::npos) << args << ":\n" << r.err;

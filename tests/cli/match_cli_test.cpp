@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -17,7 +18,9 @@ namespace isc {
 namespace {
 
 // Small and quick: the meshes as they are, 100 samples, 60 eigenpairs.
-const std::string kQuick = " --vertices 0 --samples 100 -k 60 --threads 2";
+const std::string kQuick = " --vertices 0 --samples 100 -k 60 --threads 2 --method assignment";
+// The default method on the meshes as they are.
+const std::string kDense = " --vertices 0 --threads 2";
 
 struct Row {
   int a, b;
@@ -106,29 +109,83 @@ TEST_F(MatchCli, TopAndJson) {
 
 TEST_F(MatchCli, BadInputIsOneLineWithStatusOneAndLeavesNoOutput) {
   write_text("bad.off", "OFF\n10 1 0\n0 0 0\n");
-  for (const std::string args : {"match a.off bad.off -o m.csv --ply p.ply", "match missing.off a.off -o m.csv"}) {
-    const RunResult r = isc(args + kQuick);
+  for (const std::string& args :
+       {"match a.off bad.off -o m.csv --ply p.ply" + kQuick, "match missing.off a.off -o m.csv" + kQuick,
+        "match a.off bad.off -o m.csv --ply p.ply" + kDense, "match missing.off a.off -o m.csv" + kDense}) {
+    const RunResult r = isc(args);
     EXPECT_EQ(r.status, 1) << args;
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_EQ(r.err.rfind("isc: ", 0), 0u) << r.err;
     EXPECT_NE(r.err.find(".off"), std::string::npos) << r.err;
   }
   // More samples than the mesh has vertices.
-  const RunResult r = isc("match a.off b.off -o m.csv --vertices 0 --samples 5000 -k 20");
+  const RunResult r = isc("match a.off b.off -o m.csv --vertices 0 --samples 5000 -k 20 --method assignment");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_EQ(outputs_besides({"a.off", "b.off", "bad.off"}), std::vector<std::string>{});
 }
 
 TEST_F(MatchCli, UsageErrorsExitWithStatusTwo) {
-  for (const char* args : {"match a.off", "match a.off b.off --order sorted", "match a.off b.off --top 0",
-                           "match a.off b.off --ply out.off", "match a.off b.off --quantiles 10", "evaluate-matches",
-                           "evaluate-matches m.csv --order sorted"}) {
+  for (const char* args :
+       {"match a.off", "match a.off b.off --order sorted --method assignment", "match a.off b.off --top 0",
+        "match a.off b.off --ply out.off", "match a.off b.off --quantiles 10", "evaluate-matches",
+        "evaluate-matches m.csv --order sorted --method assignment", "match a.off b.off --method nearest",
+        "match a.off b.off --basis 1", "match a.off b.off --basis 10,50", "match a.off b.off --select-at 130",
+        "evaluate-matches m.csv --zoomout-step 0"}) {
     const RunResult r = isc(args);
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
   }
   EXPECT_EQ(outputs_besides({"a.off", "b.off"}), std::vector<std::string>{});
+}
+
+TEST_F(MatchCli, TheDescriptorOptionsBelongToTheAssignment) {
+  for (const char* option : {"--samples 100", "--radii 0.1,0.2", "-k 40", "--dense", "--order canonical"}) {
+    const RunResult r = isc(std::string("match a.off b.off ") + option);
+    EXPECT_EQ(r.status, 2) << option;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("applies to --method assignment only"), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(MatchCli, DenseMapHasARowPerInputVertexInOrderAndFindsTheRenumbering) {
+  // The egg: its one symmetry is a mirror, which the map must not take.
+  mesh_ = test::mirror_symmetric_egg();
+  write_mesh(file("a.off").string(), mesh_);
+  write_mesh(file("b.off").string(), test::renumber(test::rigid_motion(mesh_, 8, 3.0), 3, &perm_));
+  const RunResult r = isc("match a.off b.off -o m.csv --ply both.ply" + kDense);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  const std::vector<Row> rows = read_csv(slurp(file("m.csv")));
+  ASSERT_EQ(rows.size(), mesh_.num_vertices());
+  std::size_t exact = 0, near = 0;
+  const double spacing = std::sqrt(surface_area(mesh_) / static_cast<double>(mesh_.num_vertices()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].a, static_cast<int>(i));
+    ASSERT_GE(rows[i].b, 0);
+    ASSERT_LT(rows[i].b, static_cast<int>(mesh_.num_vertices()));
+    EXPECT_GE(rows[i].cost, 0.0);
+    exact += rows[i].b == perm_[i];
+    // Where B's vertex lies in A's frame (b.off is a moved, renumbered copy).
+    const auto it = std::find(perm_.begin(), perm_.end(), rows[i].b);
+    near += (mesh_.V.row(it - perm_.begin()) - mesh_.V.row(static_cast<Eigen::Index>(i))).norm() < 2.0 * spacing;
+  }
+  // The same surface moved, scaled and renumbered: nearly every vertex
+  // finds itself, none its mirror image.
+  EXPECT_GE(static_cast<double>(exact) / rows.size(), 0.6) << exact;
+  EXPECT_GE(static_cast<double>(near) / rows.size(), 0.95) << near;
+  // The picture: both meshes, every vertex coloured.
+  const TriMesh both = read_mesh(file("both.ply").string());
+  EXPECT_EQ(both.num_vertices(), 2 * mesh_.num_vertices());
+
+  const RunResult top = isc("match a.off b.off --top 5 --json" + kDense);
+  ASSERT_EQ(top.status, 0) << top.err;
+  const auto j = nlohmann::json::parse(top.out);
+  EXPECT_EQ(j["method"], "fmap");
+  EXPECT_EQ(j["pairs"], mesh_.num_vertices());
+  ASSERT_EQ(j["matches"].size(), 5u);
+  for (std::size_t k = 1; k < 5; ++k)
+    EXPECT_LE(j["matches"][k - 1]["cost"].get<double>(), j["matches"][k]["cost"].get<double>());
 }
 
 TEST_F(MatchCli, EvaluateReportsTheCurveAgainstChance) {
@@ -157,6 +214,18 @@ TEST_F(MatchCli, EvaluateReportsTheCurveAgainstChance) {
   ASSERT_EQ(text.status, 0) << text.err;
   EXPECT_NE(text.out.find("0.25\t"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("chance"), std::string::npos);
+
+  // The default, dense: every vertex of A scored, or a seeded sample.
+  const RunResult dense = isc("evaluate-matches m.csv --json" + kDense);
+  ASSERT_EQ(dense.status, 0) << dense.err;
+  const auto d = nlohmann::json::parse(dense.out);
+  EXPECT_EQ(d["method"], "fmap");
+  EXPECT_EQ(d["matches"], mesh_.num_vertices());
+  EXPECT_GE(d["curve"][25].get<double>(), 0.95);  // within 0.25 √area
+  EXPECT_LE(d["mean_error"].get<double>(), 0.05);
+  const RunResult sampled = isc("evaluate-matches m.csv --json --error-samples 50" + kDense);
+  ASSERT_EQ(sampled.status, 0) << sampled.err;
+  EXPECT_EQ(nlohmann::json::parse(sampled.out)["matches"], 50);
 }
 
 TEST_F(MatchCli, EvaluateRefusesManifestsWithoutPairsOrSharedNumbering) {

@@ -1,4 +1,4 @@
 # Point-to-point correspondence: assignment, chi-squared costs, geodesic
 # error, and its evaluation on classes that share their vertex numbering.
-isc_library(correspondence SOURCES assignment.cpp correspondence.cpp evaluation.cpp
-            DEPS isc_core isc_io isc_mesh isc_descriptor isc_geodesic opencv_core)
+isc_library(correspondence SOURCES assignment.cpp correspondence.cpp dense_map.cpp evaluation.cpp
+            DEPS isc_core isc_io isc_mesh isc_descriptor isc_geodesic isc_fmap opencv_core)
