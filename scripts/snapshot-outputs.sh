@@ -95,10 +95,12 @@ run retrieval-template evaluate-retrieval "$small" --bank bank-all.yml.gz --by t
 
 echo "snapshot: correspondence" >&2
 run match-csv match "$tosca/meshes/cat0.off" "$tosca/meshes/cat1.off" -o match.csv --ply match.ply
-run match-json match "$tosca/meshes/dog0.off" "$tosca/meshes/dog1.off" --json --top 25 --samples 200
-run match-dense match "$cgal/bear.off" "$cgal/bear.off" --dense --vertices 600 --top 10
+run match-json match "$tosca/meshes/dog0.off" "$tosca/meshes/dog1.off" --json --top 25 --samples 200 --method assignment
+run match-dense match "$cgal/bear.off" "$cgal/bear.off" --dense --vertices 600 --top 10 --method assignment
+run match-fmap-json match "$tosca/meshes/dog0.off" "$tosca/meshes/dog1.off" --json --top 25 --basis 10,20 --zoomout-to 80
 run evaluate evaluate-matches "$pairs" --json --plot evaluate.png --vertices 1000
-run evaluate-text evaluate-matches "$pairs" --vertices 800 --samples 150 --seed 4
+run evaluate-text evaluate-matches "$pairs" --vertices 800 --samples 150 --seed 4 --method assignment
+run evaluate-fmap-text evaluate-matches "$pairs" --vertices 800 --error-samples 300 --seed 4
 
 echo "snapshot: signatures, spectra, meshes" >&2
 run hks hks "$cgal/man.off" -o hks.ply --csv hks.csv
