@@ -165,7 +165,8 @@ void print_json_report(const EvaluateOptions& o, const std::vector<ManifestEntry
                                  {"method", to_string(o.match.method)},
                                  {"settings", match_settings(o.match)},
                                  {"vertices", o.intake.vertices},
-                                 {"samples", o.samples},
+                                 {"dense", o.match.dense_rows},
+                                 {"error_samples", o.samples},
                                  {"thresholds", p.curve.thresholds},
                                  {"curve", p.curve.fraction},
                                  {"chance", p.chance.fraction},
@@ -250,7 +251,7 @@ Command make_evaluate_matches_command(CLI::App& parent) {
       "resampled B) from the match to the true partner, over sqrt(area); with the chance level (partners shuffled)");
   app->add_option("manifest", options->manifest, "CSV with header file,class (paths relative to it)")->required();
   app->add_flag("--json", options->json,
-                "Print {\"thresholds\", \"curve\", \"chance\", \"mean\", \"chance_mean\", \"mean_error\", "
+                "Print {\"method\", \"thresholds\", \"curve\", \"chance\", \"mean\", \"chance_mean\", \"mean_error\", "
                 "\"chance_mean_error\", \"matches\", \"pairs\": [...]} as JSON");
   app->add_option("--plot", options->plot, "Write the curves as a PNG line chart");
   app->add_option("--seed", options->seed, "Seed of the chance level's shuffles (pair k uses seed + k)")
