@@ -31,6 +31,8 @@ DenseMatchOptions quick() {
   o.spectral.eigenpairs = 100;
   o.fmap.probes.eigenpairs = 60;
   o.zoomout.to = 60;
+  o.bases = {6, 12, 20};  // three candidates, not seven: the sanitizer run pays for each
+  o.select_at = 30;
   return o;
 }
 
