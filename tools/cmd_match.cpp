@@ -235,7 +235,10 @@ Command make_match_command(CLI::App& parent) {
   app->add_option("--ply", options->ply,
                   "Write both input meshes side by side (.ply): fmap colours B by position and A by its image; "
                   "assignment paints matched points in matching colours");
-  app->add_option("--top", options->top, "Keep the N cheapest pairs (default: all)")->check(CLI::PositiveNumber);
+  app->add_option(
+         "--top", options->top,
+         "Keep the N cheapest pairs, listed cheapest first (default: all; fmap lists every vertex of A in order)")
+      ->check(CLI::PositiveNumber);
   app->add_flag(
       "--json", options->json,
       "Print {\"a\", \"b\", \"method\", \"matches\": [{\"a\", \"b\", \"cost\"}], \"total_cost\", \"pairs\"} as JSON "
