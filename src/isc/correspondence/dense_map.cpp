@@ -6,7 +6,6 @@
 #include "isc/core/parallel.h"
 #include "isc/correspondence/correspondence.h"
 #include "isc/fmap/operators.h"
-#include "isc/geodesic/geodesic.h"
 #include "isc/io/mesh_io.h"
 
 namespace isc {
@@ -117,14 +116,7 @@ PairScore score_dense_map(const DenseShape& a, const DenseShape& b, const DenseM
     matched.push_back(b.mesh_of_input[static_cast<std::size_t>(map.target[static_cast<std::size_t>(i)])]);
     truth.push_back(b.mesh_of_input[static_cast<std::size_t>(i)]);
   }
-  const GeodesicSolver geodesics(b.mesh, GeodesicMethod::Heat);
-  PairScore score;
-  score.errors = geodesic_errors(b.mesh, geodesics, matched, truth);
-  const std::vector<int> perm = seeded_permutation(static_cast<int>(matched.size()), seed);
-  std::vector<int> shuffled(matched.size());
-  for (std::size_t i = 0; i < matched.size(); ++i) shuffled[i] = matched[static_cast<std::size_t>(perm[i])];
-  score.chance = geodesic_errors(b.mesh, geodesics, shuffled, truth);
-  return score;
+  return score_matches(b.mesh, matched, truth, seed);
 }
 
 }  // namespace isc

@@ -51,13 +51,18 @@ PairScore score_pair(const PointShape& a, const PointShape& b, unsigned long lon
   for (std::size_t i = 0; i < truth_input.size(); ++i)
     truth_points.row(static_cast<Eigen::Index>(i)) = b.input.V.row(truth_input[i]);
   const std::vector<int> truth = nearest_vertices(truth_points, b.mesh.V);
-  const GeodesicSolver geodesics(b.mesh, GeodesicMethod::Heat);
+  return score_matches(b.mesh, matched, truth, seed);
+}
+
+PairScore score_matches(const TriMesh& b, const std::vector<int>& matched, const std::vector<int>& truth,
+                        unsigned long long seed) {
+  const GeodesicSolver geodesics(b, GeodesicMethod::Heat);
   PairScore score;
-  score.errors = geodesic_errors(b.mesh, geodesics, matched, truth);
+  score.errors = geodesic_errors(b, geodesics, matched, truth);
   const std::vector<int> perm = seeded_permutation(static_cast<int>(matched.size()), seed);
   std::vector<int> shuffled(matched.size());
   for (std::size_t i = 0; i < matched.size(); ++i) shuffled[i] = matched[static_cast<std::size_t>(perm[i])];
-  score.chance = geodesic_errors(b.mesh, geodesics, shuffled, truth);
+  score.chance = geodesic_errors(b, geodesics, shuffled, truth);
   return score;
 }
 

@@ -48,6 +48,13 @@ struct PairScore {
   std::vector<double> chance;  ///< the same with B's matched points shuffled (seeded_permutation(seed))
 };
 
+/// The scores of matches on one mesh B (vertices of B, one true partner
+/// per match): geodesic_errors by the heat method, and the chance level,
+/// the same with `matched` shuffled by seeded_permutation(seed). Throws
+/// what geodesic_errors throws.
+PairScore score_matches(const TriMesh& b, const std::vector<int>& matched, const std::vector<int>& truth,
+                        unsigned long long seed);
+
 /// Matches A's rows to B's and scores each match: the true partner of A's
 /// row is its input id in B, carried to B's nearest vertex of `mesh`;
 /// distances by the heat method on B. Deterministic. Throws InvalidInput
