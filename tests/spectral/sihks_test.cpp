@@ -9,16 +9,11 @@
 #include "isc/core/exceptions.h"
 #include "isc/spectral/hks.h"
 #include "isc/spectral/laplacian.h"
+#include "isc/spectral/mesh_hks.h"
 #include "support/shapes.h"
 
 namespace isc {
 namespace {
-
-Spectrum cotan_spectrum(const TriMesh& mesh, int k) {
-  SpectrumOptions options;
-  options.k = k;
-  return spectrum(laplacian(mesh, LaplacianKind::Cotan), options);
-}
 
 TriMesh scaled(const TriMesh& mesh, double factor) {
   TriMesh out = mesh;
@@ -34,7 +29,7 @@ double max_relative_difference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& 
 }
 
 TEST(Sihks, TimesFollowThePapersGrid) {
-  const Spectrum s = cotan_spectrum(test::bumpy_torus(24, 10), 40);
+  const Spectrum s = mesh_spectrum(test::bumpy_torus(24, 10), {LaplacianKind::Cotan, {40}});
   const std::vector<double> t = sihks_times(s);
   ASSERT_EQ(t.size(), 385u);  // τ = 1, 1 + 1/16, …, 25
   EXPECT_NEAR(t.front(), 0.01 / s.values[39], 1e-12 * t.front());
@@ -50,8 +45,9 @@ TEST(Sihks, TimesFollowThePapersGrid) {
 
 TEST(Sihks, IsNearlyConstantOnASphere) {
   // 25 eigenpairs: the complete eigenspaces of degree 0 to 4 (see wks_test.cpp).
-  const Eigen::MatrixXd sphere = scale_invariant_hks(cotan_spectrum(test::icosphere(4), 25));
-  const Eigen::MatrixXd torus = scale_invariant_hks(cotan_spectrum(test::bumpy_torus(24, 10), 25));
+  const Eigen::MatrixXd sphere = scale_invariant_hks(mesh_spectrum(test::icosphere(4), {LaplacianKind::Cotan, {25}}));
+  const Eigen::MatrixXd torus =
+      scale_invariant_hks(mesh_spectrum(test::bumpy_torus(24, 10), {LaplacianKind::Cotan, {25}}));
   double worst_sphere = 0.0, worst_torus = 0.0;
   for (Eigen::Index j = 0; j < sphere.cols(); ++j) {
     const auto spread = [](const Eigen::VectorXd& c) {
@@ -66,8 +62,8 @@ TEST(Sihks, IsNearlyConstantOnASphere) {
 
 TEST(Sihks, UniformScaleLeavesItUnchangedButNotTheHks) {
   const TriMesh mesh = test::bumpy_torus(24, 10);
-  const Spectrum a = cotan_spectrum(mesh, 40);
-  const Spectrum b = cotan_spectrum(scaled(mesh, 3.0), 40);
+  const Spectrum a = mesh_spectrum(mesh, {LaplacianKind::Cotan, {40}});
+  const Spectrum b = mesh_spectrum(scaled(mesh, 3.0), {LaplacianKind::Cotan, {40}});
   EXPECT_LT(max_relative_difference(scale_invariant_hks(a), scale_invariant_hks(b)), 1e-7);
   // The HKS at the same times is another function altogether.
   const std::vector<double> times = sihks_times(a);
@@ -83,7 +79,8 @@ TEST(Sihks, DftRemovesTheShiftOfThePapersFixedGrid) {
   const TriMesh mesh = scaled(test::bumpy_torus(24, 10), 300.0);
   SihksOptions paper;
   paper.time_unit = 1.0;
-  const Spectrum a = cotan_spectrum(mesh, 40), b = cotan_spectrum(scaled(mesh, 2.0), 40);
+  const Spectrum a = mesh_spectrum(mesh, {LaplacianKind::Cotan, {40}}),
+                 b = mesh_spectrum(scaled(mesh, 2.0), {LaplacianKind::Cotan, {40}});
   ASSERT_LT(a.values[39] * 2.0, 2e-3);
   ASSERT_GT(b.values[1] * std::pow(2.0, 25.0), 50.0);
   EXPECT_LT(max_relative_difference(scale_invariant_hks(a, paper), scale_invariant_hks(b, paper)), 2e-3);
@@ -122,7 +119,7 @@ TEST(Sihks, AgreesWithADenseDecompositionOfASmallMesh) {
       expected(x, w) = std::abs(sum);
     }
   }
-  const Eigen::MatrixXd got = scale_invariant_hks(cotan_spectrum(mesh, k));
+  const Eigen::MatrixXd got = scale_invariant_hks(mesh_spectrum(mesh, {LaplacianKind::Cotan, {k}}));
   ASSERT_EQ(got.rows(), expected.rows());
   ASSERT_EQ(got.cols(), expected.cols());
   EXPECT_LT((got - expected).cwiseAbs().maxCoeff(), 1e-6 * expected.cwiseAbs().maxCoeff());
@@ -139,7 +136,7 @@ TEST(Sihks, RefusesTooFewEigenpairsAndBadOptions) {
     EXPECT_NE(std::string(e.what()).find("at least 2 eigenpairs"), std::string::npos) << e.what();
   }
   EXPECT_THROW(scale_invariant_hks(Spectrum{}), InvalidInput);
-  const Spectrum s = cotan_spectrum(test::icosphere(2), 20);
+  const Spectrum s = mesh_spectrum(test::icosphere(2), {LaplacianKind::Cotan, {20}});
   const auto with = [](auto change) {
     SihksOptions o;
     change(o);

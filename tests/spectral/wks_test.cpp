@@ -7,16 +7,11 @@
 
 #include "isc/core/exceptions.h"
 #include "isc/spectral/laplacian.h"
+#include "isc/spectral/mesh_hks.h"
 #include "support/shapes.h"
 
 namespace isc {
 namespace {
-
-Spectrum cotan_spectrum(const TriMesh& mesh, int k) {
-  SpectrumOptions options;
-  options.k = k;
-  return spectrum(laplacian(mesh, LaplacianKind::Cotan), options);
-}
 
 double relative_spread(const Eigen::VectorXd& column) {
   return (column.maxCoeff() - column.minCoeff()) / column.cwiseAbs().maxCoeff();
@@ -48,7 +43,7 @@ TEST(Wks, MatchesTheFormulaOnAKnownSpectrum) {
 }
 
 TEST(Wks, EnergiesSpanTheSpectrumAsTheAuthorsCodeDoes) {
-  const Spectrum s = cotan_spectrum(test::bumpy_torus(24, 10), 40);
+  const Spectrum s = mesh_spectrum(test::bumpy_torus(24, 10), {LaplacianKind::Cotan, {40}});
   const std::vector<double> e = wks_energies(s);
   ASSERT_EQ(e.size(), 100u);
   EXPECT_NEAR(e.front(), std::log(s.values[1]), 1e-12);
@@ -61,7 +56,7 @@ TEST(Wks, EveryColumnIntegratesToOne) {
   // so Σ_x M(x) WKS(x, e) = 1 for every energy.
   const TriMesh mesh = test::bumpy_torus(24, 10);
   const Eigen::VectorXd M = laplacian(mesh, LaplacianKind::Cotan).M;
-  const Eigen::MatrixXd w = wave_kernel_signature(cotan_spectrum(mesh, 40));
+  const Eigen::MatrixXd w = wave_kernel_signature(mesh_spectrum(mesh, {LaplacianKind::Cotan, {40}}));
   ASSERT_EQ(w.cols(), 100);
   for (Eigen::Index j = 0; j < w.cols(); ++j) EXPECT_NEAR(M.dot(w.col(j)), 1.0, 1e-9);
 }
@@ -70,8 +65,9 @@ TEST(Wks, IsNearlyConstantOnASphere) {
   // 25 eigenpairs: the complete eigenspaces of degree 0 to 4, whose Σ φ² is
   // the same at every point of a round sphere (the icosphere's 2562 vertices
   // keep each cluster of eigenvalues tight). A torus is far from that.
-  const Eigen::MatrixXd sphere = wave_kernel_signature(cotan_spectrum(test::icosphere(4), 25));
-  const Eigen::MatrixXd torus = wave_kernel_signature(cotan_spectrum(test::bumpy_torus(24, 10), 25));
+  const Eigen::MatrixXd sphere = wave_kernel_signature(mesh_spectrum(test::icosphere(4), {LaplacianKind::Cotan, {25}}));
+  const Eigen::MatrixXd torus =
+      wave_kernel_signature(mesh_spectrum(test::bumpy_torus(24, 10), {LaplacianKind::Cotan, {25}}));
   double worst_sphere = 0.0, worst_torus = 0.0;
   for (Eigen::Index j = 0; j < sphere.cols(); ++j) {
     worst_sphere = std::max(worst_sphere, relative_spread(sphere.col(j)));
@@ -110,7 +106,7 @@ TEST(Wks, AgreesWithADenseDecompositionOfASmallMesh) {
       expected(x, j) = sum / c;
     }
   }
-  const Eigen::MatrixXd got = wave_kernel_signature(cotan_spectrum(mesh, k));
+  const Eigen::MatrixXd got = wave_kernel_signature(mesh_spectrum(mesh, {LaplacianKind::Cotan, {k}}));
   ASSERT_EQ(got.rows(), expected.rows());
   ASSERT_EQ(got.cols(), expected.cols());
   EXPECT_LT((got - expected).cwiseAbs().maxCoeff(), 1e-7 * expected.cwiseAbs().maxCoeff());
@@ -131,7 +127,7 @@ TEST(Wks, NeverNaNWhenTheGaussianIsNarrowBesideTheGaps) {
 }
 
 TEST(Wks, RefusesTooFewEigenpairsAndBadOptions) {
-  const Spectrum s = cotan_spectrum(test::icosphere(2), 2);  // λ = 0 and one positive
+  const Spectrum s = mesh_spectrum(test::icosphere(2), {LaplacianKind::Cotan, {2}});  // λ = 0 and one positive
   try {
     wave_kernel_signature(s);
     FAIL() << "expected InvalidInput";
@@ -139,7 +135,7 @@ TEST(Wks, RefusesTooFewEigenpairsAndBadOptions) {
     EXPECT_NE(std::string(e.what()).find("at least 2 positive eigenvalues"), std::string::npos) << e.what();
   }
   EXPECT_THROW(wave_kernel_signature(Spectrum{}), InvalidInput);
-  const Spectrum ok = cotan_spectrum(test::icosphere(2), 20);
+  const Spectrum ok = mesh_spectrum(test::icosphere(2), {LaplacianKind::Cotan, {20}});
   EXPECT_THROW(wave_kernel_signature(ok, WksOptions{1, 6.0}), InvalidInput);
   EXPECT_THROW(wave_kernel_signature(ok, WksOptions{100, 0.0}), InvalidInput);
   EXPECT_THROW(wave_kernel_signature(ok, WksOptions{100, std::nan("")}), InvalidInput);
