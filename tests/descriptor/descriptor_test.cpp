@@ -40,7 +40,9 @@ bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
 }
 
 TEST(Descriptor, DefaultShapeIs500By12AndDeterministic) {
-  const TriMesh mesh = test::bumpy_torus(50, 40);
+  // 560 vertices: enough for the default 500 samples, small enough that five
+  // whole describe() runs stay cheap under the sanitizers.
+  const TriMesh mesh = test::bumpy_torus(28, 20);
   const Descriptor a = describe(mesh);
   EXPECT_EQ(a.matrix.rows, 500);
   EXPECT_EQ(a.matrix.cols, 12);
