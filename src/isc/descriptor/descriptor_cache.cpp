@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "isc/core/atomic_file.h"
+#include "isc/core/detail/binary_buffer.h"
 #include "isc/core/detail/hash.h"
 #include "isc/core/exceptions.h"
 #include "isc/io/mesh_io.h"
@@ -41,67 +42,8 @@ constexpr std::uint32_t kByteOrder = 0x01020304u;
 // file is not one of ours and is not read into memory.
 constexpr std::uintmax_t kMaxEntryBytes = std::uintmax_t{1} << 30;
 
-class Writer {
- public:
-  template <typename T>
-  void put(const T& value) {
-    bytes(&value, sizeof(T));
-  }
-  void bytes(const void* data, std::size_t size) {
-    const auto* p = static_cast<const char*>(data);
-    buffer_.insert(buffer_.end(), p, p + size);
-  }
-  void text(const std::string& s) {
-    put(static_cast<std::uint32_t>(s.size()));
-    bytes(s.data(), s.size());
-  }
-  void floats(const std::vector<float>& v) {
-    put(static_cast<std::int32_t>(v.size()));
-    bytes(v.data(), v.size() * sizeof(float));
-  }
-  std::vector<char>& buffer() { return buffer_; }
-
- private:
-  std::vector<char> buffer_;
-};
-
-/// Reads from a checked buffer; any read past its end throws.
-class Reader {
- public:
-  Reader(const char* data, std::size_t size) : data_(data), size_(size) {}
-  template <typename T>
-  T get() {
-    T value;
-    std::memcpy(&value, take(sizeof(T)), sizeof(T));
-    return value;
-  }
-  const char* take(std::size_t n) {
-    if (n > size_ - at_) throw IoError("truncated");
-    const char* p = data_ + at_;
-    at_ += n;
-    return p;
-  }
-  std::string text() {
-    const auto n = get<std::uint32_t>();
-    return std::string(take(n), n);
-  }
-  /// A count, then that many floats, each finite (else IoError).
-  std::vector<float> floats() {
-    const auto count = get<std::int32_t>();
-    if (count < 0 || static_cast<std::uint64_t>(count) > size_ - at_) throw IoError("floats");
-    std::vector<float> v(static_cast<std::size_t>(count));
-    if (count > 0) std::memcpy(v.data(), take(v.size() * sizeof(float)), v.size() * sizeof(float));
-    for (float x : v)
-      if (!std::isfinite(x)) throw IoError("non-finite value");
-    return v;
-  }
-  bool done() const { return at_ == size_; }
-
- private:
-  const char* data_;
-  std::size_t size_;
-  std::size_t at_ = 0;
-};
+using detail::Reader;
+using detail::Writer;
 
 }  // namespace
 
