@@ -1,4 +1,4 @@
-// isc build-bank MANIFEST.csv -o BANK.yml.gz: class templates from labelled
+// isc build-bank MANIFEST.csv -o BANK: class templates from labelled
 // meshes, with every descriptor parameter, for classify and compare-metrics.
 
 #include <algorithm>
@@ -25,6 +25,7 @@ struct BuildBankOptions {
   BankMode mode = BankSettings{}.mode;
   ColumnNormalization normalization = BankSettings{}.normalization;
   int points = 0;
+  std::string format = "auto";
   bool skip_failed = false;
   std::string png_dir;
   MeshOptions intake;
@@ -112,7 +113,7 @@ void run_build_bank(const BuildBankOptions& o) {
     for (std::size_t t = 0; t < bank.templates.size(); ++t)
       write_descriptor_png((fs::path(o.png_dir) / png_name(bank, t)).string(), bank.templates[t].matrix);
   }
-  write_bank(o.output, bank);
+  write_bank(o.output, bank, o.format == "auto" ? bank_format_for(o.output) : from_string<BankFormat>(o.format));
   std::ostringstream line;
   line << "wrote " << o.output << " (" << classes.size() << " classes, " << bank.templates.size() << " templates, mode "
        << to_string(o.mode) << ", from " << members.size() << " meshes)";
@@ -129,7 +130,12 @@ Command make_build_bank_command(CLI::App& parent) {
   CLI::App* app =
       parent.add_subcommand("build-bank", "Build a template bank from a labelled manifest (CSV: file,class)");
   app->add_option("manifest", options->manifest, "CSV with header file,class; paths relative to it")->required();
-  app->add_option("-o,--output", options->output, "Bank file to write (.yml.gz)")->required();
+  app->add_option("-o,--output", options->output, "Bank file to write (e.g. BANK.iscbank; BANK.yml.gz for YAML)")
+      ->required();
+  add_enum_text_option<BankFormat>(*app, "--format", options->format,
+                                   "File format (auto: yaml for a name ending .yml, .yml.gz, .yaml or .yaml.gz, "
+                                   "else binary)",
+                                   {"auto"});
   add_enum_option(*app, "--mode", options->mode, "Templates per class");
   add_enum_option(*app, "--normalization", options->normalization, "Per-column normalization before matching");
   app->add_option("--points", options->points,

@@ -147,6 +147,38 @@ TEST_F(BankCli, OptionsThatDisagreeWithTheBankAreRefused) {
   EXPECT_EQ(r.status, 0) << r.err;
 }
 
+TEST_F(BankCli, BinaryAndYamlBanksGiveTheSameAnswers) {
+  write_two_classes();
+  // The name picks the format unless --format says otherwise.
+  ASSERT_EQ(isc("build-bank train.csv -o bank.iscbank --points 20" + kFast + cache()).status, 0);
+  ASSERT_EQ(isc("build-bank train.csv -o bank.yml.gz --points 20" + kFast + cache()).status, 0);
+  ASSERT_EQ(isc("build-bank train.csv -o forced.yml --format binary --points 20" + kFast + cache()).status, 0);
+  ASSERT_EQ(isc("build-bank train.csv -o forced.bank --format yaml --points 20" + kFast + cache()).status, 0);
+  EXPECT_EQ(slurp(file("bank.iscbank")).substr(0, 12), "isc-bank-b1\n");
+  EXPECT_EQ(slurp(file("forced.yml")), slurp(file("bank.iscbank")));
+  EXPECT_EQ(slurp(file("forced.bank")).rfind("%YAML:1.0\n---\nformat: isc-bank-1\n", 0), 0u);
+  const std::string query = " sphere1.off torus0.off torus2.off --json" + cache();
+  for (const std::string by : {"fused", "template --metric all", "matching"}) {
+    const RunResult yaml = isc("classify --bank bank.yml.gz --by " + by + query);
+    ASSERT_EQ(yaml.status, 0) << yaml.err;
+    for (const std::string bank : {"bank.iscbank", "forced.yml", "forced.bank"}) {
+      const RunResult r = isc("classify --bank " + bank + " --by " + by + query);
+      EXPECT_EQ(r.status, 0) << r.err;
+      EXPECT_EQ(r.out, yaml.out) << bank << " --by " << by;
+    }
+  }
+  const RunResult bad = isc("build-bank train.csv -o x.bank --format json" + kFast + cache());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--format"), std::string::npos) << bad.err;
+  // A damaged binary bank: one line naming it.
+  const std::string bytes = slurp(file("bank.iscbank"));
+  write_text("cut.iscbank", bytes.substr(0, bytes.size() / 2));
+  const RunResult cut = isc("classify sphere0.off --bank cut.iscbank" + cache());
+  EXPECT_EQ(cut.status, 1);
+  EXPECT_EQ(lines(cut.err), 1) << cut.err;
+  EXPECT_EQ(cut.err.rfind("isc: cut.iscbank: damaged or truncated bank file", 0), 0u) << cut.err;
+}
+
 TEST_F(BankCli, DamagedBanksAreRefusedWithOneLine) {
   write_two_classes();
   ASSERT_EQ(isc("build-bank train.csv -o bank.yml" + kFast + cache()).status, 0);
@@ -317,7 +349,7 @@ TEST_F(BankCli, DefaultBankClassifiesTheCgalManAndBear) {
 TEST_F(BankCli, ShippedThreeClassBankClassifiesTheCgalManAndBearByMatching) {
   if (!fs::exists(cgal_mesh("man.off")) || !fs::exists(cgal_mesh("bear.off")))
     GTEST_SKIP() << "libcgal-demo's man.off / bear.off not unpacked in " ISC_DATA_DIR;
-  const std::string bank = std::string(ISC_SOURCE_DIR) + "/templates/shrec07-3class.yml.gz";
+  const std::string bank = std::string(ISC_SOURCE_DIR) + "/templates/shrec07-3class.iscbank";
   const RunResult r = isc("classify '" + cgal_mesh("man.off") + "' '" + cgal_mesh("bear.off") + "' --bank '" + bank +
                           "' --by matching --json" + cache());
   ASSERT_EQ(r.status, 0) << r.err;

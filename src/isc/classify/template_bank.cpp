@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <set>
 
+#include "isc/classify/detail/bank_binary.h"
 #include "isc/core/atomic_file.h"
 #include "isc/core/detail/hash.h"
 #include "isc/core/detail/opencv_error.h"
@@ -222,15 +225,42 @@ TemplateFusion template_fusion(const std::vector<Template>& templates, int threa
   return fusion;
 }
 
-void write_bank(const std::string& path, const TemplateBank& bank) {
+namespace detail {
+
+void write_bank_header(cv::FileStorage& fs, const TemplateBank& bank) {
+  fs << "vertices" << static_cast<int>(bank.vertices);
+  write_descriptor_options(fs, bank.options);
+  fs << "mode" << to_string(bank.settings.mode);
+  fs << "normalization" << to_string(bank.settings.normalization);
+  fs << "classes" << bank.classes;
+}
+
+void read_bank_header(const cv::FileNode& root, const std::string& path, TemplateBank& bank) {
+  const cv::FileNode vertices = root["vertices"];
+  if (!vertices.isInt() || static_cast<int>(vertices) < 0) throw IoError(path + ": bad or missing 'vertices'");
+  bank.vertices = static_cast<std::size_t>(static_cast<int>(vertices));
+  bank.options = read_descriptor_options(root, path);
+  const cv::FileNode mode = root["mode"], normalization = root["normalization"];
+  if (!mode.isString() || !normalization.isString()) throw IoError(path + ": missing 'mode' or 'normalization'");
+  bank.settings.mode = from_string<BankMode>(mode.string());
+  bank.settings.normalization = from_string<ColumnNormalization>(normalization.string());
+  const cv::FileNode classes = root["classes"];
+  if (!classes.isSeq() || classes.size() == 0) throw IoError(path + ": the bank lists no classes");
+  for (const auto& c : classes) {
+    if (!c.isString() || c.string().empty()) throw IoError(path + ": a class name is not a string");
+    bank.classes.push_back(c.string());
+  }
+}
+
+}  // namespace detail
+
+namespace {
+
+void write_yaml_bank(const std::string& path, const TemplateBank& bank) {
   write_storage(path, "bank", [&](cv::FileStorage& fs) {
     fs << "format"
        << "isc-bank-1";
-    fs << "vertices" << static_cast<int>(bank.vertices);
-    write_descriptor_options(fs, bank.options);
-    fs << "mode" << to_string(bank.settings.mode);
-    fs << "normalization" << to_string(bank.settings.normalization);
-    fs << "classes" << bank.classes;
+    detail::write_bank_header(fs, bank);
     auto write_list = [&fs](const std::string& name, const std::vector<Template>& list) {
       fs << name << "[";
       for (const auto& t : list) {
@@ -260,12 +290,9 @@ void write_bank(const std::string& path, const TemplateBank& bank) {
   });
 }
 
-TemplateBank read_bank(const std::string& path) {
-  // Only regular files: opening a named pipe nobody writes to would hang.
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-    throw IoError(path + ": not a regular file");
-  if (!std::ifstream(path)) throw IoError(path + ": cannot open bank file");
+/// Reads a YAML bank: its nodes, then its checksum once check_bank has
+/// passed. Returns the bank and the stored checksum.
+std::pair<TemplateBank, std::string> read_yaml_bank(const std::string& path) {
   check_storage(path, "%YAML:1.0\n---\nformat: isc-bank-1\n", "an isc template bank");
   TemplateBank bank;
   std::string checksum;
@@ -274,20 +301,7 @@ TemplateBank read_bank(const std::string& path) {
     if (!fs.isOpened()) throw IoError(path + ": cannot open bank file");
     const cv::FileNode format = fs["format"];
     if (!format.isString() || format.string() != "isc-bank-1") throw IoError(path + ": not an isc template bank");
-    const cv::FileNode vertices = fs["vertices"];
-    if (!vertices.isInt() || static_cast<int>(vertices) < 0) throw IoError(path + ": bad or missing 'vertices'");
-    bank.vertices = static_cast<std::size_t>(static_cast<int>(vertices));
-    bank.options = read_descriptor_options(fs.root(), path);
-    const cv::FileNode mode = fs["mode"], normalization = fs["normalization"];
-    if (!mode.isString() || !normalization.isString()) throw IoError(path + ": missing 'mode' or 'normalization'");
-    bank.settings.mode = from_string<BankMode>(mode.string());
-    bank.settings.normalization = from_string<ColumnNormalization>(normalization.string());
-    const cv::FileNode classes = fs["classes"];
-    if (!classes.isSeq() || classes.size() == 0) throw IoError(path + ": the bank lists no classes");
-    for (const auto& c : classes) {
-      if (!c.isString() || c.string().empty()) throw IoError(path + ": a class name is not a string");
-      bank.classes.push_back(c.string());
-    }
+    detail::read_bank_header(fs.root(), path, bank);
     auto read_list = [&](const cv::FileNode& list, std::vector<Template>& into) {
       for (const auto& node : list) {
         Template t;
@@ -343,11 +357,15 @@ TemplateBank read_bank(const std::string& path) {
     // (found by fuzzing: std::length_error from a mangled key).
     throw IoError(path + ": malformed bank file (" + e.what() + ")");
   }
+  return {std::move(bank), checksum};
+}
+
+/// What either reader leaves to check: what the options imply for the rest
+/// of the file, so that a forged bank is refused here, naming it, instead
+/// of failing on the query.
+void check_bank(const std::string& path, const TemplateBank& bank) {
   std::set<std::string> names(bank.classes.begin(), bank.classes.end());
   if (names.size() != bank.classes.size()) throw IoError(path + ": a class is listed twice");
-  // The options were validated as the command line validates them; what
-  // remains is what they imply for the rest of the file, so that a forged
-  // bank is refused here, naming it, instead of failing on the query.
   const DescriptorOptions& o = bank.options;
   check_vertices(path, bank.vertices, o);
   if (bank.settings.points > o.samples)
@@ -355,7 +373,7 @@ TemplateBank read_bank(const std::string& path) {
                   std::to_string(o.samples) + " samples");
   const std::string shape = std::to_string(o.rows()) + " x " + std::to_string(o.columns());
   for (const auto& t : bank.templates)
-    if (bank.has_global() != !t.global.empty() ||
+    if (bank.has_global() != t.global.complete() || (!bank.has_global() && !t.global.empty()) ||
         (bank.has_global() && t.global.distances.size() != bank.templates.front().global.distances.size()))
       throw IoError(path +
                     ": global descriptors and 'scales' must be given for every template or none, histograms "
@@ -378,7 +396,53 @@ TemplateBank read_bank(const std::string& path) {
                     std::to_string(o.columns()));
     if (!cv::checkRange(t.matrix)) throw IoError(path + ": a point set holds a non-finite value");
   }
-  if (checksum != bank_checksum(bank)) throw IoError(path + ": checksum mismatch (the file was modified or damaged)");
+}
+
+}  // namespace
+
+BankFormat bank_format_for(const std::string& path) {
+  for (const char* end : {".yml", ".yml.gz", ".yaml", ".yaml.gz"}) {
+    const std::string e = end;
+    if (path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0) return BankFormat::Yaml;
+  }
+  return BankFormat::Binary;
+}
+
+void write_bank(const std::string& path, const TemplateBank& bank) { write_bank(path, bank, bank_format_for(path)); }
+
+void write_bank(const std::string& path, const TemplateBank& bank, BankFormat format) {
+  if (format == BankFormat::Yaml) return write_yaml_bank(path, bank);
+  const std::string bytes = detail::encode_binary_bank(bank);
+  write_atomically(
+      path, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); }, true);
+}
+
+TemplateBank read_bank(const std::string& path) {
+  // Only regular files: opening a named pipe nobody writes to would hang.
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw IoError(path + ": not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path + ": cannot open bank file");
+  char magic[detail::kBinaryBankMagicSize] = {};
+  in.read(magic, sizeof magic);
+  if (in.gcount() != static_cast<std::streamsize>(sizeof magic) ||
+      std::memcmp(magic, detail::kBinaryBankMagic, sizeof magic) != 0) {
+    auto [bank, checksum] = read_yaml_bank(path);
+    check_bank(path, bank);
+    if (checksum != bank_checksum(bank)) throw IoError(path + ": checksum mismatch (the file was modified or damaged)");
+    return std::move(bank);
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || size > kMaxStorageBytes)
+    throw IoError(path + ": holds more than the " + std::to_string(kMaxStorageBytes) + " bytes an isc file may hold");
+  std::string bytes(magic, sizeof magic);
+  bytes.resize(static_cast<std::size_t>(size));
+  if (!in.read(bytes.data() + sizeof magic, static_cast<std::streamsize>(size - sizeof magic)) ||
+      in.peek() != std::ifstream::traits_type::eof())
+    throw IoError(path + ": changed while it was read");
+  TemplateBank bank = detail::decode_binary_bank(bytes, path);
+  check_bank(path, bank);
   return bank;
 }
 

@@ -129,17 +129,41 @@ struct TemplateFusion {
 };
 TemplateFusion template_fusion(const std::vector<Template>& templates, int threads = 1);
 
-/// Writes the bank as OpenCV FileStorage (YAML, gzip when the name ends in
-/// .gz): format "isc-bank-1", the parameters, the class names, the
-/// templates (with global descriptors: each also "shape_dna" and "d2", and
-/// the bank nodes "scales", templates × kFusedChannels, and "unknown_above")
-/// and, with settings.points > 0, nodes "points" and "point_sets".
-/// Atomic; throws IoError naming the path.
+/// How a bank file is written. Both hold the same bank, bit for bit.
+enum class BankFormat {
+  /// Versioned, checksummed and zlib-compressed (detail/bank_binary.h): what
+  /// classify reads fastest, and a third the size of the YAML.
+  Binary,
+  /// OpenCV FileStorage (YAML, gzip when the name ends in .gz): format
+  /// "isc-bank-1", the parameters, the class names, the templates (with
+  /// global descriptors: each also "shape_dna" and "d2", and the bank nodes
+  /// "scales", templates × kFusedChannels, and "unknown_above") and, with
+  /// settings.points > 0, nodes "points" and "point_sets". For reading by
+  /// eye or by other programs.
+  Yaml,
+};
+template <>
+struct EnumTable<BankFormat> {
+  static constexpr const char* what = "bank format";
+  static constexpr EnumEntry<BankFormat> entries[] = {
+      {BankFormat::Binary, "binary", "compact and fast to read"},
+      {BankFormat::Yaml, "yaml", "OpenCV YAML, gzip for a name ending .gz"},
+  };
+};
+
+/// The format a bank file's name asks for: YAML for a name ending in .yml,
+/// .yml.gz, .yaml or .yaml.gz, binary for any other.
+BankFormat bank_format_for(const std::string& path);
+
+/// Writes the bank in `format`. Atomic; throws IoError naming the path.
+void write_bank(const std::string& path, const TemplateBank& bank, BankFormat format);
+/// Writes the bank in the format its name asks for (bank_format_for).
 void write_bank(const std::string& path, const TemplateBank& bank);
 
-/// Reads what write_bank wrote and checks it (shapes, labels, parameters).
-/// Throws IoError naming the path for a missing, truncated, tampered or
-/// otherwise malformed file.
+/// Reads what write_bank wrote, in either format (told apart by the first
+/// bytes, not the name), and checks it (shapes, labels, parameters). Throws
+/// IoError naming the path for a missing, truncated, tampered or otherwise
+/// malformed file.
 TemplateBank read_bank(const std::string& path);
 
 }  // namespace isc

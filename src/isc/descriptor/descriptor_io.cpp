@@ -355,6 +355,16 @@ void check_storage(const std::string& path, const std::string& prefix, const std
   gzclose(in);
 }
 
+void check_storage_text(const std::string& text, const std::string& path, const std::string& prefix,
+                        const std::string& what, std::uint64_t limit) {
+  if (text.compare(0, prefix.size(), prefix) != 0) throw IoError(path + ": not " + what);
+  if (text.size() > limit)
+    throw IoError(path + ": holds " + std::to_string(text.size()) + " bytes of text, more than the " +
+                  std::to_string(limit) + " an isc file may hold");
+  NestingScan scan;
+  if (!scan.feed(text.data(), text.size())) throw IoError(path + ": not " + what + " (" + scan.problem() + ")");
+}
+
 DescriptorRecord read_descriptor(const std::string& path) {
   DescriptorRecord r;
   std::string checksum;

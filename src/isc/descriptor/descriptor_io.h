@@ -67,6 +67,12 @@ constexpr std::uint64_t kMaxStorageLine = std::uint64_t{1} << 20;
 void check_storage(const std::string& path, const std::string& prefix, const std::string& what,
                    std::uint64_t limit = kMaxStorageBytes);
 
+/// check_storage for YAML text already in memory (e.g. the header of a
+/// binary bank): IoError "<path>: not <what>" unless `text` begins with
+/// `prefix`, and past the same size, nesting, indentation and line limits.
+void check_storage_text(const std::string& text, const std::string& path, const std::string& prefix,
+                        const std::string& what, std::uint64_t limit = kMaxStorageBytes);
+
 /// Throws IoError "<path>: ..." unless `vertices` (a file's resampling
 /// target) is 0 or a target resample() accepts, and, when not 0, at least
 /// `options.samples` (describe() needs a vertex per sample).

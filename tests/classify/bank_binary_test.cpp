@@ -1,0 +1,301 @@
+// The binary bank format: exact round trips in both formats, how the format
+// is chosen and recognized, and refusal of damaged and forged files.
+
+#include "isc/classify/detail/bank_binary.h"
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "isc/classify/template_bank.h"
+#include "isc/core/detail/hash.h"
+#include "isc/core/exceptions.h"
+
+namespace isc {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kRows = 16, kCols = 8, kPoints = 5;
+
+DescriptorOptions small_options() {
+  DescriptorOptions o;
+  o.samples = kRows;
+  o.radii = {0.1, 0.2};  // 2 rings × 4 bins × 1 field
+  return o;
+}
+
+/// Columns as describe() makes them: with 4 angular bins the |DFT| of the
+/// third harmonic equals the first's, so columns 3 and 7 repeat 1 and 5.
+cv::Mat descriptor_like(std::uint64_t seed, int rows) {
+  cv::Mat m(rows, kCols, CV_32FC1);
+  cv::RNG rng(seed);
+  rng.fill(m, cv::RNG::UNIFORM, 0.0, 1.0);
+  m.col(1).copyTo(m.col(3));
+  m.col(5).copyTo(m.col(7));
+  return m;
+}
+
+/// A bank with everything a bank can hold: global descriptors, scales, the
+/// unknown threshold and point sets; two classes of three.
+TemplateBank full_bank() {
+  std::vector<LabelledDescriptor> members;
+  for (int i = 0; i < 6; ++i) {
+    LabelledDescriptor m;
+    m.matrix = descriptor_like(10 + static_cast<std::uint64_t>(i), kRows);
+    m.label = i % 2;
+    m.source = "meshes/" + std::to_string(i) + ".off";
+    m.points = descriptor_like(100 + static_cast<std::uint64_t>(i), kPoints);
+    cv::RNG rng(1000 + static_cast<std::uint64_t>(i));
+    for (int k = 0; k < 30; ++k) m.global.shape_dna.push_back(static_cast<float>(rng.gaussian(1.0)));
+    for (int k = 0; k < 32; ++k) m.global.distances.push_back(static_cast<float>(rng.uniform(0.0, 0.1)));
+    members.push_back(m);
+  }
+  BankSettings settings;
+  settings.points = kPoints;
+  return build_bank({"cat", "horse"}, members, small_options(), 2000, settings);
+}
+
+bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && a.isContinuous() && b.isContinuous() &&
+         std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
+}
+
+void expect_same(const TemplateBank& a, const TemplateBank& b) {
+  EXPECT_EQ(to_string(a.options), to_string(b.options));
+  EXPECT_EQ(a.options.radii, b.options.radii);
+  EXPECT_EQ(a.vertices, b.vertices);
+  EXPECT_EQ(a.settings.mode, b.settings.mode);
+  EXPECT_EQ(a.settings.normalization, b.settings.normalization);
+  EXPECT_EQ(a.settings.points, b.settings.points);
+  EXPECT_EQ(a.classes, b.classes);
+  EXPECT_EQ(a.scales, b.scales);
+  EXPECT_EQ(std::memcmp(&a.unknown_above, &b.unknown_above, sizeof(double)), 0);
+  for (const auto* lists : {&a.templates, &a.point_sets}) {
+    const auto& other = lists == &a.templates ? b.templates : b.point_sets;
+    ASSERT_EQ(lists->size(), other.size());
+    for (std::size_t t = 0; t < other.size(); ++t) {
+      EXPECT_EQ((*lists)[t].label, other[t].label);
+      EXPECT_EQ((*lists)[t].source, other[t].source);
+      EXPECT_TRUE(same_bytes((*lists)[t].matrix, other[t].matrix)) << t;
+      EXPECT_EQ((*lists)[t].global.shape_dna, other[t].global.shape_dna);
+      EXPECT_EQ((*lists)[t].global.distances, other[t].global.distances);
+    }
+  }
+}
+
+class BankBinary : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(ISC_TEST_TMP_DIR) /
+           ("bank_binary_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  static std::string read_bytes(const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  static void write_bytes(const std::string& p, const std::string& bytes) {
+    std::ofstream(p, std::ios::binary | std::ios::trunc) << bytes;
+  }
+
+  /// read_bank(p) throws IoError naming p and containing `part`.
+  static void expect_refused(const std::string& p, const std::string& part = "") {
+    try {
+      read_bank(p);
+      ADD_FAILURE() << "no exception for " << p;
+    } catch (const IoError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind(p + ": ", 0), 0u) << what;
+      EXPECT_NE(what.find(part), std::string::npos) << "'" << part << "' not in: " << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+  }
+
+  /// The payload of a binary bank file (inflated; its checksum checked).
+  static std::string payload_of(const std::string& file) {
+    std::uint64_t size = 0;
+    std::memcpy(&size, file.data() + detail::kBinaryBankMagicSize + 4, 8);
+    std::string payload(size, '\0');
+    uLongf got = static_cast<uLongf>(size);
+    const std::size_t head = detail::kBinaryBankMagicSize + 20;
+    EXPECT_EQ(uncompress(reinterpret_cast<Bytef*>(payload.data()), &got,
+                         reinterpret_cast<const Bytef*>(file.data() + head), static_cast<uLong>(file.size() - head)),
+              Z_OK);
+    return payload;
+  }
+  /// A file around `payload` with a sound size, checksum and stream: what
+  /// a forger who knows the format writes.
+  static std::string file_of(const std::string& payload) {
+    std::string file(detail::kBinaryBankMagic, detail::kBinaryBankMagicSize);
+    const std::uint32_t order = 0x01020304u;
+    const std::uint64_t size = payload.size(), sum = Fnv1a64().add(payload.data(), payload.size()).value();
+    file.append(reinterpret_cast<const char*>(&order), 4);
+    file.append(reinterpret_cast<const char*>(&size), 8);
+    file.append(reinterpret_cast<const char*>(&sum), 8);
+    uLongf packed = compressBound(static_cast<uLong>(payload.size()));
+    std::string stream(packed, '\0');
+    compress(reinterpret_cast<Bytef*>(stream.data()), &packed, reinterpret_cast<const Bytef*>(payload.data()),
+             static_cast<uLong>(payload.size()));
+    stream.resize(packed);
+    return file + stream;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(BankBinary, BothFormatsReadBackBitForBit) {
+  const TemplateBank bank = full_bank();
+  ASSERT_TRUE(bank.has_global());
+  ASSERT_EQ(bank.point_sets.size(), 6u);
+  write_bank(path("bank.iscbank"), bank);
+  write_bank(path("bank.yml.gz"), bank);
+  const TemplateBank binary = read_bank(path("bank.iscbank")), yaml = read_bank(path("bank.yml.gz"));
+  expect_same(bank, binary);
+  expect_same(bank, yaml);
+  // Converting the YAML bank gives the same binary file, byte for byte.
+  EXPECT_EQ(detail::encode_binary_bank(yaml), read_bytes(path("bank.iscbank")));
+  // Read by content, not by name: a binary bank under a YAML name.
+  write_bank(path("binary.yml.gz"), bank, BankFormat::Binary);
+  expect_same(bank, read_bank(path("binary.yml.gz")));
+  write_bank(path("yaml.iscbank"), bank, BankFormat::Yaml);
+  expect_same(bank, read_bank(path("yaml.iscbank")));
+  EXPECT_EQ(read_bytes(path("bank.iscbank")).substr(0, 12), "isc-bank-b1\n");
+  EXPECT_EQ(read_bytes(path("yaml.iscbank")).substr(0, 10), "%YAML:1.0\n");
+}
+
+TEST_F(BankBinary, TheNameChoosesTheFormat) {
+  for (const char* yaml : {"a.yml", "a.yml.gz", "dir/a.yaml", "a.yaml.gz"})
+    EXPECT_EQ(bank_format_for(yaml), BankFormat::Yaml) << yaml;
+  for (const char* binary : {"a.iscbank", "a", "a.gz", "a.yml.bak", "yml"})
+    EXPECT_EQ(bank_format_for(binary), BankFormat::Binary) << binary;
+  EXPECT_EQ(from_string<BankFormat>("yaml"), BankFormat::Yaml);
+  EXPECT_EQ(to_string(BankFormat::Binary), "binary");
+}
+
+TEST_F(BankBinary, RepeatedColumnsAreStoredOnce) {
+  // The payload's size (bytes 16-23 of the file, before compression).
+  const auto payload_size = [](const std::string& file) {
+    std::uint64_t size = 0;
+    std::memcpy(&size, file.data() + 16, 8);
+    return size;
+  };
+  TemplateBank bank = full_bank();
+  const std::uint64_t with_repeats = payload_size(detail::encode_binary_bank(bank));
+  // Every column a copy of the first: each template stores one column's
+  // values instead of six (columns 3 and 7 repeated before).
+  for (auto& t : bank.templates)
+    for (int c = 1; c < kCols; ++c) t.matrix.col(0).copyTo(t.matrix.col(c));
+  const std::string copies = detail::encode_binary_bank(bank);
+  EXPECT_EQ(with_repeats - payload_size(copies), bank.templates.size() * 5 * kRows * sizeof(float));
+  write_bytes(path("copies.iscbank"), copies);
+  expect_same(bank, read_bank(path("copies.iscbank")));
+  // And a bank whose repeats are broken by one bit reads back with that bit.
+  bank = full_bank();
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &bank.templates[2].matrix.at<float>(4, 3), 4);
+  bits ^= 1u;
+  std::memcpy(&bank.templates[2].matrix.at<float>(4, 3), &bits, 4);
+  write_bank(path("bit.iscbank"), bank);
+  expect_same(bank, read_bank(path("bit.iscbank")));
+}
+
+TEST_F(BankBinary, DamagedFilesAreRefusedNamingTheFile) {
+  write_bank(path("bank.iscbank"), full_bank());
+  const std::string file = read_bytes(path("bank.iscbank"));
+  // Every cut through the fixed head, and cuts through the stream.
+  for (std::size_t cut : {0, 1, 11, 12, 15, 16, 23, 24, 31, 32, 40, 100, 1000})
+    if (cut < file.size()) {
+      write_bytes(path("cut.iscbank"), file.substr(0, cut));
+      expect_refused(path("cut.iscbank"));
+    }
+  write_bytes(path("cut.iscbank"), file.substr(0, file.size() - 1));
+  expect_refused(path("cut.iscbank"), "damaged or truncated");
+  write_bytes(path("long.iscbank"), file + "x");
+  expect_refused(path("long.iscbank"), "followed by other bytes");
+  // One flipped bit anywhere in the byte-order mark, the sizes or the stream.
+  for (std::size_t at : {12, 16, 17, 24, 40, 200, 2000})
+    if (at < file.size()) {
+      std::string flipped = file;
+      flipped[at] = static_cast<char>(flipped[at] ^ 0x10);
+      write_bytes(path("flipped.iscbank"), flipped);
+      expect_refused(path("flipped.iscbank"));
+    }
+  std::string other_order = file;
+  std::reverse(other_order.begin() + 12, other_order.begin() + 16);
+  write_bytes(path("order.iscbank"), other_order);
+  expect_refused(path("order.iscbank"), "other byte order");
+  // A size beyond the limit is refused before anything is allocated.
+  std::string huge = file;
+  const std::uint64_t size = std::uint64_t{1} << 40;
+  std::memcpy(huge.data() + 16, &size, 8);
+  write_bytes(path("huge.iscbank"), huge);
+  expect_refused(path("huge.iscbank"), "more than the");
+  // A sound stream of another payload: the checksum.
+  std::string swapped = file;
+  std::uint64_t sum = 0;
+  std::memcpy(&sum, swapped.data() + 24, 8);
+  sum ^= 1u;
+  std::memcpy(swapped.data() + 24, &sum, 8);
+  write_bytes(path("sum.iscbank"), swapped);
+  expect_refused(path("sum.iscbank"), "checksum mismatch");
+}
+
+TEST_F(BankBinary, ForgedPayloadsAreRefusedNamingTheFile) {
+  write_bank(path("bank.iscbank"), full_bank());
+  const std::string payload = payload_of(read_bytes(path("bank.iscbank")));
+  write_bytes(path("same.iscbank"), file_of(payload));
+  ASSERT_NO_THROW(read_bank(path("same.iscbank")));
+  std::uint32_t header = 0;
+  std::memcpy(&header, payload.data(), 4);
+  const std::size_t templates = 4 + header;  // the template count
+  // `parsed`: the payload parser alone (the fuzzer's way in) refuses it
+  // too; else it is read_bank's check of what the options imply.
+  const auto forge = [&](const std::string& name, const std::string& forged, const std::string& part,
+                         bool parsed = true) {
+    write_bytes(path(name), file_of(forged));
+    expect_refused(path(name), part);
+    if (parsed) {
+      EXPECT_THROW(detail::parse_binary_bank_payload(forged.data(), forged.size(), path(name)), IoError) << name;
+    }
+  };
+  const auto put32 = [](std::string s, std::size_t at, std::int32_t v) {
+    std::memcpy(s.data() + at, &v, 4);
+    return s;
+  };
+  forge("count.iscbank", put32(payload, templates, 0x7fffffff), "more templates than the file holds");
+  forge("none.iscbank", put32(payload, templates, 0), "malformed bank file");
+  // The first template: label, source, then rows and columns.
+  std::uint32_t source = 0;
+  std::memcpy(&source, payload.data() + templates + 8, 4);
+  const std::size_t rows = templates + 12 + source;
+  forge("rows.iscbank", put32(payload, rows, 1 << 30), "a matrix of");
+  forge("negative.iscbank", put32(payload, rows + 4, -8), "a matrix of");
+  forge("forward.iscbank", put32(payload, rows + 8, 5), "refers to column 5");
+  forge("label.iscbank", put32(payload, templates + 4, 7), "class is out of range", false);
+  forge("trailing.iscbank", payload + "x", "trailing bytes");
+  forge("short.iscbank", payload.substr(0, payload.size() - 3), "malformed bank file");
+  // The header is YAML: deep nesting never reaches OpenCV's recursive parser.
+  std::string deep = "%YAML:1.0\n---\nformat: isc-bank-b1\nx: " + std::string(100, '[') + "\n";
+  std::string nested = payload;
+  const std::uint32_t length = static_cast<std::uint32_t>(deep.size());
+  nested.replace(0, 4 + header, std::string(reinterpret_cast<const char*>(&length), 4) + deep);
+  forge("nested.iscbank", nested, "nested more than");
+  std::string retagged = payload;
+  const std::size_t tag = retagged.find("isc-bank-b1");
+  ASSERT_LT(tag, 4 + header);
+  retagged.replace(tag, 11, "isc-bank-x1");
+  forge("retagged.iscbank", retagged, "not an isc template bank");
+}
+
+}  // namespace
+}  // namespace isc
