@@ -86,7 +86,7 @@ run classify-text classify "$cgal/man.off" "$cgal/elephant.off"
 run classify-matching classify "$shrec/meshes/2.off" "$cgal/man.off" --bank bank-all.yml.gz --by matching --json
 run classify-mean classify "${some[@]}" --bank bank-mean.yml.gz --metric all
 run classify-exemplar classify "${some[@]}" --bank bank-exemplar.yml.gz --json
-run classify-3class classify "$cgal/man.off" --bank "$(dirname "$isc")/share/isc/templates/shrec07-3class.yml.gz" --by matching
+run classify-3class classify "$cgal/man.off" --bank "$(dirname "$isc")/share/isc/templates/shrec07-3class.iscbank" --by matching
 run compare-loo compare-metrics --loo "$small" --points 30 --json --plot compare-loo-plot --predictions compare-loo.csv
 run compare-markdown compare-metrics --loo "$small" --mode mean --markdown
 run compare-test compare-metrics --bank bank-exemplar.yml.gz --test "$small"

@@ -19,6 +19,6 @@ options=(--field all --times log:10 --quantiles 50 --mode all --normalization zs
 # The report's experiment: human, teddy (the report's "Bear") and ant.
 { head -n 1 "$data/manifest.csv"; grep -E ',(human|teddy|ant)$' "$data/manifest.csv"; } > "$data/manifest-3class.csv"
 
-"$isc" build-bank "$data/manifest.csv" -o templates/shrec07-20class.yml.gz "${options[@]}"
+"$isc" build-bank "$data/manifest.csv" -o templates/shrec07-20class.iscbank "${options[@]}"
 # The 3-class bank also keeps 50 points per member for `classify --by matching`.
-"$isc" build-bank "$data/manifest-3class.csv" -o templates/shrec07-3class.yml.gz "${options[@]}" --points 50
+"$isc" build-bank "$data/manifest-3class.csv" -o templates/shrec07-3class.iscbank "${options[@]}" --points 50

@@ -40,7 +40,7 @@ set_source_files_properties(build_commit.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSI
 # The shipped banks: in the build tree beside the tool (BUILD/share/isc/
 # templates), installed to PREFIX/share/isc/templates; the tool looks for
 # its default bank in both, relative to itself (tools/batch.cpp).
-file(GLOB _banks CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.yml.gz)
+file(GLOB _banks CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.iscbank)
 foreach(bank IN LISTS _banks)
   get_filename_component(_name ${bank} NAME)
   configure_file(${bank} ${CMAKE_BINARY_DIR}/share/isc/templates/${_name} COPYONLY)

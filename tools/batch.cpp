@@ -118,7 +118,7 @@ LabelledSet describe_manifest(const std::string& manifest, const std::vector<std
 }
 
 std::string default_bank_path() {
-  const std::string name = "shrec07-20class.yml.gz";
+  const std::string name = "shrec07-20class.iscbank";
   std::error_code ec;
   if (const char* dir = std::getenv("ISC_TEMPLATES_DIR"); dir && *dir) return (fs::path(dir) / name).string();
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);

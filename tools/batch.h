@@ -72,7 +72,7 @@ LabelledSet describe_manifest(const std::string& manifest, const std::vector<std
                               int points = 0);
 
 /// The 20-class bank shipped in templates/ (used when --bank is not given):
-/// $ISC_TEMPLATES_DIR/shrec07-20class.yml.gz if that variable is set, else
+/// $ISC_TEMPLATES_DIR/shrec07-20class.iscbank if that variable is set, else
 /// share/isc/templates/ beside the executable's folder (an installed isc,
 /// PREFIX/bin/isc) or in it (the build tree). Found from the executable, not
 /// from where it was built, so a moved build or install still finds it.

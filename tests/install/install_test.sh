@@ -12,7 +12,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 
 cmake --install "$build" --prefix "$scratch/prefix" >"$scratch/install.log"
 for f in bin/isc include/isc/isc.h include/isc/core/version.h lib/cmake/isc/isc-config.cmake \
-         share/isc/templates/shrec07-20class.yml.gz share/isc/templates/shrec07-3class.yml.gz; do
+         share/isc/templates/shrec07-20class.iscbank share/isc/templates/shrec07-3class.iscbank; do
   [ -f "$scratch/prefix/$f" ] || { echo "install_test: $f not installed"; exit 1; }
 done
 ls "$scratch"/prefix/lib*/libisc.so* >/dev/null || { echo "install_test: no libisc.so installed"; exit 1; }
