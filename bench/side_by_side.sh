@@ -9,7 +9,9 @@
 # which: describe (isc describe of the 10k-vertex SHREC mesh 394, one core),
 # match (isc match of two 10k-vertex chairs, one core), loo (warm
 # compare-metrics --loo over the 240 shared meshes, 2 threads; the cache is
-# filled first, outside the timing, separately for each binary), or all.
+# filled first, outside the timing, separately for each binary), classify
+# (isc classify of one cached mesh with each binary's own default bank, so
+# pass binaries that sit in their build folders), or all.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 a="$1" b="$2" repeat="${3:-5}" which="${4:-all}"
@@ -50,4 +52,9 @@ if [ "$which" = loo ] || [ "$which" = all ]; then
   "$a" "${loo[@]}" --cache "$out/cache-a" >/dev/null   # fill each binary's cache
   "$b" "${loo[@]}" --cache "$out/cache-b" >/dev/null
   compare "warm compare-metrics --loo, 240 meshes, --threads 2" ISC "${loo[@]}" --cache CACHE
+fi
+if [ "$which" = classify ] || [ "$which" = all ]; then
+  "$a" classify "$data/meshes/394.off" --cache "$out/cache-a" >/dev/null   # fill each binary's cache
+  "$b" classify "$data/meshes/394.off" --cache "$out/cache-b" >/dev/null
+  compare "classify 394.off, cached, the default bank" ISC classify "$data/meshes/394.off" --cache CACHE
 fi
