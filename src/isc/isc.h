@@ -11,6 +11,7 @@
 #include "isc/classify/matching.h"
 #include "isc/classify/retrieval.h"
 #include "isc/classify/template_bank.h"
+#include "isc/classify/template_products.h"
 #include "isc/core/atomic_file.h"
 #include "isc/core/enum_table.h"
 #include "isc/core/exceptions.h"

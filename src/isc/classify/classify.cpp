@@ -6,6 +6,8 @@
 #include <optional>
 #include <utility>
 
+#include "isc/classify/distance.h"
+#include "isc/classify/template_products.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/parallel.h"
 #include "isc/correspondence/correspondence.h"
@@ -40,17 +42,56 @@ struct ClassScores {
   }
 };
 
-/// The query already normalized with the bank's normalization.
-Prediction classify_normalized(const TemplateBank& bank, const cv::Mat& query, MatchMetric metric) {
+/// A query's score against template t of the bank under a metric.
+using TemplateScore = std::function<double(std::size_t t, MatchMetric metric)>;
+
+Prediction classify_scored(const TemplateBank& bank, MatchMetric metric, const TemplateScore& score) {
   ClassScores scores(lower_is_better(metric), bank.classes.size());
-  for (const auto& t : bank.templates) scores.offer(t.label, match_score(query, t.matrix, metric));
+  for (std::size_t t = 0; t < bank.templates.size(); ++t) scores.offer(bank.templates[t].label, score(t, metric));
   return scores.finished();
 }
 
-std::vector<Prediction> classify_all_normalized(const TemplateBank& bank, const cv::Mat& query) {
+/// The query already normalized with the bank's normalization.
+Prediction classify_normalized(const TemplateBank& bank, const cv::Mat& query, MatchMetric metric) {
+  return classify_scored(bank, metric,
+                         [&](std::size_t t, MatchMetric m) { return match_score(query, bank.templates[t].matrix, m); });
+}
+
+std::vector<Prediction> classify_all_scored(const TemplateBank& bank, const TemplateScore& score) {
   std::vector<Prediction> out;
-  for (auto metric : all_metrics()) out.push_back(classify_normalized(bank, query, metric));
+  for (auto metric : all_metrics()) out.push_back(classify_scored(bank, metric, score));
   return out;
+}
+
+std::vector<Prediction> classify_all_normalized(const TemplateBank& bank, const cv::Mat& query) {
+  return classify_all_scored(
+      bank, [&](std::size_t t, MatchMetric m) { return match_score(query, bank.templates[t].matrix, m); });
+}
+
+/// The fused prediction of a query given its template distances (the
+/// fused channel: 1 − ccoeff_normed) to each template.
+Prediction fused_scored(const TemplateBank& bank, const GlobalDescriptor& global,
+                        const std::function<double(std::size_t t)>& template_distance) {
+  std::vector<ChannelDistances> d;
+  d.reserve(bank.templates.size());
+  for (std::size_t t = 0; t < bank.templates.size(); ++t) {
+    const Template& tpl = bank.templates[t];
+    d.push_back({template_distance(t), shape_dna_distance(global, tpl.global),
+                 distance_histogram_distance(global, tpl.global)});
+  }
+  ChannelDistances scale{};
+  std::vector<double> column;
+  for (std::size_t c = 0; c < scale.size(); ++c) {
+    column.clear();
+    for (const auto& row : d) column.push_back(row[c]);
+    scale[c] = local_scale(column);
+  }
+  ClassScores scores(true, bank.classes.size());
+  for (std::size_t t = 0; t < d.size(); ++t)
+    scores.offer(bank.templates[t].label, fused_distance(d[t], scale, bank.scales[t]));
+  Prediction p = scores.finished();
+  p.unknown = p.score > bank.unknown_above;
+  return p;
 }
 
 void check_query_shape(const TemplateBank& bank, const cv::Mat& descriptor) {
@@ -162,6 +203,15 @@ void check_points(const std::vector<LabelledDescriptor>& items, int rows, int co
                          std::to_string(cols));
 }
 
+void check_fused_query(const TemplateBank& bank, const cv::Mat& descriptor, const GlobalDescriptor& global) {
+  if (!bank.has_global())
+    throw InvalidInput("classify fused: the bank holds no global descriptors (rebuild it with this version of isc)");
+  check_query_shape(bank, descriptor);
+  const GlobalDescriptor& first = bank.templates.front().global;
+  if (global.shape_dna.empty() || global.distances.size() != first.distances.size())
+    throw InvalidInput("classify fused: the query's global descriptor does not fit the bank's");
+}
+
 }  // namespace
 
 Prediction classify(const TemplateBank& bank, const cv::Mat& descriptor, MatchMetric metric) {
@@ -188,31 +238,16 @@ Prediction classify_by_matching(const TemplateBank& bank, const cv::Mat& points,
 }
 
 Prediction classify_fused(const TemplateBank& bank, const cv::Mat& descriptor, const GlobalDescriptor& global) {
-  if (!bank.has_global())
-    throw InvalidInput("classify fused: the bank holds no global descriptors (rebuild it with this version of isc)");
+  check_fused_query(bank, descriptor, global);
   const cv::Mat query = checked_query(bank, descriptor);
-  const GlobalDescriptor& first = bank.templates.front().global;
-  if (global.shape_dna.empty() || global.distances.size() != first.distances.size())
-    throw InvalidInput("classify fused: the query's global descriptor does not fit the bank's");
-  std::vector<ChannelDistances> d;
-  d.reserve(bank.templates.size());
-  for (const auto& t : bank.templates) d.push_back(channel_distances(query, global, t.matrix, t.global));
-  ChannelDistances scale{};
-  std::vector<double> column;
-  for (std::size_t c = 0; c < scale.size(); ++c) {
-    column.clear();
-    for (const auto& row : d) column.push_back(row[c]);
-    scale[c] = local_scale(column);
-  }
-  ClassScores scores(true, bank.classes.size());
-  for (std::size_t t = 0; t < d.size(); ++t)
-    scores.offer(bank.templates[t].label, fused_distance(d[t], scale, bank.scales[t]));
-  Prediction p = scores.finished();
-  p.unknown = p.score > bank.unknown_above;
-  return p;
+  return fused_scored(bank, global, [&](std::size_t t) {
+    constexpr MatchMetric metric = MatchMetric::CCoeffNormed;
+    return score_distance(metric, match_score(query, bank.templates[t].matrix, metric));
+  });
 }
 
-Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescriptor>& test, int threads) {
+Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescriptor>& test, int threads,
+                    std::size_t batched_from) {
   const bool with_matching = !bank.point_sets.empty();
   const bool with_fused = bank.has_global() && every_item_has_global(test);
   Evaluation e = start(bank.classes, with_matching, with_fused);
@@ -220,11 +255,31 @@ Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescript
     if (item.label < 0 || item.label >= static_cast<int>(bank.classes.size()))
       throw InvalidInput("evaluate: label out of range for " + item.source);
   if (with_matching) check_points(test, bank.settings.points, bank.point_sets.front().matrix.cols);
+  std::optional<TemplateProducts> products;
+  if (!test.empty() && test.size() * bank.templates.size() >= batched_from) {
+    std::vector<cv::Mat> queries, templates;
+    for (const auto& item : test) queries.push_back(checked_query(bank, item.matrix));
+    for (const auto& t : bank.templates) templates.push_back(t.matrix);
+    products.emplace(queries, templates, threads);
+  }
   std::vector<std::vector<Prediction>> predictions(test.size());
   parallel_for(test.size(), threads, [&](std::size_t i) {
-    predictions[i] = classify_all(bank, test[i].matrix);
+    if (!products) {
+      predictions[i] = classify_all(bank, test[i].matrix);
+      if (with_matching) predictions[i].push_back(classify_by_matching(bank, test[i].points));
+      if (with_fused) predictions[i].push_back(classify_fused(bank, test[i].matrix, test[i].global));
+      return;
+    }
+    predictions[i] =
+        classify_all_scored(bank, [&](std::size_t t, MatchMetric metric) { return products->score(i, t, metric); });
     if (with_matching) predictions[i].push_back(classify_by_matching(bank, test[i].points));
-    if (with_fused) predictions[i].push_back(classify_fused(bank, test[i].matrix, test[i].global));
+    if (with_fused) {
+      check_fused_query(bank, test[i].matrix, test[i].global);
+      predictions[i].push_back(fused_scored(bank, test[i].global, [&](std::size_t t) {
+        constexpr MatchMetric metric = MatchMetric::CCoeffNormed;
+        return score_distance(metric, products->score(i, t, metric));
+      }));
+    }
   });
   for (std::size_t i = 0; i < test.size(); ++i) record(e, test[i].label, std::move(predictions[i]));
   finish(e);

@@ -9,6 +9,7 @@
 
 #include "isc/classify/matching.h"
 #include "isc/classify/template_bank.h"
+#include "isc/classify/template_products.h"
 
 namespace isc {
 
@@ -88,8 +89,13 @@ struct Evaluation {
 /// rows, LabelledDescriptor::points), and when the bank and every item have
 /// global descriptors by the fused distance. Labels of the items index the
 /// bank's classes. Items are spread over `threads` threads (0: one per
-/// core); the result does not depend on the count.
-Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescriptor>& test, int threads = 1);
+/// core); the result does not depend on the count. From `batched_from`
+/// pairs of an item and a template on (default kBatchedPairs), the template
+/// scores come from one TemplateProducts (template_products.h: equal to
+/// match_score's to 1e-5) instead of a match_score call per pair and
+/// metric, which turns hours into minutes for banks of thousands.
+Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescriptor>& test, int threads = 1,
+                    std::size_t batched_from = kBatchedPairs);
 
 /// Leave-one-out: item i is classified by the bank built (with `settings`)
 /// from all items but i, and with settings.points > 0 also by matching cost

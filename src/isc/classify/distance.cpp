@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "isc/classify/fused_distance.h"
@@ -33,7 +34,8 @@ std::vector<cv::Mat> compared(const std::vector<LabelledDescriptor>& items, cons
 }
 
 Eigen::MatrixXd fused_distances(const std::vector<LabelledDescriptor>& items, const ScoringOptions& scoring,
-                                int threads, const std::function<void(std::size_t, std::size_t)>& progress) {
+                                int threads, const std::function<void(std::size_t, std::size_t)>& progress,
+                                std::size_t batched_from) {
   ScoringOptions template_scoring = scoring;
   template_scoring.by = ScoringMethod::Template;
   const std::vector<cv::Mat> matrices = compared(items, template_scoring);
@@ -42,7 +44,7 @@ Eigen::MatrixXd fused_distances(const std::vector<LabelledDescriptor>& items, co
     if (!item.global.complete()) throw InvalidInput("distances: " + item.source + " has no global descriptor");
     globals.push_back(item.global);
   }
-  const FusedSet set = fused_set(matrices, globals, threads, progress);
+  const FusedSet set = fused_set(matrices, globals, threads, progress, batched_from);
   const std::size_t n = items.size();
   Eigen::MatrixXd d = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < n; ++i)
@@ -74,13 +76,17 @@ double score_distance(MatchMetric metric, double score) {
 }
 
 Eigen::MatrixXd pairwise_distances(const std::vector<LabelledDescriptor>& items, const ScoringOptions& scoring,
-                                   int threads, const std::function<void(std::size_t, std::size_t)>& progress) {
+                                   int threads, const std::function<void(std::size_t, std::size_t)>& progress,
+                                   std::size_t batched_from) {
   if (items.empty()) throw InvalidInput("distances: no items");
-  if (scoring.by == ScoringMethod::Fused) return fused_distances(items, scoring, threads, progress);
+  if (scoring.by == ScoringMethod::Fused) return fused_distances(items, scoring, threads, progress, batched_from);
   const std::vector<cv::Mat> m = compared(items, scoring);
   const std::size_t n = m.size();
+  std::optional<TemplateProducts> products;
+  if (scoring.by == ScoringMethod::Template && n * (n + 1) / 2 >= batched_from) products.emplace(m, m, threads);
   const auto distance = [&](std::size_t i, std::size_t j) {
     if (scoring.by == ScoringMethod::Matching) return matching_cost(m[i], m[j]);
+    if (products) return score_distance(scoring.metric, products->score(i, j, scoring.metric));
     return score_distance(scoring.metric, match_score(m[i], m[j], scoring.metric));
   };
   Eigen::MatrixXd d(n, n);

@@ -12,6 +12,7 @@
 
 #include "isc/classify/matching.h"
 #include "isc/classify/template_bank.h"
+#include "isc/classify/template_products.h"
 #include "isc/core/enum_table.h"
 
 namespace isc {
@@ -68,10 +69,13 @@ double score_distance(MatchMetric metric, double score);
 /// over `threads` threads (0: one per core) and the result does not depend
 /// on the count. `progress`, when given, is called after each row of the
 /// triangle with (rows done, n), from any thread, one call at a time.
-/// Throws InvalidInput for no items, descriptors of differing shapes or,
-/// for Fused, an item without a global descriptor.
+/// From `batched_from` pairs on, Template and Fused take their template
+/// scores from one TemplateProducts (template_products.h, equal to
+/// match_score's to 1e-5). Throws InvalidInput for no items, descriptors
+/// of differing shapes or, for Fused, an item without a global descriptor.
 Eigen::MatrixXd pairwise_distances(const std::vector<LabelledDescriptor>& items, const ScoringOptions& scoring,
                                    int threads = 1,
-                                   const std::function<void(std::size_t, std::size_t)>& progress = nullptr);
+                                   const std::function<void(std::size_t, std::size_t)>& progress = nullptr,
+                                   std::size_t batched_from = kBatchedPairs);
 
 }  // namespace isc

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "isc/classify/distance.h"
@@ -28,7 +29,7 @@ double local_scale(std::vector<double> distances, int k) {
 }
 
 FusedSet fused_set(const std::vector<cv::Mat>& normalized, const std::vector<GlobalDescriptor>& globals, int threads,
-                   const std::function<void(std::size_t, std::size_t)>& progress) {
+                   const std::function<void(std::size_t, std::size_t)>& progress, std::size_t batched_from) {
   const std::size_t n = normalized.size();
   if (n == 0) throw InvalidInput("fused distance: no shapes");
   if (globals.size() != n) throw InvalidInput("fused distance: a global descriptor per shape is needed");
@@ -40,11 +41,17 @@ FusedSet fused_set(const std::vector<cv::Mat>& normalized, const std::vector<Glo
   }
   FusedSet set;
   for (auto& c : set.channels) c = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  std::optional<TemplateProducts> products;
+  if (n * (n - 1) / 2 >= batched_from) products.emplace(normalized, normalized, threads);
   std::mutex lock;  // serializes progress calls
   std::size_t done = 0;
   parallel_for(n, threads, [&](std::size_t i) {
     for (std::size_t j = i + 1; j < n; ++j) {
-      const ChannelDistances d = channel_distances(normalized[i], globals[i], normalized[j], globals[j]);
+      constexpr MatchMetric metric = MatchMetric::CCoeffNormed;
+      const ChannelDistances d = products ? ChannelDistances{score_distance(metric, products->score(i, j, metric)),
+                                                             shape_dna_distance(globals[i], globals[j]),
+                                                             distance_histogram_distance(globals[i], globals[j])}
+                                          : channel_distances(normalized[i], globals[i], normalized[j], globals[j]);
       for (std::size_t c = 0; c < d.size(); ++c)
         set.channels[c](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = d[c];
     }

@@ -24,6 +24,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "isc/classify/template_products.h"
 #include "isc/descriptor/global_descriptor.h"
 
 namespace isc {
@@ -62,10 +63,13 @@ struct FusedSet {
 /// measured once, the earlier shape first; rows are spread over `threads`
 /// threads (0: one per core) and the result does not depend on the count.
 /// `progress`, when given, is called after each row with (rows done, n),
-/// one call at a time. Throws InvalidInput for no shapes, differing sizes or
-/// an empty global descriptor.
+/// one call at a time. From `batched_from` pairs on, the template channel
+/// comes from one TemplateProducts (template_products.h, equal to
+/// match_score's to 1e-5). Throws InvalidInput for no shapes, differing
+/// sizes or an empty global descriptor.
 FusedSet fused_set(const std::vector<cv::Mat>& normalized, const std::vector<GlobalDescriptor>& globals,
-                   int threads = 1, const std::function<void(std::size_t, std::size_t)>& progress = nullptr);
+                   int threads = 1, const std::function<void(std::size_t, std::size_t)>& progress = nullptr,
+                   std::size_t batched_from = kBatchedPairs);
 
 /// Σ_c d_c / √(σ_a,c σ_b,c); a product of scales below 1e-300 (shapes with
 /// k exact duplicates) counts as 1e-300, and a channel distance that is not
