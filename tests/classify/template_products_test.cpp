@@ -159,6 +159,22 @@ TEST(TemplateProducts, EvaluateGivesTheSameAnswersBatched) {
   EXPECT_GT(errors, 0);
 }
 
+TEST(TemplateProducts, LeaveOneOutGivesTheSameAnswersBatched) {
+  const std::vector<LabelledDescriptor> items = noisy_items(30);
+  const std::vector<std::string> classes = {"a", "b", "c"};
+  const Evaluation pairwise = evaluate_leave_one_out(classes, items, small_options(), 0, BankSettings{}, 1,
+                                                     std::numeric_limits<std::size_t>::max());
+  const Evaluation batched = evaluate_leave_one_out(classes, items, small_options(), 0, BankSettings{}, 2, 0);
+  ASSERT_EQ(pairwise.metrics.size(), 7u);
+  for (std::size_t m = 0; m < pairwise.metrics.size(); ++m) {
+    EXPECT_EQ(batched.metrics[m].confusion, pairwise.metrics[m].confusion) << pairwise.metrics[m].name;
+    for (std::size_t i = 0; i < items.size(); ++i)
+      EXPECT_NEAR(batched.predictions[i][m].score, pairwise.predictions[i][m].score,
+                  1e-5 * std::max(1.0, std::abs(pairwise.predictions[i][m].score)))
+          << pairwise.metrics[m].name << " item " << i;
+  }
+}
+
 TEST(TemplateProducts, PairwiseDistancesAreTheSameBatched) {
   const std::vector<LabelledDescriptor> items = noisy_items(30);
   std::vector<ScoringOptions> scorings;

@@ -288,7 +288,7 @@ Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescript
 
 Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes, const std::vector<LabelledDescriptor>& items,
                                   const DescriptorOptions& options, std::size_t vertices, const BankSettings& settings,
-                                  int threads) {
+                                  int threads, std::size_t batched_from) {
   if (items.size() < 2) throw InvalidInput("leave-one-out needs at least two meshes");
   const bool with_matching = settings.points > 0;
   const bool with_fused = every_item_has_global(items);
@@ -311,12 +311,19 @@ Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes, const
   std::vector<int> labels;
   for (const auto& item : items) labels.push_back(item.label);
   std::vector<PairScorer> scorers;
+  std::optional<TemplateProducts> products;
   if (settings.mode == BankMode::All) {
     // The bank without item i holds exactly the other items, and for two
     // descriptors of one size every OpenCV metric is symmetric.
+    if (items.size() * (items.size() - 1) / 2 >= batched_from) {
+      std::vector<cv::Mat> matrices;
+      for (const auto& item : normalized) matrices.push_back(item.matrix);
+      products.emplace(matrices, matrices, threads);
+    }
     for (MatchMetric metric : all_metrics())
-      scorers.push_back({lower_is_better(metric), [&normalized, metric](std::size_t i, std::size_t j) {
-                           return match_score(normalized[i].matrix, normalized[j].matrix, metric);
+      scorers.push_back({lower_is_better(metric), [&normalized, &products, metric](std::size_t i, std::size_t j) {
+                           return products ? products->score(i, j, metric)
+                                           : match_score(normalized[i].matrix, normalized[j].matrix, metric);
                          }});
   }
   if (with_matching)
@@ -330,7 +337,7 @@ Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes, const
       matrices.push_back(normalized[i].matrix);
       globals.push_back(items[i].global);
     }
-    fused = fused_set(matrices, globals, threads);
+    fused = fused_set(matrices, globals, threads, nullptr, batched_from);
     const FusedSet& f = *fused;
     scorers.push_back({true, [&f](std::size_t i, std::size_t j) { return f.fused(i, j); }});
   }

@@ -106,11 +106,13 @@ Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescript
 /// evaluate-retrieval measures them: leaving item i out would move the
 /// k-th neighbour of a few others by one place). In mode
 /// `all` and for matching, each pair is scored once (the earlier item
-/// first) and serves both directions. Deterministic at any thread count;
+/// first) and serves both directions; from `batched_from` pairs on, the
+/// template scores of mode `all` and the fused distance come from one
+/// TemplateProducts (template_products.h). Deterministic at any thread count;
 /// the order of the items does not change any single prediction beyond
 /// exemplar tie-breaking and rounding.
 Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes, const std::vector<LabelledDescriptor>& items,
                                   const DescriptorOptions& options, std::size_t vertices, const BankSettings& settings,
-                                  int threads = 1);
+                                  int threads = 1, std::size_t batched_from = kBatchedPairs);
 
 }  // namespace isc

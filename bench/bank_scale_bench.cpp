@@ -1,0 +1,101 @@
+// All-pairs scoring for large banks (issue 16, part 4): a bank of N
+// synthetic members (the shipped bank's 50 × 120 descriptors, z-scored, and
+// global descriptors; 20 classes) built and then evaluated against Q
+// queries under every metric and the fused distance, as `isc
+// compare-metrics --bank B --test T` does. Times the batched path
+// (TemplateProducts, the default from kBatchedPairs pairs on) and, on a
+// few queries, the pair-by-pair path (one matchTemplate call per pair and
+// metric), extrapolated to Q. See BENCHMARKS.md.
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <limits>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "isc/classify/classify.h"
+#include "isc/classify/fused_distance.h"
+#include "isc/classify/template_bank.h"
+
+namespace {
+
+template <class F>
+double seconds(const F& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+constexpr int kRows = 50, kCols = 120, kClasses = 20;
+
+/// Item i: its class's pattern plus noise, and a global descriptor near its
+/// class's.
+isc::LabelledDescriptor item(int i, std::uint64_t seed) {
+  const int label = i % kClasses;
+  cv::Mat m(kRows, kCols, CV_32FC1), noise(kRows, kCols, CV_32FC1);
+  cv::RNG(static_cast<std::uint64_t>(label) + 1).fill(m, cv::RNG::UNIFORM, 0.0, 1.0);
+  cv::RNG(seed + static_cast<std::uint64_t>(i)).fill(noise, cv::RNG::NORMAL, 0.0, 0.5);
+  isc::LabelledDescriptor d{m + noise, label, "synthetic" + std::to_string(i)};
+  cv::RNG g(seed * 7 + static_cast<std::uint64_t>(i));
+  for (int k = 0; k < 30; ++k) d.global.shape_dna.push_back(static_cast<float>(0.1 * label + g.gaussian(0.5)));
+  for (int k = 0; k < 32; ++k) d.global.distances.push_back(static_cast<float>(g.uniform(0.0, 0.06)));
+  return d;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bank_scale_bench: building and evaluating banks of N synthetic members against Q queries"};
+  std::vector<int> sizes = {1000, 2000, 5000, 10000};
+  int queries = 1000, threads = 2, sampled = 8;
+  app.add_option("--sizes", sizes, "Bank sizes N")->delimiter(',')->capture_default_str();
+  app.add_option("--queries", queries, "Queries Q")->capture_default_str();
+  app.add_option("--threads", threads, "Threads")->capture_default_str();
+  app.add_option("--sampled", sampled, "Queries timed pair by pair (extrapolated to Q)")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  isc::DescriptorOptions options;
+  options.quantiles = kRows;
+  options.hks = isc::hks_options_from_string("log:10");
+  options.field = isc::FieldMode::AllTimes;  // 3 rings x 4 bins x 10 fields = 120 columns
+  std::vector<std::string> classes;
+  for (int c = 0; c < kClasses; ++c) classes.push_back("class" + std::to_string(c));
+  std::vector<isc::LabelledDescriptor> test;
+  for (int q = 0; q < queries; ++q) test.push_back(item(q, 1u << 20));
+  const std::vector<isc::LabelledDescriptor> few(test.begin(), test.begin() + std::min(sampled, queries));
+
+  std::printf("Q = %d queries, %d threads; pair by pair: %d queries timed, extrapolated to Q\n", queries, threads,
+              static_cast<int>(few.size()));
+  std::printf("| N | build (batched) | evaluate, batched | evaluate, pair by pair | fused errors on the sampled "
+              "queries, batched / pair by pair |\n|---|---|---|---|---|\n");
+  double pairwise_build = 0.0;
+  for (int n : sizes) {
+    std::vector<isc::LabelledDescriptor> members;
+    for (int i = 0; i < n; ++i) members.push_back(item(i, 1));
+    isc::TemplateBank bank;
+    const double build = seconds([&] { bank = isc::build_bank(classes, members, options, 2000, {}, threads); });
+    if (n == sizes.front()) {
+      // The bank's scales pair by pair, once, at the smallest size.
+      std::vector<cv::Mat> matrices;
+      std::vector<isc::GlobalDescriptor> globals;
+      for (const auto& t : bank.templates) {
+        matrices.push_back(t.matrix);
+        globals.push_back(t.global);
+      }
+      pairwise_build = seconds(
+          [&] { isc::fused_set(matrices, globals, threads, nullptr, std::numeric_limits<std::size_t>::max()); });
+    }
+    isc::Evaluation batched, sample, sample_batched;
+    const double fast = seconds([&] { batched = isc::evaluate(bank, test, threads, 0); });
+    const double slow =
+        seconds([&] { sample = isc::evaluate(bank, few, threads, std::numeric_limits<std::size_t>::max()); });
+    sample_batched = isc::evaluate(bank, few, threads, 0);
+    std::printf("| %d | %.1f s | %.1f s | %.0f s | %d / %d |\n", n, build, fast,
+                slow * queries / static_cast<double>(few.size()), sample_batched.metrics.back().errors,
+                sample.metrics.back().errors);
+    std::fflush(stdout);
+  }
+  std::printf("The scales of the %d-member bank pair by pair: %.1f s (N^2/2 template matches)\n", sizes.front(),
+              pairwise_build);
+}
