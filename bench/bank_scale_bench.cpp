@@ -67,8 +67,9 @@ int main(int argc, char** argv) {
 
   std::printf("Q = %d queries, %d threads; pair by pair: %d queries timed, extrapolated to Q\n", queries, threads,
               static_cast<int>(few.size()));
-  std::printf("| N | build (batched) | evaluate, batched | evaluate, pair by pair | fused errors on the sampled "
-              "queries, batched / pair by pair |\n|---|---|---|---|---|\n");
+  std::printf(
+      "| N | build (batched) | evaluate, batched | evaluate, pair by pair | fused errors on the sampled "
+      "queries, batched / pair by pair |\n|---|---|---|---|---|\n");
   double pairwise_build = 0.0;
   for (int n : sizes) {
     std::vector<isc::LabelledDescriptor> members;

@@ -264,20 +264,16 @@ Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescript
   }
   std::vector<std::vector<Prediction>> predictions(test.size());
   parallel_for(test.size(), threads, [&](std::size_t i) {
-    if (!products) {
-      predictions[i] = classify_all(bank, test[i].matrix);
-      if (with_matching) predictions[i].push_back(classify_by_matching(bank, test[i].points));
-      if (with_fused) predictions[i].push_back(classify_fused(bank, test[i].matrix, test[i].global));
-      return;
-    }
-    predictions[i] =
-        classify_all_scored(bank, [&](std::size_t t, MatchMetric metric) { return products->score(i, t, metric); });
+    const cv::Mat query = products ? cv::Mat() : checked_query(bank, test[i].matrix);
+    const TemplateScore score = [&](std::size_t t, MatchMetric metric) {
+      return products ? products->score(i, t, metric) : match_score(query, bank.templates[t].matrix, metric);
+    };
+    predictions[i] = classify_all_scored(bank, score);
     if (with_matching) predictions[i].push_back(classify_by_matching(bank, test[i].points));
     if (with_fused) {
       check_fused_query(bank, test[i].matrix, test[i].global);
       predictions[i].push_back(fused_scored(bank, test[i].global, [&](std::size_t t) {
-        constexpr MatchMetric metric = MatchMetric::CCoeffNormed;
-        return score_distance(metric, products->score(i, t, metric));
+        return score_distance(MatchMetric::CCoeffNormed, score(t, MatchMetric::CCoeffNormed));
       }));
     }
   });
