@@ -281,6 +281,12 @@ TEST_F(BankBinary, ForgedPayloadsAreRefusedNamingTheFile) {
   forge("rows.iscbank", put32(payload, rows, 1 << 30), "a matrix of");
   forge("negative.iscbank", put32(payload, rows + 4, -8), "a matrix of");
   forge("forward.iscbank", put32(payload, rows + 8, 5), "refers to column 5");
+  // A matrix of repeated columns far larger than the file: refused before
+  // anything of its size is allocated. (Rows and columns each fit the file;
+  // their product does not.)
+  const auto side = static_cast<std::int32_t>(payload.size() / 4);
+  ASSERT_GT(4.0 * side * side, 64.0 * static_cast<double>(payload.size()) + (1 << 20));
+  forge("wide.iscbank", put32(put32(payload, rows, side), rows + 4, side), "expands beyond");
   forge("label.iscbank", put32(payload, templates + 4, 7), "class is out of range", false);
   forge("trailing.iscbank", payload + "x", "trailing bytes");
   forge("short.iscbank", payload.substr(0, payload.size() - 3), "malformed bank file");

@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -51,13 +52,22 @@ void put_matrix(Writer& w, const cv::Mat& m) {
   w.bytes(planes.data(), planes.size());
 }
 
-cv::Mat get_matrix(Reader& r, std::size_t payload) {
+/// `budget`: bytes the matrices may still take once expanded. Repeated
+/// columns cost 4 bytes each in the file, so a small forged file could ask
+/// for a huge matrix; isc's own banks expand to some 1.5 times their
+/// payload (at most 40 times, for a bank of all-zero columns).
+cv::Mat get_matrix(Reader& r, std::size_t payload, std::uint64_t& budget) {
   const auto rows = r.get<std::int32_t>(), cols = r.get<std::int32_t>();
   // Each column costs at least its 4-byte reference, each stored value 4
   // bytes: a shape the payload cannot hold is refused before allocating.
   if (rows <= 0 || cols <= 0 || static_cast<std::uint64_t>(cols) * 4 > payload ||
       static_cast<std::uint64_t>(rows) * 4 > payload)
     throw IoError("a matrix of " + std::to_string(rows) + " x " + std::to_string(cols));
+  const std::uint64_t expanded = static_cast<std::uint64_t>(rows) * static_cast<std::uint64_t>(cols) * 4;
+  if (expanded > budget)
+    throw IoError("a matrix of " + std::to_string(rows) + " x " + std::to_string(cols) +
+                  " expands beyond what the file's size allows");
+  budget -= expanded;
   std::vector<std::int32_t> same(static_cast<std::size_t>(cols));
   std::vector<int> stored;
   for (int c = 0; c < cols; ++c) {
@@ -142,6 +152,7 @@ std::string payload_of(const TemplateBank& bank) {
 
 TemplateBank parse_binary_bank_payload(const char* data, std::size_t size, const std::string& path) {
   TemplateBank bank;
+  std::uint64_t budget = std::min<std::uint64_t>(kMaxStorageBytes, 64 * static_cast<std::uint64_t>(size) + (1u << 20));
   try {
     Reader r(data, size);
     read_header(r.text(), path, bank);
@@ -152,7 +163,7 @@ TemplateBank parse_binary_bank_payload(const char* data, std::size_t size, const
         Template t;
         t.label = r.get<std::int32_t>();
         t.source = r.text();
-        t.matrix = get_matrix(r, size);
+        t.matrix = get_matrix(r, size, budget);
         if (with_global) {
           t.global.shape_dna = r.floats();
           t.global.distances = r.floats();
