@@ -36,6 +36,7 @@ endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
 isc_test(test_atomic_file SOURCES core/atomic_file_test.cpp DEPS isc_core)
+isc_test(test_interrupt SOURCES core/interrupt_test.cpp DEPS isc_core)
 isc_test(test_parallel SOURCES core/parallel_test.cpp DEPS isc_core)
 isc_test(test_mesh SOURCES core/mesh_test.cpp DEPS isc_core)
 isc_test(test_mesh_io SOURCES io/mesh_io_test.cpp DEPS isc_io)

@@ -238,11 +238,16 @@ void run_compare_metrics(CompareOptions o) {
     plot_folder.emplace(o.plot_dir);
     write_plots(run, o.plot_dir, plots);
   }
+  std::vector<AtomicFile*> outputs;
+  for (const auto& plot : plots) outputs.push_back(plot.get());
+  std::optional<AtomicFile> predictions;
   if (!o.predictions_csv.empty()) {
     const std::string text = predictions_csv(run);
-    write_atomically(o.predictions_csv, [&](std::ostream& out) { out << text; });
+    predictions.emplace(o.predictions_csv);
+    write_temporary(*predictions, [&](std::ostream& out) { out << text; });
+    outputs.push_back(&*predictions);
   }
-  for (const auto& plot : plots) plot->commit();
+  commit_together(outputs);
   if (run.failed > 0)
     throw Error(failure_summary(manifest, run.failed, run.listed, "meshes", "; the table covers the others"));
 }

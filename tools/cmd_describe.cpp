@@ -119,8 +119,7 @@ void run_describe(const DescribeOptions& o) {
       AtomicFile yml(base + ".yml.gz"), png(base + ".png");
       write_descriptor(yml.temp_path(), record);
       write_descriptor_png(png.temp_path(), record.descriptor.matrix);
-      png.commit();
-      yml.commit();
+      commit_together({&png, &yml});
       report.push_back({{"file", path},
                         {"rows", record.descriptor.matrix.rows},
                         {"cols", record.descriptor.matrix.cols},

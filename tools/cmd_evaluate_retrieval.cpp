@@ -223,11 +223,16 @@ void run_evaluate_retrieval(RetrievalOptions o) {
                                                 " (n = " + std::to_string(e.overall.n) + ")",
                                             "recall", "precision (interpolated)"));
   }
+  std::optional<AtomicFile> distances;
   if (!o.distances_csv.empty()) {
     const std::string text = distances_csv(run);
-    write_atomically(o.distances_csv, [&](std::ostream& out) { out << text; });
+    distances.emplace(o.distances_csv);
+    write_temporary(*distances, [&](std::ostream& out) { out << text; });
   }
-  if (plot) plot->commit();
+  std::vector<AtomicFile*> outputs;
+  if (plot) outputs.push_back(&*plot);
+  if (distances) outputs.push_back(&*distances);
+  commit_together(outputs);
   if (run.failed > 0)
     throw Error(failure_summary(o.manifest, run.failed, run.listed, "meshes", "; the measures cover the others"));
 }

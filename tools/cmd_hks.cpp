@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "common.h"
@@ -62,12 +63,12 @@ void run_hks(const HksCommandOptions& o) {
   // Both files appear together or not at all.
   AtomicFile ply(o.output);
   write_mesh(ply.temp_path(), mesh, &colors);
+  std::optional<AtomicFile> csv;
   if (!o.csv.empty()) {
-    AtomicFile csv(o.csv);
-    write_csv(csv.temp_path(), times, h);
-    csv.commit();
+    csv.emplace(o.csv);
+    write_csv(csv->temp_path(), times, h);
   }
-  ply.commit();
+  commit_together(csv ? std::vector<AtomicFile*>{&ply, &*csv} : std::vector<AtomicFile*>{&ply});
   std::ostringstream line;
   line << "wrote " << o.output << " (" << mesh.V.rows() << " vertices, " << times.size() << " times)";
   report(line.str());

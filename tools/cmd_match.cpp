@@ -201,8 +201,10 @@ void run_match(const MatchCliOptions& o) {
     else
       write_sample_pairs(ply->temp_path(), result.input_a, result.input_b, pairs);
   }
-  if (ply) ply->commit();
-  if (csv) csv->commit();
+  std::vector<AtomicFile*> outputs;
+  for (const auto& f : {csv.get(), ply.get()})
+    if (f) outputs.push_back(f);
+  commit_together(outputs);
 
   if (o.json) {
     nlohmann::json matches = nlohmann::json::array();

@@ -12,6 +12,7 @@
 
 #include "build_commit.h"
 #include "common.h"
+#include "isc/core/interrupt.h"
 #include "isc/core/version.h"
 
 namespace {
@@ -74,6 +75,8 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   // A closed pipe is a write error to report (below), not a silent death.
   std::signal(SIGPIPE, SIG_IGN);
+  // An interrupted run leaves no temporary and no half of a pair of outputs.
+  isc::remove_temporaries_on_signal();
   errno = 0;  // what is left in it below is, as a rule, the failed write's reason
   int status = run(argc, argv);
   // Output that did not reach its destination (a full disk, a closed

@@ -16,6 +16,7 @@
 #include "isc/core/enum_table.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/input_file.h"
+#include "isc/core/interrupt.h"
 #include "isc/core/mesh.h"
 #include "isc/core/parallel.h"
 #include "isc/core/version.h"

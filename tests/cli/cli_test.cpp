@@ -355,6 +355,48 @@ TEST_F(Cli, AFailedDescribeLeavesNoFoldersBehind) {
   EXPECT_FALSE(fs::exists(file("there/y")));
 }
 
+TEST_F(Cli, AnInterruptedRunLeavesWholePairsAndNoTemporaries) {
+  // SIGTERM at a spread of moments through describe runs that write a pair
+  // per mesh, and through classify runs that fill the cache: whenever it
+  // lands, every output is whole and paired, and no temporary is left.
+  for (int i = 0; i < 4; ++i)
+    write_mesh(file("m" + std::to_string(i) + ".off").string(), test::rigid_motion(test::icosphere(3), 5u + i, 1.0));
+  const std::string fast = " --vertices 0 --samples 60 -k 40 --times log:4 --threads 1";
+  int interrupted = 0;
+  for (int k = 0; k < 12; ++k) {
+    const std::string delay = std::to_string(0.02 + 0.05 * k);
+    fs::remove_all(file("out"));
+    const RunResult r = run_shell("timeout -s TERM " + delay + " '" + ISC_TOOL +
+                                  "' describe m0.off m1.off m2.off m3.off -o out" + fast);
+    interrupted += r.status == 124;  // timeout's status when it sent the signal
+    EXPECT_TRUE(r.status == 0 || r.status == 124) << r.status << " " << r.err;
+    std::set<std::string> stems_yml, stems_png;
+    if (fs::exists(file("out")))
+      for (const auto& e : fs::directory_iterator(file("out"))) {
+        const std::string name = e.path().filename().string();
+        EXPECT_EQ(name.find(".tmp-"), std::string::npos) << "left after " << delay << " s: " << name;
+        if (name.size() > 7 && name.compare(name.size() - 7, 7, ".yml.gz") == 0)
+          stems_yml.insert(name.substr(0, name.size() - 7));
+        if (name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0)
+          stems_png.insert(name.substr(0, name.size() - 4));
+      }
+    EXPECT_EQ(stems_yml, stems_png) << "after " << delay << " s";
+    // Two outputs of one run, and the cache's entries.
+    fs::remove(file("hks.ply"));
+    fs::remove(file("hks.csv"));
+    run_shell("timeout -s TERM " + delay + " '" + ISC_TOOL + "' hks m1.off -o hks.ply --csv hks.csv -k 40");
+    EXPECT_EQ(fs::exists(file("hks.ply")), fs::exists(file("hks.csv"))) << "after " << delay << " s";
+    run_shell("timeout -s TERM " + delay + " '" + ISC_TOOL + "' classify m2.off m3.off --cache cache");
+    for (const fs::path& folder : {dir_, file("cache")}) {
+      if (!fs::exists(folder)) continue;
+      for (const auto& e : fs::directory_iterator(folder))
+        EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+    }
+  }
+  // The spread reached into the runs, not only past their end.
+  EXPECT_GT(interrupted, 2);
+}
+
 TEST_F(Cli, WroteLinesAreOneLineWhateverTheName) {
   // A name holding a line break or an escape sequence is shown escaped, as
   // every other report is, not as a second line or a terminal command.

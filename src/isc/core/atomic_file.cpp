@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "isc/core/detail/live_files.h"
 #include "isc/core/exceptions.h"
 
 namespace isc {
@@ -98,33 +99,54 @@ OutputFolder::~OutputFolder() {
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), temp_(make_temp_name(path_)) {
   check_output_path(path_);  // before anything is written: several files commit none then
+  live_ = detail::keep_live_file(temp_);
 }
 
 AtomicFile::~AtomicFile() {
   if (!committed_) std::remove(temp_.c_str());
+  detail::release_live_file(live_);
 }
 
-void AtomicFile::commit() {
-  if (committed_) return;
-  if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(temp_.c_str());
-    throw IoError(path_ + ": cannot write file (" + why + ")");
+void AtomicFile::commit() { commit_together({this}); }
+
+void commit_together(const std::vector<AtomicFile*>& files) {
+  // Not cut short in this thread; and should another thread take the
+  // interrupt meanwhile, the outputs already renamed are in the table too.
+  const detail::BlockedInterrupts blocked;
+  std::vector<int> outputs;
+  std::vector<AtomicFile*> renamed;
+  const auto undo = [&] {
+    for (AtomicFile* f : renamed) std::remove(f->path_.c_str());
+    for (int slot : outputs) detail::release_live_file(slot);
+  };
+  for (AtomicFile* f : files) {
+    if (f->committed_) continue;
+    outputs.push_back(detail::keep_live_file(f->path_));
+    if (std::rename(f->temp_.c_str(), f->path_.c_str()) != 0) {
+      const std::string why = std::strerror(errno);
+      std::remove(f->temp_.c_str());
+      undo();
+      throw IoError(f->path_ + ": cannot write file (" + why + ")");
+    }
+    renamed.push_back(f);
   }
-  committed_ = true;
+  for (AtomicFile* f : renamed) f->committed_ = true;
+  for (int slot : outputs) detail::release_live_file(slot);
+}
+
+void write_temporary(const AtomicFile& file, const std::function<void(std::ostream&)>& write, bool binary) {
+  const std::string& path = file.path();
+  std::ofstream out(file.temp_path(), binary ? std::ios::out | std::ios::binary : std::ios::out);
+  if (!out) throw IoError(path + ": cannot create file (" + std::strerror(errno) + ")");
+  errno = 0;
+  write(out);
+  out.close();  // flushes; a full disk or a quota shows here at the latest
+  if (!out) throw IoError(path + ": cannot write file" + (errno ? std::string(" (") + std::strerror(errno) + ")" : ""));
 }
 
 void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary) {
   AtomicFile file(path);
-  {
-    std::ofstream out(file.temp_path(), binary ? std::ios::out | std::ios::binary : std::ios::out);
-    if (!out) throw IoError(path + ": cannot create file (" + std::strerror(errno) + ")");
-    errno = 0;
-    write(out);
-    out.close();  // flushes; a full disk or a quota shows here at the latest
-    if (!out)
-      throw IoError(path + ": cannot write file" + (errno ? std::string(" (") + std::strerror(errno) + ")" : ""));
-  }
+  write_temporary(file, write, binary);
   file.commit();
 }
 

@@ -59,10 +59,22 @@ class AtomicFile {
   void commit();
 
  private:
+  friend void commit_together(const std::vector<AtomicFile*>& files);
   std::string path_;
   std::string temp_;
   bool committed_ = false;
+  int live_ = -1;  // the temporary's slot in the table an interrupt clears (interrupt.h)
 };
+
+/// Commits several files as one: all of them appear, or (a rename fails,
+/// an interrupt arrives) none. Throws IoError naming the file whose rename
+/// failed, after removing those already renamed.
+void commit_together(const std::vector<AtomicFile*>& files);
+
+/// Lets `write` fill `file`'s temporary through a stream and checks it, as
+/// write_atomically does, without committing: for outputs that must appear
+/// together (commit_together). Throws IoError naming file.path().
+void write_temporary(const AtomicFile& file, const std::function<void(std::ostream&)>& write, bool binary = false);
 
 /// Opens a temporary file beside `path`, lets `write` fill the stream, checks
 /// the stream, and renames it into place. Throws IoError naming `path` if the
