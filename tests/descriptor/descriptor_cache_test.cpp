@@ -1,8 +1,11 @@
 #include "isc/descriptor/descriptor_cache.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -314,6 +317,34 @@ TEST_F(DescriptorCacheTest, TwoWritersAndAReaderAtOnceSeeWholeEntriesOnly) {
     EXPECT_EQ(e.path().filename().string(), key + ".isc");
   }
   EXPECT_EQ(files, 1);
+}
+
+TEST_F(DescriptorCacheTest, ANewCacheSweepsTheStaleTemporariesOfKilledRuns) {
+  // A process id that no longer runs: a child that has ended.
+  const pid_t gone = ::fork();
+  if (gone == 0) ::_exit(0);
+  ::waitpid(gone, nullptr, 0);
+  const fs::path folder = dir_ / "cache";
+  fs::create_directories(folder);
+  const std::string dead = std::to_string(gone), alive = std::to_string(::getpid());
+  const auto put = [&](const std::string& name, std::chrono::minutes age) {
+    write_text((folder / name).string(), "partial");
+    fs::last_write_time(folder / name, fs::file_time_type::clock::now() - age);
+  };
+  using std::chrono::minutes;
+  put(".0123456789abcdef.tmp-" + dead + "-0.isc", minutes(60));   // a killed run's: swept
+  put(".0123456789abcdef.tmp-" + dead + "-1.isc", minutes(1));    // too fresh: a writer elsewhere?
+  put(".0123456789abcdef.tmp-" + alive + "-2.isc", minutes(60));  // a running process's
+  put("0123456789abcdef.isc", minutes(60));                       // an entry
+  put(".notes.tmp-x-3.isc", minutes(60));                         // not a name isc makes
+  const DescriptorCache cache(folder.string());
+  std::set<std::string> left;
+  for (const auto& e : fs::directory_iterator(folder)) left.insert(e.path().filename().string());
+  EXPECT_EQ(left, (std::set<std::string>{".0123456789abcdef.tmp-" + dead + "-1.isc",
+                                         ".0123456789abcdef.tmp-" + alive + "-2.isc", "0123456789abcdef.isc",
+                                         ".notes.tmp-x-3.isc"}));
+  // A folder that does not exist yet is no error.
+  EXPECT_NO_THROW(DescriptorCache((dir_ / "none").string()));
 }
 
 TEST_F(DescriptorCacheTest, ReadDescriptorRejectsEditedNumbers) {

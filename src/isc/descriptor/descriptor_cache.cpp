@@ -1,5 +1,10 @@
 #include "isc/descriptor/descriptor_cache.h"
 
+#include <signal.h>
+
+#include <cctype>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -47,7 +52,38 @@ using detail::Writer;
 
 }  // namespace
 
-DescriptorCache::DescriptorCache(std::string folder) : folder_(std::move(folder)) {}
+namespace {
+
+/// The writer's process id in a temporary's name ".<stem>.tmp-<pid>-<n><ext>"
+/// (atomic_file.h), or −1 when the name is no temporary of ours.
+long temporary_owner(const std::string& name) {
+  const std::size_t mark = name.find(".tmp-");
+  if (name.empty() || name[0] != '.' || mark == std::string::npos) return -1;
+  std::size_t end = mark + 5;
+  long pid = 0;
+  while (end < name.size() && std::isdigit(static_cast<unsigned char>(name[end])) && pid < (1L << 40))
+    pid = pid * 10 + (name[end++] - '0');
+  return end > mark + 5 && end < name.size() && name[end] == '-' ? pid : -1;
+}
+
+bool process_runs(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
+
+void sweep_stale_temporaries(const std::string& folder) {
+  std::error_code ec;
+  const auto now = fs::file_time_type::clock::now();
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const long pid = temporary_owner(name);
+    if (pid < 0 || process_runs(pid) || !it->is_regular_file(ec)) continue;
+    const auto written = it->last_write_time(ec);
+    if (!ec && now - written > std::chrono::minutes(kStaleTemporaryMinutes)) fs::remove(it->path(), ec);
+    ec.clear();
+  }
+}
+
+}  // namespace
+
+DescriptorCache::DescriptorCache(std::string folder) : folder_(std::move(folder)) { sweep_stale_temporaries(folder_); }
 
 std::string DescriptorCache::entry_path(const std::string& key) const {
   return (fs::path(folder_) / (key + ".isc")).string();

@@ -19,9 +19,17 @@
 
 namespace isc {
 
+/// How old a temporary file in the cache folder must be before a new
+/// DescriptorCache sweeps it away, when the process that made it is gone.
+constexpr int kStaleTemporaryMinutes = 10;
+
 class DescriptorCache {
  public:
-  /// The folder is created on the first store().
+  /// The folder is created on the first store(). Removes the temporaries a
+  /// killed run left in it (".<key>.tmp-<pid>-<n>.isc"): those of a process
+  /// that no longer runs on this machine and older than
+  /// kStaleTemporaryMinutes (so that a run of another machine sharing the
+  /// folder is left alone while it writes).
   explicit DescriptorCache(std::string folder);
   const std::string& folder() const { return folder_; }
 
