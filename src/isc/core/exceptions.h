@@ -3,6 +3,7 @@
 // what was wrong and, where there is one, the file it came from. The command
 // line front end prints `isc: <what()>` and exits with status 1.
 
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -37,7 +38,9 @@ class SolverError : public Error {
 
 /// Runs f() and returns what it returns; an Error whose message does not
 /// already begin with "<path>:" is rethrown as the same type with
-/// "<path>: " in front, so that every message names its file once.
+/// "<path>: " in front, so that every message names its file once. An
+/// exhausted memory becomes Error "<path>: out of memory", any other
+/// exception Error "<path>: internal error: <what>".
 template <typename F>
 decltype(auto) with_file(const std::string& path, F&& f) {
   const auto prefixed = [&](const std::exception& e) {
@@ -54,6 +57,14 @@ decltype(auto) with_file(const std::string& path, F&& f) {
     throw IoError(prefixed(e));
   } catch (const Error& e) {
     throw Error(prefixed(e));
+  } catch (const std::bad_alloc&) {
+    // Named here, where the file is known: "isc: out of memory" alone does
+    // not say which of a run's inputs was too large.
+    throw Error(path + ": out of memory");
+  } catch (const std::exception& e) {
+    // A library's own exception (OpenCV, CGAL, the standard library):
+    // still a failure of this file, reported as such.
+    throw Error(path + ": internal error: " + e.what());
   }
 }
 
