@@ -133,8 +133,8 @@ Command make_build_bank_command(CLI::App& parent) {
   app->add_option("-o,--output", options->output, "Bank file to write (e.g. BANK.iscbank; BANK.yml.gz for YAML)")
       ->required();
   add_enum_text_option<BankFormat>(*app, "--format", options->format,
-                                   "File format (auto: yaml for a name ending .yml, .yml.gz, .yaml or .yaml.gz, "
-                                   "else binary)",
+                                   "File format; auto, the default, is yaml for a name ending .yml, .yml.gz, .yaml or "
+                                   ".yaml.gz, else binary",
                                    {"auto"});
   add_enum_option(*app, "--mode", options->mode, "Templates per class");
   add_enum_option(*app, "--normalization", options->normalization, "Per-column normalization before matching");
