@@ -408,6 +408,21 @@ TEST_F(Cli, RunningOutOfMemoryNamesTheFile) {
   EXPECT_TRUE(r.out.empty());
 }
 
+TEST_F(Cli, ACacheHitSaysTheRepairsOfTheRunThatMadeTheEntry) {
+  // Once silent: a hit skipped the intake, and with it the warnings.
+  TriMesh mesh = test::icosphere(3);
+  mesh.V.conservativeResize(mesh.V.rows() + 1, 3);
+  mesh.V.row(mesh.V.rows() - 1) << 9.0, 9.0, 9.0;  // used by no face
+  write_mesh(file("sphere.off").string(), mesh);
+  const std::string run = "classify sphere.off --cache cache";
+  const RunResult cold = isc(run), warm = isc(run);
+  ASSERT_EQ(cold.status, 0) << cold.err;
+  ASSERT_EQ(warm.status, 0) << warm.err;
+  EXPECT_EQ(cold.err, "isc: warning: sphere.off: removed 1 unused vertex\n");
+  EXPECT_EQ(warm.err, cold.err);
+  EXPECT_EQ(warm.out, cold.out);
+}
+
 TEST_F(Cli, WroteLinesAreOneLineWhateverTheName) {
   // A name holding a line break or an escape sequence is shown escaped, as
   // every other report is, not as a second line or a terminal command.

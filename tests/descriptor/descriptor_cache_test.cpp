@@ -77,7 +77,8 @@ TEST_F(DescriptorCacheTest, StoreThenLoadIsByteIdentical) {
   EXPECT_EQ(key.find_first_not_of("0123456789abcdef"), std::string::npos) << key;
   EXPECT_FALSE(cache.load(key, 2000, options()).has_value());  // nothing stored yet
 
-  const DescriptorRecord r = record(1);
+  DescriptorRecord r = record(1);
+  r.repairs = {"removed 1 unused vertex", "merged 3 duplicate vertices"};
   cache.store(key, r);
   EXPECT_TRUE(fs::is_regular_file(cache.entry_path(key)));
   EXPECT_EQ(fs::path(cache.entry_path(key)).filename().string(), key + ".isc");
@@ -85,6 +86,9 @@ TEST_F(DescriptorCacheTest, StoreThenLoadIsByteIdentical) {
   ASSERT_TRUE(back.has_value());
   EXPECT_TRUE(same_bytes(back->matrix, r.descriptor.matrix));
   EXPECT_EQ(back->samples, r.descriptor.samples);
+  std::vector<std::string> repairs;
+  ASSERT_TRUE(cache.load(key, 2000, options(), &repairs).has_value());
+  EXPECT_EQ(repairs, r.repairs);
   // Loading does not consume it.
   EXPECT_TRUE(cache.load(key, 2000, options()).has_value());
   // Another key is another entry.

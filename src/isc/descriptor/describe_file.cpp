@@ -14,14 +14,22 @@ FileDescriptor describe_file(const std::string& path, const IntakeOptions& intak
   std::string key;
   if (cache != nullptr) {
     key = DescriptorCache::key(path, intake.vertices, base, intake_key_text(intake));
-    if (std::optional<Descriptor> hit = cache->load(key, intake.vertices, base)) {
+    std::vector<std::string> repairs;
+    if (std::optional<Descriptor> hit = cache->load(key, intake.vertices, base, &repairs)) {
       result.descriptor = std::move(*hit);
       result.from_cache = true;
+      // The mesh was repaired when the entry was made: said again, as a run
+      // without the cache would say it.
+      if (notes)
+        for (const std::string& note : repairs) notes(note);
     }
   }
   if (!result.from_cache) {
     DescriptorRecord record;
-    const TriMesh mesh = intake_mesh(path, intake, notes);
+    const TriMesh mesh = intake_mesh(path, intake, [&](const std::string& note) {
+      record.repairs.push_back(note);
+      if (notes) notes(note);
+    });
     with_file(path, [&] { record.descriptor = describe(mesh, base, threads); });
     record.options = base;
     record.vertices = intake.vertices;

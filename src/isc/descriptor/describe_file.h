@@ -30,7 +30,9 @@ struct FileDescriptor {
 /// (DescriptorCache::key of the file's bytes, intake.vertices, the sampling
 /// form and intake_key_text) and stored after it is computed, so that both
 /// row orders and every quantile count share one entry; a failed store is
-/// passed to `store_failed` (its IoError's message) and is no error.
+/// passed to `store_failed` (its IoError's message) and is no error. The
+/// entry keeps the intake's repair notes, and a hit passes them to `notes`
+/// again, so that a run says the same with the cache as without.
 /// Results do not depend on the cache or the thread count. Throws what
 /// intake and describe() throw, messages beginning with "<path>: ".
 FileDescriptor describe_file(const std::string& path, const IntakeOptions& intake, const DescriptorOptions& options,

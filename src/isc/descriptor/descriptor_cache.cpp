@@ -26,7 +26,7 @@ namespace {
 
 // Entry layout (native byte order; the byte-order mark makes a file from a
 // machine of the other order a miss, not garbage):
-//   "isc-cache-4\n"                       12 bytes
+//   "isc-cache-5\n"                       12 bytes
 //   uint32 0x01020304                     byte-order mark
 //   uint32 length, then that many bytes   the entry's own key, so that an
 //                                         entry copied or linked under
@@ -39,8 +39,10 @@ namespace {
 //   int32 count, then count int32         sample vertices
 //   int32 count, then count float         the global Shape-DNA profile
 //   int32 count, then count float         the global D2 histogram
+//   uint32 count, then count texts        the intake's repair notes (each
+//                                         uint32 length, then the bytes)
 //   uint64 FNV-1a of every byte before it
-constexpr char kMagic[] = "isc-cache-4\n";
+constexpr char kMagic[] = "isc-cache-5\n";
 constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
 constexpr std::uint32_t kByteOrder = 0x01020304u;
 // No descriptor comes near this (500 × 1200 floats is 2.4 MB); a larger
@@ -107,7 +109,8 @@ std::string DescriptorCache::key(const std::string& mesh_path, std::size_t verti
 }
 
 std::optional<Descriptor> DescriptorCache::load(const std::string& key, std::size_t vertices,
-                                                const DescriptorOptions& options) const {
+                                                const DescriptorOptions& options,
+                                                std::vector<std::string>* repairs) const {
   const std::string path = entry_path(key);
   std::error_code ec;
   // A link in the folder is no entry of ours (it could point at any other
@@ -151,11 +154,18 @@ std::optional<Descriptor> DescriptorCache::load(const std::string& key, std::siz
       std::memcpy(d.samples.data(), r.take(d.samples.size() * sizeof(int)), d.samples.size() * sizeof(int));
     d.global.shape_dna = r.floats();
     d.global.distances = r.floats();
+    const auto notes = r.get<std::uint32_t>();
+    if (notes > body) throw IoError("notes");
+    std::vector<std::string> stored_repairs;
+    for (std::uint32_t k = 0; k < notes; ++k) stored_repairs.push_back(r.text());
     if (!r.done()) throw IoError("trailing bytes");
     // A NaN or infinity is no descriptor describe() makes (its fields are
     // scaled to [0, 1]): treated as damage, like a bad checksum.
     if (!cv::checkRange(d.matrix)) throw IoError("non-finite value");
-    if (stored_vertices == vertices && stored_options == to_string(options)) return d;
+    if (stored_vertices == vertices && stored_options == to_string(options)) {
+      if (repairs != nullptr) *repairs = std::move(stored_repairs);
+      return d;
+    }
   } catch (const Error&) {
     // Damaged: fall through, remove it and let the caller recompute.
   }
@@ -185,6 +195,8 @@ void DescriptorCache::store(const std::string& key, const DescriptorRecord& reco
   w.bytes(record.descriptor.samples.data(), record.descriptor.samples.size() * sizeof(int));
   w.floats(record.descriptor.global.shape_dna);
   w.floats(record.descriptor.global.distances);
+  w.put(static_cast<std::uint32_t>(record.repairs.size()));
+  for (const std::string& note : record.repairs) w.text(note);
   const std::uint64_t checksum = Fnv1a64().add(w.buffer().data(), w.buffer().size()).value();
   w.put(checksum);
   const std::string path = entry_path(key);

@@ -13,6 +13,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "isc/descriptor/descriptor.h"
 #include "isc/descriptor/descriptor_io.h"
@@ -45,8 +46,10 @@ class DescriptorCache {
                          const std::string& intake = "");
 
   /// The entry for `key`, if there is a sound one made with exactly these
-  /// parameters; a damaged one is deleted (nullopt).
-  std::optional<Descriptor> load(const std::string& key, std::size_t vertices, const DescriptorOptions& options) const;
+  /// parameters; a damaged one is deleted (nullopt). `repairs`, when given,
+  /// receives the entry's repair notes (DescriptorRecord::repairs).
+  std::optional<Descriptor> load(const std::string& key, std::size_t vertices, const DescriptorOptions& options,
+                                 std::vector<std::string>* repairs = nullptr) const;
 
   /// Stores the record under `key`. Throws IoError if the folder cannot be
   /// created or the file written.

@@ -6,6 +6,7 @@
 #include <functional>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "isc/descriptor/descriptor.h"
 
@@ -17,6 +18,10 @@ struct DescriptorRecord {
   DescriptorOptions options;
   std::size_t vertices = 0;  ///< resampling target the mesh was prepared with (0: kept as is)
   std::string source;        ///< mesh file it was computed from
+  /// The repairs the intake made to the mesh, one note each (intake.h,
+  /// RepairNotes): kept by the cache, which replays them on a hit. Not in
+  /// descriptor files.
+  std::vector<std::string> repairs;
 };
 
 /// Writes a FileStorage file (YAML; gzip-compressed when the name ends in
