@@ -39,6 +39,31 @@ bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
          std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
 }
 
+TEST(Descriptor, ColumnQuantilesInterpolateBetweenRanks) {
+  // 5 sorted rows read at 3 evenly spaced ranks: 0, 2 and 4 exactly; at 5
+  // ranks the rows themselves; at 9 the midpoints between them too.
+  cv::Mat sorted(5, 2, CV_32FC1);
+  for (int r = 0; r < 5; ++r) {
+    sorted.at<float>(r, 0) = static_cast<float>(r * r);  // 0 1 4 9 16
+    sorted.at<float>(r, 1) = static_cast<float>(-10 + r);
+  }
+  const cv::Mat three = column_quantiles(sorted, 3);
+  ASSERT_EQ(three.size(), cv::Size(2, 3));
+  EXPECT_EQ(three.at<float>(0, 0), 0.0f);
+  EXPECT_EQ(three.at<float>(1, 0), 4.0f);
+  EXPECT_EQ(three.at<float>(2, 0), 16.0f);
+  EXPECT_EQ(three.at<float>(1, 1), -8.0f);
+  EXPECT_TRUE(same_bytes(column_quantiles(sorted, 5), sorted));
+  const cv::Mat nine = column_quantiles(sorted, 9);
+  EXPECT_EQ(nine.at<float>(1, 0), 0.5f);   // between 0 and 1
+  EXPECT_EQ(nine.at<float>(7, 0), 12.5f);  // between 9 and 16
+  EXPECT_EQ(nine.at<float>(8, 1), -6.0f);
+  // One row: every quantile is that row.
+  const cv::Mat one = column_quantiles(sorted.row(2).clone(), 4);
+  for (int r = 0; r < 4; ++r) EXPECT_EQ(one.at<float>(r, 0), 4.0f);
+  EXPECT_THROW(column_quantiles(sorted, 1), InvalidInput);
+}
+
 TEST(Descriptor, DefaultShapeIs500By12AndDeterministic) {
   // 560 vertices: enough for the default 500 samples, small enough that five
   // whole describe() runs stay cheap under the sanitizers.
