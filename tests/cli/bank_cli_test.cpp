@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -344,6 +345,32 @@ TEST_F(BankCli, DefaultBankClassifiesTheCgalManAndBear) {
   ASSERT_EQ(j.size(), 2u);
   EXPECT_EQ(j[0]["predictions"].begin().value()["class"], "human") << r.out;
   EXPECT_EQ(j[1]["predictions"].begin().value()["class"], "teddy") << r.out;
+}
+
+// Issue 18, item 6: man.off moved by 1e7 or 1e9 came out as glasses, and
+// unknown. Moved and scaled copies keep its class.
+TEST_F(BankCli, DefaultBankGivesMovedAndScaledCopiesTheSameClass) {
+  if (!fs::exists(cgal_mesh("man.off"))) GTEST_SKIP() << "libcgal-demo's man.off not unpacked in " ISC_DATA_DIR;
+  const TriMesh man = read_mesh(cgal_mesh("man.off"));
+  std::string files;
+  for (const double offset : {1e3, 1e7, 1e9})
+    for (const double scale : {1e-12, 1.0, 1e12}) {
+      TriMesh copy = man;
+      copy.V = ((man.V.array() + offset) * scale).matrix();
+      const std::string name = "man_" + std::to_string(static_cast<int>(std::log10(offset))) + "_" +
+                               std::to_string(static_cast<int>(std::log10(scale))) + ".off";
+      write_mesh(file(name).string(), copy);
+      files += " " + name;
+    }
+  const RunResult r = isc("classify" + files + " --json" + cache());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 9u);
+  for (const auto& item : j) {
+    const auto p = item["predictions"]["fused"];
+    EXPECT_EQ(p["class"], "human") << item;
+    EXPECT_EQ(p["unknown"], false) << item;
+  }
 }
 
 TEST_F(BankCli, ShippedThreeClassBankClassifiesTheCgalManAndBearByMatching) {

@@ -26,6 +26,29 @@ std::string refusal(const TriMesh& mesh, const std::string& stage = "stage",
   return "";
 }
 
+TEST(WorkingOrigin, IsZeroNearTheOriginAndAGridPointFarFromIt) {
+  Vertices unit(2, 3);
+  unit << 0, 0, 0, 1, 1, 1;  // extent 1 < 2^1: grid 2^5 = 32
+  EXPECT_TRUE(working_origin(unit).isZero());
+  Vertices within = unit;
+  within.col(2).array() += 15.0;  // centre 15.5: still within half a grid of 0
+  EXPECT_TRUE(working_origin(within).isZero());
+  Vertices far = unit;
+  far.col(0).array() += 1e9;
+  far.col(1).array() -= 3e7;
+  far.col(2).array() += 17.0;
+  const Eigen::RowVector3d origin = working_origin(far);
+  EXPECT_EQ(origin, Eigen::RowVector3d(1e9, -3e7 + 0.0, 32.0));  // 1e9 and 3e7 are multiples of 32
+  // The shift is exact and leaves the mesh within 8 extents of the origin.
+  Vertices back = far;
+  back.rowwise() -= origin;
+  EXPECT_LE(back.cwiseAbs().maxCoeff(), 16.0);
+  EXPECT_EQ(back(1, 0), 1.0);
+  // Nothing to place: zero.
+  EXPECT_TRUE(working_origin(Vertices(0, 3)).isZero());
+  EXPECT_TRUE(working_origin(far.topRows(1)).isZero());
+}
+
 TEST(RequirePipelineMesh, AcceptsACleanMesh) {
   EXPECT_EQ(refusal(test::tetrahedron()), "");
   EXPECT_EQ(refusal(test::tetrahedron(), "stage", UnusedVertices::Allow), "");

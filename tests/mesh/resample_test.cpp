@@ -205,6 +205,28 @@ TEST(Resample, Deterministic) {
   EXPECT_EQ(resample(small).F, resample(small).F);
 }
 
+// Issue 18, item 6: a mesh moved by 1e9 resampled to another surface (1.2%
+// of its area lost), and man.off moved so far was classified as glasses.
+TEST(Resample, AFarMovedCopyResamplesToTheSameSurfaceMoved) {
+  const TriMesh in = test::bumpy_torus(60, 30);  // 1800 vertices, extent about 3
+  ResampleOptions options;
+  options.vertices = 1000;
+  const TriMesh base = resample(in, options);
+  const double area = surface_area(base);
+  for (const double offset : {1e3, 1e7, 1e9}) {
+    TriMesh moved = in;
+    moved.V.array() += offset;
+    TriMesh out = resample(moved, options);
+    ASSERT_EQ(out.V.rows(), base.V.rows()) << offset;
+    out.V.array() -= offset;
+    // The input itself is rounded to 1e-16 of the offset, which may reorder
+    // near-tied collapses: the same surface, resampled alike.
+    EXPECT_NEAR(surface_area(out), area, 1e-3 * area) << offset;
+    EXPECT_LT((out.V.colwise().maxCoeff() - base.V.colwise().maxCoeff()).cwiseAbs().maxCoeff(), 1e-2) << offset;
+    EXPECT_LT((out.V.colwise().minCoeff() - base.V.colwise().minCoeff()).cwiseAbs().maxCoeff(), 1e-2) << offset;
+  }
+}
+
 /// Loads, repairs (as the pipeline does) and resamples a data mesh to 2000,
 /// checking the result; false when the file is absent. (Speed is measured
 /// in bench/, BENCHMARKS.md.)

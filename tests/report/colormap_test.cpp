@@ -28,9 +28,9 @@ TEST(Colormap, LinearBetweenStopsAndTheSameForAnAffineCopy) {
   Eigen::VectorXd v(5);
   v << 0.0, 0.5, 1.5, 2.25, 3.0;  // halfway blue-green, green-yellow; a quarter yellow-red
   const RgbColors c = blue_green_yellow_red(v);
-  EXPECT_EQ(rgb(c, 1), Eigen::Vector3i(0, 128, 128));    // 127.5 rounds away from zero
+  EXPECT_EQ(rgb(c, 1), Eigen::Vector3i(0, 128, 128));  // 127.5 rounds away from zero
   EXPECT_EQ(rgb(c, 2), Eigen::Vector3i(128, 255, 0));
-  EXPECT_EQ(rgb(c, 3), Eigen::Vector3i(255, 191, 0));   // 255 − 0.75·255 = 63.75 off: 191.25
+  EXPECT_EQ(rgb(c, 3), Eigen::Vector3i(255, 191, 0));  // 255 − 0.75·255 = 63.75 off: 191.25
   // Only the position in the range counts.
   const RgbColors moved = blue_green_yellow_red((v.array() * 1e6 - 42.0).matrix());
   EXPECT_EQ(moved, c);

@@ -1,6 +1,7 @@
 #include "isc/core/mesh.h"
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <vector>
 
 #include "isc/core/exceptions.h"
@@ -48,6 +49,19 @@ void require_pipeline_mesh(const TriMesh& mesh, const std::string& stage, Unused
   if (count > 1)
     throw InvalidInput(prefix + "vertex " + std::to_string(first) + " and " + std::to_string(count - 1) +
                        (count == 2 ? " other vertex" : " other vertices") + " are used by no face (see repair_mesh)");
+}
+
+Eigen::RowVector3d working_origin(const Vertices& points) {
+  if (points.rows() == 0) return Eigen::RowVector3d::Zero();
+  const Eigen::RowVector3d lo = points.colwise().minCoeff(), hi = points.colwise().maxCoeff();
+  const double extent = (hi - lo).maxCoeff();
+  if (!(extent > 0.0) || !std::isfinite(extent)) return Eigen::RowVector3d::Zero();
+  int exponent = 0;
+  std::frexp(extent, &exponent);  // extent < 2^exponent
+  const double grid = std::ldexp(1.0, exponent + 4);
+  Eigen::RowVector3d origin;
+  for (int a = 0; a < 3; ++a) origin[a] = grid * std::round((0.5 * lo[a] + 0.5 * hi[a]) / grid);
+  return origin;
 }
 
 }  // namespace isc

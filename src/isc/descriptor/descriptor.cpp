@@ -161,14 +161,34 @@ PolarChart descriptor_chart(const TriMesh& mesh, int vertex, const DescriptorOpt
   if (vertex < 0 || vertex >= mesh.V.rows())
     throw InvalidInput("chart vertex " + std::to_string(vertex) + " out of range (" + std::to_string(mesh.V.rows()) +
                        " vertices)");
-  const Eigen::MatrixXd fields = descriptor_fields(mesh, options);
-  const GeodesicSolver geodesics(mesh, options.geodesic);
-  const PolarChartBuilder builder(mesh);
-  return builder.chart(vertex, geodesics.distances(vertex), fields.col(0), absolute_radii(mesh, options),
+  // Where describe() builds the charts (working_origin): the same chart.
+  TriMesh near = mesh;
+  near.V.rowwise() -= working_origin(mesh.V);
+  const Eigen::MatrixXd fields = descriptor_fields(near, options);
+  const GeodesicSolver geodesics(near, options.geodesic);
+  const PolarChartBuilder builder(near);
+  return builder.chart(vertex, geodesics.distances(vertex), fields.col(0), absolute_radii(near, options),
                        options.angular_bins);
 }
 
+namespace {
+Descriptor describe_near_origin(const TriMesh& mesh, const DescriptorOptions& options, int threads);
+}  // namespace
+
 Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options, int threads) {
+  // Edge vectors and areas are differences of coordinates: a mesh far from
+  // the origin is described where they keep their digits (working_origin;
+  // every mesh near the origin is described as it is).
+  const Eigen::RowVector3d origin = working_origin(mesh.V);
+  if (origin.isZero()) return describe_near_origin(mesh, options, threads);
+  TriMesh near = mesh;
+  near.V.rowwise() -= origin;
+  return describe_near_origin(near, options, threads);
+}
+
+namespace {
+
+Descriptor describe_near_origin(const TriMesh& mesh, const DescriptorOptions& options, int threads) {
   options.validate();
   const auto n = static_cast<int>(mesh.V.rows());
   if (n < options.samples)
@@ -227,5 +247,7 @@ Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options, int t
   }
   return d;
 }
+
+}  // namespace
 
 }  // namespace isc

@@ -100,7 +100,7 @@ std::string DescriptorCache::key(const std::string& mesh_path, std::size_t verti
   Fnv1a64 h;
   // Bump when a change to the pipeline changes descriptors for the same
   // parameters, so old entries are not reused.
-  h.add("isc-cache-1");
+  h.add("isc-cache-2");  // 2: far meshes resampled and described near the origin (working_origin)
   h.add(bytes.data(), bytes.size());
   h.add(std::to_string(vertices));
   h.add(to_string(options));

@@ -315,6 +315,13 @@ TriMesh resample(const TriMesh& input, const ResampleOptions& options) {
                          std::to_string(*worst) + " triangles, more than the " + std::to_string(kMaxResampleValence) +
                          " that edge collapse handles in reasonable time (its cost grows as the cube of that number)");
   }
+  // The collapse compares quadric errors in absolute coordinates: far from
+  // the origin they drown in round-off (a mesh moved by 1e9 came out another
+  // surface), so it works near it and the result is put back.
+  Vertices points(static_cast<Index>(soup.points.size()), 3);
+  for (std::size_t i = 0; i < soup.points.size(); ++i) points.row(static_cast<Index>(i)) = soup.points[i].transpose();
+  const Eigen::RowVector3d origin = working_origin(points);
+  for (Vector& p : soup.points) p -= origin.transpose();
   // Small meshes: subdivide to more than the target, then simplify.
   while (soup.points.size() < target) soup = subdivide(soup);
   Mesh mesh = to_cgal(soup);
@@ -329,7 +336,9 @@ TriMesh resample(const TriMesh& input, const ResampleOptions& options) {
     throw SolverError("resample: reached " + std::to_string(reached) + " vertices instead of " +
                       std::to_string(target) + " (from " + std::to_string(start) +
                       "): no edge left that can be collapsed without breaking the surface");
-  return from_cgal(mesh);
+  TriMesh out = from_cgal(mesh);
+  out.V.rowwise() += origin;
+  return out;
 }
 
 }  // namespace isc
