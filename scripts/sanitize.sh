@@ -3,10 +3,11 @@
 # (clang; scripts/sanitizer-build.sh builds it into build-sanitize/).
 #   scripts/sanitize.sh          CI's run: the unit and hostile-input suites
 #                                (ctest labels unit, hostile) on procedural
-#                                shapes and libcgal-demo's meshes
+#                                shapes and libcgal-demo's meshes (label
+#                                numeric, tests/CMakeLists.txt, waits for --all)
 #   scripts/sanitize.sh --all    every test: the command-line suites (label
-#                                cli) and the tests over whole shared
-#                                collections too
+#                                cli), the numeric ones and the tests over
+#                                whole shared collections too
 #   scripts/sanitize.sh [--all] CTEST_ARGS...   e.g. -R Resample
 #   ISC_SANITIZE_JOBS  build and test parallelism (default: 2)
 set -euo pipefail

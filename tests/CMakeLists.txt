@@ -43,11 +43,11 @@ isc_test(test_mesh_io SOURCES io/mesh_io_test.cpp DEPS isc_io)
 isc_test(test_mesh_check SOURCES mesh/mesh_check_test.cpp DEPS isc_mesh isc_io)
 isc_test(test_resample SOURCES mesh/resample_test.cpp DEPS isc_mesh isc_io)
 isc_test(test_intake SOURCES mesh/intake_test.cpp DEPS isc_mesh isc_io)
-isc_test(test_laplacian SOURCES spectral/laplacian_test.cpp DEPS isc_spectral isc_mesh isc_io)
+isc_test(test_laplacian SOURCES spectral/laplacian_test.cpp DEPS isc_spectral isc_mesh isc_io LABEL numeric)
 isc_test(test_spectrum SOURCES spectral/spectrum_test.cpp DEPS isc_spectral isc_mesh isc_io)
 isc_test(test_hks SOURCES spectral/hks_test.cpp DEPS isc_spectral)
-isc_test(test_wks SOURCES spectral/wks_test.cpp DEPS isc_spectral)
-isc_test(test_sihks SOURCES spectral/sihks_test.cpp DEPS isc_spectral)
+isc_test(test_wks SOURCES spectral/wks_test.cpp DEPS isc_spectral LABEL numeric)
+isc_test(test_sihks SOURCES spectral/sihks_test.cpp DEPS isc_spectral LABEL numeric)
 isc_test(test_mesh_hks SOURCES spectral/mesh_hks_test.cpp DEPS isc_spectral)
 isc_test(test_cli SOURCES cli/cli_test.cpp DEPS isc_io nlohmann_json::nlohmann_json LABEL cli)
 add_dependencies(test_cli isc)
@@ -77,7 +77,7 @@ isc_test(test_retrieval SOURCES classify/retrieval_test.cpp DEPS isc_classify)
 isc_test(test_fused_distance SOURCES classify/fused_distance_test.cpp DEPS isc_classify)
 isc_test(test_descriptor_cache SOURCES descriptor/descriptor_cache_test.cpp DEPS isc_classify)
 isc_test(test_describe_file SOURCES descriptor/describe_file_test.cpp DEPS isc_descriptor)
-isc_test(test_functional_map SOURCES fmap/functional_map_test.cpp DEPS isc_correspondence)
+isc_test(test_functional_map SOURCES fmap/functional_map_test.cpp DEPS isc_correspondence LABEL numeric)
 isc_test(test_assignment SOURCES correspondence/assignment_test.cpp DEPS isc_correspondence)
 isc_test(test_correspondence SOURCES correspondence/correspondence_test.cpp DEPS isc_correspondence isc_mesh isc_io)
 isc_test(test_evaluation SOURCES correspondence/evaluation_test.cpp DEPS isc_correspondence)
@@ -85,7 +85,11 @@ isc_test(test_match_cli SOURCES cli/match_cli_test.cpp DEPS isc_io nlohmann_json
 add_dependencies(test_match_cli isc)
 
 # What scripts/sanitize.sh builds for CI's run: the tool and the unit and
-# hostile-input programs.
+# hostile-input programs. Label numeric: the heaviest numerical kernels on
+# analytic shapes (Laplacians, WKS, SI-HKS, functional maps), whose test
+# programs took a fifth of the sanitizer build; they run in the release
+# suite and in `scripts/sanitize.sh --all`, and their code runs under the
+# sanitizers in CI through the hostile-input and pipeline tests.
 get_property(_sanitize_suite GLOBAL PROPERTY ISC_SANITIZE_SUITE)
 add_custom_target(isc_sanitize_suite DEPENDS isc ${_sanitize_suite})
 
