@@ -34,6 +34,25 @@ TEST(Intake, IsReadRepairResampleInOneCall) {
   EXPECT_EQ(notes[0].find(path), std::string::npos) << "notes come without the file name: " << notes[0];
 }
 
+TEST(Intake, OfAMeshInMemoryIsThatOfItsFile) {
+  const std::string path = test::write_test_mesh("intake", "memory.off", test::two_spheres());
+  IntakeOptions options;
+  options.vertices = 120;
+  std::vector<std::string> from_file, from_memory;
+  const TriMesh a = intake_mesh(path, options, [&](const std::string& note) { from_file.push_back(note); });
+  const TriMesh b =
+      intake_mesh(read_mesh(path), options, [&](const std::string& note) { from_memory.push_back(note); });
+  EXPECT_TRUE(same_mesh(a, b));
+  EXPECT_EQ(from_file, from_memory);
+  options.max_input_vertices = 10;
+  try {
+    intake_mesh(read_mesh(path), options);
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()), "204 vertices, more than the maximum of 10 (--max-input-vertices)");
+  }
+}
+
 TEST(Intake, VerticesZeroKeepsTheRepairedMesh) {
   const TriMesh sphere = test::icosphere(2);
   const std::string path = test::write_test_mesh("intake", "sphere.off", sphere);

@@ -30,11 +30,12 @@ DenseShape dense_shape(TriMesh input, TriMesh mesh, const DenseMatchOptions& opt
 
 DenseShape read_dense_shape(const std::string& path, const IntakeOptions& intake, const DenseMatchOptions& options,
                             const RepairNotes& notes) {
-  TriMesh input;
-  with_file(path, [&] { input = read_mesh(path); });
-  TriMesh mesh = intake_mesh(path, intake, notes);
   DenseShape shape;
-  with_file(path, [&] { shape = dense_shape(std::move(input), std::move(mesh), options); });
+  with_file(path, [&] {
+    TriMesh input = read_mesh(path);
+    TriMesh mesh = intake_mesh(input, intake, notes);
+    shape = dense_shape(std::move(input), std::move(mesh), options);
+  });
   shape.path = path;
   return shape;
 }

@@ -15,22 +15,23 @@ std::string intake_key_text(const IntakeOptions& intake) {
   return text;
 }
 
+TriMesh intake_mesh(const TriMesh& raw, const IntakeOptions& options, const RepairNotes& notes) {
+  const auto n = static_cast<std::size_t>(raw.V.rows());
+  if (options.max_input_vertices != 0 && n > options.max_input_vertices)
+    throw InvalidInput(std::to_string(n) + " vertices, more than the maximum of " +
+                       std::to_string(options.max_input_vertices) + " (--max-input-vertices)");
+  RepairOptions repair_options;
+  repair_options.strict = options.strict;
+  RepairResult repaired = repair_mesh(raw, repair_options);
+  if (notes)
+    for (const auto& note : repaired.notes) notes(note);
+  ResampleOptions resample_options;
+  resample_options.vertices = options.vertices;
+  return resample(repaired.mesh, resample_options);
+}
+
 TriMesh intake_mesh(const std::string& path, const IntakeOptions& options, const RepairNotes& notes) {
-  return with_file(path, [&] {
-    const TriMesh raw = read_mesh(path);
-    const auto n = static_cast<std::size_t>(raw.V.rows());
-    if (options.max_input_vertices != 0 && n > options.max_input_vertices)
-      throw InvalidInput(std::to_string(n) + " vertices, more than the maximum of " +
-                         std::to_string(options.max_input_vertices) + " (--max-input-vertices)");
-    RepairOptions repair_options;
-    repair_options.strict = options.strict;
-    RepairResult repaired = repair_mesh(raw, repair_options);
-    if (notes)
-      for (const auto& note : repaired.notes) notes(note);
-    ResampleOptions resample_options;
-    resample_options.vertices = options.vertices;
-    return resample(repaired.mesh, resample_options);
-  });
+  return with_file(path, [&] { return intake_mesh(read_mesh(path), options, notes); });
 }
 
 }  // namespace isc

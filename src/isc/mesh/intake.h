@@ -72,4 +72,10 @@ using RepairNotes = std::function<void(const std::string& note)>;
 /// throw, each message beginning with "<path>: ".
 TriMesh intake_mesh(const std::string& path, const IntakeOptions& options, const RepairNotes& notes = {});
 
+/// The same intake for a mesh already in memory (`raw`, as read_mesh gives
+/// it): refused beyond options.max_input_vertices, repaired, resampled.
+/// intake_mesh(path) is read_mesh(path) and this, so both give the same
+/// mesh, bit for bit. Messages carry no file name.
+TriMesh intake_mesh(const TriMesh& raw, const IntakeOptions& options, const RepairNotes& notes = {});
+
 }  // namespace isc
