@@ -74,12 +74,7 @@ void run_classify(ClassifyOptions o) {
   const bool by_matching = by == ScoringMethod::Matching;
   if (by != ScoringMethod::Template && o.batch.was_given("metric"))
     throw UsageError("--metric goes with --by template");
-  if (by_matching && bank.point_sets.empty())
-    throw UsageError(bank_path +
-                     ": the bank holds no per-point descriptors for --by matching (build it "
-                     "with --points N)");
-  if (by == ScoringMethod::Fused && !bank.has_global())
-    throw UsageError(bank_path + ": the bank holds no global descriptors for --by fused (rebuild it)");
+  if (const std::string why = scoring_unavailable(bank, by); !why.empty()) throw UsageError(bank_path + ": " + why);
   const std::vector<MatchMetric> metrics = chosen_metrics(o, by);
 
   const BatchResult described =
@@ -90,15 +85,8 @@ void run_classify(ClassifyOptions o) {
       report.push_back({{"file", o.meshes[i]}, {"error", described.errors[i]}});
       continue;
     }
-    std::vector<std::pair<std::string, Prediction>> results;
-    if (by_matching) {
-      results.emplace_back(kMatchingName, classify_by_matching(bank, described.points[i], o.batch.threads));
-    } else if (by == ScoringMethod::Fused) {
-      results.emplace_back(kFusedName, classify_fused(bank, *described.descriptors[i], described.globals[i]));
-    } else {
-      const std::vector<Prediction> all = classify_all(bank, *described.descriptors[i]);
-      for (MatchMetric m : metrics) results.emplace_back(to_string(m), all[static_cast<std::size_t>(m)]);
-    }
+    const auto results = classify_query(bank, by, metrics, *described.descriptors[i], described.points[i],
+                                        described.globals[i], o.batch.threads);
     report.push_back({{"file", o.meshes[i]}, {"predictions", show_predictions(o, bank, o.meshes[i], results)}});
   }
   if (o.json) print_json(report);

@@ -597,6 +597,37 @@ TEST(MatchingClassify, PicksTheClassOfTheCheapestPointSet) {
       InvalidInput);
 }
 
+TEST(ClassifyQuery, GivesWhatEachMethodGivesUnderItsName) {
+  const auto items = with_points(members(3, 3, 7), 50);
+  const TemplateBank bank =
+      build_bank(kClasses, items, options_for_50_rows(), 2000, {BankMode::All, ColumnNormalization::ZScore, 12});
+  const cv::Mat query = noisy(pattern(1), 4242, 0.05), points = point_rows(1, 991);
+  const std::vector<MatchMetric> metrics = {MatchMetric::SqDiff, MatchMetric::CCoeffNormed};
+  const auto by_template = classify_query(bank, ScoringMethod::Template, metrics, query, points, {});
+  ASSERT_EQ(by_template.size(), 2u);
+  for (std::size_t i = 0; i < metrics.size(); ++i) {
+    EXPECT_EQ(by_template[i].first, to_string(metrics[i]));
+    const Prediction p = classify(bank, query, metrics[i]);
+    EXPECT_EQ(by_template[i].second.label, p.label);
+    EXPECT_EQ(by_template[i].second.class_scores, p.class_scores);
+  }
+  const auto by_matching = classify_query(bank, ScoringMethod::Matching, {}, query, points, {}, 2);
+  ASSERT_EQ(by_matching.size(), 1u);
+  EXPECT_EQ(by_matching[0].first, kMatchingName);
+  EXPECT_EQ(by_matching[0].second.class_scores, classify_by_matching(bank, points).class_scores);
+  EXPECT_EQ(by_matching[0].second.label, 1);
+
+  // The members have no global descriptors: no fused scoring, and it says why.
+  EXPECT_EQ(scoring_unavailable(bank, ScoringMethod::Fused),
+            "the bank holds no global descriptors for --by fused (rebuild it)");
+  EXPECT_EQ(scoring_unavailable(bank, ScoringMethod::Matching), "");
+  EXPECT_THROW(classify_query(bank, ScoringMethod::Fused, {}, query, points, {}), InvalidInput);
+  EXPECT_THROW(classify_query(bank, ScoringMethod::Template, {}, query, points, {}), InvalidInput);
+  const TemplateBank without = build_bank(kClasses, items, options_for_50_rows(), 2000, {});
+  EXPECT_EQ(scoring_unavailable(without, ScoringMethod::Matching),
+            "the bank holds no per-point descriptors for --by matching (build it with --points N)");
+}
+
 TEST_F(BankFile, FilesThatInflateBeyondTheLimitAreRefusedBeforeParsing) {
   // isc's header, then 4 MiB of blank lines: a few kB of gzip.
   const std::string header = "%YAML:1.0\n---\nformat: isc-bank-1\n", what = "an isc template bank";

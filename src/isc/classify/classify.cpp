@@ -246,6 +246,37 @@ Prediction classify_fused(const TemplateBank& bank, const cv::Mat& descriptor, c
   });
 }
 
+std::string scoring_unavailable(const TemplateBank& bank, ScoringMethod by) {
+  if (by == ScoringMethod::Matching && bank.point_sets.empty())
+    return "the bank holds no per-point descriptors for --by matching (build it with --points N)";
+  if (by == ScoringMethod::Fused && !bank.has_global())
+    return "the bank holds no global descriptors for --by fused (rebuild it)";
+  return "";
+}
+
+std::vector<std::pair<std::string, Prediction>> classify_query(const TemplateBank& bank, ScoringMethod by,
+                                                               const std::vector<MatchMetric>& metrics,
+                                                               const cv::Mat& descriptor, const cv::Mat& points,
+                                                               const GlobalDescriptor& global, int threads) {
+  if (const std::string why = scoring_unavailable(bank, by); !why.empty()) throw InvalidInput(why);
+  std::vector<std::pair<std::string, Prediction>> results;
+  switch (by) {
+    case ScoringMethod::Matching:
+      results.emplace_back(kMatchingName, classify_by_matching(bank, points, threads));
+      break;
+    case ScoringMethod::Fused:
+      results.emplace_back(kFusedName, classify_fused(bank, descriptor, global));
+      break;
+    case ScoringMethod::Template: {
+      if (metrics.empty()) throw InvalidInput("classify by template: no metric given");
+      const std::vector<Prediction> all = classify_all(bank, descriptor);
+      for (MatchMetric m : metrics) results.emplace_back(to_string(m), all[static_cast<std::size_t>(m)]);
+      break;
+    }
+  }
+  return results;
+}
+
 Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescriptor>& test, int threads,
                     std::size_t batched_from) {
   const bool with_matching = !bank.point_sets.empty();

@@ -5,8 +5,10 @@
 
 #include <opencv2/core.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "isc/classify/distance.h"
 #include "isc/classify/matching.h"
 #include "isc/classify/template_bank.h"
 #include "isc/classify/template_products.h"
@@ -57,6 +59,24 @@ Prediction classify_by_matching(const TemplateBank& bank, const cv::Mat& points,
 /// descriptors (TemplateBank::has_global), a descriptor of another shape,
 /// or a global descriptor that does not fit the bank's.
 Prediction classify_fused(const TemplateBank& bank, const cv::Mat& descriptor, const GlobalDescriptor& global);
+
+/// Why `bank` cannot be scored `by`, as one line: "the bank holds no
+/// per-point descriptors for --by matching (build it with --points N)" or
+/// "the bank holds no global descriptors for --by fused (rebuild it)";
+/// empty when it can.
+std::string scoring_unavailable(const TemplateBank& bank, ScoringMethod by);
+
+/// One described query classified `by` a method, as `isc classify` does
+/// it: (name, prediction) pairs, for Template one per entry of `metrics`
+/// (named to_string(metric), in that order), for Matching one named
+/// kMatchingName from `points` (the query's first BankSettings::points
+/// sampling-order rows) on `threads` threads, for Fused one named
+/// kFusedName from `descriptor` and `global`. Throws InvalidInput with
+/// scoring_unavailable's reason, or for Template without metrics.
+std::vector<std::pair<std::string, Prediction>> classify_query(const TemplateBank& bank, ScoringMethod by,
+                                                               const std::vector<MatchMetric>& metrics,
+                                                               const cv::Mat& descriptor, const cv::Mat& points,
+                                                               const GlobalDescriptor& global, int threads = 1);
 
 /// The name of the matching-cost row of an Evaluation.
 inline const std::string kMatchingName = "matching";
