@@ -74,6 +74,18 @@ TEST_F(DescribeFile, IsIntakeThenDescribeAndTheCacheGivesTheSameBytes) {
   EXPECT_EQ(intake_key_text(intake), "strict=0 max-input-vertices=10000000");
 }
 
+TEST_F(DescribeFile, OfAMeshInMemoryIsThatOfItsFile) {
+  const FileDescriptor from_file = describe_file(mesh, intake, options);
+  const FileDescriptor from_memory = describe_mesh(read_mesh(mesh), intake, options, 2);
+  EXPECT_TRUE(same_bytes(from_memory.descriptor.matrix, from_file.descriptor.matrix));
+  EXPECT_TRUE(same_bytes(from_memory.sampling_rows, from_file.sampling_rows));
+  EXPECT_EQ(from_memory.descriptor.samples, from_file.descriptor.samples);
+  EXPECT_EQ(from_memory.descriptor.global.shape_dna, from_file.descriptor.global.shape_dna);
+  EXPECT_EQ(from_memory.descriptor.global.distances, from_file.descriptor.global.distances);
+  EXPECT_EQ(from_memory.sampling_rows.rows, options.samples) << "the sampling form keeps a row per sample";
+  EXPECT_EQ(from_memory.descriptor.matrix.rows, options.quantiles);
+}
+
 TEST_F(DescribeFile, AStoreThatFailsIsReportedAndTheResultStillGiven) {
   const fs::path blocker = dir / "not-a-folder";
   std::ofstream(blocker) << "a file where the cache folder should be";

@@ -48,4 +48,13 @@ FileDescriptor describe_file(const std::string& path, const IntakeOptions& intak
   return result;
 }
 
+FileDescriptor describe_mesh(const TriMesh& raw, const IntakeOptions& intake, const DescriptorOptions& options,
+                             int threads, const RepairNotes& notes) {
+  FileDescriptor result;
+  result.descriptor = describe(intake_mesh(raw, intake, notes), sampling_form(options), threads);
+  result.sampling_rows = result.descriptor.matrix;
+  result.descriptor.matrix = from_sampling_form(result.sampling_rows, options);
+  return result;
+}
+
 }  // namespace isc

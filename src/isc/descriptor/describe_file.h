@@ -39,4 +39,12 @@ FileDescriptor describe_file(const std::string& path, const IntakeOptions& intak
                              const DescriptorCache* cache = nullptr, int threads = 1, const RepairNotes& notes = {},
                              const std::function<void(const std::string&)>& store_failed = {});
 
+/// describe_file for a mesh already in memory, as read_mesh gives it:
+/// intake_mesh(raw, intake, notes), then describe() with
+/// sampling_form(options) and from_sampling_form. The same result as
+/// describe_file of a file holding `raw`, bit for bit; there is no cache
+/// (its entries are keyed on a file's bytes). Messages carry no file name.
+FileDescriptor describe_mesh(const TriMesh& raw, const IntakeOptions& intake, const DescriptorOptions& options,
+                             int threads = 1, const RepairNotes& notes = {});
+
 }  // namespace isc
