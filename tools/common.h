@@ -14,6 +14,7 @@
 #include "isc/core/enum_table.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/mesh.h"
+#include "isc/core/parallel.h"
 #include "isc/descriptor/descriptor.h"
 #include "isc/mesh/intake.h"
 #include "isc/spectral/hks.h"
@@ -118,8 +119,6 @@ int threads_per_item(int threads, std::size_t items);
 /// True when stderr is a terminal (progress is shown only then).
 bool stderr_is_terminal();
 
-/// Most threads a --threads option takes.
-constexpr int kMaxThreads = 1024;
 
 /// A CLI11 check: the value is written in decimal digits only ("256", not
 /// "0x100" or "-1", which CLI11 would read as 256 and as a huge number).

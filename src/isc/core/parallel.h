@@ -10,6 +10,11 @@
 
 namespace isc {
 
+/// The most threads a caller may ask for (the command line's --threads, the
+/// Python module's threads=): far beyond any machine's cores, so that a
+/// typo cannot start a million threads.
+constexpr int kMaxThreads = 1024;
+
 /// The thread count to use for `threads`: itself when positive, else one per
 /// core (std::thread::hardware_concurrency, at least 1).
 int resolve_threads(int threads);
