@@ -19,9 +19,10 @@ mkdir -p "$build_dir"
 # the stage is some 100 s shorter; line tables only, enough for the
 # reports' stack traces. Warnings are
 # not errors here: the release build with gcc enforces them, and a clang
-# warning should not stop the hardening checks. Benchmarks are left out.
+# warning should not stop the hardening checks. Benchmarks are left out, and
+# the Python package (an ASan module cannot load into a plain python3).
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="${ISC_SANITIZE_OPT:--O1} -gline-tables-only -DNDEBUG" \
-  -DISC_SANITIZE=address,undefined -DISC_FUZZ=ON -DISC_WERROR=OFF -DISC_BUILD_BENCHMARKS=OFF -DISC_INSTALL=OFF \
+  -DISC_SANITIZE=address,undefined -DISC_FUZZ=ON -DISC_WERROR=OFF -DISC_BUILD_BENCHMARKS=OFF -DISC_INSTALL=OFF -DISC_PYTHON=OFF \
   >"$build_dir/configure.log" 2>&1 || { cat "$build_dir/configure.log"; exit 1; }
 cmake --build "$build_dir" -j "${ISC_SANITIZE_JOBS:-2}" ${1+--target "$@"}

@@ -101,3 +101,18 @@ if(ISC_INSTALL)
                    ${CMAKE_CURRENT_BINARY_DIR}/tmp/install ${PROJECT_VERSION} ${ISC_DATA_DIR}/cgal/man.off)
   set_tests_properties(Install.ConsumerBuildsAndInstalledToolRunsAnywhere PROPERTIES LABELS install TIMEOUT 600)
 endif()
+
+# The Python package (src/python): each pytest file of tests/python/ a test
+# (label python), run by Debian's python3 on build/python; skipped, saying
+# why, when NumPy or pytest is missing.
+if(TARGET _isc)
+  file(GLOB _python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file IN LISTS _python_tests)
+    get_filename_component(_name ${file} NAME_WE)
+    add_test(NAME Python.${_name} COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run.py ${file}
+                                          --basetemp=${CMAKE_CURRENT_BINARY_DIR}/tmp/python-${_name})
+    set_tests_properties(Python.${_name} PROPERTIES
+      LABELS python TIMEOUT 600 SKIP_RETURN_CODE 77
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ISC_TOOL=$<TARGET_FILE:isc>;ISC_DATA_DIR=${ISC_DATA_DIR};PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

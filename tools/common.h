@@ -119,7 +119,6 @@ int threads_per_item(int threads, std::size_t items);
 /// True when stderr is a terminal (progress is shown only then).
 bool stderr_is_terminal();
 
-
 /// A CLI11 check: the value is written in decimal digits only ("256", not
 /// "0x100" or "-1", which CLI11 would read as 256 and as a huge number).
 CLI::Validator whole_number();

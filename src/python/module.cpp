@@ -1,0 +1,423 @@
+// The compiled part of the Python package `isc` (isc/_isc): the library's
+// stages on NumPy arrays, with the command line's option names and
+// defaults. isc/__init__.py adds what is plain Python (the default bank,
+// SciPy matrices). Every computation runs with the GIL released; results
+// are the command line's, bit for bit.
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "arguments.h"
+#include "isc/classify/classify.h"
+#include "isc/classify/distance.h"
+#include "isc/classify/template_bank.h"
+#include "isc/core/exceptions.h"
+#include "isc/core/version.h"
+#include "isc/correspondence/dense_map.h"
+#include "isc/descriptor/describe_file.h"
+#include "isc/descriptor/descriptor_cache.h"
+#include "isc/descriptor/descriptor_io.h"
+#include "isc/io/mesh_io.h"
+#include "isc/mesh/intake.h"
+#include "isc/spectral/laplacian.h"
+#include "isc/spectral/mesh_hks.h"
+
+namespace isc::python {
+
+namespace {
+
+/// (V, F) of a mesh, moved into NumPy arrays without a copy: V float64
+/// (n, 3), F int32 (m, 3), both in Fortran order.
+py::tuple mesh_tuple(TriMesh mesh) { return py::make_tuple(py::cast(std::move(mesh.V)), py::cast(std::move(mesh.F))); }
+
+py::tuple read_mesh_py(const py::object& path) {
+  const std::string file = path_argument(path, "path");
+  TriMesh mesh =
+      without_gil(file, [&](const RepairNotes&) { return with_file(file, [&] { return read_mesh(file); }); });
+  return mesh_tuple(std::move(mesh));
+}
+
+/// The intake of the command line: a file's, or that of the arrays.
+TriMesh intake(const MeshArgument& mesh, const IntakeOptions& options, const RepairNotes& notes) {
+  if (mesh.from_file()) return intake_mesh(mesh.path, options, notes);
+  return intake_mesh(mesh.mesh, options, notes);
+}
+
+py::tuple simplify_py(const py::object& mesh_object, const py::kwargs& kwargs) {
+  IntakeOptions options;
+  Keywords keywords("simplify");
+  keywords.add_intake(options);
+  keywords.apply(kwargs);
+  const MeshArgument mesh = mesh_argument(mesh_object);
+  TriMesh out = without_gil(mesh.name(), [&](const RepairNotes& notes) { return intake(mesh, options, notes); });
+  return mesh_tuple(std::move(out));
+}
+
+/// laplacian(): W in CSR form (as CSC of a symmetric matrix) and the mass.
+py::tuple laplacian_py(const py::object& mesh_object, const std::string& kind_name) {
+  const LaplacianKind kind = [&] {
+    try {
+      return from_string<LaplacianKind>(kind_name);
+    } catch (const InvalidInput& e) {
+      throw UsageError(std::string("kind: ") + e.what());
+    }
+  }();
+  const MeshArgument mesh = mesh_argument(mesh_object);
+  Laplacian L = without_gil(mesh.name(), [&](const RepairNotes&) {
+    const TriMesh raw = raw_mesh(mesh);
+    return named(mesh, [&] { return laplacian(raw, kind); });
+  });
+  L.W.makeCompressed();
+  const Eigen::Index n = L.W.rows(), nnz = L.W.nonZeros();
+  // W is symmetric: its compressed columns are its compressed rows.
+  py::array_t<double> data(nnz);
+  py::array_t<int> indices(nnz), indptr(n + 1);
+  std::copy(L.W.valuePtr(), L.W.valuePtr() + nnz, data.mutable_data());
+  std::copy(L.W.innerIndexPtr(), L.W.innerIndexPtr() + nnz, indices.mutable_data());
+  std::copy(L.W.outerIndexPtr(), L.W.outerIndexPtr() + n + 1, indptr.mutable_data());
+  return py::make_tuple(data, indices, indptr, n, py::cast(std::move(L.M)));
+}
+
+/// The spectral options of the spectrum and hks commands.
+struct SpectralArguments {
+  MeshSpectrumOptions options;
+  bool auto_k = false;
+};
+
+void add_spectral(Keywords& keywords, SpectralArguments& s, bool allow_auto) {
+  keywords.add("laplacian", [&s](const py::handle& v) {
+    const std::string name = string_argument(v, "laplacian");
+    try {
+      s.options.laplacian = from_string<LaplacianKind>(name);
+    } catch (const InvalidInput& e) {
+      throw UsageError(std::string("laplacian: ") + e.what());
+    }
+  });
+  keywords.add("solver", [&s](const py::handle& v) {
+    const std::string name = string_argument(v, "solver");
+    try {
+      s.options.spectrum.solver = from_string<EigenSolverKind>(name);
+    } catch (const InvalidInput& e) {
+      throw UsageError(std::string("solver: ") + e.what());
+    }
+  });
+  keywords.add("eigenpairs", [&s, allow_auto](const py::handle& v) {
+    if (allow_auto && py::isinstance<py::str>(v) && v.cast<std::string>() == "auto") {
+      s.auto_k = true;
+      return;
+    }
+    s.options.spectrum.k = static_cast<int>(int_argument(v, "eigenpairs", 1, kMaxEigenpairs));
+  });
+}
+
+py::tuple spectrum_py(const py::object& mesh_object, const py::kwargs& kwargs) {
+  SpectralArguments s;
+  Keywords keywords("spectrum");
+  add_spectral(keywords, s, false);
+  keywords.apply(kwargs);
+  const MeshArgument mesh = mesh_argument(mesh_object);
+  Spectrum spectrum = without_gil(mesh.name(), [&](const RepairNotes&) {
+    const TriMesh raw = raw_mesh(mesh);
+    return named(mesh, [&] { return mesh_spectrum(raw, s.options); });
+  });
+  return py::make_tuple(py::cast(std::move(spectrum.values)), py::cast(std::move(spectrum.vectors)));
+}
+
+py::tuple hks_py(const py::object& mesh_object, const py::kwargs& kwargs) {
+  SpectralArguments s;
+  HksOptions times;
+  Keywords keywords("hks");
+  add_spectral(keywords, s, true);
+  keywords.add("times", [&times](const py::handle& v) { times = times_argument(v, "times"); });
+  keywords.apply(kwargs);
+  if (s.auto_k && times.preset == HksPreset::Log)
+    throw UsageError("eigenpairs='auto' needs times that do not depend on the spectrum (seed or a list), not log");
+  const MeshArgument mesh = mesh_argument(mesh_object);
+  MeshHks h = without_gil(mesh.name(), [&](const RepairNotes&) {
+    const TriMesh raw = raw_mesh(mesh);
+    return named(mesh, [&] { return mesh_hks(raw, s.options, times, s.auto_k); });
+  });
+  py::array_t<double> t(static_cast<py::ssize_t>(h.times.size()));
+  std::copy(h.times.begin(), h.times.end(), t.mutable_data());
+  return py::make_tuple(py::cast(std::move(h.signature)), t);
+}
+
+/// What describe and classify take besides the descriptor parameters.
+struct DescribeArguments {
+  IntakeOptions intake;
+  DescriptorOptions descriptor;
+  int threads = 0;
+  std::optional<std::string> cache;
+};
+
+void add_cache(Keywords& keywords, std::optional<std::string>& cache) {
+  keywords.add("cache", [&cache](const py::handle& v) {
+    if (v.is_none())
+      cache.reset();
+    else
+      cache = path_argument(v, "cache");
+  });
+}
+
+/// describe_file for a path (through the cache when one is given), describe_mesh for arrays.
+FileDescriptor describe_argument(const MeshArgument& mesh, const DescribeArguments& a, const RepairNotes& notes) {
+  if (!mesh.from_file()) {
+    if (a.cache) throw UsageError("cache: descriptors of arrays are not cached (the cache is keyed on a file's bytes)");
+    return describe_mesh(mesh.mesh, a.intake, a.descriptor, a.threads, notes);
+  }
+  std::optional<DescriptorCache> cache;
+  if (a.cache) cache.emplace(*a.cache);
+  // A failed store is no error, as on the command line: the result stands.
+  return describe_file(mesh.path, a.intake, a.descriptor, cache ? &*cache : nullptr, a.threads, notes);
+}
+
+py::array describe_py(const py::object& mesh_object, const py::kwargs& kwargs) {
+  DescribeArguments a;
+  Keywords keywords("describe");
+  keywords.add_descriptor(a.descriptor);
+  keywords.add_intake(a.intake);
+  keywords.add_threads(a.threads);
+  add_cache(keywords, a.cache);
+  keywords.apply(kwargs);
+  a.descriptor = checked(a.descriptor);
+  const MeshArgument mesh = mesh_argument(mesh_object);
+  const FileDescriptor d =
+      without_gil(mesh.name(), [&](const RepairNotes& notes) { return describe_argument(mesh, a, notes); });
+  return float_array(d.descriptor.matrix);
+}
+
+py::array read_descriptor_py(const py::object& path) {
+  const std::string file = path_argument(path, "path");
+  const DescriptorRecord record = without_gil(file, [&](const RepairNotes&) { return read_descriptor(file); });
+  return float_array(record.descriptor.matrix);
+}
+
+/// A template bank read once, to classify many meshes with.
+class Bank {
+ public:
+  explicit Bank(const py::object& path) : path_(path_argument(path, "path")) {
+    bank_ = without_gil(path_, [&](const RepairNotes&) { return read_bank(path_); });
+  }
+
+  const std::string& path() const { return path_; }
+  const TemplateBank& bank() const { return bank_; }
+
+  py::dict options() const {
+    py::dict out;
+    for (const auto& [name, value] : option_items(bank_.options)) out[py::str(name)] = value;
+    return out;
+  }
+
+  py::dict classify(const py::object& mesh_object, const py::object& metric, const py::object& by,
+                    const py::kwargs& kwargs) const {
+    DescribeArguments a;
+    Keywords keywords("Bank.classify");
+    keywords.add("strict", [&a](const py::handle& v) { a.intake.strict = bool_argument(v, "strict"); });
+    keywords.add("max_input_vertices", [&a](const py::handle& v) {
+      a.intake.max_input_vertices = static_cast<std::size_t>(int_argument(v, "max_input_vertices", 0, LLONG_MAX));
+    });
+    keywords.add_threads(a.threads);
+    add_cache(keywords, a.cache);
+    keywords.apply(kwargs);
+    // Queries are prepared and described like the templates.
+    a.intake.vertices = bank_.vertices;
+    a.descriptor = bank_.options;
+
+    const bool metric_given = !metric.is_none();
+    const ScoringMethod method = !by.is_none()  ? scoring(string_argument(by, "by"))
+                                 : metric_given ? ScoringMethod::Template
+                                                : default_scoring(bank_);
+    if (method != ScoringMethod::Template && metric_given) throw UsageError("metric goes with by='template'");
+    if (const std::string why = scoring_unavailable(bank_, method); !why.empty()) throw UsageError(path_ + ": " + why);
+    std::vector<MatchMetric> metrics;
+    if (method == ScoringMethod::Template) {
+      const std::string name = metric_given ? string_argument(metric, "metric") : "ccoeff_normed";
+      metrics = name == "all" ? all_metrics() : std::vector<MatchMetric>{match_metric(name)};
+    }
+    const int points = method == ScoringMethod::Matching ? bank_.settings.points : 0;
+    if (points > 0 && sampling_form(bank_.options).order != RowOrder::Sampling)
+      throw UsageError(path_ + ": matching needs the sampling or sorted row order");
+
+    const MeshArgument mesh = mesh_argument(mesh_object);
+    const auto results = without_gil(mesh.name(), [&](const RepairNotes& notes) {
+      const FileDescriptor d = describe_argument(mesh, a, notes);
+      const cv::Mat rows = points > 0 ? d.sampling_rows.rowRange(0, points).clone() : cv::Mat();
+      return named(mesh, [&] {
+        return classify_query(bank_, method, metrics, d.descriptor.matrix, rows, d.descriptor.global, a.threads);
+      });
+    });
+    py::dict predictions;
+    for (const auto& [name, p] : results) {
+      py::dict one;
+      one["class"] = bank_.classes[static_cast<std::size_t>(p.label)];
+      one["score"] = p.score;
+      if (name == kFusedName) one["unknown"] = p.unknown;
+      predictions[py::str(name)] = one;
+    }
+    py::dict out;
+    out["file"] = mesh.name();
+    out["predictions"] = predictions;
+    return out;
+  }
+
+ private:
+  static ScoringMethod scoring(const std::string& name) {
+    try {
+      return from_string<ScoringMethod>(name);
+    } catch (const InvalidInput& e) {
+      throw UsageError(std::string("by: ") + e.what());
+    }
+  }
+  static MatchMetric match_metric(const std::string& name) {
+    try {
+      return from_string<MatchMetric>(name);
+    } catch (const InvalidInput& e) {
+      throw UsageError(std::string("metric: ") + e.what() + " (or all)");
+    }
+  }
+  std::string path_;
+  TemplateBank bank_;
+};
+
+/// The dense shape of a mesh argument, as `isc match` makes it.
+DenseShape dense_argument(const MeshArgument& mesh, const IntakeOptions& intake, const DenseMatchOptions& options,
+                          const RepairNotes& notes) {
+  if (mesh.from_file()) return read_dense_shape(mesh.path, intake, options, notes);
+  return dense_shape(mesh.mesh, intake_mesh(mesh.mesh, intake, notes), options);
+}
+
+py::tuple match_py(const py::object& a_object, const py::object& b_object, const py::kwargs& kwargs) {
+  IntakeOptions intake;
+  DenseMatchOptions options;
+  int threads = 0;
+  Keywords keywords("match");
+  keywords.add_intake(intake);
+  keywords.add_threads(threads);
+  keywords.add("basis", [&options](const py::handle& v) {
+    std::vector<int> bases;
+    if (PyIndex_Check(v.ptr()) && !py::isinstance<py::bool_>(v)) {
+      bases.push_back(static_cast<int>(int_argument(v, "basis", 2, 1000)));
+    } else {
+      if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v))
+        throw UsageError("basis: expected an integer or a list of integers");
+      for (const py::handle k : py::reinterpret_borrow<py::sequence>(v))
+        bases.push_back(static_cast<int>(int_argument(k, "basis", 2, 1000)));
+    }
+    if (bases.empty()) throw UsageError("basis: no basis size given");
+    options.bases = bases;
+  });
+  keywords.add("select_at", [&options](const py::handle& v) {
+    options.select_at = static_cast<int>(int_argument(v, "select_at", 2, 1000));
+  });
+  keywords.add("zoomout_to", [&options](const py::handle& v) {
+    options.zoomout.to = static_cast<int>(int_argument(v, "zoomout_to", 2, 1000));
+  });
+  keywords.add("zoomout_step", [&options](const py::handle& v) {
+    options.zoomout.step = static_cast<int>(int_argument(v, "zoomout_step", 1, 1000));
+  });
+  keywords.add("orientation_weight", [&options](const py::handle& v) {
+    if (py::isinstance<py::bool_>(v) || !PyNumber_Check(v.ptr()))
+      throw UsageError("orientation_weight: expected a number");
+    const double w = v.cast<double>();
+    if (!(w >= 0.0 && w <= 1e6)) throw UsageError("orientation_weight: " + std::to_string(w) + " is not in [0, 1e6]");
+    options.fmap.orientation_weight = w;
+  });
+  keywords.apply(kwargs);
+  if (options.select_at > options.zoomout.to)
+    throw UsageError("select_at " + std::to_string(options.select_at) + " is beyond zoomout_to " +
+                     std::to_string(options.zoomout.to));
+  for (const int k : options.bases)
+    if (k > options.select_at)
+      throw UsageError("basis " + std::to_string(k) + " is beyond select_at " + std::to_string(options.select_at));
+  const MeshArgument a = mesh_argument(a_object), b = mesh_argument(b_object);
+  DenseMap map = without_gil(a.name(), [&](const RepairNotes& notes) {
+    const DenseShape sa = dense_argument(a, intake, options, notes);
+    return dense_match(sa, dense_argument(b, intake, options, notes), options, threads);
+  });
+  const auto n = static_cast<py::ssize_t>(map.target.size());
+  py::array_t<long long> pairs({n, py::ssize_t{2}});
+  auto view = pairs.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    view(i, 0) = i;
+    view(i, 1) = map.target[static_cast<std::size_t>(i)];
+  }
+  py::array_t<double> costs(n);
+  std::copy(map.cost.begin(), map.cost.end(), costs.mutable_data());
+  return py::make_tuple(pairs, costs);
+}
+
+}  // namespace
+
+}  // namespace isc::python
+
+PYBIND11_MODULE(_isc, m) {
+  namespace py = pybind11;
+  using namespace isc::python;
+  using namespace pybind11::literals;
+  m.doc() = "isc: intrinsic shape context (ISC-HKS) descriptors, classification and matching of triangle meshes";
+  m.attr("__version__") = isc::version();
+
+  // Every error the library throws on purpose carries one line naming its
+  // file; a caller's wrong call is a UsageError, as the command line's exit 2.
+  static py::exception<isc::Error> invalid_input(m, "InvalidInput", PyExc_ValueError);
+  static py::exception<UsageError> usage_error(m, "UsageError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const isc::Error& e) {
+      PyErr_SetString(invalid_input.ptr(), e.what());
+    } catch (const UsageError& e) {
+      PyErr_SetString(usage_error.ptr(), e.what());
+    }
+  });
+  repair_warning = PyErr_NewExceptionWithDoc("isc.RepairWarning",
+                                             "A repair made to a mesh as it was taken in (merged duplicate vertices, "
+                                             "a dropped component, ...): the command line's warnings.",
+                                             PyExc_UserWarning, nullptr);
+  m.attr("RepairWarning") = py::handle(repair_warning);
+
+  m.def("read_mesh", &read_mesh_py, "path"_a,
+        "(V, F) of a mesh file (.off, .ply, .obj, .stl) as read, before any repair: V float64 (n, 3), F int32 (m, 3).");
+  m.def("simplify", &simplify_py, "mesh"_a,
+        "The command line's intake: read, check and repair, resample to `vertices` (default 2000; 0 keeps the "
+        "mesh). Options: vertices, strict, max_input_vertices. Returns (V, F).");
+  m.def("_laplacian", &laplacian_py, "mesh"_a, "kind"_a = "idt");
+  m.def("spectrum", &spectrum_py, "mesh"_a,
+        "The k lowest eigenpairs of W phi = lambda M phi on the mesh as given: (values (k,), vectors (n, k), "
+        "M-orthonormal). Options: eigenpairs (300), laplacian ('idt'), solver ('spectra').");
+  m.def("hks", &hks_py, "mesh"_a,
+        "The heat kernel signature on the mesh as given: (signature (n, T), times (T,)). Options: times ('log', "
+        "'seed', 'log:N' or a list), eigenpairs (300 or 'auto'), laplacian ('idt'), solver ('spectra').");
+  m.def("describe", &describe_py, "mesh"_a,
+        "The ISC-HKS descriptor, float32 (rows, cols): the bytes `isc describe` writes. Options: those of `isc "
+        "describe`, underscored (samples, radii, angular_bins, order, ...), vertices, strict, max_input_vertices, "
+        "threads (0: one per core) and cache (a folder; paths only).");
+  m.def("read_descriptor", &read_descriptor_py, "path"_a,
+        "The matrix of a descriptor file that `isc describe` wrote (.yml.gz), float32 (rows, cols).");
+  m.def("match", &match_py, "a"_a, "b"_a,
+        "Dense correspondence by functional maps, as `isc match`: (pairs (n, 2) int64, costs (n,)), one row per "
+        "input vertex of a, in order: (a vertex, its image in b). Options: basis, select_at, zoomout_to, "
+        "zoomout_step, orientation_weight, vertices, strict, max_input_vertices, threads.");
+
+  py::class_<Bank>(m, "_Bank")
+      .def(py::init<const py::object&>(), "path"_a)
+      .def_property_readonly("path", &Bank::path)
+      .def_property_readonly("classes", [](const Bank& b) { return b.bank().classes; })
+      .def_property_readonly("vertices", [](const Bank& b) { return b.bank().vertices; })
+      .def_property_readonly("options", &Bank::options)
+      .def_property_readonly("templates", [](const Bank& b) { return b.bank().templates.size(); })
+      .def_property_readonly("points", [](const Bank& b) { return b.bank().settings.points; })
+      .def_property_readonly("has_global", [](const Bank& b) { return b.bank().has_global(); })
+      .def("classify", &Bank::classify, "mesh"_a, "metric"_a = py::none(), "by"_a = py::none(),
+           "The class of a mesh, as `isc classify --json` gives it: {'file', 'predictions': {method: {'class', "
+           "'score'[, 'unknown']}}}. by: 'template', 'matching' or 'fused' (default: fused when the bank has "
+           "global descriptors); metric: a cv::matchTemplate metric or 'all' (with by='template'). Options: "
+           "strict, max_input_vertices, threads, cache.");
+}
