@@ -100,6 +100,10 @@ if(ISC_INSTALL)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/tmp/install ${PROJECT_VERSION} ${ISC_DATA_DIR}/cgal/man.off)
   set_tests_properties(Install.ConsumerBuildsAndInstalledToolRunsAnywhere PROPERTIES LABELS install TIMEOUT 600)
+  if(TARGET _isc)  # the Python package too, imported from the moved prefix
+    set_tests_properties(Install.ConsumerBuildsAndInstalledToolRunsAnywhere PROPERTIES
+      ENVIRONMENT "ISC_PYTHON=${Python_EXECUTABLE};ISC_PYTHON_DIR=${ISC_PYTHON_INSTALL_DIR}")
+  endif()
 endif()
 
 # The Python package (src/python): each pytest file of tests/python/ a test

@@ -14,9 +14,16 @@ set_target_properties(_isc PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ISC_PYTHON_PACK
 # package: in the build tree share/isc/templates beside python/, and in an
 # install the same folder of the prefix.
 include(GNUInstallDirs)
-set(ISC_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING
-    "Where cmake --install puts the Python package isc, relative to the prefix (Debian's python3 reads \
-/usr/lib/python3/dist-packages; for another prefix add PREFIX/<this> to PYTHONPATH)")
+# Where Debian's python3 looks: /usr/lib/python3/dist-packages for the
+# system's packages, PREFIX/lib/python3.X/dist-packages for any other prefix
+# (/usr/local by default).
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(_python_dir lib/python3/dist-packages)
+else()
+  set(_python_dir lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages)
+endif()
+set(ISC_PYTHON_INSTALL_DIR ${_python_dir} CACHE STRING
+    "Where cmake --install puts the Python package isc, relative to the prefix")
 foreach(file __init__.py)
   configure_file(isc/${file} ${ISC_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()

@@ -40,4 +40,20 @@ if [ -n "$man" ] && [ -f "$man" ]; then
 else
   echo "install_test: no man.off (libcgal-demo); the default bank is checked for presence only"
 fi
+
+# The Python package (when built: ISC_PYTHON, ISC_PYTHON_DIR from ctest),
+# imported from the moved prefix, finds the moved prefix's bank.
+if [ -n "${ISC_PYTHON:-}" ]; then
+  package="$scratch/moved/$ISC_PYTHON_DIR"
+  ls "$package"/isc/_isc*.so "$package/isc/__init__.py" >/dev/null || { echo "install_test: no Python package"; exit 1; }
+  bank=$(PYTHONPATH="$package" "$ISC_PYTHON" -c "import isc; print(isc.Bank().path)")
+  [ "$bank" = "$scratch/moved/share/isc/templates/shrec07-20class.iscbank" ] ||
+    { echo "install_test: the Python package found the bank at $bank"; exit 1; }
+  if [ -n "$man" ] && [ -f "$man" ]; then
+    predicted=$(PYTHONPATH="$package" "$ISC_PYTHON" -c \
+      "import isc, sys; print(isc.Bank().classify(sys.argv[1])['predictions']['fused']['class'])" "$man")
+    echo "installed: python isc.Bank().classify($(basename "$man")): $predicted"
+    [ "$predicted" = "human" ] || { echo "install_test: expected human from Python"; exit 1; }
+  fi
+fi
 echo "install_test: ok"
