@@ -4,7 +4,7 @@
 # PYTHONPATH=build/python imports it, and installed into the prefix's
 # Python path (ISC_PYTHON_INSTALL_DIR).
 
-pybind11_add_module(_isc MODULE NO_EXTRAS module.cpp arguments.cpp)
+pybind11_add_module(_isc MODULE NO_EXTRAS module.cpp arguments.cpp describing.cpp batch.cpp)
 target_link_libraries(_isc PRIVATE isc::isc isc_warnings)
 set(ISC_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/isc)
 set_target_properties(_isc PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ISC_PYTHON_PACKAGE_DIR})
@@ -24,7 +24,7 @@ else()
 endif()
 set(ISC_PYTHON_INSTALL_DIR ${_python_dir} CACHE STRING
     "Where cmake --install puts the Python package isc, relative to the prefix")
-foreach(file __init__.py)
+foreach(file __init__.py dask.py)
   configure_file(isc/${file} ${ISC_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()
 file(RELATIVE_PATH _installed_templates ${CMAKE_INSTALL_PREFIX}/${ISC_PYTHON_INSTALL_DIR}/isc
@@ -35,6 +35,6 @@ file(WRITE ${ISC_PYTHON_PACKAGE_DIR}/_layout.py
 
 if(ISC_INSTALL)
   install(TARGETS _isc LIBRARY DESTINATION ${ISC_PYTHON_INSTALL_DIR}/isc)
-  install(FILES ${ISC_PYTHON_PACKAGE_DIR}/__init__.py
+  install(FILES ${ISC_PYTHON_PACKAGE_DIR}/__init__.py ${ISC_PYTHON_PACKAGE_DIR}/dask.py
                 ${ISC_PYTHON_PACKAGE_DIR}/_layout.py DESTINATION ${ISC_PYTHON_INSTALL_DIR}/isc)
 endif()

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "arguments.h"
+#include "batch.h"
+#include "describing.h"
 #include "isc/classify/classify.h"
 #include "isc/classify/distance.h"
 #include "isc/classify/template_bank.h"
@@ -22,7 +24,6 @@
 #include "isc/core/version.h"
 #include "isc/correspondence/dense_map.h"
 #include "isc/descriptor/describe_file.h"
-#include "isc/descriptor/descriptor_cache.h"
 #include "isc/descriptor/descriptor_io.h"
 #include "isc/io/mesh_io.h"
 #include "isc/mesh/intake.h"
@@ -149,42 +150,10 @@ py::tuple hks_py(const py::object& mesh_object, const py::kwargs& kwargs) {
   return py::make_tuple(py::cast(std::move(h.signature)), t);
 }
 
-/// What describe and classify take besides the descriptor parameters.
-struct DescribeArguments {
-  IntakeOptions intake;
-  DescriptorOptions descriptor;
-  int threads = 0;
-  std::optional<std::string> cache;
-};
-
-void add_cache(Keywords& keywords, std::optional<std::string>& cache) {
-  keywords.add("cache", [&cache](const py::handle& v) {
-    if (v.is_none())
-      cache.reset();
-    else
-      cache = path_argument(v, "cache");
-  });
-}
-
-/// describe_file for a path (through the cache when one is given), describe_mesh for arrays.
-FileDescriptor describe_argument(const MeshArgument& mesh, const DescribeArguments& a, const RepairNotes& notes) {
-  if (!mesh.from_file()) {
-    if (a.cache) throw UsageError("cache: descriptors of arrays are not cached (the cache is keyed on a file's bytes)");
-    return describe_mesh(mesh.mesh, a.intake, a.descriptor, a.threads, notes);
-  }
-  std::optional<DescriptorCache> cache;
-  if (a.cache) cache.emplace(*a.cache);
-  // A failed store is no error, as on the command line: the result stands.
-  return describe_file(mesh.path, a.intake, a.descriptor, cache ? &*cache : nullptr, a.threads, notes);
-}
-
 py::array describe_py(const py::object& mesh_object, const py::kwargs& kwargs) {
   DescribeArguments a;
   Keywords keywords("describe");
-  keywords.add_descriptor(a.descriptor);
-  keywords.add_intake(a.intake);
-  keywords.add_threads(a.threads);
-  add_cache(keywords, a.cache);
+  add_describe_keywords(keywords, a);
   keywords.apply(kwargs);
   a.descriptor = checked(a.descriptor);
   const MeshArgument mesh = mesh_argument(mesh_object);
@@ -405,6 +374,8 @@ PYBIND11_MODULE(_isc, m) {
         "Dense correspondence by functional maps, as `isc match`: (pairs (n, 2) int64, costs (n,)), one row per "
         "input vertex of a, in order: (a vertex, its image in b). Options: basis, select_at, zoomout_to, "
         "zoomout_step, orientation_weight, vertices, strict, max_input_vertices, threads.");
+
+  add_batch_functions(m);
 
   py::class_<Bank>(m, "_Bank")
       .def(py::init<const py::object&>(), "path"_a)

@@ -1,0 +1,130 @@
+#include "batch.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <climits>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "arguments.h"
+#include "describing.h"
+#include "isc/classify/template_bank.h"
+#include "isc/io/manifest.h"
+
+namespace isc::python {
+
+namespace {
+
+using namespace pybind11::literals;
+
+/// (entries [(file, class, line)], classes): read_manifest and
+/// manifest_classes, the files resolved against the manifest's folder.
+py::tuple read_manifest_py(const py::object& manifest) {
+  const std::string path = path_argument(manifest, "manifest");
+  std::vector<ManifestEntry> entries = without_gil(path, [&](const RepairNotes&) { return read_manifest(path); });
+  py::list rows;
+  for (const auto& e : entries) rows.append(py::make_tuple(e.file, e.label, e.line));
+  return py::make_tuple(rows, manifest_classes(entries));
+}
+
+/// A float32 (rows, cols) array as a matrix of its own.
+cv::Mat matrix_of(const py::handle& value, const std::string& what) {
+  const auto a = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(value);
+  if (!a || a.ndim() != 2) throw UsageError(what + ": expected a float32 array of shape (rows, cols)");
+  cv::Mat m(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), CV_32FC1);
+  if (!m.empty()) std::memcpy(m.data, a.data(), m.total() * sizeof(float));
+  return m;
+}
+
+std::vector<float> floats_of(const py::handle& value) {
+  const auto a = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(value);
+  if (!a || a.ndim() != 1) throw UsageError("global descriptor: expected a float32 array of one dimension");
+  return std::vector<float>(a.data(), a.data() + a.size());
+}
+
+py::array floats_array(const std::vector<float>& values) {
+  py::array_t<float> out(static_cast<py::ssize_t>(values.size()));
+  std::copy(values.begin(), values.end(), out.mutable_data());
+  return out;
+}
+
+/// One member as build-bank describes it: (descriptor, point rows or None,
+/// Shape-DNA, D2), every part plain arrays so that it pickles.
+py::tuple describe_member_py(const py::object& mesh_object, int points, const py::kwargs& kwargs) {
+  DescribeArguments a;
+  Keywords keywords("describe member");
+  add_describe_keywords(keywords, a);
+  keywords.apply(kwargs);
+  a.descriptor = checked(a.descriptor);
+  if (points < 0 || points > a.descriptor.samples)
+    throw UsageError("points must be between 0 and the number of samples (" + std::to_string(a.descriptor.samples) +
+                     ")");
+  if (points > 0 && sampling_form(a.descriptor).order != RowOrder::Sampling)
+    throw UsageError("points needs the sampling or sorted row order (the canonical order reorders the samples)");
+  const MeshArgument mesh = mesh_argument(mesh_object);
+  const FileDescriptor d =
+      without_gil(mesh.name(), [&](const RepairNotes& notes) { return describe_argument(mesh, a, notes); });
+  const py::object rows =
+      points > 0 ? py::object(float_array(d.sampling_rows.rowRange(0, points).clone())) : py::object(py::none());
+  return py::make_tuple(float_array(d.descriptor.matrix), rows, floats_array(d.descriptor.global.shape_dna),
+                        floats_array(d.descriptor.global.distances));
+}
+
+/// build_bank of the gathered members [(source, label, described)] and
+/// write_bank, as build-bank does; returns (classes, templates).
+py::tuple write_bank_py(const py::object& out, const std::vector<std::string>& classes, const py::list& members,
+                        const std::string& mode, const std::string& normalization, int points,
+                        const std::string& format, const py::kwargs& kwargs) {
+  const std::string path = path_argument(out, "out");
+  DescribeArguments a;
+  Keywords keywords("build_bank");
+  add_describe_keywords(keywords, a);
+  keywords.apply(kwargs);
+  a.descriptor = checked(a.descriptor);
+  BankSettings settings;
+  try {
+    settings.mode = from_string<BankMode>(mode);
+    settings.normalization = from_string<ColumnNormalization>(normalization);
+  } catch (const InvalidInput& e) {
+    throw UsageError(e.what());
+  }
+  settings.points = points;
+  BankFormat bank_format = BankFormat::Binary;
+  try {
+    bank_format = format == "auto" ? bank_format_for(path) : from_string<BankFormat>(format);
+  } catch (const InvalidInput& e) {
+    throw UsageError(std::string("format: ") + e.what() + " (or auto)");
+  }
+  std::vector<LabelledDescriptor> items;
+  for (const py::handle member : members) {
+    const auto t = member.cast<py::tuple>();
+    const auto described = t[2].cast<py::tuple>();
+    LabelledDescriptor item;
+    item.source = t[0].cast<std::string>();
+    item.label = t[1].cast<int>();
+    item.matrix = matrix_of(described[0], item.source);
+    if (!described[1].is_none()) item.points = matrix_of(described[1], item.source);
+    item.global.shape_dna = floats_of(described[2]);
+    item.global.distances = floats_of(described[3]);
+    items.push_back(std::move(item));
+  }
+  const TemplateBank bank = without_gil(path, [&](const RepairNotes&) {
+    TemplateBank built = build_bank(classes, items, a.descriptor, a.intake.vertices, settings, a.threads);
+    write_bank(path, built, bank_format);
+    return built;
+  });
+  return py::make_tuple(bank.classes.size(), bank.templates.size());
+}
+
+}  // namespace
+
+void add_batch_functions(py::module_& m) {
+  m.def("_read_manifest", &read_manifest_py, "manifest"_a);
+  m.def("_describe_member", &describe_member_py, "mesh"_a, "points"_a = 0);
+  m.def("_write_bank", &write_bank_py, "out"_a, "classes"_a, "members"_a, "mode"_a, "normalization"_a, "points"_a,
+        "format"_a);
+}
+
+}  // namespace isc::python

@@ -1,0 +1,84 @@
+"""Descriptors and template banks of many meshes on a Dask cluster.
+
+    >>> from distributed import Client
+    >>> import isc.dask
+    >>> client = Client("scheduler:8786")        # or a LocalCluster
+    >>> d = isc.dask.describe_many(paths, client, cache="/shared/isc-cache")
+    >>> bank = isc.dask.build_bank("train.csv", "train.iscbank", client, cache="/shared/isc-cache")
+
+Each mesh is one task; with ``client=None`` the same work runs here, one
+mesh after the other, and gives the same arrays and the same bank file,
+byte for byte (also the same as ``isc build-bank``). Options are those of
+:func:`isc.describe`; ``threads`` (the charts of one mesh) defaults to 1
+on a cluster, whose parallelism is its tasks. When the workers share a
+filesystem, ``cache=FOLDER`` makes them share the descriptor cache: a mesh
+described once, by any worker or by the command line, is not described
+again. Needs Debian's python3-distributed for a client.
+"""
+
+import warnings
+
+from . import _isc
+
+__all__ = ["build_bank", "describe_many"]
+
+
+def _describe(path, options):
+    return _isc.describe(path, **options)
+
+
+def _member(path, points, options):
+    # A failure is a value, so that one bad mesh does not lose the others.
+    try:
+        return None, _isc._describe_member(path, points, **options)
+    except _isc.InvalidInput as e:
+        return str(e), None
+
+
+def _map(function, items, client, **kwargs):
+    if client is None:
+        return [function(item, **kwargs) for item in items]
+    kwargs["options"] = dict(kwargs["options"])
+    kwargs["options"].setdefault("threads", 1)
+    return client.gather(client.map(function, items, **kwargs))
+
+
+def describe_many(paths, client=None, **options):
+    """{path: descriptor} for every mesh file in `paths`, each as
+    isc.describe(path, **options) gives it, computed on the cluster of
+    `client` (a distributed.Client), or here when it is None. Raises the
+    first mesh's error (isc.InvalidInput, naming the file) if any fails."""
+    paths = list(paths)
+    return dict(zip(paths, _map(_describe, paths, client, options=options)))
+
+
+def build_bank(manifest, out, client=None, mode="all", normalization="zscore", points=0, format="auto",
+               skip_failed=False, **options):
+    """Writes the template bank of a labelled manifest (CSV with header
+    file,class, paths relative to it) to `out`, as `isc build-bank MANIFEST
+    -o OUT` does with the same options, byte for byte; the members are
+    described on the cluster of `client` (here when it is None). mode,
+    normalization, points and format are build-bank's --mode,
+    --normalization, --points and --format. When meshes fail no bank is
+    written (isc.InvalidInput naming the manifest and the first failure)
+    unless skip_failed, which builds it from the others and warns of each
+    failure. Returns the bank written, as an isc.Bank."""
+    from . import Bank, InvalidInput
+
+    entries, classes = _isc._read_manifest(manifest)
+    files = [file for file, _, _ in entries]
+    results = _map(_member, files, client, points=points, options=options)
+    failed = [error for error, _ in results if error is not None]
+    members = [(file, classes.index(label), described)
+               for (file, label, _), (error, described) in zip(entries, results) if error is None]
+    if not members and len(entries) == 1:
+        raise InvalidInput(failed[0])
+    if not members:
+        raise InvalidInput("%s: every mesh failed; no bank written (first: %s)" % (manifest, failed[0]))
+    if failed and not skip_failed:
+        raise InvalidInput("%s: %d of %d meshes failed; no bank written (skip_failed=True builds it from the "
+                           "others; first: %s)" % (manifest, len(failed), len(entries), failed[0]))
+    for error in failed:
+        warnings.warn("%s (left out of the bank)" % error, stacklevel=2)
+    _isc._write_bank(out, classes, members, mode, normalization, points, format, **options)
+    return Bank(out)
