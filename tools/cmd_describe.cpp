@@ -1,16 +1,21 @@
 // isc describe MESH... -o DIR: the ISC-HKS descriptor of each mesh, as
 // DIR/<stem>.yml.gz (the matrix and every parameter) and DIR/<stem>.png.
+// isc describe MESH... --cache DIR [--shard K/N]: fill a descriptor cache
+// (that build-bank, classify and the rest read), the meshes split among N
+// jobs of a scheduler.
 // isc describe MESH --chart-vertex V --chart-ply OUT.ply: one polar chart,
 // coloured by bin on the mesh.
 
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "common.h"
 #include "isc/core/atomic_file.h"
+#include "isc/core/detail/hash.h"
 #include "isc/descriptor/describe_file.h"
 #include "isc/descriptor/descriptor_io.h"
 #include "isc/io/mesh_io.h"
@@ -26,6 +31,8 @@ namespace fs = std::filesystem;
 struct DescribeOptions {
   std::vector<std::string> meshes;
   std::string output_dir;
+  std::string cache;  ///< a descriptor cache to read and fill; empty: none
+  std::string shard;  ///< "K/N": only the meshes of shard K of N
   bool json = false;
   MeshOptions intake;
   DescriptorOptions descriptor;
@@ -88,50 +95,85 @@ void run_chart(const DescribeOptions& o, const DescriptorOptions& descriptor) {
   report(line.str());
 }
 
+/// The meshes of shard "K/N" (all without one): each path goes to shard
+/// 1 + FNV-1a(path) mod N, so that a path lands in the same shard whatever
+/// else is listed and however a list is split among calls (xargs).
+std::vector<std::string> shard_of(const std::vector<std::string>& meshes, const std::string& shard) {
+  if (shard.empty()) return meshes;
+  const std::size_t slash = shard.find('/');
+  const auto digits = [](const std::string& t) {
+    return !t.empty() && t.size() <= 7 && t.find_first_not_of("0123456789") == std::string::npos;
+  };
+  const std::string k_text = shard.substr(0, slash), n_text = slash == std::string::npos ? "" : shard.substr(slash + 1);
+  if (slash == std::string::npos || !digits(k_text) || !digits(n_text) || std::stoul(k_text) < 1 ||
+      std::stoul(k_text) > std::stoul(n_text))
+    throw UsageError("--shard takes K/N, whole numbers with 1 <= K <= N (such as 3/16), not '" + shard + "'");
+  const std::uint64_t k = std::stoul(k_text), n = std::stoul(n_text);
+  std::vector<std::string> mine;
+  for (const std::string& path : meshes)
+    if (Fnv1a64().add(path).value() % n == k - 1) mine.push_back(path);
+  return mine;
+}
+
 void run_describe(const DescribeOptions& o) {
   const DescriptorOptions descriptor = checked_descriptor_options(o.descriptor);
   if (!o.chart_ply.empty() || o.chart_vertex >= 0) {
     if (o.chart_ply.empty() || o.chart_vertex < 0) throw UsageError("--chart-vertex and --chart-ply go together");
+    if (!o.cache.empty() || !o.shard.empty()) throw UsageError("--chart-ply takes neither --cache nor --shard");
     run_chart(o, descriptor);
     return;
   }
-  if (o.output_dir.empty()) throw UsageError("describe needs -o DIR");
+  if (o.output_dir.empty() && o.cache.empty()) throw UsageError("describe needs -o DIR, --cache DIR or both");
+  const std::vector<std::string> meshes = shard_of(o.meshes, o.shard);
+  const bool write_files = !o.output_dir.empty();
   std::set<std::string> stems;
-  for (const auto& m : o.meshes)
-    if (!stems.insert(stem_of(m)).second)
+  for (const auto& m : meshes)
+    if (write_files && !stems.insert(stem_of(m)).second)
       throw UsageError("two meshes share the name '" + stem_of(m) + "': their outputs would collide");
+  std::optional<DescriptorCache> cache;
+  if (!o.cache.empty()) cache.emplace(o.cache);
   // A run that writes nothing leaves no trace, not even the folders.
-  const OutputFolder folder(o.output_dir);
+  std::optional<OutputFolder> folder;
+  if (write_files) folder.emplace(o.output_dir);
 
-  nlohmann::json report = nlohmann::json::array();
-  Progress progress("described", o.meshes.size());
-  for (const auto& path : o.meshes) {
+  nlohmann::json results = nlohmann::json::array();
+  Progress progress("described", meshes.size());
+  for (const auto& path : meshes) {
     std::string error;
     try {
       DescriptorRecord record;
-      record.descriptor =
-          describe_file(path, o.intake, descriptor, nullptr, o.chart_threads, repair_warnings(path)).descriptor;
+      const FileDescriptor described =
+          describe_file(path, o.intake, descriptor, cache ? &*cache : nullptr, o.chart_threads, repair_warnings(path),
+                        [](const std::string& why) { warn("cache not written: " + why); });
+      record.descriptor = described.descriptor;
       record.options = descriptor;
       record.vertices = o.intake.vertices;
       record.source = path;
-      const std::string base = (fs::path(o.output_dir) / stem_of(path)).string();
-      // The pair appears together or not at all.
-      AtomicFile yml(base + ".yml.gz"), png(base + ".png");
-      write_descriptor(yml.temp_path(), record);
-      write_descriptor_png(png.temp_path(), record.descriptor.matrix);
-      commit_together({&png, &yml});
-      report.push_back({{"file", path},
-                        {"rows", record.descriptor.matrix.rows},
-                        {"cols", record.descriptor.matrix.cols},
-                        {"output", base + ".yml.gz"}});
+      nlohmann::json line = {{"file", path},
+                             {"rows", record.descriptor.matrix.rows},
+                             {"cols", record.descriptor.matrix.cols},
+                             {"cached", described.from_cache}};
+      if (write_files) {
+        const std::string base = (fs::path(o.output_dir) / stem_of(path)).string();
+        // The pair appears together or not at all.
+        AtomicFile yml(base + ".yml.gz"), png(base + ".png");
+        write_descriptor(yml.temp_path(), record);
+        write_descriptor_png(png.temp_path(), record.descriptor.matrix);
+        commit_together({&png, &yml});
+        line["output"] = base + ".yml.gz";
+      }
+      results.push_back(line);
     } catch (const Error& e) {
-      if (o.meshes.size() == 1) throw;
+      if (meshes.size() == 1) throw;
       error = e.what();
     }
     progress.finish(error);
   }
-  if (o.json) print_json(report);
-  if (progress.failed() > 0) throw Error(failure_summary("", progress.failed(), o.meshes.size()));
+  if (o.json) print_json(results);
+  if (!o.json && !o.shard.empty())
+    report("shard " + o.shard + ": " + std::to_string(meshes.size()) + " of " + std::to_string(o.meshes.size()) +
+           " meshes");
+  if (progress.failed() > 0) throw Error(failure_summary("", progress.failed(), meshes.size()));
 }
 
 }  // namespace
@@ -142,7 +184,14 @@ Command make_describe_command(CLI::App& parent) {
       "describe", "ISC-HKS descriptors: per mesh DIR/<stem>.yml.gz (matrix + parameters) and DIR/<stem>.png");
   app->add_option("meshes", options->meshes, "Mesh files (.off, .ply, .obj, .stl)")->required();
   app->add_option("-o,--output", options->output_dir, "Folder for the descriptor files (created if missing)");
-  app->add_flag("--json", options->json, "Print [{\"file\", \"rows\", \"cols\", \"output\"}] as JSON");
+  app->add_option("--cache", options->cache,
+                  "Descriptor cache folder to read and fill (what build-bank, classify and the rest read); with it "
+                  "-o is optional");
+  app->add_option("--shard", options->shard,
+                  "K/N: only the meshes of shard K of N (a mesh's shard follows from its path alone), for a job "
+                  "array or GNU parallel; with --cache, build-bank then finds every descriptor");
+  app->add_flag("--json", options->json,
+                "Print [{\"file\", \"rows\", \"cols\", \"cached\", \"output\"}] as JSON (output with -o)");
   add_mesh_options(*app, options->intake);
   add_descriptor_options(*app, options->descriptor);
   add_chart_threads_option(*app, options->chart_threads);

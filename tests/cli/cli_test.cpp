@@ -525,6 +525,60 @@ TEST_F(Cli, DescribeRefusesBadRequestsOnOneLine) {
   }
 }
 
+TEST_F(Cli, DescribeShardsFillTheCacheThatBuildBankReads) {
+  std::string manifest = "file,class\n", meshes;
+  for (int i = 0; i < 6; ++i) {
+    const std::string name = "m" + std::to_string(i) + ".off";
+    TriMesh mesh = i % 2 == 0 ? test::torus(24 + i, 12, 1.0, 0.3) : test::icosphere(3);
+    mesh.V *= 1.0 + 0.1 * i;  // every file its own bytes: its own cache entry
+    write_mesh(file(name).string(), mesh);
+    manifest += name + (i % 2 == 0 ? ",torus\n" : ",sphere\n");
+    meshes += " " + name;
+  }
+  write_text("train.csv", manifest);
+  const std::string options = " --vertices 300 --samples 60 -k 40";
+  std::set<std::string> described;
+  std::size_t total = 0;
+  for (int k = 1; k <= 3; ++k) {
+    const RunResult r =
+        isc("describe" + meshes + " --cache cache --json --shard " + std::to_string(k) + "/3" + options);
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const auto& line : nlohmann::json::parse(r.out)) {
+      described.insert(line["file"].get<std::string>());
+      EXPECT_FALSE(line["cached"].get<bool>());
+      EXPECT_FALSE(line.contains("output")) << "no -o: no files";
+      ++total;
+    }
+  }
+  EXPECT_EQ(total, 6u) << "each mesh in exactly one shard";
+  EXPECT_EQ(described.size(), 6u);
+  const auto entries = [&] {
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(file("cache"))) n += e.path().extension() == ".isc";
+    return n;
+  };
+  ASSERT_EQ(entries(), 6u);
+  // A mesh's shard follows from its path alone: listed alone, in another
+  // order or among others, it stays in the shard it was in.
+  RunResult r = isc("describe m5.off m0.off --cache cache --json --shard 2/3" + options);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const auto& line : nlohmann::json::parse(r.out)) EXPECT_TRUE(line["cached"].get<bool>());
+  // build-bank finds every descriptor: it stores nothing, and its bank is
+  // that of a run without the cache.
+  r = isc("build-bank train.csv -o cached.iscbank --cache cache" + options);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(entries(), 6u);
+  r = isc("build-bank train.csv -o fresh.iscbank --no-cache" + options);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(file("cached.iscbank")), slurp(file("fresh.iscbank")));
+  for (const char* shard : {"0/3", "4/3", "1/0", "a/b", "3", "1/3/5", "-1/3", " 1/3"}) {
+    r = isc("describe m0.off --cache cache --shard '" + std::string(shard) + "'" + options);
+    EXPECT_EQ(r.status, 2) << shard << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << shard << ": " << r.err;
+    EXPECT_NE(r.err.find("--shard takes K/N"), std::string::npos) << r.err;
+  }
+}
+
 TEST_F(Cli, DescribeDrawsAChart) {
   write_mesh(file("torus.off").string(), test::torus(40, 25));
   const RunResult r = isc("describe torus.off --vertices 800 -k 40 --chart-vertex 10 --chart-ply chart.ply");
