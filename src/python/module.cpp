@@ -306,10 +306,15 @@ py::tuple match_py(const py::object& a_object, const py::object& b_object, const
     if (k > options.select_at)
       throw UsageError("basis " + std::to_string(k) + " is beyond select_at " + std::to_string(options.select_at));
   const MeshArgument a = mesh_argument(a_object), b = mesh_argument(b_object);
-  DenseMap map = without_gil(a.name(), [&](const RepairNotes& notes) {
-    const DenseShape sa = dense_argument(a, intake, options, notes);
-    return dense_match(sa, dense_argument(b, intake, options, notes), options, threads);
+  // Each mesh's repairs are named for it.
+  std::vector<std::string> notes_b;
+  DenseMap map = without_gil(a.name(), [&](const RepairNotes& notes_a) {
+    const DenseShape sa = dense_argument(a, intake, options, notes_a);
+    const DenseShape sb =
+        dense_argument(b, intake, options, [&notes_b](const std::string& note) { notes_b.push_back(note); });
+    return dense_match(sa, sb, options, threads);
   });
+  warn_repairs(b.name(), notes_b);
   const auto n = static_cast<py::ssize_t>(map.target.size());
   py::array_t<long long> pairs({n, py::ssize_t{2}});
   auto view = pairs.mutable_unchecked<2>();

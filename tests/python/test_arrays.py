@@ -198,3 +198,14 @@ def test_bad_meshes_and_files_are_invalid_input_naming_the_file(tmp_path):
         isc.read_descriptor(str(garbage))
     with pytest.raises(isc.InvalidInput, match="^" + str(garbage) + ": "):
         isc.Bank(str(garbage))
+
+
+def test_match_names_each_meshes_repairs(tmp_path):
+    V, F = torus()
+    clean = write_off(tmp_path / "clean.off", V, F)
+    two = write_off(tmp_path / "two.off", np.vstack([V, V * 0.5 + 10.0]), np.vstack([F, F + len(V)]))
+    with pytest.warns(isc.RepairWarning) as caught:
+        pairs, costs = isc.match(clean, two, vertices=200, zoomout_to=40, select_at=30, basis=[10, 20])
+    assert caught and all(str(w.message).startswith(two + ": ") for w in caught)
+    assert pairs.shape == (len(V), 2) and pairs.dtype == np.int64 and costs.shape == (len(V),)
+    assert pairs[:, 1].min() >= 0 and pairs[:, 1].max() < 2 * len(V)
