@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <queue>
 
 #include "isc/core/exceptions.h"
 
@@ -15,14 +14,70 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-struct HeapEntry {
-  double distance;
-  int vertex;
-  bool operator>(const HeapEntry& o) const {
-    return distance > o.distance || (distance == o.distance && vertex > o.vertex);
+/// The march's queue: the vertices not yet frozen that a front reached,
+/// each once, the least (dist[v], v) first, with a decrease when a vertex's
+/// distance falls. The order is that total order alone, so it is the order
+/// of any queue of those keys.
+class VertexQueue {
+ public:
+  VertexQueue(const double* dist, std::size_t n) : dist_(dist), where_(n, -1) {}
+  bool empty() const { return heap_.empty(); }
+  /// v's distance has just been set lower (or first set): queue it, or move it up.
+  void lowered(int v) {
+    if (where_[v] < 0) {
+      where_[v] = static_cast<int>(heap_.size());
+      heap_.push_back(v);
+    }
+    up(where_[v]);
   }
+  int pop() {
+    const int top = heap_.front();
+    where_[top] = -1;
+    const int last = heap_.back();
+    heap_.pop_back();
+    if (!heap_.empty()) {
+      heap_[0] = last;
+      where_[last] = 0;
+      down(0);
+    }
+    return top;
+  }
+
+ private:
+  bool before(int a, int b) const { return dist_[a] < dist_[b] || (dist_[a] == dist_[b] && a < b); }
+  void place(int slot, int v) {
+    heap_[static_cast<std::size_t>(slot)] = v;
+    where_[v] = slot;
+  }
+  void up(int slot) {
+    const int v = heap_[static_cast<std::size_t>(slot)];
+    while (slot > 0) {
+      const int parent = (slot - 1) / 2;
+      if (!before(v, heap_[static_cast<std::size_t>(parent)])) break;
+      place(slot, heap_[static_cast<std::size_t>(parent)]);
+      slot = parent;
+    }
+    place(slot, v);
+  }
+  void down(int slot) {
+    const int v = heap_[static_cast<std::size_t>(slot)];
+    const auto size = static_cast<int>(heap_.size());
+    while (true) {
+      int child = 2 * slot + 1;
+      if (child >= size) break;
+      if (child + 1 < size &&
+          before(heap_[static_cast<std::size_t>(child + 1)], heap_[static_cast<std::size_t>(child)]))
+        ++child;
+      if (!before(heap_[static_cast<std::size_t>(child)], v)) break;
+      place(slot, heap_[static_cast<std::size_t>(child)]);
+      slot = child;
+    }
+    place(slot, v);
+  }
+  const double* dist_;
+  std::vector<int> heap_;
+  std::vector<int> where_;  // v's slot in heap_, −1 when not queued
 };
-using MinHeap = std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<HeapEntry>>;
 
 }  // namespace
 
@@ -52,32 +107,46 @@ PolarChartBuilder::PolarChartBuilder(const TriMesh& mesh) : V_(mesh.V) {
   for (int v = 0; v < n; ++v)
     for (int u : adjacent[v]) neighbours_.push_back(u);
 
-  F_ = mesh.F;
-  face_lengths_.resize(F_.rows(), 3);
-  for (Eigen::Index f = 0; f < F_.rows(); ++f)
-    for (int c = 0; c < 3; ++c)
-      face_lengths_(f, c) = (mesh.V.row(F_(f, (c + 1) % 3)) - mesh.V.row(F_(f, (c + 2) % 3))).norm();
-  face_offsets_.assign(n + 1, 0);
-  for (Eigen::Index f = 0; f < F_.rows(); ++f)
-    for (int c = 0; c < 3; ++c) ++face_offsets_[F_(f, c) + 1];
-  for (int v = 0; v < n; ++v) face_offsets_[v + 1] += face_offsets_[v];
-  incident_faces_.resize(face_offsets_.back());
-  std::vector<int> fill(face_offsets_.begin(), face_offsets_.end() - 1);
-  for (Eigen::Index f = 0; f < F_.rows(); ++f)
-    for (int c = 0; c < 3; ++c) incident_faces_[fill[F_(f, c)]++] = static_cast<int>(f);
+  // The faces around each vertex, in face order, laid out for the march.
+  around_offsets_.assign(n + 1, 0);
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    for (int c = 0; c < 3; ++c) ++around_offsets_[mesh.F(f, c) + 1];
+  for (int v = 0; v < n; ++v) around_offsets_[v + 1] += around_offsets_[v];
+  around_.resize(around_offsets_.back());
+  std::vector<int> fill(around_offsets_.begin(), around_offsets_.end() - 1);
+  const auto length = [&](int a, int b) { return (mesh.V.row(a) - mesh.V.row(b)).norm(); };
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    for (int cv = 0; cv < 3; ++cv) {
+      const int v = mesh.F(f, cv);
+      FaceAround& around = around_[fill[v]++];
+      int i = 0;
+      for (int ct = 0; ct < 3; ++ct)
+        if (ct != cv) around.target[i++] = mesh.F(f, ct);
+      // (|a − b| and |b − a| are the same bits: the squares do not see the sign.)
+      for (int k = 0; k < 2; ++k) around.to_target[k] = length(v, around.target[k]);
+      around.between = length(around.target[0], around.target[1]);
+      for (int k = 0; k < 2; ++k) {
+        // Target k seen from the edge v–other, other = target[1 − k].
+        const double ab = around.to_target[1 - k], ac = around.to_target[k], bc = around.between;
+        around.x[k] = (ab * ab + ac * ac - bc * bc) / (2.0 * ab);
+        around.y[k] = std::sqrt(std::max(0.0, ac * ac - around.x[k] * around.x[k]));
+        around.x_scale[k][0] = ab * ab;
+        around.x_scale[k][1] = 2.0 * ab;
+      }
+    }
 }
 
 namespace {
 
 /// Distance at c from a planar wavefront through a (value ta) and b (tb),
-/// with the triangle laid out from its edge lengths; +inf when the front
-/// does not reach c through the edge ab (then edge updates apply).
-double triangle_update(double ta, double tb, double ab, double ac, double bc) {
-  // a at (0, 0), b at (ab, 0), c above the x axis; the virtual source s of
-  // the front lies below it, |s − a| = ta and |s − b| = tb.
-  const double cx = (ab * ab + ac * ac - bc * bc) / (2.0 * ab);
-  const double cy = std::sqrt(std::max(0.0, ac * ac - cx * cx));
-  const double sx = (ta * ta - tb * tb + ab * ab) / (2.0 * ab);
+/// with the triangle laid out from its edge lengths: a at (0, 0), b at
+/// (ab, 0), c at (cx, cy) above the x axis (cx = (ab² + ac² − bc²) / 2ab,
+/// cy = √(ac² − cx²), given with ab² and 2ab); +inf when the front does not
+/// reach c through the edge ab (then edge updates apply).
+double triangle_update(double ta, double tb, double ab, double ab_squared, double two_ab, double cx, double cy) {
+  // The virtual source s of the front lies below the x axis, |s − a| = ta
+  // and |s − b| = tb.
+  const double sx = (ta * ta - tb * tb + ab_squared) / two_ab;
   const double sy2 = ta * ta - sx * sx;
   if (sy2 < 0.0 || cy <= 0.0) return kInf;
   const double sy = -std::sqrt(sy2);
@@ -94,58 +163,61 @@ void PolarChartBuilder::march(const std::vector<char>& allowed, const std::vecto
                               std::vector<int>& label) const {
   std::fill(dist.begin(), dist.end(), kInf);
   std::fill(label.begin(), label.end(), -1);
-  std::vector<char> frozen(dist.size(), 0), wanted(dist.size(), 0);
+  // Per vertex: 0 outside `allowed`, 1 reachable, 2 frozen.
+  std::vector<char> state(allowed.begin(), allowed.end()), wanted(dist.size(), 0);
   std::size_t remaining = 0;
   for (int v : needed)
     if (!wanted[v]) {
       wanted[v] = 1;
       ++remaining;
     }
-  MinHeap heap;
+  // Plain pointers: stores through the char arrays could alias a vector's
+  // own pointers, which would then be read again at every step.
+  double* const d = dist.data();
+  int* const lab = label.data();
+  char* const st = state.data();
+  const char* const want = wanted.data();
+  const int* const offsets = around_offsets_.data();
+  const FaceAround* const around = around_.data();
+  constexpr char kFrozen = 2;
+  for (std::size_t i = 0; i < state.size(); ++i) st[i] = st[i] != 0 ? 1 : 0;
+  VertexQueue queue(d, dist.size());
   for (std::size_t s = 0; s < sources.size(); ++s) {
     const int v = sources[s];
-    if (label[v] >= 0) continue;  // a repeated landmark
-    dist[v] = 0.0;
-    label[v] = static_cast<int>(s);
-    heap.push({0.0, v});
+    if (lab[v] >= 0) continue;  // a repeated landmark
+    d[v] = 0.0;
+    lab[v] = static_cast<int>(s);
+    queue.lowered(v);
   }
-  auto offer = [&](int c, double t, int from) {
-    if (t < dist[c]) {
-      dist[c] = t;
-      label[c] = label[from];
-      heap.push({t, c});
-    }
-  };
-  while (!heap.empty()) {
-    const HeapEntry top = heap.top();
-    heap.pop();
-    const int v = top.vertex;
-    if (frozen[v] || top.distance > dist[v]) continue;
-    frozen[v] = 1;
+  while (!queue.empty()) {
+    const int v = queue.pop();
+    st[v] = kFrozen;
     // A frozen vertex is never offered again: once the needed ones are all
     // frozen, the rest of the march cannot change them.
-    if (wanted[v] && --remaining == 0) break;
-    for (int k = face_offsets_[v]; k < face_offsets_[v + 1]; ++k) {
-      const int f = incident_faces_[k];
-      const int cv = F_(f, 0) == v ? 0 : F_(f, 1) == v ? 1 : 2;
-      for (int ct = 0; ct < 3; ++ct) {
-        const int target = F_(f, ct);
-        if (ct == cv || frozen[target] || !allowed[target]) continue;
-        const int co = 3 - cv - ct;
-        const int other = F_(f, co);
-        // Edge lengths by the corner they face.
-        const double l_vt = face_lengths_(f, co), l_ot = face_lengths_(f, cv), l_vo = face_lengths_(f, ct);
-        double t = dist[v] + l_vt;
+    if (want[v] && --remaining == 0) break;
+    const double dv = d[v];
+    for (int k = offsets[v]; k < offsets[v + 1]; ++k) {
+      const FaceAround& face = around[k];
+      for (int i = 0; i < 2; ++i) {
+        const int target = face.target[i];
+        if (st[target] != 1) continue;  // frozen, or outside
+        const int other = face.target[1 - i];
+        double t = dv + face.to_target[i];
         int from = v;
         // (The edge update from `other` was offered when it froze.)
-        if (frozen[other]) {
-          const double tri = triangle_update(dist[v], dist[other], l_vo, l_vt, l_ot);
+        if (st[other] == kFrozen) {
+          const double tri = triangle_update(dv, d[other], face.to_target[1 - i], face.x_scale[i][0],
+                                             face.x_scale[i][1], face.x[i], face.y[i]);
           if (tri < t) {
             t = tri;
-            from = dist[v] <= dist[other] ? v : other;
+            from = dv <= d[other] ? v : other;
           }
         }
-        offer(target, t, from);
+        if (t < d[target]) {
+          d[target] = t;
+          lab[target] = lab[from];
+          queue.lowered(target);
+        }
       }
     }
   }
@@ -211,7 +283,8 @@ std::vector<std::vector<int>> ring_borders(const std::vector<char>& in_chart, co
 }
 
 /// The outermost ring's landmarks in the order chosen, each with its
-/// in-chart distance field (exact on the borders).
+/// in-chart distance field (exact on the borders; the last one's on the
+/// inner borders only, the one place it is read).
 struct OuterLandmarks {
   std::vector<int> chosen;
   std::vector<std::vector<double>> field;
@@ -224,9 +297,14 @@ OuterLandmarks outer_landmarks(const std::vector<std::vector<int>>& border, cons
                                const Eigen::VectorXd& key, int A, const March& march) {
   const auto n = static_cast<int>(distance.size());
   const auto& outer = border.back();
-  // The landmark fields are read on the borders only.
-  std::vector<int> on_borders;
-  for (const auto& b : border) on_borders.insert(on_borders.end(), b.begin(), b.end());
+  // The landmark fields are read on the borders only: the outer one for the
+  // next pick, the inner ones for the inner rings' landmarks (step 4). The
+  // last landmark's is read on the inner borders alone.
+  std::vector<int> inner_borders, on_borders;
+  for (std::size_t i = 0; i + 1 < border.size(); ++i)
+    inner_borders.insert(inner_borders.end(), border[i].begin(), border[i].end());
+  on_borders = inner_borders;
+  on_borders.insert(on_borders.end(), outer.begin(), outer.end());
 
   OuterLandmarks result;
   std::vector<double> nearest(n, kInf), dist(n);
@@ -250,8 +328,14 @@ OuterLandmarks outer_landmarks(const std::vector<std::vector<int>>& border, cons
       }
     }
     result.chosen.push_back(pick);
-    march({pick}, on_borders, dist, label);
-    for (int v = 0; v < n; ++v) nearest[v] = std::min(nearest[v], dist[v]);
+    if (a + 1 < A) {
+      march({pick}, on_borders, dist, label);
+      for (int v = 0; v < n; ++v) nearest[v] = std::min(nearest[v], dist[v]);
+    } else if (!inner_borders.empty()) {
+      march({pick}, inner_borders, dist, label);
+    } else {
+      std::fill(dist.begin(), dist.end(), kInf);  // one ring: not read
+    }
     result.field.push_back(dist);
   }
   return result;

@@ -73,10 +73,20 @@ class PolarChartBuilder {
   Vertices V_;
   std::vector<int> offsets_;     // CSR adjacency: neighbours of v are
   std::vector<int> neighbours_;  //   neighbours_[offsets_[v] .. offsets_[v+1])
-  Faces F_;
-  Eigen::Matrix<double, Eigen::Dynamic, 3> face_lengths_;  // column c: the edge facing corner c
-  std::vector<int> face_offsets_;                          // CSR incidence: faces around v are
-  std::vector<int> incident_faces_;                        //   incident_faces_[face_offsets_[v] .. face_offsets_[v+1])
+  /// One face around a vertex v as the march reads it when v is frozen:
+  /// its two other corners (in the face's corner order), the lengths of
+  /// their edges, and, for the front through v and the one corner reaching
+  /// the other, that corner's place in the triangle laid out on edge v–other
+  /// (triangle_update in chart.cpp), worked out once.
+  struct FaceAround {
+    int target[2];         ///< the other two corners, in corner order
+    double to_target[2];   ///< |v − target[i]|
+    double between;        ///< |target[0] − target[1]|
+    double x[2], y[2];     ///< target[i] laid out with v at 0 and target[1 − i] on the +x axis
+    double x_scale[2][2];  ///< (|v − target[1−i]|², 2 |v − target[1−i]|) for the front's source
+  };
+  std::vector<int> around_offsets_;  // CSR incidence: the faces around v are
+  std::vector<FaceAround> around_;   //   around_[around_offsets_[v] .. around_offsets_[v+1])
 
   /// Fast marching inside `allowed` from `sources`: dist[v] the geodesic
   /// distance to the nearest source, label[v] that source's index. Stops
