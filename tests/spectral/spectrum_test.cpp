@@ -118,6 +118,42 @@ TEST(Spectrum, RefusesKOutOfRange) {
   EXPECT_EQ(spectrum(L, options).values.size(), 42);
 }
 
+TEST(Spectrum, TheDenseSolverRefusesLargeMeshesUpFront) {
+  // A path graph's Laplacian of kMaxDenseVertices + 1 vertices: refused
+  // before any O(n^3) work, saying what to do instead.
+  const int n = kMaxDenseVertices + 1;
+  Laplacian L;
+  L.kind = LaplacianKind::Graph;
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int i = 0; i + 1 < n; ++i) {
+    entries.emplace_back(i, i + 1, -1.0);
+    entries.emplace_back(i + 1, i, -1.0);
+    entries.emplace_back(i, i, 1.0);
+    entries.emplace_back(i + 1, i + 1, 1.0);
+  }
+  L.W.resize(n, n);
+  L.W.setFromTriplets(entries.begin(), entries.end());
+  L.M = Eigen::VectorXd::Ones(n);
+  SpectrumOptions options;
+  options.k = 10;
+  options.solver = EigenSolverKind::Dense;
+  try {
+    spectrum(L, options);
+    FAIL() << "no exception";
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(), ("spectrum: the dense solver takes at most " + std::to_string(kMaxDenseVertices) +
+                            " vertices (O(n^3): this mesh of " + std::to_string(n) +
+                            " would take minutes); use the spectra solver or resample to fewer vertices")
+                               .c_str());
+  }
+  // The iterative solver takes it.
+  options.solver = EigenSolverKind::Spectra;
+  const Spectrum s = spectrum(L, options);
+  ASSERT_EQ(s.values.size(), 10);
+  // The path's eigenvalues: 2 − 2 cos(π j / n).
+  for (int j = 0; j < 10; ++j) EXPECT_NEAR(s.values[j], 2.0 - 2.0 * std::cos(M_PI * j / n), 1e-9) << j;
+}
+
 TEST(Spectrum, ANegativeEigenvalueIsRefusedWithTheCause) {
   // An indefinite "cotangent" operator, as round-off on extreme triangles can
   // produce: the spectrum must be refused, never passed on.

@@ -112,6 +112,10 @@ void validate(const Laplacian& laplacian, const SpectrumOptions& options) {
     throw InvalidInput("spectrum: operator and mass sizes do not match");
   if ((laplacian.M.array() <= 0.0).any() || !laplacian.M.allFinite())
     throw InvalidInput("spectrum: mass matrix has a non-positive or non-finite entry");
+  if (options.solver == EigenSolverKind::Dense && n > kMaxDenseVertices)
+    throw InvalidInput("spectrum: the dense solver takes at most " + std::to_string(kMaxDenseVertices) +
+                       " vertices (O(n^3): this mesh of " + std::to_string(n) +
+                       " would take minutes); use the spectra solver or resample to fewer vertices");
   const Eigen::Index k_max = options.solver == EigenSolverKind::Spectra ? n - 1 : n;
   if (k < 1 || k > k_max)
     throw InvalidInput("spectrum: k = " + std::to_string(k) + " is out of range: a mesh of " + std::to_string(n) +

@@ -29,6 +29,11 @@ struct EnumTable<EigenSolverKind> {
   };
 };
 
+/// The most vertices the dense solver takes: it is O(n³) in time and
+/// stores n² doubles, about 20 s and 72 MB at this size on one core
+/// (6.5 s at 2000, BENCHMARKS.md), minutes beyond it.
+constexpr int kMaxDenseVertices = 3000;
+
 struct SpectrumOptions {
   /// Number of eigenpairs; must be between 1 and #V − 1 for Spectra and at
   /// most #V for dense (Kokkinos et al. use 300).
@@ -49,7 +54,8 @@ struct Spectrum {
 };
 
 /// Solves for the k smallest eigenpairs. Deterministic (fixed start vector).
-/// Throws InvalidInput for k out of range, SolverError if the factorization
+/// Throws InvalidInput for k out of range, the dense solver on more than
+/// kMaxDenseVertices vertices, SolverError if the factorization
 /// or the iteration fails, or if an eigenvalue is not finite or is clearly
 /// negative (the operator is not positive semi-definite: try "idt").
 Spectrum spectrum(const Laplacian& laplacian, const SpectrumOptions& options = {});
