@@ -104,7 +104,7 @@ std::string header_text(const TemplateBank& bank) {
 
 void read_header(const std::string& text, const std::string& path, TemplateBank& bank) {
   check_storage_text(text, path, kHeaderPrefix, "an isc template bank (its header)", kMaxHeaderBytes);
-  try {
+  with_storage_errors(path, "bank header", [&] {
     cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
     if (!fs.isOpened()) throw IoError(path + ": the bank's header does not parse");
     read_bank_header(fs.root(), path, bank);
@@ -112,15 +112,7 @@ void read_header(const std::string& text, const std::string& path, TemplateBank&
       if (!points.isInt() || static_cast<int>(points) <= 0) throw IoError(path + ": bad 'points'");
       bank.settings.points = static_cast<int>(points);
     }
-  } catch (const cv::Exception& e) {
-    throw IoError(path + ": malformed bank header (" + opencv_error_text(e) + ")");
-  } catch (const InvalidInput& e) {
-    throw IoError(path + ": malformed bank header (" + e.what() + ")");
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception& e) {  // OpenCV's parser lets some out (see read_bank)
-    throw IoError(path + ": malformed bank header (" + e.what() + ")");
-  }
+  });
 }
 
 std::string payload_of(const TemplateBank& bank) {

@@ -295,7 +295,7 @@ std::pair<TemplateBank, std::string> read_yaml_bank(const std::string& path) {
   check_storage(path, "%YAML:1.0\n---\nformat: isc-bank-1\n", "an isc template bank");
   TemplateBank bank;
   std::string checksum;
-  try {
+  detail::with_storage_errors(path, "bank file", [&] {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) throw IoError(path + ": cannot open bank file");
     const cv::FileNode format = fs["format"];
@@ -345,17 +345,7 @@ std::pair<TemplateBank, std::string> read_yaml_bank(const std::string& path) {
     const cv::FileNode sum = fs["checksum"];
     if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated?)");
     checksum = sum.string();
-  } catch (const cv::Exception& e) {
-    throw IoError(path + ": malformed bank file (" + detail::opencv_error_text(e) + ")");
-  } catch (const InvalidInput& e) {
-    throw IoError(path + ": malformed bank file (" + e.what() + ")");
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception& e) {
-    // OpenCV's parser lets some standard exceptions out on malformed text
-    // (found by fuzzing: std::length_error from a mangled key).
-    throw IoError(path + ": malformed bank file (" + e.what() + ")");
-  }
+  });
   return {std::move(bank), checksum};
 }
 

@@ -371,7 +371,7 @@ DescriptorRecord read_descriptor(const std::string& path) {
   // Checked first: OpenCV logs its own line on stderr for a file it cannot open.
   if (!std::ifstream(path)) throw IoError(path + ": cannot open descriptor file");
   check_storage(path, "%YAML:1.0\n---\nformat: isc-descriptor-1\n", "an isc descriptor file");
-  try {
+  detail::with_storage_errors(path, "descriptor file", [&] {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) throw IoError(path + ": cannot open descriptor file");
     if (read_node<std::string>(fs["format"], path, "format") != "isc-descriptor-1")
@@ -384,15 +384,7 @@ DescriptorRecord read_descriptor(const std::string& path) {
     const cv::FileNode sum = fs["checksum"];
     if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated or an old format)");
     checksum = sum.string();
-  } catch (const cv::Exception& e) {
-    throw IoError(path + ": malformed descriptor file (" + detail::opencv_error_text(e) + ")");
-  } catch (const InvalidInput& e) {
-    throw IoError(path + ": malformed descriptor file (" + e.what() + ")");
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception& e) {  // OpenCV's parser lets some out (see read_bank)
-    throw IoError(path + ": malformed descriptor file (" + e.what() + ")");
-  }
+  });
   check_vertices(path, r.vertices, r.options);
   const cv::Mat& m = r.descriptor.matrix;
   if (m.empty() || m.type() != CV_32FC1 || m.rows != r.options.rows() || m.cols != r.options.columns())
