@@ -15,6 +15,7 @@
 #include "isc/classify/template_bank.h"
 #include "isc/core/detail/hash.h"
 #include "isc/core/exceptions.h"
+#include "support/refusals.h"
 
 namespace isc {
 namespace {
@@ -110,15 +111,7 @@ class BankBinary : public ::testing::Test {
 
   /// read_bank(p) throws IoError naming p and containing `part`.
   static void expect_refused(const std::string& p, const std::string& part = "") {
-    try {
-      read_bank(p);
-      ADD_FAILURE() << "no exception for " << p;
-    } catch (const IoError& e) {
-      const std::string what = e.what();
-      EXPECT_EQ(what.rfind(p + ": ", 0), 0u) << what;
-      EXPECT_NE(what.find(part), std::string::npos) << "'" << part << "' not in: " << what;
-      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-    }
+    test::expect_refused([&] { read_bank(p); }, p, part);
   }
 
   /// The payload of a binary bank file (inflated; its checksum checked).

@@ -14,6 +14,7 @@
 #include "isc/core/exceptions.h"
 #include "isc/descriptor/descriptor_io.h"
 #include "support/files.h"
+#include "support/refusals.h"
 
 namespace isc {
 namespace {
@@ -291,14 +292,7 @@ class BankFile : public ::testing::Test {
 
   /// read_bank(p) throws IoError whose message names p (and contains `part`).
   static void expect_refused(const std::string& p, const std::string& part = "") {
-    try {
-      read_bank(p);
-      ADD_FAILURE() << "no exception for " << p;
-    } catch (const IoError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find(p), std::string::npos) << what;
-      EXPECT_NE(what.find(part), std::string::npos) << "'" << part << "' not in: " << what;
-    }
+    test::expect_refused([&] { read_bank(p); }, p, part);
   }
 
   fs::path dir_;
