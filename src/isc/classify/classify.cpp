@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "isc/classify/distance.h"
+#include "isc/classify/fused_distance.h"
 #include "isc/classify/template_products.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/parallel.h"
@@ -75,9 +76,7 @@ Prediction fused_scored(const TemplateBank& bank, const GlobalDescriptor& global
   std::vector<ChannelDistances> d;
   d.reserve(bank.templates.size());
   for (std::size_t t = 0; t < bank.templates.size(); ++t) {
-    const Template& tpl = bank.templates[t];
-    d.push_back({template_distance(t), shape_dna_distance(global, tpl.global),
-                 distance_histogram_distance(global, tpl.global)});
+    d.push_back(channel_distances(template_distance(t), global, bank.templates[t].global));
   }
   ChannelDistances scale{};
   std::vector<double> column;

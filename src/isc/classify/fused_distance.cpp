@@ -17,8 +17,12 @@ namespace isc {
 ChannelDistances channel_distances(const cv::Mat& a, const GlobalDescriptor& global_a, const cv::Mat& b,
                                    const GlobalDescriptor& global_b) {
   constexpr MatchMetric metric = MatchMetric::CCoeffNormed;
-  return {score_distance(metric, match_score(a, b, metric)), shape_dna_distance(global_a, global_b),
-          distance_histogram_distance(global_a, global_b)};
+  return channel_distances(score_distance(metric, match_score(a, b, metric)), global_a, global_b);
+}
+
+ChannelDistances channel_distances(double template_distance, const GlobalDescriptor& global_a,
+                                   const GlobalDescriptor& global_b) {
+  return {template_distance, shape_dna_distance(global_a, global_b), distance_histogram_distance(global_a, global_b)};
 }
 
 double local_scale(std::vector<double> distances, int k) {
@@ -48,10 +52,9 @@ FusedSet fused_set(const std::vector<cv::Mat>& normalized, const std::vector<Glo
   parallel_for(n, threads, [&](std::size_t i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       constexpr MatchMetric metric = MatchMetric::CCoeffNormed;
-      const ChannelDistances d = products ? ChannelDistances{score_distance(metric, products->score(i, j, metric)),
-                                                             shape_dna_distance(globals[i], globals[j]),
-                                                             distance_histogram_distance(globals[i], globals[j])}
-                                          : channel_distances(normalized[i], globals[i], normalized[j], globals[j]);
+      const ChannelDistances d =
+          products ? channel_distances(score_distance(metric, products->score(i, j, metric)), globals[i], globals[j])
+                   : channel_distances(normalized[i], globals[i], normalized[j], globals[j]);
       for (std::size_t c = 0; c < d.size(); ++c)
         set.channels[c](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = d[c];
     }

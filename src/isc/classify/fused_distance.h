@@ -42,6 +42,11 @@ using ChannelDistances = std::array<double, kFusedChannels>;
 ChannelDistances channel_distances(const cv::Mat& a, const GlobalDescriptor& global_a, const cv::Mat& b,
                                    const GlobalDescriptor& global_b);
 
+/// The same with the template channel already known (1 − ccoeff_normed,
+/// from match_score or a TemplateProducts): the global channels added.
+ChannelDistances channel_distances(double template_distance, const GlobalDescriptor& global_a,
+                                   const GlobalDescriptor& global_b);
+
 /// The local scale of a shape in one channel from its distances to the
 /// others: the k-th smallest (the largest when there are fewer than k;
 /// 0 for none).
