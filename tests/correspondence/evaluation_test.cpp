@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -50,6 +52,29 @@ TEST(DescribePoints, WithoutResamplingTheRowsCarryTheirOwnVertexIds) {
   EXPECT_EQ(shape.input.V.rows(), mesh.V.rows());
   ASSERT_EQ(shape.input_ids.size(), 60u);
   EXPECT_EQ(shape.input_ids, shape.descriptor.samples) << "a clean mesh taken as it is keeps its numbering";
+}
+
+TEST(DescribePoints, WithResamplingEachRowCarriesANearestInputVertex) {
+  const TriMesh mesh = test::torus(40, 20);  // 800 vertices
+  const std::string path = test::write_test_mesh("evaluation", "torus800.off", mesh);
+  IntakeOptions intake;
+  intake.vertices = 300;
+  DescriptorOptions o = point_options();
+  o.samples = 60;
+  o.eigenpairs = 60;
+  const PointShape shape = describe_points(path, intake, o, false, 2);
+  ASSERT_EQ(shape.mesh.V.rows(), 300);
+  ASSERT_EQ(shape.input_ids.size(), 60u);
+  for (std::size_t r = 0; r < shape.input_ids.size(); ++r) {
+    const Eigen::RowVector3d p = shape.mesh.V.row(shape.descriptor.samples[r]);
+    const int id = shape.input_ids[r];
+    ASSERT_GE(id, 0);
+    ASSERT_LT(id, mesh.V.rows());
+    // Against brute force over the file's vertices (a tie may pick either).
+    double best = std::numeric_limits<double>::infinity();
+    for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) best = std::min(best, (mesh.V.row(v) - p).norm());
+    EXPECT_DOUBLE_EQ((mesh.V.row(id) - p).norm(), best) << "row " << r;
+  }
 }
 
 TEST(ScorePair, AShapeMatchedToItselfScoresNearZeroAndFarBelowChance) {

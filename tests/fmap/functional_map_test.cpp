@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "isc/core/exceptions.h"
 #include "isc/correspondence/correspondence.h"
@@ -16,6 +18,7 @@
 #include "isc/fmap/operators.h"
 #include "isc/fmap/spectral_shape.h"
 #include "isc/fmap/zoomout.h"
+#include "isc/mesh/resample.h"
 #include "support/shapes.h"
 
 namespace isc {
@@ -177,6 +180,52 @@ TEST(DenseMatch, FindsTheTrueMapNotItsMirrorUnderMotionScaleAndRenumbering) {
   const DenseMap mirror_map = dense_match(a, inward, o, 2);
   EXPECT_GE(share_near(a, mirror_map.target, inverse, [&](int i) { return mirror[static_cast<std::size_t>(i)]; }),
             0.95);
+}
+
+/// The least Euclidean distance from `p` to a row of `V`, by brute force.
+double nearest_distance(const Eigen::RowVector3d& p, const Vertices& V) {
+  double best = std::numeric_limits<double>::infinity();
+  for (Eigen::Index v = 0; v < V.rows(); ++v) best = std::min(best, (V.row(v) - p).norm());
+  return best;
+}
+
+TEST(DenseMatch, CarriesTheMapThroughTheResampledMeshesToTheInputIds) {
+  const DenseMatchOptions o = quick();
+  const TriMesh egg = test::mirror_symmetric_egg();  // 642 vertices
+  const TriMesh moved = test::renumber(test::rigid_motion(egg, 5, 2.0), 9);
+  ResampleOptions half;
+  half.vertices = 320;
+  const DenseShape a = dense_shape(egg, resample(egg, half), o);
+  const DenseShape b = dense_shape(moved, resample(moved, half), o);
+  ASSERT_EQ(a.mesh.V.rows(), 320);
+  // Each input vertex's mesh vertex, and each mesh vertex's input vertex,
+  // is a nearest one (checked against brute force: ties may pick either).
+  for (const DenseShape* s : {&a, &b}) {
+    ASSERT_EQ(s->mesh_of_input.size(), static_cast<std::size_t>(s->input.V.rows()));
+    ASSERT_EQ(s->input_of_mesh.size(), static_cast<std::size_t>(s->mesh.V.rows()));
+    for (Eigen::Index i = 0; i < s->input.V.rows(); ++i) {
+      const int m = s->mesh_of_input[static_cast<std::size_t>(i)];
+      EXPECT_DOUBLE_EQ((s->mesh.V.row(m) - s->input.V.row(i)).norm(), nearest_distance(s->input.V.row(i), s->mesh.V));
+    }
+    for (Eigen::Index m = 0; m < s->mesh.V.rows(); ++m) {
+      const int i = s->input_of_mesh[static_cast<std::size_t>(m)];
+      EXPECT_DOUBLE_EQ((s->input.V.row(i) - s->mesh.V.row(m)).norm(), nearest_distance(s->mesh.V.row(m), s->input.V));
+    }
+  }
+  // The map of input ids is the resampled meshes' map, carried: input
+  // vertex i of A, its mesh vertex, that vertex's image on B's mesh, and
+  // the input vertex of B nearest to it; its cost that of the mesh pair.
+  const DenseMap map = dense_match(a, b, o, 2);
+  ASSERT_EQ(map.target.size(), static_cast<std::size_t>(egg.V.rows()));
+  ASSERT_EQ(map.points.target.size(), static_cast<std::size_t>(a.mesh.V.rows()));
+  for (std::size_t i = 0; i < map.target.size(); ++i) {
+    const auto v = static_cast<std::size_t>(a.mesh_of_input[i]);
+    const int image = map.points.target[v];
+    ASSERT_GE(image, 0);
+    ASSERT_LT(image, b.mesh.V.rows());
+    EXPECT_EQ(map.target[i], b.input_of_mesh[static_cast<std::size_t>(image)]) << i;
+    EXPECT_EQ(map.cost[i], map.points.distance[v]) << i;
+  }
 }
 
 }  // namespace
