@@ -226,12 +226,25 @@ TEST(MatchMeshes, ARenumberedCopyIsMatchedToItself) {
   const Descriptor b = point_descriptor(copy, o, true, 2);
   const PointMatching m = match_points(a.matrix, b.matrix, 2);
   ASSERT_EQ(m.matches.size(), 600u);
+  // Row j of B for each vertex of B.
+  std::vector<int> row_of_b(copy.V.rows(), -1);
+  for (std::size_t r = 0; r < b.samples.size(); ++r)
+    row_of_b[static_cast<std::size_t>(b.samples[r])] = static_cast<int>(r);
+  const CostMatrix costs = chi2_costs(point_histograms(a.matrix), point_histograms(b.matrix), 2);
   int exact = 0;
-  for (const auto& p : m.matches)
-    exact += perm[static_cast<std::size_t>(a.samples[static_cast<std::size_t>(p.a)])] ==
-             b.samples[static_cast<std::size_t>(p.b)];
-  // Measured: 445 of 600. The rest land beside their partner: the two copies'
-  // fields differ by rounding, and neighbouring vertices' histograms are close.
+  double truth_cost = 0.0;
+  for (const auto& p : m.matches) {
+    const int truth = perm[static_cast<std::size_t>(a.samples[static_cast<std::size_t>(p.a)])];
+    exact += truth == b.samples[static_cast<std::size_t>(p.b)];
+    truth_cost += costs(p.a, row_of_b[static_cast<std::size_t>(truth)]);
+    EXPECT_EQ(p.cost, costs(p.a, p.b));
+  }
+  // Whatever it picks, the assignment is optimal: no dearer than the true
+  // pairing (measured: 0.047 against 0.175 for the truth).
+  EXPECT_LE(m.total_cost, truth_cost + 1e-12);
+  // Measured: 445 of 600 on the true partner. Most of the rest go to
+  // near-twins: the torus's bumps repeat, so vertices far apart have close
+  // histograms (145 of the 600 land more than 2.5 edge lengths away).
   EXPECT_GE(exact, 400) << "of 600 matches on the true partner";
 }
 
