@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <Eigen/Geometry>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -292,7 +293,8 @@ TEST_F(Cli, MeshProblemsAreRepairedWithAWarningOrRefusedWithStrict) {
 // --- the subcommands on good input -------------------------------------------
 
 TEST_F(Cli, InfoReportsExactCounts) {
-  write_mesh(file("sphere.ply").string(), test::icosphere(2));
+  const TriMesh sphere = test::icosphere(2);
+  write_mesh(file("sphere.ply").string(), sphere);
   const RunResult r = isc("info sphere.ply --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -303,7 +305,16 @@ TEST_F(Cli, InfoReportsExactCounts) {
   EXPECT_EQ(j["manifold"], true);
   EXPECT_EQ(j["closed"], true);
   EXPECT_TRUE(j["problems"].empty());
-  EXPECT_NEAR(j["area"].get<double>(), 4 * M_PI, 0.05 * 4 * M_PI);
+  // The area of the triangles as written (PLY keeps every bit), summed here
+  // from cross products; a little under the sphere's 4π.
+  double area = 0.0;
+  for (Eigen::Index f = 0; f < sphere.F.rows(); ++f) {
+    const Eigen::Vector3d p = sphere.V.row(sphere.F(f, 0)), q = sphere.V.row(sphere.F(f, 1)),
+                          t = sphere.V.row(sphere.F(f, 2));
+    area += 0.5 * (q - p).cross(t - p).norm();
+  }
+  EXPECT_NEAR(j["area"].get<double>(), area, 1e-12 * area);
+  EXPECT_LT(area, 4 * M_PI);
   EXPECT_EQ(isc("info sphere.ply").status, 0);
 }
 
