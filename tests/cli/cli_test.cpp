@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,7 @@
 #include <string>
 
 #include "isc/io/mesh_io.h"
+#include "isc/report/colormap.h"
 #include "support/cli_fixture.h"
 #include "support/shapes.h"
 
@@ -445,6 +448,28 @@ TEST_F(Cli, WroteLinesAreOneLineWhateverTheName) {
   EXPECT_EQ(r.err.rfind("isc: wrote two\\nlines\\x1b[2J.ply (", 0), 0u) << r.err;
 }
 
+/// The vertex colours of a PLY that isc wrote (binary little endian, x y z
+/// as doubles, then red green blue as uchar), one row per vertex.
+std::vector<std::array<int, 3>> ply_colors(const std::string& bytes) {
+  const std::size_t end = bytes.find("end_header\n");
+  const std::string header = bytes.substr(0, end);
+  EXPECT_NE(header.find("property double z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"),
+            std::string::npos)
+      << header;
+  const std::size_t count_at = header.find("element vertex ") + 15;
+  const std::size_t n = std::stoul(header.substr(count_at, header.find('\n', count_at) - count_at));
+  std::vector<std::array<int, 3>> colors(n);
+  const std::size_t first = end + 11, stride = 3 * sizeof(double) + 3;
+  if (bytes.size() < first + n * stride) {
+    ADD_FAILURE() << "the PLY is shorter than its " << n << " vertices";
+    return {};
+  }
+  for (std::size_t v = 0; v < n; ++v)
+    for (int c = 0; c < 3; ++c)
+      colors[v][static_cast<std::size_t>(c)] = static_cast<unsigned char>(bytes[first + v * stride + 24 + c]);
+  return colors;
+}
+
 TEST_F(Cli, HksWritesAColouredPlyAndCsv) {
   write_mesh(file("torus.off").string(), test::torus(40, 16));
   const RunResult r = isc("hks torus.off --vertices 300 -k 50 -o hks.ply --csv hks.csv");
@@ -457,6 +482,31 @@ TEST_F(Cli, HksWritesAColouredPlyAndCsv) {
   EXPECT_EQ(lines(csv), out.V.rows() + 1);
   EXPECT_EQ(csv.rfind("vertex,", 0), 0u);
   EXPECT_EQ(csv.find("nan"), std::string::npos);
+  // The colours are the CSV's signature, each column scaled to [0, 1], the
+  // columns averaged, on the blue-green-yellow-red ramp (to one unit: the
+  // CSV keeps 9 digits).
+  std::istringstream rows(csv);
+  std::string line;
+  std::getline(rows, line);
+  Eigen::MatrixXd h(out.V.rows(), std::count(line.begin(), line.end(), ','));
+  for (Eigen::Index v = 0; v < h.rows() && std::getline(rows, line); ++v) {
+    std::istringstream fields(line);
+    std::string field;
+    std::getline(fields, field, ',');
+    for (Eigen::Index t = 0; t < h.cols() && std::getline(fields, field, ','); ++t) h(v, t) = std::stod(field);
+  }
+  for (Eigen::Index t = 0; t < h.cols(); ++t) {
+    const double lo = h.col(t).minCoeff(), hi = h.col(t).maxCoeff();
+    h.col(t) = (h.col(t).array() - lo) / (hi - lo);
+  }
+  const RgbColors expected = blue_green_yellow_red(h.rowwise().mean());
+  const auto colors = ply_colors(ply);
+  ASSERT_EQ(colors.size(), static_cast<std::size_t>(out.V.rows()));
+  int off = 0;
+  for (std::size_t v = 0; v < colors.size(); ++v)
+    for (int c = 0; c < 3; ++c)
+      off += std::abs(colors[v][static_cast<std::size_t>(c)] - expected(static_cast<Eigen::Index>(v), c)) > 1;
+  EXPECT_EQ(off, 0) << "colour channels more than one unit from the ramp";
   EXPECT_TRUE(outputs_besides({"torus.off", "hks.ply", "hks.csv"}).empty());
 }
 
@@ -596,7 +646,22 @@ TEST_F(Cli, DescribeDrawsAChart) {
   ASSERT_EQ(r.status, 0) << r.err;
   const TriMesh chart = read_mesh(file("chart.ply").string());
   EXPECT_EQ(chart.V.rows(), 800);
-  EXPECT_NE(slurp(file("chart.ply")).find("property uchar red"), std::string::npos);
+  // The centre white, the landmarks black (at most rings x bins = 12 of
+  // them), the vertices outside the chart grey, and some of each.
+  const auto colors = ply_colors(slurp(file("chart.ply")));
+  ASSERT_EQ(colors.size(), 800u);
+  std::size_t white = 0, black = 0, grey = 0;
+  for (std::size_t v = 0; v < colors.size(); ++v) {
+    white += colors[v] == std::array<int, 3>{255, 255, 255};
+    black += colors[v] == std::array<int, 3>{0, 0, 0};
+    grey += colors[v] == std::array<int, 3>{190, 190, 190};
+  }
+  EXPECT_EQ(colors[10], (std::array<int, 3>{255, 255, 255})) << "the centre, vertex 10";
+  EXPECT_EQ(white, 1u);
+  EXPECT_GE(black, 4u);
+  EXPECT_LE(black, 12u);
+  EXPECT_GT(grey, 0u);
+  EXPECT_LT(grey + black + white, 800u) << "the bins have colours";
 }
 
 TEST_F(Cli, DescribeWithOtherSignatures) {
