@@ -2,7 +2,9 @@
 the same bank file as the local path and as the command line, a cache the
 workers share, and failures that name their file."""
 
+import io
 import os
+import sys
 
 import numpy as np
 import pytest
@@ -90,3 +92,24 @@ def test_a_failed_mesh_is_named_and_stops_the_bank_unless_skipped(client, collec
     assert bank.templates == 2
     with pytest.raises(isc.InvalidInput, match="^" + str(broken) + ": "):
         isc.dask.describe_many([str(broken)], client, **OPTIONS)
+
+
+def test_progress_is_shown_on_a_terminal_only(client, collection, monkeypatch):
+    _, paths, _ = collection
+    files = list(paths.values())
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    for where in (None, client):
+        terminal = Terminal()
+        monkeypatch.setattr(sys, "stderr", terminal)
+        isc.dask.describe_many(files, where, **OPTIONS)
+        shown = terminal.getvalue()
+        assert "isc: described 1/4" in shown and "isc: described 4/4" in shown, shown
+        assert shown.endswith("\r\033[K"), "the line is cleared at the end"
+        plain = io.StringIO()
+        monkeypatch.setattr(sys, "stderr", plain)
+        isc.dask.describe_many(files, where, **OPTIONS)
+        assert plain.getvalue() == ""

@@ -16,6 +16,7 @@ described once, by any worker or by the command line, is not described
 again. Needs Debian's python3-distributed for a client.
 """
 
+import sys
 import warnings
 
 from . import _isc
@@ -35,12 +36,46 @@ def _member(path, points, options):
         return str(e), None
 
 
+class _Progress:
+    """'isc: described k/n' on stderr when it is a terminal (one line,
+    rewritten as meshes finish, cleared at the end), as the command line
+    shows it; nothing otherwise."""
+
+    def __init__(self, total):
+        self.total, self.done = total, 0
+        self.shown = total > 1 and sys.stderr.isatty()
+
+    def tick(self):
+        self.done += 1
+        if self.shown:
+            sys.stderr.write("\r\033[Kisc: described %d/%d" % (self.done, self.total))
+            sys.stderr.flush()
+
+    def close(self):
+        if self.shown:
+            sys.stderr.write("\r\033[K")
+            sys.stderr.flush()
+
+
 def _map(function, items, client, **kwargs):
-    if client is None:
-        return [function(item, **kwargs) for item in items]
-    kwargs["options"] = dict(kwargs["options"])
-    kwargs["options"].setdefault("threads", 1)
-    return client.gather(client.map(function, items, **kwargs))
+    progress = _Progress(len(items))
+    try:
+        if client is None:
+            results = []
+            for item in items:
+                results.append(function(item, **kwargs))
+                progress.tick()
+            return results
+        from distributed import as_completed
+
+        kwargs["options"] = dict(kwargs["options"])
+        kwargs["options"].setdefault("threads", 1)
+        futures = client.map(function, items, **kwargs)
+        for _ in as_completed(futures):
+            progress.tick()
+        return client.gather(futures)
+    finally:
+        progress.close()
 
 
 def describe_many(paths, client=None, **options):
