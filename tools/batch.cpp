@@ -43,11 +43,7 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
   result.errors.resize(n);
   result.points.resize(n);
   result.globals.resize(n);
-  const DescriptorOptions base = sampling_form(options);
-  if (points < 0 || points > options.samples)
-    throw UsageError("--points must be between 0 and the number of samples (" + std::to_string(options.samples) + ")");
-  if (points > 0 && base.order != RowOrder::Sampling)
-    throw UsageError("--points needs the sampling or sorted row order (the canonical order reorders the samples)");
+  if (const std::string why = point_rows_unavailable(options, points); !why.empty()) throw UsageError("--" + why);
   const std::string folder = batch.cache.empty() ? default_cache_folder() : batch.cache;
   const bool no_cache = batch.no_cache || folder.empty();
   if (!batch.no_cache && folder.empty())

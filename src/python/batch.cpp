@@ -58,11 +58,7 @@ py::tuple describe_member_py(const py::object& mesh_object, int points, const py
   add_describe_keywords(keywords, a);
   keywords.apply(kwargs);
   a.descriptor = checked(a.descriptor);
-  if (points < 0 || points > a.descriptor.samples)
-    throw UsageError("points must be between 0 and the number of samples (" + std::to_string(a.descriptor.samples) +
-                     ")");
-  if (points > 0 && sampling_form(a.descriptor).order != RowOrder::Sampling)
-    throw UsageError("points needs the sampling or sorted row order (the canonical order reorders the samples)");
+  if (const std::string why = point_rows_unavailable(a.descriptor, points); !why.empty()) throw UsageError(why);
   const MeshArgument mesh = mesh_argument(mesh_object);
   const FileDescriptor d =
       without_gil(mesh.name(), [&](const RepairNotes& notes) { return describe_argument(mesh, a, notes); });

@@ -211,8 +211,8 @@ class Bank {
       metrics = name == "all" ? all_metrics() : std::vector<MatchMetric>{match_metric(name)};
     }
     const int points = method == ScoringMethod::Matching ? bank_.settings.points : 0;
-    if (points > 0 && sampling_form(bank_.options).order != RowOrder::Sampling)
-      throw UsageError(path_ + ": matching needs the sampling or sorted row order");
+    if (const std::string why = point_rows_unavailable(bank_.options, points); !why.empty())
+      throw UsageError(path_ + ": " + why);
 
     const MeshArgument mesh = mesh_argument(mesh_object);
     const auto results = without_gil(mesh.name(), [&](const RepairNotes& notes) {

@@ -86,6 +86,21 @@ TEST_F(DescribeFile, OfAMeshInMemoryIsThatOfItsFile) {
   EXPECT_EQ(from_memory.descriptor.matrix.rows, options.quantiles);
 }
 
+TEST(PointRows, AreAFarthestPointSamplingInTheSamplingAndSortedOrdersOnly) {
+  DescriptorOptions o;  // sorted, 500 samples
+  EXPECT_EQ(point_rows_unavailable(o, 0), "");
+  EXPECT_EQ(point_rows_unavailable(o, 100), "");
+  EXPECT_EQ(point_rows_unavailable(o, 500), "");
+  EXPECT_EQ(point_rows_unavailable(o, 501), "points must be between 0 and the number of samples (500)");
+  EXPECT_EQ(point_rows_unavailable(o, -1), "points must be between 0 and the number of samples (500)");
+  o.order = RowOrder::Sampling;
+  EXPECT_EQ(point_rows_unavailable(o, 100), "");
+  o.order = RowOrder::Canonical;
+  EXPECT_EQ(point_rows_unavailable(o, 0), "");
+  EXPECT_EQ(point_rows_unavailable(o, 100),
+            "points needs the sampling or sorted row order (the canonical order reorders the samples)");
+}
+
 TEST_F(DescribeFile, AStoreThatFailsIsReportedAndTheResultStillGiven) {
   const fs::path blocker = dir / "not-a-folder";
   std::ofstream(blocker) << "a file where the cache folder should be";

@@ -6,6 +6,14 @@
 
 namespace isc {
 
+std::string point_rows_unavailable(const DescriptorOptions& options, int points) {
+  if (points < 0 || points > options.samples)
+    return "points must be between 0 and the number of samples (" + std::to_string(options.samples) + ")";
+  if (points > 0 && sampling_form(options).order != RowOrder::Sampling)
+    return "points needs the sampling or sorted row order (the canonical order reorders the samples)";
+  return "";
+}
+
 FileDescriptor describe_file(const std::string& path, const IntakeOptions& intake, const DescriptorOptions& options,
                              const DescriptorCache* cache, int threads, const RepairNotes& notes,
                              const std::function<void(const std::string&)>& store_failed) {

@@ -24,6 +24,14 @@ struct FileDescriptor {
   bool from_cache = false;  ///< taken from the cache rather than computed
 };
 
+/// Why the first `points` rows of FileDescriptor::sampling_rows cannot be
+/// a `points`-point farthest-point sampling for `options`, as one line
+/// naming the parameter: "points must be between 0 and the number of
+/// samples (N)", or "points needs the sampling or sorted row order (the
+/// canonical order reorders the samples)"; empty when they can (0 asks for
+/// none).
+std::string point_rows_unavailable(const DescriptorOptions& options, int points);
+
 /// Describes the mesh in `path`: intake_mesh(path, intake, notes), then
 /// describe() with sampling_form(options) on `threads` threads, then
 /// from_sampling_form. With a cache, the sampling form is looked up first
