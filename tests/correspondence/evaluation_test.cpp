@@ -2,11 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
-#include <limits>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -39,16 +37,21 @@ TEST(SameClassPairs, EveryUnorderedPairOfALabelInRowOrder) {
   EXPECT_TRUE(same_class_pairs({}).empty());
 }
 
-TEST(DescribePoints, WithoutResamplingTheRowsCarryTheirOwnVertexIds) {
-  const TriMesh mesh = test::torus(24, 12);
-  const std::string path = test::write_test_mesh("evaluation", "torus.off", mesh);
+/// describe_points of `mesh` written as `name`, resampled to `vertices`
+/// (0: as it is), 60 samples.
+PointShape sixty_points(const TriMesh& mesh, const std::string& name, std::size_t vertices) {
   IntakeOptions intake;
-  intake.vertices = 0;
+  intake.vertices = vertices;
   DescriptorOptions o = point_options();
   o.samples = 60;
   o.eigenpairs = 60;
-  const PointShape shape = describe_points(path, intake, o, false, 2);
-  EXPECT_EQ(shape.path, path);
+  return describe_points(test::write_test_mesh("evaluation", name, mesh), intake, o, false, 2);
+}
+
+TEST(DescribePoints, WithoutResamplingTheRowsCarryTheirOwnVertexIds) {
+  const TriMesh mesh = test::torus(24, 12);
+  const PointShape shape = sixty_points(mesh, "torus.off", 0);
+  EXPECT_EQ(shape.path, (std::filesystem::path(ISC_TEST_TMP_DIR) / "evaluation" / "torus.off").string());
   EXPECT_EQ(shape.input.V.rows(), mesh.V.rows());
   ASSERT_EQ(shape.input_ids.size(), 60u);
   EXPECT_EQ(shape.input_ids, shape.descriptor.samples) << "a clean mesh taken as it is keeps its numbering";
@@ -56,13 +59,7 @@ TEST(DescribePoints, WithoutResamplingTheRowsCarryTheirOwnVertexIds) {
 
 TEST(DescribePoints, WithResamplingEachRowCarriesANearestInputVertex) {
   const TriMesh mesh = test::torus(40, 20);  // 800 vertices
-  const std::string path = test::write_test_mesh("evaluation", "torus800.off", mesh);
-  IntakeOptions intake;
-  intake.vertices = 300;
-  DescriptorOptions o = point_options();
-  o.samples = 60;
-  o.eigenpairs = 60;
-  const PointShape shape = describe_points(path, intake, o, false, 2);
+  const PointShape shape = sixty_points(mesh, "torus800.off", 300);
   ASSERT_EQ(shape.mesh.V.rows(), 300);
   ASSERT_EQ(shape.input_ids.size(), 60u);
   for (std::size_t r = 0; r < shape.input_ids.size(); ++r) {
@@ -71,9 +68,7 @@ TEST(DescribePoints, WithResamplingEachRowCarriesANearestInputVertex) {
     ASSERT_GE(id, 0);
     ASSERT_LT(id, mesh.V.rows());
     // Against brute force over the file's vertices (a tie may pick either).
-    double best = std::numeric_limits<double>::infinity();
-    for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) best = std::min(best, (mesh.V.row(v) - p).norm());
-    EXPECT_DOUBLE_EQ((mesh.V.row(id) - p).norm(), best) << "row " << r;
+    EXPECT_DOUBLE_EQ((mesh.V.row(id) - p).norm(), test::nearest_distance(p, mesh.V)) << "row " << r;
   }
 }
 

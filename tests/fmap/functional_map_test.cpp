@@ -7,10 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <functional>
-#include <limits>
 
 #include "isc/core/exceptions.h"
 #include "isc/correspondence/correspondence.h"
@@ -182,13 +180,6 @@ TEST(DenseMatch, FindsTheTrueMapNotItsMirrorUnderMotionScaleAndRenumbering) {
             0.95);
 }
 
-/// The least Euclidean distance from `p` to a row of `V`, by brute force.
-double nearest_distance(const Eigen::RowVector3d& p, const Vertices& V) {
-  double best = std::numeric_limits<double>::infinity();
-  for (Eigen::Index v = 0; v < V.rows(); ++v) best = std::min(best, (V.row(v) - p).norm());
-  return best;
-}
-
 TEST(DenseMatch, CarriesTheMapThroughTheResampledMeshesToTheInputIds) {
   const DenseMatchOptions o = quick();
   const TriMesh egg = test::mirror_symmetric_egg();  // 642 vertices
@@ -205,11 +196,13 @@ TEST(DenseMatch, CarriesTheMapThroughTheResampledMeshesToTheInputIds) {
     ASSERT_EQ(s->input_of_mesh.size(), static_cast<std::size_t>(s->mesh.V.rows()));
     for (Eigen::Index i = 0; i < s->input.V.rows(); ++i) {
       const int m = s->mesh_of_input[static_cast<std::size_t>(i)];
-      EXPECT_DOUBLE_EQ((s->mesh.V.row(m) - s->input.V.row(i)).norm(), nearest_distance(s->input.V.row(i), s->mesh.V));
+      EXPECT_DOUBLE_EQ((s->mesh.V.row(m) - s->input.V.row(i)).norm(),
+                       test::nearest_distance(s->input.V.row(i), s->mesh.V));
     }
     for (Eigen::Index m = 0; m < s->mesh.V.rows(); ++m) {
       const int i = s->input_of_mesh[static_cast<std::size_t>(m)];
-      EXPECT_DOUBLE_EQ((s->input.V.row(i) - s->mesh.V.row(m)).norm(), nearest_distance(s->mesh.V.row(m), s->input.V));
+      EXPECT_DOUBLE_EQ((s->input.V.row(i) - s->mesh.V.row(m)).norm(),
+                       test::nearest_distance(s->mesh.V.row(m), s->input.V));
     }
   }
   // The map of input ids is the resampled meshes' map, carried: input

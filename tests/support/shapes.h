@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <utility>
@@ -109,6 +110,14 @@ inline TriMesh rigid_motion(const TriMesh& mesh, unsigned seed, double scale = 1
   for (Eigen::Index i = 0; i < out.V.rows(); ++i)
     out.V.row(i) = (scale * (q * mesh.V.row(i).transpose()) + shift).transpose();
   return out;
+}
+
+/// The least Euclidean distance from `p` to a row of `V`, by brute force:
+/// what a nearest-vertex search is checked against.
+inline double nearest_distance(const Eigen::RowVector3d& p, const Vertices& V) {
+  double best = std::numeric_limits<double>::infinity();
+  for (Eigen::Index v = 0; v < V.rows(); ++v) best = std::min(best, (V.row(v) - p).norm());
+  return best;
 }
 
 /// The same mesh with vertices renumbered by a random permutation.
