@@ -130,8 +130,6 @@ PolarChartBuilder::PolarChartBuilder(const TriMesh& mesh) : V_(mesh.V) {
         const double ab = around.to_target[1 - k], ac = around.to_target[k], bc = around.between;
         around.x[k] = (ab * ab + ac * ac - bc * bc) / (2.0 * ab);
         around.y[k] = std::sqrt(std::max(0.0, ac * ac - around.x[k] * around.x[k]));
-        around.x_scale[k][0] = ab * ab;
-        around.x_scale[k][1] = 2.0 * ab;
       }
     }
 }
@@ -141,12 +139,12 @@ namespace {
 /// Distance at c from a planar wavefront through a (value ta) and b (tb),
 /// with the triangle laid out from its edge lengths: a at (0, 0), b at
 /// (ab, 0), c at (cx, cy) above the x axis (cx = (ab² + ac² − bc²) / 2ab,
-/// cy = √(ac² − cx²), given with ab² and 2ab); +inf when the front does not
-/// reach c through the edge ab (then edge updates apply).
-double triangle_update(double ta, double tb, double ab, double ab_squared, double two_ab, double cx, double cy) {
+/// cy = √(ac² − cx²)); +inf when the front does not reach c through the
+/// edge ab (then edge updates apply).
+double triangle_update(double ta, double tb, double ab, double cx, double cy) {
   // The virtual source s of the front lies below the x axis, |s − a| = ta
   // and |s − b| = tb.
-  const double sx = (ta * ta - tb * tb + ab_squared) / two_ab;
+  const double sx = (ta * ta - tb * tb + ab * ab) / (2.0 * ab);
   const double sy2 = ta * ta - sx * sx;
   if (sy2 < 0.0 || cy <= 0.0) return kInf;
   const double sy = -std::sqrt(sy2);
@@ -206,8 +204,7 @@ void PolarChartBuilder::march(const std::vector<char>& allowed, const std::vecto
         int from = v;
         // (The edge update from `other` was offered when it froze.)
         if (st[other] == kFrozen) {
-          const double tri = triangle_update(dv, d[other], face.to_target[1 - i], face.x_scale[i][0],
-                                             face.x_scale[i][1], face.x[i], face.y[i]);
+          const double tri = triangle_update(dv, d[other], face.to_target[1 - i], face.x[i], face.y[i]);
           if (tri < t) {
             t = tri;
             from = dv <= d[other] ? v : other;

@@ -79,11 +79,10 @@ class PolarChartBuilder {
   /// the other, that corner's place in the triangle laid out on edge v–other
   /// (triangle_update in chart.cpp), worked out once.
   struct FaceAround {
-    int target[2];         ///< the other two corners, in corner order
-    double to_target[2];   ///< |v − target[i]|
-    double between;        ///< |target[0] − target[1]|
-    double x[2], y[2];     ///< target[i] laid out with v at 0 and target[1 − i] on the +x axis
-    double x_scale[2][2];  ///< (|v − target[1−i]|², 2 |v − target[1−i]|) for the front's source
+    int target[2];        ///< the other two corners, in corner order
+    double to_target[2];  ///< |v − target[i]|
+    double between;       ///< |target[0] − target[1]|
+    double x[2], y[2];    ///< target[i] laid out with v at 0 and target[1 − i] on the +x axis
   };
   std::vector<int> around_offsets_;  // CSR incidence: the faces around v are
   std::vector<FaceAround> around_;   //   around_[around_offsets_[v] .. around_offsets_[v+1])
