@@ -162,8 +162,7 @@ class ParameterSetter {
   template <typename E>
   void operator()(const DescriptorParameter<E>& p) {
     add(p, [](E& member, const py::handle& v, const std::string& name) {
-      const std::string text = string_argument(v, name);
-      member = as_usage(name, [&] { return from_string<E>(text); });
+      member = enum_named<E>(string_argument(v, name), name);
     });
   }
 

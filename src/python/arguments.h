@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "isc/core/enum_table.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/mesh.h"
 #include "isc/descriptor/descriptor_options.h"
@@ -85,6 +86,18 @@ class Keywords {
 long long int_argument(const py::handle& value, const std::string& name, long long lo, long long hi);
 bool bool_argument(const py::handle& value, const std::string& name);
 std::string string_argument(const py::handle& value, const std::string& name);
+
+/// The E that `text` names (EnumTable); UsageError "<name>: <the
+/// library's message><also>" otherwise, `also` naming further choices
+/// (" (or all)").
+template <typename E>
+E enum_named(const std::string& text, const std::string& name, const std::string& also = "") {
+  try {
+    return from_string<E>(text);
+  } catch (const InvalidInput& e) {
+    throw UsageError(name + ": " + e.what() + also);
+  }
+}
 
 /// HKS times: the command line's text ("log", "seed", "log:N", "t1,t2")
 /// or a list of times.

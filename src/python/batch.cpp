@@ -80,19 +80,11 @@ py::tuple write_bank_py(const py::object& out, const std::vector<std::string>& c
   keywords.apply(kwargs);
   a.descriptor = checked(a.descriptor);
   BankSettings settings;
-  try {
-    settings.mode = from_string<BankMode>(mode);
-    settings.normalization = from_string<ColumnNormalization>(normalization);
-  } catch (const InvalidInput& e) {
-    throw UsageError(e.what());
-  }
+  settings.mode = enum_named<BankMode>(mode, "mode");
+  settings.normalization = enum_named<ColumnNormalization>(normalization, "normalization");
   settings.points = points;
-  BankFormat bank_format = BankFormat::Binary;
-  try {
-    bank_format = format == "auto" ? bank_format_for(path) : from_string<BankFormat>(format);
-  } catch (const InvalidInput& e) {
-    throw UsageError(std::string("format: ") + e.what() + " (or auto)");
-  }
+  const BankFormat bank_format =
+      format == "auto" ? bank_format_for(path) : enum_named<BankFormat>(format, "format", " (or auto)");
   std::vector<LabelledDescriptor> items;
   for (const py::handle member : members) {
     const auto t = member.cast<py::tuple>();

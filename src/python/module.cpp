@@ -63,13 +63,7 @@ py::tuple simplify_py(const py::object& mesh_object, const py::kwargs& kwargs) {
 
 /// laplacian(): W in CSR form (as CSC of a symmetric matrix) and the mass.
 py::tuple laplacian_py(const py::object& mesh_object, const std::string& kind_name) {
-  const LaplacianKind kind = [&] {
-    try {
-      return from_string<LaplacianKind>(kind_name);
-    } catch (const InvalidInput& e) {
-      throw UsageError(std::string("kind: ") + e.what());
-    }
-  }();
+  const auto kind = enum_named<LaplacianKind>(kind_name, "kind");
   const MeshArgument mesh = mesh_argument(mesh_object);
   Laplacian L = without_gil(mesh.name(), [&](const RepairNotes&) {
     const TriMesh raw = raw_mesh(mesh);
@@ -94,20 +88,10 @@ struct SpectralArguments {
 
 void add_spectral(Keywords& keywords, SpectralArguments& s, bool allow_auto) {
   keywords.add("laplacian", [&s](const py::handle& v) {
-    const std::string name = string_argument(v, "laplacian");
-    try {
-      s.options.laplacian = from_string<LaplacianKind>(name);
-    } catch (const InvalidInput& e) {
-      throw UsageError(std::string("laplacian: ") + e.what());
-    }
+    s.options.laplacian = enum_named<LaplacianKind>(string_argument(v, "laplacian"), "laplacian");
   });
   keywords.add("solver", [&s](const py::handle& v) {
-    const std::string name = string_argument(v, "solver");
-    try {
-      s.options.spectrum.solver = from_string<EigenSolverKind>(name);
-    } catch (const InvalidInput& e) {
-      throw UsageError(std::string("solver: ") + e.what());
-    }
+    s.options.spectrum.solver = enum_named<EigenSolverKind>(string_argument(v, "solver"), "solver");
   });
   keywords.add("eigenpairs", [&s, allow_auto](const py::handle& v) {
     if (allow_auto && py::isinstance<py::str>(v) && v.cast<std::string>() == "auto") {
@@ -200,7 +184,7 @@ class Bank {
     a.descriptor = bank_.options;
 
     const bool metric_given = !metric.is_none();
-    const ScoringMethod method = !by.is_none()  ? scoring(string_argument(by, "by"))
+    const ScoringMethod method = !by.is_none()  ? enum_named<ScoringMethod>(string_argument(by, "by"), "by")
                                  : metric_given ? ScoringMethod::Template
                                                 : default_scoring(bank_);
     if (method != ScoringMethod::Template && metric_given) throw UsageError("metric goes with by='template'");
@@ -208,7 +192,8 @@ class Bank {
     std::vector<MatchMetric> metrics;
     if (method == ScoringMethod::Template) {
       const std::string name = metric_given ? string_argument(metric, "metric") : "ccoeff_normed";
-      metrics = name == "all" ? all_metrics() : std::vector<MatchMetric>{match_metric(name)};
+      metrics = name == "all" ? all_metrics()
+                              : std::vector<MatchMetric>{enum_named<MatchMetric>(name, "metric", " (or all)")};
     }
     const int points = method == ScoringMethod::Matching ? bank_.settings.points : 0;
     if (const std::string why = point_rows_unavailable(bank_.options, points); !why.empty())
@@ -237,20 +222,6 @@ class Bank {
   }
 
  private:
-  static ScoringMethod scoring(const std::string& name) {
-    try {
-      return from_string<ScoringMethod>(name);
-    } catch (const InvalidInput& e) {
-      throw UsageError(std::string("by: ") + e.what());
-    }
-  }
-  static MatchMetric match_metric(const std::string& name) {
-    try {
-      return from_string<MatchMetric>(name);
-    } catch (const InvalidInput& e) {
-      throw UsageError(std::string("metric: ") + e.what() + " (or all)");
-    }
-  }
   std::string path_;
   TemplateBank bank_;
 };
