@@ -172,15 +172,16 @@ class Bank {
                     const py::kwargs& kwargs) const {
     DescribeArguments a;
     Keywords keywords("Bank.classify");
-    keywords.add("strict", [&a](const py::handle& v) { a.intake.strict = bool_argument(v, "strict"); });
-    keywords.add("max_input_vertices", [&a](const py::handle& v) {
-      a.intake.max_input_vertices = static_cast<std::size_t>(int_argument(v, "max_input_vertices", 0, LLONG_MAX));
-    });
+    a.intake.vertices = bank_.vertices;
+    keywords.add_intake(a.intake);
     keywords.add_threads(a.threads);
     add_cache(keywords, a.cache);
     keywords.apply(kwargs);
-    // Queries are prepared and described like the templates.
-    a.intake.vertices = bank_.vertices;
+    // Queries are prepared and described like the templates, as
+    // `isc classify` has them (conform_to_bank).
+    if (a.intake.vertices != bank_.vertices)
+      throw UsageError(path_ + ": the bank's meshes were resampled to " + std::to_string(bank_.vertices) +
+                       " vertices, not " + std::to_string(a.intake.vertices));
     a.descriptor = bank_.options;
 
     const bool metric_given = !metric.is_none();
@@ -366,5 +367,5 @@ PYBIND11_MODULE(_isc, m) {
            "The class of a mesh, as `isc classify --json` gives it: {'file', 'predictions': {method: {'class', "
            "'score'[, 'unknown']}}}. by: 'template', 'matching' or 'fused' (default: fused when the bank has "
            "global descriptors); metric: a cv::matchTemplate metric or 'all' (with by='template'). Options: "
-           "strict, max_input_vertices, threads, cache.");
+           "vertices (the bank's; another is refused), strict, max_input_vertices, threads, cache.");
 }

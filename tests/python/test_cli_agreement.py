@@ -70,6 +70,9 @@ def test_classify_refuses_what_the_command_line_refuses(tmp_path):
         bank.classify(mesh, by="nearest")
     with pytest.raises(isc.UsageError, match="^Bank.classify: unknown option 'samples'"):
         bank.classify(mesh, samples=10)
+    # As isc classify --vertices: the bank's count is the only one.
+    with pytest.raises(isc.UsageError, match=r": the bank's meshes were resampled to 2000 vertices, not 500$"):
+        bank.classify(mesh, vertices=500)
     # ISC_TEMPLATES_DIR names the folder, as for the command line.
     os.environ["ISC_TEMPLATES_DIR"] = str(tmp_path)
     try:
