@@ -20,9 +20,11 @@ cd "$(dirname "$0")/.."
 #   on dozens of large meshes what the procedural and libcgal-demo tests do;
 # - two numeric properties of the whole pipeline, each several full
 #   describe() runs (Descriptor.DefaultShapeIs500By12AndDeterministic runs
-#   that pipeline here, at several thread counts).
+#   that pipeline here, at several thread counts);
+# - the heat method's accuracy against exact geodesics from 20 sources on a
+#   2000-vertex torus (23 s here), whose code both solvers' other tests take.
 # The release suite runs them every time; --all runs them here.
-selection=(-L 'unit|hostile' -E 'Shrec|Tosca|Mech|RealMeshes|Descriptor\.InvariantUnder|Descriptor\.RowOrders')
+selection=(-L 'unit|hostile' -E 'Shrec|Tosca|Mech|RealMeshes|Descriptor\.InvariantUnder|Descriptor\.RowOrders|HeatAgreesWithExact')
 target=isc_sanitize_suite
 if [ "${1:-}" = "--all" ]; then
   selection=()
