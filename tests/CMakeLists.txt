@@ -6,17 +6,13 @@ include(GoogleTest)
 # Labels (ctest -L): unit (a library concept), cli (the isc tool end to
 # end), hostile (malformed input through the tool), install. The sanitizer
 # run (scripts/sanitize.sh) takes unit and hostile.
-function(isc_test name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS" ${ARGN})
-  if(NOT ARG_LABEL)
-    set(ARG_LABEL unit)
-  endif()
-  add_executable(${name} ${ARG_SOURCES})
+# What every test program compiles with. The test programs mostly call the
+# library, which keeps the build's optimization; their own code at -O1
+# compiles a quarter faster, and the test programs are half of every build's
+# compile time.
+function(isc_test_flags name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main isc_warnings)
-  # The test programs mostly call the library, which keeps the build's
-  # optimization; their own code at -O1 compiles a quarter faster, and the
-  # test programs are half of every build's compile time.
+  target_link_libraries(${name} PRIVATE GTest::gtest isc_warnings)
   target_compile_options(${name} PRIVATE -O1)
   target_compile_definitions(${name} PRIVATE
     ISC_DATA_DIR="${ISC_DATA_DIR}"
@@ -28,6 +24,32 @@ function(isc_test name)
   if(ISC_SANITIZE)  # the CLI fixture bounds memory differently under ASan
     target_compile_definitions(${name} PRIVATE ISC_TEST_SANITIZED=1)
   endif()
+endfunction()
+
+# GoogleTest, OpenCV's core, Eigen and the standard headers the tests share,
+# parsed once for all of them (2.6 s of a test program's typical 6 s; most
+# of the rest is instantiating and generating code): every test program
+# reuses this target's precompiled header, built with the same flags (a
+# program itself, so that its code is position-independent in the same way;
+# it has no tests and is not run). Measured on 2 cores, the release build's
+# test programs take 140 s instead of 177 s, the sanitizer build's 5 % less.
+add_executable(isc_test_pch EXCLUDE_FROM_ALL support/pch.cpp)
+isc_test_flags(isc_test_pch)
+target_link_libraries(isc_test_pch PRIVATE isc_core GTest::gtest_main)
+target_precompile_headers(isc_test_pch PRIVATE
+  <gtest/gtest.h> <opencv2/core.hpp> <Eigen/Core> <Eigen/Geometry> <Eigen/SparseCore>
+  <algorithm> <cmath> <cstdint> <filesystem> <fstream> <limits> <map> <numeric> <random> <set> <sstream>
+  <string> <vector>)
+
+function(isc_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL unit)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  isc_test_flags(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
+  target_precompile_headers(${name} REUSE_FROM isc_test_pch)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${ARG_LABEL})
   if(ARG_LABEL MATCHES "^(unit|hostile)$")
     set_property(GLOBAL APPEND PROPERTY ISC_SANITIZE_SUITE ${name})
