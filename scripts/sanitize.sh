@@ -22,9 +22,11 @@ cd "$(dirname "$0")/.."
 #   describe() runs (Descriptor.DefaultShapeIs500By12AndDeterministic runs
 #   that pipeline here, at several thread counts);
 # - the heat method's accuracy against exact geodesics from 20 sources on a
-#   2000-vertex torus (23 s here), whose code both solvers' other tests take.
+#   2000-vertex torus (23 s here), whose code both solvers' other tests take;
+# - the refusal of exact sampling on a 2000-vertex cone (17 costly exact
+#   fields), whose limit the sphere's refusal test takes too.
 # The release suite runs them every time; --all runs them here.
-selection=(-L 'unit|hostile' -E 'Shrec|Tosca|Mech|RealMeshes|Descriptor\.InvariantUnder|Descriptor\.RowOrders|HeatAgreesWithExact')
+selection=(-L 'unit|hostile' -E 'Shrec|Tosca|Mech|RealMeshes|Descriptor\.InvariantUnder|Descriptor\.RowOrders|HeatAgreesWithExact|ConeIsRefusedEarly')
 target=isc_sanitize_suite
 if [ "${1:-}" = "--all" ]; then
   selection=()

@@ -402,6 +402,85 @@ TEST(GeodesicInputTest, ThinButResolvableTrianglesAreAccepted) {
   }
 }
 
+// --- fields within a horizon ------------------------------------------------
+
+/// The exact field within `horizon` against the whole one: the same
+/// distances (to rounding) wherever the whole field is at most the horizon,
+/// +infinity wherever it is beyond. Returns the work of the local query.
+std::uint64_t expect_whole_within(const GeodesicSolver& exact, int source, double horizon, const std::string& what) {
+  const Eigen::VectorXd whole = exact.distances(source);
+  const std::uint64_t before = exact.work();
+  const Eigen::VectorXd local = exact.distances(source, horizon);
+  const std::uint64_t work = exact.work() - before;
+  EXPECT_EQ(local.size(), whole.size());
+  EXPECT_EQ(local[source], 0.0);
+  int inside = 0, wrong = 0;
+  for (Eigen::Index v = 0; v < whole.size(); ++v) {
+    const double tolerance = 1e-12 * horizon;
+    if (std::abs(whole[v] - horizon) <= tolerance) continue;  // either side of the horizon is right
+    if (whole[v] < horizon) {
+      ++inside;
+      wrong += !(std::abs(local[v] - whole[v]) <= tolerance);
+    } else {
+      wrong += !std::isinf(local[v]);
+    }
+  }
+  EXPECT_EQ(wrong, 0) << what << ", source " << source << ", horizon " << horizon << " (" << inside
+                      << " vertices inside)";
+  return work;
+}
+
+// On a torus, from the smallest horizon to beyond the farthest vertex: the
+// local field is the whole one where it counts, and a chart-sized horizon
+// costs CGAL a fraction of the whole field's work.
+TEST(GeodesicHorizonTest, ExactWithinAHorizonIsTheWholeFieldThereAndInfinityBeyond) {
+  const TriMesh mesh = test::bumpy_torus(40, 24);
+  const GeodesicSolver exact(mesh, GeodesicMethod::Exact);
+  const int n = static_cast<int>(mesh.num_vertices());
+  for (int source : {0, n / 3, 2 * n / 3 + 5}) {
+    const double farthest = exact.distances(source).maxCoeff();
+    std::uint64_t before = exact.work();
+    exact.distances(source);
+    const std::uint64_t whole_work = exact.work() - before;
+    EXPECT_GT(whole_work, 0u);
+    for (double fraction : {0.0, 0.02, 0.1, 0.3, 0.6, 1.0, 2.0}) {
+      const std::uint64_t work = expect_whole_within(exact, source, fraction * farthest, "bumpy torus");
+      if (fraction == 0.1) {
+        EXPECT_LT(2 * work, whole_work) << "source " << source;
+      }
+    }
+  }
+}
+
+// The heat method has no cheaper part to work on: any horizon gives the
+// whole field, bit for bit, and no exact work. A horizon must be a
+// distance.
+TEST(GeodesicHorizonTest, HeatIgnoresTheHorizonAndBadHorizonsAreRefused) {
+  const TriMesh mesh = torus(30, 20);
+  const GeodesicSolver heat(mesh, GeodesicMethod::Heat), exact(mesh, GeodesicMethod::Exact);
+  const Eigen::VectorXd whole = heat.distances(7);
+  EXPECT_EQ(heat.distances(7, 0.05), whole);
+  EXPECT_EQ(heat.distances(7, 0.0), whole);
+  EXPECT_EQ(heat.work(), 0u);
+  for (const GeodesicSolver* solver : {&heat, &exact}) {
+    EXPECT_THROW(solver->distances(7, -1e-9), InvalidInput);
+    EXPECT_THROW(solver->distances(7, std::nan("")), InvalidInput);
+  }
+}
+
+// On a real mesh whose legs, trunk and ears come near each other, so that
+// the parts the local fields use have gaps, cut edges and vertices split
+// into several fans.
+TEST(GeodesicHorizonTest, ExactWithinAHorizonOnRealMeshes) {
+  const auto mesh = repaired_data_mesh("cgal/elephant.off");
+  if (!mesh) GTEST_SKIP() << "cgal/elephant.off (libcgal-demo) not found in " ISC_DATA_DIR;
+  const GeodesicSolver exact(*mesh, GeodesicMethod::Exact);
+  const int n = static_cast<int>(mesh->num_vertices());
+  const double scale = std::sqrt(surface_area(*mesh));
+  for (int source : {n / 7, n / 2, n - 3})
+    for (double fraction : {0.05, 0.15, 0.3}) expect_whole_within(exact, source, fraction * scale, "elephant");
+}
+
 // --- real meshes and cost ----------------------------------------------------
 
 TEST(GeodesicRealMeshTest, HeatAgreesWithExactOnElephant) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -90,6 +91,80 @@ TEST(FarthestPointTest, WorksWithExactDistances) {
   expect_farthest_point_rule(solver, options, farthest_point_samples(solver, options));
 }
 
+// Fields kept only within a horizon (FarthestPointOptions::keep) give the
+// same samples and covering radii as whole fields, and the same columns
+// within the horizon: the sampling reads no farther.
+TEST(FarthestPointTest, ExactFieldsKeptWithinAHorizonGiveTheSameSampling) {
+  const TriMesh mesh = test::bumpy_torus(30, 20);
+  const GeodesicSolver solver(mesh, GeodesicMethod::Exact);
+  FarthestPointOptions options{60, 11};
+  const FarthestPointSamples whole = farthest_point_samples(solver, options);
+  const std::uint64_t whole_work = solver.work();
+  options.keep = 0.3 * std::sqrt(surface_area(mesh));
+  const FarthestPointSamples kept = farthest_point_samples(solver, options);
+  expect_farthest_point_rule(solver, options, kept);
+  EXPECT_EQ(kept.vertices, whole.vertices);
+  ASSERT_EQ(kept.covering_radius.size(), whole.covering_radius.size());
+  int beyond = 0;
+  for (std::size_t j = 0; j < whole.vertices.size(); ++j) {
+    EXPECT_NEAR(kept.covering_radius[j], whole.covering_radius[j], 1e-12) << "sample " << j;
+    for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
+      const double w = whole.distances(v, static_cast<Eigen::Index>(j)),
+                   k = kept.distances(v, static_cast<Eigen::Index>(j));
+      if (w < options.keep - 1e-12) {
+        EXPECT_NEAR(k, w, 1e-12) << "sample " << j << ", vertex " << v;
+      }
+      beyond += std::isinf(k);
+    }
+  }
+  EXPECT_GT(beyond, 0) << "no field was cut at the horizon";
+  EXPECT_LT(2 * (solver.work() - whole_work), whole_work) << "kept fields cost more than half the whole ones";
+}
+
+// Exact geodesics are held to a work limit: past it, or once the first
+// samples show it would be passed, the sampling is refused with a message
+// that says why and what to use instead. The heat method does no exact work.
+TEST(FarthestPointTest, ExactSamplingPastTheWorkLimitIsRefused) {
+  const TriMesh sphere = icosphere(3);
+  const GeodesicSolver exact(sphere, GeodesicMethod::Exact), heat(sphere, GeodesicMethod::Heat);
+  FarthestPointOptions options{40, 0};
+  options.max_exact_work = 0;  // no limit
+  const FarthestPointSamples free = farthest_point_samples(exact, options);
+  const std::uint64_t needed = exact.work();
+  ASSERT_GT(needed, 0u);
+  options.max_exact_work = needed + needed / 10;
+  EXPECT_EQ(farthest_point_samples(exact, options).vertices, free.vertices);
+  options.max_exact_work = needed / 20;  // passed within the first samples
+  try {
+    farthest_point_samples(exact, options);
+    ADD_FAILURE() << "not refused";
+  } catch (const InvalidInput& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("past the limit"), std::string::npos) << what;
+    EXPECT_NE(what.find("--geodesic heat"), std::string::npos) << what;
+  }
+  options.max_exact_work = 1;
+  EXPECT_EQ(farthest_point_samples(heat, options).vertices.size(), 40u);
+}
+
+// A cone's flat side keeps every window of CGAL's exact algorithm alive:
+// 500 samples on 2000 vertices would take minutes. The default limit
+// refuses it after the first 17 samples (seconds), projecting from their
+// work.
+TEST(FarthestPointTest, ExactSamplingOfAConeIsRefusedEarly) {
+  const TriMesh cone = test::closed_cone(40, 50);  // 2002 vertices
+  const GeodesicSolver exact(cone, GeodesicMethod::Exact);
+  try {
+    farthest_point_samples(exact, {500, 0});
+    ADD_FAILURE() << "not refused";
+  } catch (const InvalidInput& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("for the first 17)"), std::string::npos) << what;
+    EXPECT_NE(what.find("--geodesic heat"), std::string::npos) << what;
+  }
+  EXPECT_LT(exact.work(), kMaxExactWork / 4);
+}
+
 TEST(FarthestPointTest, ColumnsAreTheSolversFields) {
   const TriMesh sphere = icosphere(2);
   const GeodesicSolver solver(sphere);
@@ -129,6 +204,11 @@ TEST(FarthestPointTest, RejectsBadOptions) {
   EXPECT_THROW(farthest_point_samples(solver, {43, 0}), InvalidInput);
   EXPECT_THROW(farthest_point_samples(solver, {5, -1}), InvalidInput);
   EXPECT_THROW(farthest_point_samples(solver, {5, 42}), InvalidInput);
+  FarthestPointOptions options{5, 0};
+  options.keep = -1.0;
+  EXPECT_THROW(farthest_point_samples(solver, options), InvalidInput);
+  options.keep = std::nan("");
+  EXPECT_THROW(farthest_point_samples(solver, options), InvalidInput);
 }
 
 TEST(FarthestPointTest, FiveHundredSamplesOnRealMesh) {

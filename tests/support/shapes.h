@@ -192,4 +192,36 @@ inline TriMesh two_spheres() {
   return join(icosphere(2), small);
 }
 
+/// A closed cone of height 1 over the unit disc: apex, `rings` rings of
+/// `segments` vertices down its side, the base a fan around its centre
+/// (rings·segments + 2 vertices, 2·rings·segments faces). Its side is flat,
+/// where exact geodesics keep every window alive: their cost per source
+/// grows far faster than on a curved shape.
+inline TriMesh closed_cone(int rings, int segments) {
+  TriMesh mesh;
+  const int n = rings * segments + 2;
+  mesh.V.resize(n, 3);
+  mesh.V.row(0) << 0, 0, 1;
+  const double pi = std::acos(-1.0);
+  for (int r = 1; r <= rings; ++r)
+    for (int k = 0; k < segments; ++k) {
+      const double t = static_cast<double>(r) / rings, a = 2 * pi * k / segments;
+      mesh.V.row(1 + (r - 1) * segments + k) << t * std::cos(a), t * std::sin(a), 1 - t;
+    }
+  mesh.V.row(n - 1) << 0, 0, 0;
+  std::vector<Eigen::Vector3i> faces;
+  for (int k = 0; k < segments; ++k) faces.emplace_back(0, 1 + k, 1 + (k + 1) % segments);
+  for (int r = 1; r < rings; ++r)
+    for (int k = 0; k < segments; ++k) {
+      const int a = 1 + (r - 1) * segments, b = 1 + r * segments, k1 = (k + 1) % segments;
+      faces.emplace_back(a + k, b + k, b + k1);
+      faces.emplace_back(a + k, b + k1, a + k1);
+    }
+  const int last = 1 + (rings - 1) * segments;
+  for (int k = 0; k < segments; ++k) faces.emplace_back(n - 1, last + (k + 1) % segments, last + k);
+  mesh.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f) mesh.F.row(static_cast<Eigen::Index>(f)) = faces[f].transpose();
+  return mesh;
+}
+
 }  // namespace isc::test

@@ -203,6 +203,7 @@ Descriptor describe_near_origin(const TriMesh& mesh, const DescriptorOptions& op
   FarthestPointOptions sampling;
   sampling.count = options.samples;
   sampling.start = argmax_lowest_index(key);
+  sampling.keep = radii.back();  // the charts read no farther
   const FarthestPointSamples samples = farthest_point_samples(geodesics, sampling);
 
   const PolarChartBuilder builder(mesh);

@@ -8,10 +8,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "isc/core/exceptions.h"
@@ -25,7 +29,30 @@ using SurfaceMesh = CGAL::Surface_mesh<Point>;
 using VertexIndex = SurfaceMesh::Vertex_index;
 using HeatSolver =
     CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<SurfaceMesh, CGAL::Heat_method_3::Intrinsic_Delaunay>;
-using ShortestPath = CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<Kernel, SurfaceMesh>>;
+using PathTraits = CGAL::Surface_mesh_shortest_path_traits<Kernel, SurfaceMesh>;
+
+/// CGAL's exact shortest-path traits, counting the triangles it unfolds:
+/// one per node of its cone tree (expand_left_child, expand_right_child), a
+/// measure of a query's work that depends on the mesh alone, not on the
+/// machine (what kMaxExactWork bounds).
+struct CountingTraits : PathTraits {
+  struct Construct_triangle_3_along_segment_2_flattening : PathTraits::Construct_triangle_3_along_segment_2_flattening {
+    using Base = PathTraits::Construct_triangle_3_along_segment_2_flattening;
+    std::uint64_t* count = nullptr;
+    Construct_triangle_3_along_segment_2_flattening(const Base& base, std::uint64_t* c) : Base(base), count(c) {}
+    template <class... Args>
+    auto operator()(Args&&... args) const {
+      ++*count;
+      return Base::operator()(std::forward<Args>(args)...);
+    }
+  };
+  std::uint64_t* count;
+  explicit CountingTraits(std::uint64_t* c) : count(c) {}
+  Construct_triangle_3_along_segment_2_flattening construct_triangle_3_along_segment_2_flattening_object() const {
+    return {PathTraits::construct_triangle_3_along_segment_2_flattening_object(), count};
+  }
+};
+using ShortestPath = CGAL::Surface_mesh_shortest_path<CountingTraits>;
 
 std::string face_text(const TriMesh& mesh, Eigen::Index f) {
   return "face " + std::to_string(f) + " (" + std::to_string(mesh.F(f, 0)) + ", " + std::to_string(mesh.F(f, 1)) +
@@ -176,7 +203,14 @@ struct GeodesicSolver::Impl {
   std::unique_ptr<ShortestPath> exact;
   SurfaceMesh::Property_map<VertexIndex, double> field;  // heat output, reused across queries
 
-  Impl(const TriMesh& input, GeodesicMethod m) : method(m), mesh(to_surface_mesh(input)) {
+  // Exact method only: the input, its longest edge and each vertex's faces
+  // (CSR), for the fields wanted within a horizon (local_exact_distances).
+  TriMesh input;
+  double longest_edge = 0.0;
+  std::uint64_t work = 0;  // triangles unfolded by every exact query so far
+  std::vector<int> face_offsets, faces_of;
+
+  Impl(const TriMesh& given, GeodesicMethod m) : method(m), mesh(to_surface_mesh(given)) {
     try {
       if (method == GeodesicMethod::Heat) {
         // Builds the intrinsic Delaunay triangulation and factors both
@@ -184,7 +218,25 @@ struct GeodesicSolver::Impl {
         field = mesh.add_property_map<VertexIndex, double>("v:isc_geodesic_distance", 0.0).first;
         heat = std::make_unique<HeatSolver>(mesh);
       } else {
-        exact = std::make_unique<ShortestPath>(mesh);
+        exact = std::make_unique<ShortestPath>(mesh, CountingTraits(&work));
+        // The heat method too, to find the part of the mesh a field within
+        // a horizon needs (local_exact_distances).
+        field = mesh.add_property_map<VertexIndex, double>("v:isc_geodesic_distance", 0.0).first;
+        heat = std::make_unique<HeatSolver>(mesh);
+        input = given;
+        const Eigen::Index nv = given.V.rows(), nf = given.F.rows();
+        face_offsets.assign(static_cast<std::size_t>(nv) + 1, 0);
+        for (Eigen::Index f = 0; f < nf; ++f)
+          for (int c = 0; c < 3; ++c) {
+            ++face_offsets[static_cast<std::size_t>(given.F(f, c)) + 1];
+            longest_edge =
+                std::max(longest_edge, (given.V.row(given.F(f, c)) - given.V.row(given.F(f, (c + 1) % 3))).norm());
+          }
+        std::partial_sum(face_offsets.begin(), face_offsets.end(), face_offsets.begin());
+        faces_of.resize(static_cast<std::size_t>(3 * nf));
+        std::vector<int> fill(face_offsets.begin(), face_offsets.end() - 1);
+        for (Eigen::Index f = 0; f < nf; ++f)
+          for (int c = 0; c < 3; ++c) faces_of[static_cast<std::size_t>(fill[given.F(f, c)]++)] = static_cast<int>(f);
       }
     } catch (const CGAL::Failure_exception& e) {
       throw SolverError(std::string("geodesic: ") + to_string(method) + " solver setup failed: " + one_line(e.what()));
@@ -224,6 +276,152 @@ struct GeodesicSolver::Impl {
     d[static_cast<Eigen::Index>(source)] = 0.0;
     return d;
   }
+
+  /// Exact distances up to `horizon` from `source`, +infinity beyond, from
+  /// shortest paths on a part of the mesh: faces whose corners are all
+  /// `chosen`, glued along every edge the mesh has between two of them. A
+  /// vertex whose faces in the part fall into several fans (a gap between
+  /// them) is split, one copy per fan. Paths in the part are paths on the
+  /// surface, so its distances d_P >= d.
+  ///
+  /// Returns nothing when the part cannot be shown to hold every shortest
+  /// path of length <= horizon. With `check`, it is shown so by the cut
+  /// edges (an edge between a face of the part and one outside): if along
+  /// each d_P > horizon, a lower bound on the edge being
+  /// (d_P(a) + d_P(b) − |ab|) / 2, then a shortest path of length <= h that
+  /// left the part would reach its first cut point q along a prefix inside
+  /// the part, d_P(q) <= h, which cannot be; so every such path stays in the
+  /// part and d_P = d up to h. Without `check` the caller vouches for it.
+  std::optional<Eigen::VectorXd> exact_on_part(int source, double horizon, const std::vector<char>& chosen,
+                                               bool check) {
+    const Eigen::Index nv = input.V.rows(), nf = input.F.rows();
+    std::vector<int> part;  // faces of the part, in mesh order
+    std::vector<int> local(static_cast<std::size_t>(nf), -1);
+    for (Eigen::Index f = 0; f < nf; ++f)
+      if (chosen[input.F(f, 0)] && chosen[input.F(f, 1)] && chosen[input.F(f, 2)]) {
+        local[static_cast<std::size_t>(f)] = static_cast<int>(part.size());
+        part.push_back(static_cast<int>(f));
+      }
+
+    // Corners of the part's faces (3·k + c), merged across each edge both of
+    // whose faces are in the part: the classes are the part's vertices. The
+    // cut edges are kept as pairs of corners.
+    std::vector<int> parent(3 * part.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](int x) {
+      while (parent[static_cast<std::size_t>(x)] != x)
+        x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+      return x;
+    };
+    auto corner_of = [&](int k, int v) {  // the corner of part face k at vertex v
+      const int f = part[static_cast<std::size_t>(k)];
+      return 3 * k + (input.F(f, 0) == v ? 0 : input.F(f, 1) == v ? 1 : 2);
+    };
+    std::vector<std::pair<int, int>> cut;
+    for (std::size_t k = 0; k < part.size(); ++k) {
+      const int f = part[k];
+      for (int c = 0; c < 3; ++c) {
+        const int a = input.F(f, c), b = input.F(f, (c + 1) % 3);
+        // The face across edge a–b: the other face holding both a and b.
+        for (int i = face_offsets[static_cast<std::size_t>(a)]; i < face_offsets[static_cast<std::size_t>(a) + 1];
+             ++i) {
+          const int g = faces_of[static_cast<std::size_t>(i)];
+          if (g == f || (input.F(g, 0) != b && input.F(g, 1) != b && input.F(g, 2) != b)) continue;
+          const int other = local[static_cast<std::size_t>(g)];
+          if (other < 0) {
+            cut.emplace_back(3 * static_cast<int>(k) + c, 3 * static_cast<int>(k) + (c + 1) % 3);
+            continue;
+          }
+          const int x = find(3 * static_cast<int>(k) + c), y = find(corner_of(other, a));
+          if (x != y) parent[static_cast<std::size_t>(std::max(x, y))] = std::min(x, y);
+        }
+      }
+    }
+    SurfaceMesh piece;
+    std::vector<int> vertex_of(parent.size(), -1), original;
+    for (std::size_t k = 0; k < part.size(); ++k) {
+      VertexIndex corner[3];
+      for (int c = 0; c < 3; ++c) {
+        const int root = find(3 * static_cast<int>(k) + c);
+        if (vertex_of[static_cast<std::size_t>(root)] < 0) {
+          const int v = input.F(part[k], c);
+          vertex_of[static_cast<std::size_t>(root)] = static_cast<int>(original.size());
+          original.push_back(v);
+          piece.add_vertex(Point(input.V(v, 0), input.V(v, 1), input.V(v, 2)));
+        }
+        corner[c] = VertexIndex(static_cast<SurfaceMesh::size_type>(vertex_of[static_cast<std::size_t>(root)]));
+      }
+      if (piece.add_face(corner[0], corner[1], corner[2]) == SurfaceMesh::null_face()) return std::nullopt;
+    }
+    // The source's copy: one only when all its faces are in the part.
+    int start = -1;
+    for (std::size_t i = 0; i < original.size(); ++i)
+      if (original[i] == source) {
+        if (start >= 0) return std::nullopt;
+        start = static_cast<int>(i);
+      }
+    if (start < 0) return std::nullopt;
+
+    ShortestPath paths(piece, CountingTraits(&work));
+    paths.add_source_point(VertexIndex(static_cast<SurfaceMesh::size_type>(start)));
+    paths.build_sequence_tree();
+    std::vector<double> along(original.size());  // d_P; +infinity: unreachable
+    for (std::size_t i = 0; i < original.size(); ++i) {
+      const double x = CGAL::to_double(
+          paths.shortest_distance_to_source_points(VertexIndex(static_cast<SurfaceMesh::size_type>(i))).first);
+      along[i] = x >= 0.0 ? x : std::numeric_limits<double>::infinity();
+    }
+    if (check)
+      for (const auto& [p, q] : cut) {
+        const int a = vertex_of[static_cast<std::size_t>(find(p))], b = vertex_of[static_cast<std::size_t>(find(q))];
+        const double length =
+            (input.V.row(original[static_cast<std::size_t>(a)]) - input.V.row(original[static_cast<std::size_t>(b)]))
+                .norm();
+        if (!(along[static_cast<std::size_t>(a)] + along[static_cast<std::size_t>(b)] - length > 2.0 * horizon))
+          return std::nullopt;
+      }
+    Eigen::VectorXd d = Eigen::VectorXd::Constant(nv, std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < original.size(); ++i)
+      if (along[i] <= horizon) d[original[i]] = std::min(d[original[i]], along[i]);
+    d[source] = 0.0;
+    return d;
+  }
+
+  /// distances(source, horizon) for the exact method. First on the part
+  /// within 1.05·h + (longest edge) of the source by the heat method,
+  /// shown to suffice by its cut edges (exact_on_part; the heat method errs
+  /// by a few percent, so it nearly always is); else on the part within
+  /// Euclidean distance h + (longest edge), which suffices: a surface point
+  /// p with d(s, p) <= h is within Euclidean distance h of s, so every
+  /// corner of p's face is within h + (longest edge). Beyond nine tenths of
+  /// the mesh, on the whole mesh.
+  Eigen::VectorXd local_exact_distances(int source, double horizon) {
+    const Eigen::Index nv = input.V.rows(), nf = input.F.rows();
+    auto large = [&](const std::vector<char>& chosen) {
+      Eigen::Index faces = 0;
+      for (Eigen::Index f = 0; f < nf; ++f)
+        faces += chosen[input.F(f, 0)] && chosen[input.F(f, 1)] && chosen[input.F(f, 2)];
+      return 10 * faces > 9 * nf;
+    };
+    std::vector<char> chosen(static_cast<std::size_t>(nv));
+    const Eigen::VectorXd guide = heat_distances(VertexIndex(static_cast<SurfaceMesh::size_type>(source)));
+    const double guide_reach = 1.05 * horizon + longest_edge;
+    for (Eigen::Index v = 0; v < nv; ++v) chosen[static_cast<std::size_t>(v)] = guide[v] <= guide_reach;
+    if (!large(chosen))
+      if (auto d = exact_on_part(source, horizon, chosen, true)) return *d;
+
+    const double reach = (horizon + longest_edge) * (1.0 + 1e-12);
+    const Eigen::RowVector3d centre = input.V.row(source);
+    for (Eigen::Index v = 0; v < nv; ++v)
+      chosen[static_cast<std::size_t>(v)] = (input.V.row(v) - centre).norm() <= reach;
+    if (!large(chosen))
+      if (auto d = exact_on_part(source, horizon, chosen, false)) return *d;
+
+    Eigen::VectorXd d = exact_distances(VertexIndex(static_cast<SurfaceMesh::size_type>(source)));
+    for (Eigen::Index v = 0; v < nv; ++v)
+      if (!(d[v] <= horizon)) d[v] = std::numeric_limits<double>::infinity();
+    return d;
+  }
 };
 
 GeodesicSolver::GeodesicSolver(const TriMesh& mesh, GeodesicMethod method)
@@ -233,14 +431,21 @@ GeodesicSolver::GeodesicSolver(GeodesicSolver&&) noexcept = default;
 GeodesicSolver& GeodesicSolver::operator=(GeodesicSolver&&) noexcept = default;
 
 Eigen::VectorXd GeodesicSolver::distances(int source) const {
+  return distances(source, std::numeric_limits<double>::infinity());
+}
+
+Eigen::VectorXd GeodesicSolver::distances(int source, double horizon) const {
   const std::size_t n = num_vertices();
+  if (!(horizon >= 0.0))
+    throw InvalidInput("geodesic: horizon " + std::to_string(horizon) + " is not a non-negative distance");
   if (source < 0 || static_cast<std::size_t>(source) >= n)
     throw InvalidInput("geodesic: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(n) +
                        ")");
   const VertexIndex s(static_cast<SurfaceMesh::size_type>(source));
   std::lock_guard<std::mutex> lock(impl_->mutex);
   try {
-    return impl_->method == GeodesicMethod::Heat ? impl_->heat_distances(s) : impl_->exact_distances(s);
+    if (impl_->method == GeodesicMethod::Heat) return impl_->heat_distances(s);
+    return std::isinf(horizon) ? impl_->exact_distances(s) : impl_->local_exact_distances(source, horizon);
   } catch (const CGAL::Failure_exception& e) {
     throw SolverError(std::string("geodesic: ") + to_string(impl_->method) + " solver failed: " + one_line(e.what()));
   }
@@ -249,5 +454,10 @@ Eigen::VectorXd GeodesicSolver::distances(int source) const {
 std::size_t GeodesicSolver::num_vertices() const { return impl_->mesh.number_of_vertices(); }
 
 GeodesicMethod GeodesicSolver::method() const { return impl_->method; }
+
+std::uint64_t GeodesicSolver::work() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->work;
+}
 
 }  // namespace isc

@@ -4,6 +4,7 @@
 // shortest paths (Surface_mesh_shortest_path).
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -37,6 +38,15 @@ struct EnumTable<GeodesicMethod> {
 /// crash; real meshes are far above the limit (thresholds and dataset
 /// figures beside check_angles in geodesic.cpp).
 constexpr double kMinGeodesicAngle = 5e-7;
+
+/// The most exact-geodesic work (GeodesicSolver::work) one farthest-point
+/// sampling may take, under a minute on one core (about a million a
+/// second). 500 samples with the default charts (fields kept within 0.3
+/// √area) take 5.8 million on the CGAL man resampled to 2000 vertices, 3.1
+/// to 29.6 million (median 11.8) on 40 SHREC 2007 meshes, and, refused, some
+/// 140 million on a cone resampled to 2000 vertices, whose flat sides keep
+/// every window of CGAL's algorithm alive.
+constexpr std::uint64_t kMaxExactWork = 50'000'000;
 
 /// Distance fields over one fixed mesh. Build once, query many sources: the
 /// heat method's factorization is made at construction and reused for every
@@ -74,8 +84,24 @@ class GeodesicSolver {
   /// SolverError if CGAL fails or returns a non-finite value.
   Eigen::VectorXd distances(int source) const;
 
+  /// The same field where it is at most `horizon` (mesh units, >= 0;
+  /// +infinity: distances(source)); farther vertices may get +infinity.
+  /// The heat method ignores the horizon and returns the whole field. The
+  /// exact method computes it on the part of the mesh that can hold a path
+  /// of length <= horizon (faces whose corners are all within Euclidean
+  /// distance horizon + the longest edge of the source) and gives +infinity
+  /// beyond the horizon: the same distances, at a fraction of the cost when
+  /// the horizon is small against the shape. Throws as distances(), and
+  /// InvalidInput for a negative or NaN horizon.
+  Eigen::VectorXd distances(int source, double horizon) const;
+
   std::size_t num_vertices() const;
   GeodesicMethod method() const;
+  /// Work of the exact queries so far: the triangles CGAL unfolded, one per
+  /// node of its cone trees (0 for the heat method). It depends on the mesh
+  /// and the sources alone; about a million take a second on one core
+  /// (BENCHMARKS.md, "Geodesics").
+  std::uint64_t work() const;
 
  private:
   struct Impl;

@@ -1,6 +1,8 @@
 #include "isc/geodesic/sampling.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <string>
 
 #include "isc/core/exceptions.h"
@@ -15,6 +17,8 @@ FarthestPointSamples farthest_point_samples(const GeodesicSolver& geodesics, con
   if (options.start < 0 || options.start >= n)
     throw InvalidInput("sampling: start vertex " + std::to_string(options.start) + " out of range [0, " +
                        std::to_string(n) + ")");
+  if (!(options.keep >= 0.0))
+    throw InvalidInput("sampling: keep distance " + std::to_string(options.keep) + " is not a non-negative distance");
 
   FarthestPointSamples out;
   out.vertices.reserve(static_cast<std::size_t>(options.count));
@@ -25,13 +29,36 @@ FarthestPointSamples farthest_point_samples(const GeodesicSolver& geodesics, con
   // field is computed once, stored, and folded in here, so the loop costs one
   // solve per sample. `taken` keeps samples distinct even if an approximate
   // field were 0 away from its source.
+  // Exact work after each sample. Later fields are asked within smaller
+  // horizons, so the latest samples' work is a fair guess of each of the
+  // rest's; a window of several smooths one costly field.
+  constexpr std::size_t kWindow = 8;
+  const std::uint64_t work_before = geodesics.work();
+  std::vector<std::uint64_t> work_after;
   Eigen::VectorXd nearest;
   std::vector<bool> taken(static_cast<std::size_t>(n), false);
   int next = options.start;
   for (Eigen::Index j = 0; j < options.count; ++j) {
     out.vertices.push_back(next);
     taken[static_cast<std::size_t>(next)] = true;
-    out.distances.col(j) = geodesics.distances(next);
+    out.distances.col(j) = geodesics.distances(
+        next, j == 0 ? std::numeric_limits<double>::infinity() : std::max(options.keep, out.covering_radius.back()));
+    if (options.max_exact_work > 0) {
+      const auto finished = static_cast<std::size_t>(j + 1);
+      const std::uint64_t done = geodesics.work() - work_before;
+      work_after.push_back(done);
+      // The mean of the latest kWindow samples' work, for each of the rest.
+      const std::uint64_t recent = (done - work_after[finished - std::min(finished, kWindow + 1)]) / kWindow;
+      const std::uint64_t projected = done + recent * (static_cast<std::uint64_t>(options.count) - finished);
+      if (done > options.max_exact_work || (finished > 2 * kWindow && projected > options.max_exact_work))
+        throw InvalidInput("sampling: exact geodesics from " + std::to_string(options.count) +
+                           " samples would unfold about " + std::to_string(projected / 1'000'000) +
+                           " million triangles on this mesh (" + std::to_string(done / 1'000'000) + "." +
+                           std::to_string(done % 1'000'000 / 100'000) + " million for the first " +
+                           std::to_string(finished) + "), past the limit of " +
+                           std::to_string(options.max_exact_work / 1'000'000) +
+                           " million (a minute or so): use the heat method (--geodesic heat), or fewer samples");
+    }
     if (j == 0)
       nearest = out.distances.col(0);
     else
