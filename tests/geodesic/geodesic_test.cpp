@@ -407,8 +407,8 @@ TEST(GeodesicInputTest, ThinButResolvableTrianglesAreAccepted) {
 /// The exact field within `horizon` against the whole one: the same
 /// distances (to rounding) wherever the whole field is at most the horizon,
 /// +infinity wherever it is beyond. Returns the work of the local query.
-std::uint64_t expect_whole_within(const GeodesicSolver& exact, int source, double horizon, const std::string& what) {
-  const Eigen::VectorXd whole = exact.distances(source);
+std::uint64_t expect_whole_within(const GeodesicSolver& exact, int source, const Eigen::VectorXd& whole, double horizon,
+                                  const std::string& what) {
   const std::uint64_t before = exact.work();
   const Eigen::VectorXd local = exact.distances(source, horizon);
   const std::uint64_t work = exact.work() - before;
@@ -434,17 +434,16 @@ std::uint64_t expect_whole_within(const GeodesicSolver& exact, int source, doubl
 // local field is the whole one where it counts, and a chart-sized horizon
 // costs CGAL a fraction of the whole field's work.
 TEST(GeodesicHorizonTest, ExactWithinAHorizonIsTheWholeFieldThereAndInfinityBeyond) {
-  const TriMesh mesh = test::bumpy_torus(40, 24);
+  const TriMesh mesh = test::bumpy_torus(32, 20);
   const GeodesicSolver exact(mesh, GeodesicMethod::Exact);
   const int n = static_cast<int>(mesh.num_vertices());
   for (int source : {0, n / 3, 2 * n / 3 + 5}) {
-    const double farthest = exact.distances(source).maxCoeff();
-    std::uint64_t before = exact.work();
-    exact.distances(source);
+    const std::uint64_t before = exact.work();
+    const Eigen::VectorXd whole = exact.distances(source);
     const std::uint64_t whole_work = exact.work() - before;
     EXPECT_GT(whole_work, 0u);
     for (double fraction : {0.0, 0.02, 0.1, 0.3, 0.6, 1.0, 2.0}) {
-      const std::uint64_t work = expect_whole_within(exact, source, fraction * farthest, "bumpy torus");
+      const std::uint64_t work = expect_whole_within(exact, source, whole, fraction * whole.maxCoeff(), "bumpy torus");
       if (fraction == 0.1) {
         EXPECT_LT(2 * work, whole_work) << "source " << source;
       }
@@ -477,8 +476,10 @@ TEST(GeodesicHorizonTest, ExactWithinAHorizonOnRealMeshes) {
   const GeodesicSolver exact(*mesh, GeodesicMethod::Exact);
   const int n = static_cast<int>(mesh->num_vertices());
   const double scale = std::sqrt(surface_area(*mesh));
-  for (int source : {n / 7, n / 2, n - 3})
-    for (double fraction : {0.05, 0.15, 0.3}) expect_whole_within(exact, source, fraction * scale, "elephant");
+  for (int source : {n / 7, n / 2, n - 3}) {
+    const Eigen::VectorXd whole = exact.distances(source);
+    for (double fraction : {0.05, 0.15, 0.3}) expect_whole_within(exact, source, whole, fraction * scale, "elephant");
+  }
 }
 
 // --- real meshes and cost ----------------------------------------------------

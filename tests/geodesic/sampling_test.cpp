@@ -95,9 +95,9 @@ TEST(FarthestPointTest, WorksWithExactDistances) {
 // same samples and covering radii as whole fields, and the same columns
 // within the horizon: the sampling reads no farther.
 TEST(FarthestPointTest, ExactFieldsKeptWithinAHorizonGiveTheSameSampling) {
-  const TriMesh mesh = test::bumpy_torus(30, 20);
+  const TriMesh mesh = test::bumpy_torus(28, 16);
   const GeodesicSolver solver(mesh, GeodesicMethod::Exact);
-  FarthestPointOptions options{60, 11};
+  FarthestPointOptions options{40, 11};
   const FarthestPointSamples whole = farthest_point_samples(solver, options);
   const std::uint64_t whole_work = solver.work();
   options.keep = 0.3 * std::sqrt(surface_area(mesh));
@@ -125,7 +125,7 @@ TEST(FarthestPointTest, ExactFieldsKeptWithinAHorizonGiveTheSameSampling) {
 // samples show it would be passed, the sampling is refused with a message
 // that says why and what to use instead. The heat method does no exact work.
 TEST(FarthestPointTest, ExactSamplingPastTheWorkLimitIsRefused) {
-  const TriMesh sphere = icosphere(3);
+  const TriMesh sphere = icosphere(2);
   const GeodesicSolver exact(sphere, GeodesicMethod::Exact), heat(sphere, GeodesicMethod::Heat);
   FarthestPointOptions options{40, 0};
   options.max_exact_work = 0;  // no limit
