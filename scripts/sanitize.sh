@@ -18,7 +18,8 @@ cd "$(dirname "$0")/.."
 # - the tests over the shared SHREC 2007 and TOSCA collections, named for
 #   them (Shrec, Tosca, Mech: SHREC's mech class; RealMeshes), which repeat
 #   on dozens of large meshes what the procedural and libcgal-demo tests do;
-# - two numeric properties of the whole pipeline, each several full
+# - three numeric properties of the whole pipeline (the descriptor's and the
+#   global descriptor's invariance, the row orders), each several full
 #   describe() runs (Descriptor.DefaultShapeIs500By12AndDeterministic runs
 #   that pipeline here, at several thread counts);
 # - the heat method's accuracy against exact geodesics from 20 sources on a
@@ -26,7 +27,7 @@ cd "$(dirname "$0")/.."
 # - the refusal of exact sampling on a 2000-vertex cone (17 costly exact
 #   fields), whose limit the sphere's refusal test takes too.
 # The release suite runs them every time; --all runs them here.
-selection=(-L 'unit|hostile' -E 'Shrec|Tosca|Mech|RealMeshes|Descriptor\.InvariantUnder|Descriptor\.RowOrders|HeatAgreesWithExact|ConeIsRefusedEarly')
+selection=(-L 'unit|hostile' -E 'Shrec|Tosca|Mech|RealMeshes|Descriptor\.InvariantUnder|Descriptor\.RowOrders|GlobalDescriptor\.DoesNotChange|HeatAgreesWithExact|ConeIsRefusedEarly')
 target=isc_sanitize_suite
 if [ "${1:-}" = "--all" ]; then
   selection=()

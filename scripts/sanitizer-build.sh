@@ -11,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-bash scripts/apt-install.sh clang-14 libclang-rt-14-dev
+bash scripts/apt-install.sh clang-14 libclang-rt-14-dev lld-14
 build_dir="${ISC_SANITIZE_BUILD_DIR:-build-sanitize}"
 mkdir -p "$build_dir"
 # -O1 (ISC_SANITIZE_OPT to change it): measured on 2 cores, the build takes
@@ -21,8 +21,10 @@ mkdir -p "$build_dir"
 # not errors here: the release build with gcc enforces them, and a clang
 # warning should not stop the hardening checks. Benchmarks are left out, and
 # the Python package (an ASan module cannot load into a plain python3).
+# Linked by lld: an instrumented test program links in 0.5 s instead of
+# 1.2 s with GNU ld, some 30 s of the build's CPU time.
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="${ISC_SANITIZE_OPT:--O1} -gline-tables-only -DNDEBUG" \
-  -DISC_SANITIZE=address,undefined -DISC_FUZZ=ON -DISC_WERROR=OFF -DISC_BUILD_BENCHMARKS=OFF -DISC_INSTALL=OFF -DISC_PYTHON=OFF \
+  -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld -DISC_SANITIZE=address,undefined -DISC_FUZZ=ON -DISC_WERROR=OFF -DISC_BUILD_BENCHMARKS=OFF -DISC_INSTALL=OFF -DISC_PYTHON=OFF \
   >"$build_dir/configure.log" 2>&1 || { cat "$build_dir/configure.log"; exit 1; }
 cmake --build "$build_dir" -j "${ISC_SANITIZE_JOBS:-2}" ${1+--target "$@"}

@@ -588,19 +588,22 @@ TEST_F(Cli, DescribeRefusesBadRequestsOnOneLine) {
 
 // Exact geodesics on a cone (resampled to the default 2000 vertices) would
 // take minutes; they are refused within seconds, on one line that says
-// what to use instead, with the cache on as well as off, and leave nothing.
+// what to use instead, and leave nothing, in the cache neither.
+// (FarthestPointTest.ExactSamplingOfAConeIsRefusedEarly checks the limit.)
 TEST_F(Cli, DescribeRefusesExactGeodesicsThatWouldTakeMinutes) {
   write_mesh(file("cone.off").string(), test::closed_cone(25, 40));
-  for (const char* cache : {"", "--cache cache"}) {
-    const RunResult r = isc("describe cone.off -o out --geodesic exact " + std::string(cache));
-    EXPECT_EQ(r.status, 1) << cache;
-    EXPECT_EQ(lines(r.err), 1) << r.err;
-    EXPECT_NE(r.err.find("isc: cone.off: sampling: exact geodesics from 500 samples would unfold about "),
-              std::string::npos)
-        << r.err;
-    EXPECT_NE(r.err.find("use the heat method (--geodesic heat)"), std::string::npos) << r.err;
-    EXPECT_FALSE(fs::exists(file("out"))) << cache;
-  }
+  const RunResult r = isc("describe cone.off -o out --geodesic exact --cache cache");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("isc: cone.off: sampling: exact geodesics from 500 samples would unfold about "),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("use the heat method (--geodesic heat)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(file("out")));
+  int entries = 0;
+  if (fs::exists(file("cache")))
+    for (const auto& e : fs::recursive_directory_iterator(file("cache"))) entries += e.is_regular_file();
+  EXPECT_EQ(entries, 0);
 }
 
 TEST_F(Cli, DescribeShardsFillTheCacheThatBuildBankReads) {

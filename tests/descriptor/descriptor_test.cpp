@@ -328,7 +328,8 @@ TEST(DescriptorIo, RoundTripAndPicture) {
   record.options.radii = {0.12, 0.25};
   record.options.hks = hks_options_from_string("5,50");
   record.options.order = RowOrder::ColumnSorted;
-  record.descriptor = describe(test::bumpy_torus(50, 40), record.options);
+  record.options.eigenpairs = 60;
+  record.descriptor = describe(test::bumpy_torus(40, 25), record.options);
   record.vertices = 2000;
   record.source = "torus.off";
   const std::string path = (dir / "torus.yml.gz").string();

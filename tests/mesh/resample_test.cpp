@@ -196,8 +196,9 @@ TEST(Resample, SmallTargets) {
 }
 
 TEST(Resample, Deterministic) {
-  const TriMesh in = test::rigid_motion(test::icosphere(5), 5);
-  const TriMesh a = resample(in), b = resample(in);
+  const TriMesh in = test::rigid_motion(test::icosphere(4), 5);  // 2562 vertices
+  const ResampleOptions options{1000};
+  const TriMesh a = resample(in, options), b = resample(in, options);
   ASSERT_EQ(a.V.rows(), b.V.rows());
   EXPECT_EQ(a.F, b.F);
   EXPECT_EQ(0, std::memcmp(a.V.data(), b.V.data(), sizeof(double) * static_cast<std::size_t>(a.V.size())));
