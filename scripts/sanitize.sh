@@ -17,7 +17,9 @@ cd "$(dirname "$0")/.."
 # take no code path that the others do not:
 # - the tests over the shared SHREC 2007 and TOSCA collections, named for
 #   them (Shrec, Tosca, Mech: SHREC's mech class; RealMeshes), which repeat
-#   on dozens of large meshes what the procedural and libcgal-demo tests do;
+#   on dozens of large meshes what the procedural and libcgal-demo tests do,
+#   and 500 heat-method samples on the CGAL elephant, whose code the
+#   descriptor tests take;
 # - three numeric properties of the whole pipeline (the descriptor's and the
 #   global descriptor's invariance, the row orders), each several full
 #   describe() runs (Descriptor.DefaultShapeIs500By12AndDeterministic runs
@@ -27,7 +29,7 @@ cd "$(dirname "$0")/.."
 # - the refusal of exact sampling on a 2000-vertex cone (17 costly exact
 #   fields), whose limit the sphere's refusal test takes too.
 # The release suite runs them every time; --all runs them here.
-selection=(-L 'unit|hostile' -E 'Shrec|Tosca|Mech|RealMeshes|Descriptor\.InvariantUnder|Descriptor\.RowOrders|GlobalDescriptor\.DoesNotChange|HeatAgreesWithExact|ConeIsRefusedEarly')
+selection=(-L 'unit|hostile' -E 'Shrec|Tosca|Mech|RealMeshes|Descriptor\.InvariantUnder|Descriptor\.RowOrders|GlobalDescriptor\.DoesNotChange|HeatAgreesWithExact|ConeIsRefusedEarly|FiveHundredSamplesOnRealMesh')
 target=isc_sanitize_suite
 if [ "${1:-}" = "--all" ]; then
   selection=()

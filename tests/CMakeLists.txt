@@ -121,7 +121,7 @@ if(ISC_INSTALL)
   add_test(NAME Install.ConsumerBuildsAndInstalledToolRunsAnywhere
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/tmp/install ${PROJECT_VERSION} ${ISC_DATA_DIR}/cgal/man.off)
-  set_tests_properties(Install.ConsumerBuildsAndInstalledToolRunsAnywhere PROPERTIES LABELS install TIMEOUT 600)
+  set_tests_properties(Install.ConsumerBuildsAndInstalledToolRunsAnywhere PROPERTIES LABELS install TIMEOUT 600 COST 6)
   if(TARGET _isc)  # the Python package too, imported from the moved prefix
     set_tests_properties(Install.ConsumerBuildsAndInstalledToolRunsAnywhere PROPERTIES
       ENVIRONMENT "ISC_PYTHON=${Python_EXECUTABLE};ISC_PYTHON_DIR=${ISC_PYTHON_INSTALL_DIR}")
@@ -137,8 +137,11 @@ if(TARGET _isc)
     get_filename_component(_name ${file} NAME_WE)
     add_test(NAME Python.${_name} COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run.py ${file}
                                           --basetemp=${CMAKE_CURRENT_BINARY_DIR}/tmp/python-${_name})
+    # COST: ctest -j starts the costliest first. Without it (a fresh clone
+    # has no timings yet) these, defined last, ran last, test_cli_agreement
+    # (20 s) alone on one core for most of that.
     set_tests_properties(Python.${_name} PROPERTIES
-      LABELS python TIMEOUT 600 SKIP_RETURN_CODE 77
+      LABELS python TIMEOUT 600 SKIP_RETURN_CODE 77 COST 20
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ISC_TOOL=$<TARGET_FILE:isc>;ISC_DATA_DIR=${ISC_DATA_DIR};PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()
