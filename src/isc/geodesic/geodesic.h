@@ -87,12 +87,13 @@ class GeodesicSolver {
   /// The same field where it is at most `horizon` (mesh units, >= 0;
   /// +infinity: distances(source)); farther vertices may get +infinity.
   /// The heat method ignores the horizon and returns the whole field. The
-  /// exact method computes it on the part of the mesh that can hold a path
-  /// of length <= horizon (faces whose corners are all within Euclidean
-  /// distance horizon + the longest edge of the source) and gives +infinity
-  /// beyond the horizon: the same distances, at a fraction of the cost when
-  /// the horizon is small against the shape. Throws as distances(), and
-  /// InvalidInput for a negative or NaN horizon.
+  /// exact method computes it on a part of the mesh shown to hold every
+  /// shortest path of length <= horizon (the faces near the source by the
+  /// heat method, checked along the part's border; else those whose corners
+  /// are all within Euclidean distance horizon + the longest edge) and gives
+  /// +infinity beyond the horizon: the same distances, at a fraction of the
+  /// cost when the horizon is small against the shape. Throws as
+  /// distances(), and InvalidInput for a negative or NaN horizon.
   Eigen::VectorXd distances(int source, double horizon) const;
 
   std::size_t num_vertices() const;

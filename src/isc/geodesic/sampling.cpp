@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -20,6 +21,13 @@ FarthestPointSamples farthest_point_samples(const GeodesicSolver& geodesics, con
   if (!(options.keep >= 0.0))
     throw InvalidInput("sampling: keep distance " + std::to_string(options.keep) + " is not a non-negative distance");
 
+  // Exact work after each sample. Later fields are asked within smaller
+  // horizons, so the latest samples' work is a fair guess of each of the
+  // rest's; a window of several smooths one costly field.
+  constexpr std::size_t kWindow = 8;
+  const std::uint64_t work_before = geodesics.work();
+  std::vector<std::uint64_t> work_after;
+
   FarthestPointSamples out;
   out.vertices.reserve(static_cast<std::size_t>(options.count));
   out.covering_radius.reserve(static_cast<std::size_t>(options.count));
@@ -29,12 +37,6 @@ FarthestPointSamples farthest_point_samples(const GeodesicSolver& geodesics, con
   // field is computed once, stored, and folded in here, so the loop costs one
   // solve per sample. `taken` keeps samples distinct even if an approximate
   // field were 0 away from its source.
-  // Exact work after each sample. Later fields are asked within smaller
-  // horizons, so the latest samples' work is a fair guess of each of the
-  // rest's; a window of several smooths one costly field.
-  constexpr std::size_t kWindow = 8;
-  const std::uint64_t work_before = geodesics.work();
-  std::vector<std::uint64_t> work_after;
   Eigen::VectorXd nearest;
   std::vector<bool> taken(static_cast<std::size_t>(n), false);
   int next = options.start;
@@ -50,14 +52,16 @@ FarthestPointSamples farthest_point_samples(const GeodesicSolver& geodesics, con
       // The mean of the latest kWindow samples' work, for each of the rest.
       const std::uint64_t recent = (done - work_after[finished - std::min(finished, kWindow + 1)]) / kWindow;
       const std::uint64_t projected = done + recent * (static_cast<std::uint64_t>(options.count) - finished);
-      if (done > options.max_exact_work || (finished > 2 * kWindow && projected > options.max_exact_work))
-        throw InvalidInput("sampling: exact geodesics from " + std::to_string(options.count) +
-                           " samples would unfold about " + std::to_string(projected / 1'000'000) +
-                           " million triangles on this mesh (" + std::to_string(done / 1'000'000) + "." +
-                           std::to_string(done % 1'000'000 / 100'000) + " million for the first " +
-                           std::to_string(finished) + "), past the limit of " +
-                           std::to_string(options.max_exact_work / 1'000'000) +
-                           " million (a minute or so): use the heat method (--geodesic heat), or fewer samples");
+      if (done > options.max_exact_work || (finished > 2 * kWindow && projected > options.max_exact_work)) {
+        char text[240];
+        std::snprintf(text, sizeof text,
+                      "%d samples would unfold about %.0f million triangles on this mesh (%.1f million for the first "
+                      "%zu), past the limit of %.0f million (about a second per million)",
+                      options.count, std::max(projected, done) / 1e6, done / 1e6, finished,
+                      options.max_exact_work / 1e6);
+        throw InvalidInput(std::string("sampling: exact geodesics from ") + text +
+                           ": use the heat method (--geodesic heat), or fewer samples");
+      }
     }
     if (j == 0)
       nearest = out.distances.col(0);
