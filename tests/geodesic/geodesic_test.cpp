@@ -451,6 +451,22 @@ TEST(GeodesicHorizonTest, ExactWithinAHorizonIsTheWholeFieldThereAndInfinityBeyo
   }
 }
 
+// From every third source of coarse meshes (a jittered torus, a cone of
+// few rings), where the heat method errs most: where the part it finds does
+// not pass its check (here 4 times), the field is taken on the part found by
+// Euclidean distance, which must give the same.
+TEST(GeodesicHorizonTest, ExactWithinAHorizonFromEverySourceOfCoarseMeshes) {
+  for (const TriMesh& mesh : {jittered_torus(14, 7, 3), test::closed_cone(6, 10)}) {
+    const GeodesicSolver exact(mesh, GeodesicMethod::Exact);
+    const double scale = std::sqrt(surface_area(mesh));
+    for (int source = 0; source < static_cast<int>(mesh.num_vertices()); source += 3) {
+      const Eigen::VectorXd whole = exact.distances(source);
+      for (double fraction : {0.0, 0.05, 0.15, 0.3})
+        expect_whole_within(exact, source, whole, fraction * scale, "coarse");
+    }
+  }
+}
+
 // The heat method has no cheaper part to work on: any horizon gives the
 // whole field, bit for bit, and no exact work. A horizon must be a
 // distance.
