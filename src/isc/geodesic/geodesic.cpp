@@ -203,12 +203,11 @@ struct GeodesicSolver::Impl {
   std::unique_ptr<ShortestPath> exact;
   SurfaceMesh::Property_map<VertexIndex, double> field;  // heat output, reused across queries
 
-  // Exact method only: the input, its longest edge and each vertex's faces
-  // (CSR), for the fields wanted within a horizon (local_exact_distances).
+  // Exact method only: the input and its longest edge, for the fields
+  // wanted within a horizon (local_exact_distances).
   TriMesh input;
   double longest_edge = 0.0;
   std::uint64_t work = 0;  // triangles unfolded by every exact query so far
-  std::vector<int> face_offsets, faces_of;
 
   Impl(const TriMesh& given, GeodesicMethod m) : method(m), mesh(to_surface_mesh(given)) {
     try {
@@ -224,19 +223,10 @@ struct GeodesicSolver::Impl {
         field = mesh.add_property_map<VertexIndex, double>("v:isc_geodesic_distance", 0.0).first;
         heat = std::make_unique<HeatSolver>(mesh);
         input = given;
-        const Eigen::Index nv = given.V.rows(), nf = given.F.rows();
-        face_offsets.assign(static_cast<std::size_t>(nv) + 1, 0);
-        for (Eigen::Index f = 0; f < nf; ++f)
-          for (int c = 0; c < 3; ++c) {
-            ++face_offsets[static_cast<std::size_t>(given.F(f, c)) + 1];
+        for (Eigen::Index f = 0; f < given.F.rows(); ++f)
+          for (int c = 0; c < 3; ++c)
             longest_edge =
                 std::max(longest_edge, (given.V.row(given.F(f, c)) - given.V.row(given.F(f, (c + 1) % 3))).norm());
-          }
-        std::partial_sum(face_offsets.begin(), face_offsets.end(), face_offsets.begin());
-        faces_of.resize(static_cast<std::size_t>(3 * nf));
-        std::vector<int> fill(face_offsets.begin(), face_offsets.end() - 1);
-        for (Eigen::Index f = 0; f < nf; ++f)
-          for (int c = 0; c < 3; ++c) faces_of[static_cast<std::size_t>(fill[given.F(f, c)]++)] = static_cast<int>(f);
       }
     } catch (const CGAL::Failure_exception& e) {
       throw SolverError(std::string("geodesic: ") + to_string(method) + " solver setup failed: " + one_line(e.what()));
@@ -277,9 +267,17 @@ struct GeodesicSolver::Impl {
     return d;
   }
 
+  /// The faces whose corners are all `chosen`, in mesh order.
+  std::vector<int> faces_within(const std::vector<char>& chosen) const {
+    std::vector<int> part;
+    for (Eigen::Index f = 0; f < input.F.rows(); ++f)
+      if (chosen[input.F(f, 0)] && chosen[input.F(f, 1)] && chosen[input.F(f, 2)]) part.push_back(static_cast<int>(f));
+    return part;
+  }
+
   /// Exact distances up to `horizon` from `source`, +infinity beyond, from
-  /// shortest paths on a part of the mesh: faces whose corners are all
-  /// `chosen`, glued along every edge the mesh has between two of them. A
+  /// shortest paths on a part of the mesh: the faces `part` (faces_within),
+  /// glued along every edge the mesh has between two of them. A
   /// vertex whose faces in the part fall into several fans (a gap between
   /// them) is split, one copy per fan. Paths in the part are paths on the
   /// surface, so its distances d_P >= d.
@@ -292,16 +290,9 @@ struct GeodesicSolver::Impl {
   /// left the part would reach its first cut point q along a prefix inside
   /// the part, d_P(q) <= h, which cannot be; so every such path stays in the
   /// part and d_P = d up to h. Without `check` the caller vouches for it.
-  std::optional<Eigen::VectorXd> exact_on_part(int source, double horizon, const std::vector<char>& chosen,
-                                               bool check) {
-    const Eigen::Index nv = input.V.rows(), nf = input.F.rows();
-    std::vector<int> part;  // faces of the part, in mesh order
-    std::vector<int> local(static_cast<std::size_t>(nf), -1);
-    for (Eigen::Index f = 0; f < nf; ++f)
-      if (chosen[input.F(f, 0)] && chosen[input.F(f, 1)] && chosen[input.F(f, 2)]) {
-        local[static_cast<std::size_t>(f)] = static_cast<int>(part.size());
-        part.push_back(static_cast<int>(f));
-      }
+  std::optional<Eigen::VectorXd> exact_on_part(int source, double horizon, const std::vector<int>& part, bool check) {
+    std::vector<int> local(static_cast<std::size_t>(input.F.rows()), -1);  // place in `part`, or -1
+    for (std::size_t k = 0; k < part.size(); ++k) local[static_cast<std::size_t>(part[k])] = static_cast<int>(k);
 
     // Corners of the part's faces (3·k + c), merged across each edge both of
     // whose faces are in the part: the classes are the part's vertices. The
@@ -322,19 +313,18 @@ struct GeodesicSolver::Impl {
       const int f = part[k];
       for (int c = 0; c < 3; ++c) {
         const int a = input.F(f, c), b = input.F(f, (c + 1) % 3);
-        // The face across edge a–b: the other face holding both a and b.
-        for (int i = face_offsets[static_cast<std::size_t>(a)]; i < face_offsets[static_cast<std::size_t>(a) + 1];
-             ++i) {
-          const int g = faces_of[static_cast<std::size_t>(i)];
-          if (g == f || (input.F(g, 0) != b && input.F(g, 1) != b && input.F(g, 2) != b)) continue;
-          const int other = local[static_cast<std::size_t>(g)];
-          if (other < 0) {
-            cut.emplace_back(3 * static_cast<int>(k) + c, 3 * static_cast<int>(k) + (c + 1) % 3);
-            continue;
-          }
-          const int x = find(3 * static_cast<int>(k) + c), y = find(corner_of(other, a));
-          if (x != y) parent[static_cast<std::size_t>(std::max(x, y))] = std::min(x, y);
+        // The face across edge a–b, from `mesh`, whose vertices and faces are
+        // the input's in order (to_surface_mesh); none on a border.
+        const auto across = mesh.opposite(mesh.halfedge(VertexIndex(static_cast<SurfaceMesh::size_type>(a)),
+                                                        VertexIndex(static_cast<SurfaceMesh::size_type>(b))));
+        if (mesh.is_border(across)) continue;
+        const int other = local[mesh.face(across).idx()];
+        if (other < 0) {
+          cut.emplace_back(3 * static_cast<int>(k) + c, 3 * static_cast<int>(k) + (c + 1) % 3);
+          continue;
         }
+        const int x = find(3 * static_cast<int>(k) + c), y = find(corner_of(other, a));
+        if (x != y) parent[static_cast<std::size_t>(std::max(x, y))] = std::min(x, y);
       }
     }
     SurfaceMesh piece;
@@ -380,7 +370,7 @@ struct GeodesicSolver::Impl {
         if (!(along[static_cast<std::size_t>(a)] + along[static_cast<std::size_t>(b)] - length > 2.0 * horizon))
           return std::nullopt;
       }
-    Eigen::VectorXd d = Eigen::VectorXd::Constant(nv, std::numeric_limits<double>::infinity());
+    Eigen::VectorXd d = Eigen::VectorXd::Constant(input.V.rows(), std::numeric_limits<double>::infinity());
     for (std::size_t i = 0; i < original.size(); ++i)
       if (along[i] <= horizon) d[original[i]] = std::min(d[original[i]], along[i]);
     d[source] = 0.0;
@@ -396,26 +386,23 @@ struct GeodesicSolver::Impl {
   /// corner of p's face is within h + (longest edge). Beyond nine tenths of
   /// the mesh, on the whole mesh.
   Eigen::VectorXd local_exact_distances(int source, double horizon) {
-    const Eigen::Index nv = input.V.rows(), nf = input.F.rows();
-    auto large = [&](const std::vector<char>& chosen) {
-      Eigen::Index faces = 0;
-      for (Eigen::Index f = 0; f < nf; ++f)
-        faces += chosen[input.F(f, 0)] && chosen[input.F(f, 1)] && chosen[input.F(f, 2)];
-      return 10 * faces > 9 * nf;
+    const Eigen::Index nv = input.V.rows();
+    auto small = [&](const std::vector<int>& part) {
+      return 10 * part.size() <= 9 * static_cast<std::size_t>(input.F.rows());
     };
     std::vector<char> chosen(static_cast<std::size_t>(nv));
     const Eigen::VectorXd guide = heat_distances(VertexIndex(static_cast<SurfaceMesh::size_type>(source)));
     const double guide_reach = 1.05 * horizon + longest_edge;
     for (Eigen::Index v = 0; v < nv; ++v) chosen[static_cast<std::size_t>(v)] = guide[v] <= guide_reach;
-    if (!large(chosen))
-      if (auto d = exact_on_part(source, horizon, chosen, true)) return *d;
+    if (const std::vector<int> part = faces_within(chosen); small(part))
+      if (auto d = exact_on_part(source, horizon, part, true)) return *d;
 
     const double reach = (horizon + longest_edge) * (1.0 + 1e-12);
     const Eigen::RowVector3d centre = input.V.row(source);
     for (Eigen::Index v = 0; v < nv; ++v)
       chosen[static_cast<std::size_t>(v)] = (input.V.row(v) - centre).norm() <= reach;
-    if (!large(chosen))
-      if (auto d = exact_on_part(source, horizon, chosen, false)) return *d;
+    if (const std::vector<int> part = faces_within(chosen); small(part))
+      if (auto d = exact_on_part(source, horizon, part, false)) return *d;
 
     Eigen::VectorXd d = exact_distances(VertexIndex(static_cast<SurfaceMesh::size_type>(source)));
     for (Eigen::Index v = 0; v < nv; ++v)
