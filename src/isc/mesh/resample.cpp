@@ -200,18 +200,25 @@ struct GuardedPlacement {
     // As in CGAL's Bounded_normal_change_placement: the faces on the edge
     // come first and go away; in the others the second corner moves.
     const auto& triangles = profile.triangles();
-    double floor = kMinQuality;  // no worse than the worst face around now
-    for (const auto& t : triangles)
-      floor = std::min(floor, quality(vec(get(vpm, t.v0)), vec(get(vpm, t.v1)), vec(get(vpm, t.v2))));
     std::size_t first = 0;
     if (profile.left_face_exists()) ++first;
     if (profile.right_face_exists()) ++first;
-    for (std::size_t i = first; i < triangles.size(); ++i) {
-      const auto& t = triangles[i];
-      if (!acceptable_move(vec(get(vpm, t.v2)), vec(get(vpm, t.v0)), vec(get(vpm, t.v1)), after, floor))
-        return boost::none;
-    }
-    return placed;
+    auto moves_within = [&](double floor) {
+      for (std::size_t i = first; i < triangles.size(); ++i) {
+        const auto& t = triangles[i];
+        if (!acceptable_move(vec(get(vpm, t.v2)), vec(get(vpm, t.v0)), vec(get(vpm, t.v1)), after, floor)) return false;
+      }
+      return true;
+    };
+    // The floor is kMinQuality, or the worst face around now if that is
+    // worse. Most placements pass at kMinQuality itself, and then at any
+    // lower floor too, so the faces around are measured only when one fails.
+    if (moves_within(kMinQuality)) return placed;
+    double floor = kMinQuality;
+    for (const auto& t : triangles)
+      floor = std::min(floor, quality(vec(get(vpm, t.v0)), vec(get(vpm, t.v1)), vec(get(vpm, t.v2))));
+    if (floor < kMinQuality && moves_within(floor)) return placed;
+    return boost::none;
   }
 };
 
