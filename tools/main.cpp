@@ -9,6 +9,9 @@
 #include <cstring>
 #include <iostream>
 #include <vector>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "build_commit.h"
 #include "common.h"
@@ -73,6 +76,17 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef __GLIBC__
+  // glibc maps blocks above 128 KiB (at first) straight from the kernel and
+  // returns them on free, so each new one costs a page fault per page:
+  // describe allocates megabytes again and again (its spectrum, fields and
+  // charts). Up to 32 MiB comes from the heap instead, which keeps up to
+  // 64 MiB of freed memory. describe of a 10k-vertex mesh: 5% faster, 2 MB
+  // more peak memory (BENCHMARKS.md).
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  mallopt(M_TOP_PAD, 16 << 20);
+#endif
   // A closed pipe is a write error to report (below), not a silent death.
   std::signal(SIGPIPE, SIG_IGN);
   // An interrupted run leaves no temporary and no half of a pair of outputs.
