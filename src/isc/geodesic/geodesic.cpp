@@ -1,5 +1,7 @@
 #include "isc/geodesic/geodesic.h"
 
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Eigen_sparse_matrix.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 #include <CGAL/Surface_mesh.h>
@@ -27,8 +29,65 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using SurfaceMesh = CGAL::Surface_mesh<Point>;
 using VertexIndex = SurfaceMesh::Vertex_index;
+
+/// The matrix type of CGAL's heat method, which also holds its right-hand
+/// sides: the source's unit vector and the divergence, n × 1, rebuilt at
+/// every query coefficient by coefficient. CGAL's Eigen_sparse_matrix
+/// collects those as triplets, assembles them into a sparse column, and the
+/// solver copies that column back into a dense one. This one keeps an n × 1
+/// matrix as a dense column from the start; n × n ones are CGAL's.
+///
+/// The values are the same bits: coefficients are summed in the order they
+/// come, as setFromTriplets sums repeated ones, and the solve reads the same
+/// dense column.
+class HeatMatrix : public CGAL::Eigen_sparse_matrix<double> {
+ public:
+  using Base = CGAL::Eigen_sparse_matrix<double>;
+  HeatMatrix() = default;
+  HeatMatrix(int rows, int cols)
+      : Base(rows, cols), column_(cols == 1 ? Eigen::VectorXd::Zero(rows) : Eigen::VectorXd()), dense_(cols == 1) {}
+  HeatMatrix(const Base& matrix) : Base(matrix) {}  // NOLINT: CGAL's operators return the base type
+  void set_coef(std::size_t i, std::size_t j, double value, bool new_coef = false) {
+    if (dense_)
+      column_[static_cast<Eigen::Index>(i)] = value;
+    else
+      Base::set_coef(i, j, value, new_coef);
+  }
+  void add_coef(std::size_t i, std::size_t j, double value) {
+    if (dense_)
+      column_[static_cast<Eigen::Index>(i)] += value;
+    else
+      Base::add_coef(i, j, value);
+  }
+  void swap(HeatMatrix& other) {
+    Base::swap(other);
+    column_.swap(other.column_);
+    std::swap(dense_, other.dense_);
+  }
+  bool dense() const { return dense_; }
+  const Eigen::VectorXd& column() const { return column_; }
+
+ private:
+  Eigen::VectorXd column_;
+  bool dense_ = false;
+};
+
+/// CGAL's default linear algebra for the heat method (sparse LDLᵀ), with
+/// HeatMatrix: a dense right-hand side is solved as it is.
+struct HeatLinearAlgebra : CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<HeatMatrix::Base::EigenType>> {
+  using Base = CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<HeatMatrix::Base::EigenType>>;
+  using Matrix = HeatMatrix;
+  using Base::linear_solver;
+  bool linear_solver(const HeatMatrix& B, Vector& X) {
+    if (!B.dense()) return Base::linear_solver(B, X);
+    X = solver().solve(B.column());
+    return solver().info() == Eigen::Success;
+  }
+};
+
 using HeatSolver =
-    CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<SurfaceMesh, CGAL::Heat_method_3::Intrinsic_Delaunay>;
+    CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<SurfaceMesh, CGAL::Heat_method_3::Intrinsic_Delaunay,
+                                                           CGAL::Default, HeatLinearAlgebra>;
 using PathTraits = CGAL::Surface_mesh_shortest_path_traits<Kernel, SurfaceMesh>;
 
 /// CGAL's exact shortest-path traits, counting the triangles it unfolds:
