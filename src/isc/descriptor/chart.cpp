@@ -140,18 +140,25 @@ namespace {
 /// with the triangle laid out from its edge lengths: a at (0, 0), b at
 /// (ab, 0), c at (cx, cy) above the x axis (cx = (ab² + ac² − bc²) / 2ab,
 /// cy = √(ac² − cx²)); +inf when the front does not reach c through the
-/// edge ab (then edge updates apply).
-double triangle_update(double ta, double tb, double ab, double cx, double cy) {
+/// edge ab (then edge updates apply), and +inf when it would be `bound` or
+/// more: the caller keeps only a distance below `bound`.
+double triangle_update(double ta, double tb, double ab, double cx, double cy, double bound) {
   // The virtual source s of the front lies below the x axis, |s − a| = ta
   // and |s − b| = tb.
   const double sx = (ta * ta - tb * tb + ab * ab) / (2.0 * ab);
   const double sy2 = ta * ta - sx * sx;
   if (sy2 < 0.0 || cy <= 0.0) return kInf;
   const double sy = -std::sqrt(sy2);
+  const double dx = cx - sx, dy = cy - sy;
+  // hypot(dx, dy) is within an ulp or two of √(dx² + dy²): past bound by a
+  // relative 1e-12, it cannot fall below bound, and the exact value (with
+  // the division below) is not needed. (Unless bound² underflows.)
+  const double bound2 = bound * bound;
+  if (bound2 >= std::numeric_limits<double>::min() && dx * dx + dy * dy >= bound2 * (1.0 + 1e-12)) return kInf;
   // The straight ray s → c must cross the segment ab (causality).
-  const double x = sx + (cx - sx) * (-sy) / (cy - sy);
+  const double x = sx + dx * (-sy) / dy;
   if (x < 0.0 || x > ab) return kInf;
-  return std::hypot(cx - sx, cy - sy);
+  return std::hypot(dx, dy);
 }
 
 }  // namespace
@@ -204,7 +211,9 @@ void PolarChartBuilder::march(const std::vector<char>& allowed, const std::vecto
         int from = v;
         // (The edge update from `other` was offered when it froze.)
         if (st[other] == kFrozen) {
-          const double tri = triangle_update(dv, d[other], face.to_target[1 - i], face.x[i], face.y[i]);
+          // Below neither t nor d[target], a triangle update changes nothing.
+          const double tri =
+              triangle_update(dv, d[other], face.to_target[1 - i], face.x[i], face.y[i], std::min(t, d[target]));
           if (tri < t) {
             t = tri;
             from = dv <= d[other] ? v : other;
