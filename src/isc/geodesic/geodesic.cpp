@@ -7,6 +7,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
 #include <CGAL/exceptions.h>
+#include <CGAL/version.h>
 
 #include <algorithm>
 #include <cmath>
@@ -85,9 +86,17 @@ struct HeatLinearAlgebra : CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<HeatM
   }
 };
 
+// HeatMatrix relies on how CGAL 5.5's heat method uses its matrices (the
+// right-hand sides reach the solver through linear_solver alone); another
+// CGAL gets its own default.
+#if CGAL_VERSION_NR >= 1050500000 && CGAL_VERSION_NR < 1050600000
+using HeatAlgebra = HeatLinearAlgebra;
+#else
+using HeatAlgebra = CGAL::Default;
+#endif
 using HeatSolver =
     CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<SurfaceMesh, CGAL::Heat_method_3::Intrinsic_Delaunay,
-                                                           CGAL::Default, HeatLinearAlgebra>;
+                                                           CGAL::Default, HeatAlgebra>;
 using PathTraits = CGAL::Surface_mesh_shortest_path_traits<Kernel, SurfaceMesh>;
 
 /// CGAL's exact shortest-path traits, counting the triangles it unfolds:
