@@ -74,7 +74,7 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
       std::lock_guard<std::mutex> guard(lock);
       if (described) {
         result.descriptors[i] = std::move(described->descriptor.matrix);
-        if (points > 0) result.points[i] = described->sampling_rows.rowRange(0, points).clone();
+        if (points > 0) result.points[i] = matching_rows(described->sampling_rows, points);
         result.globals[i] = std::move(described->descriptor.global);
       } else {
         result.errors[i] = error;

@@ -63,7 +63,7 @@ py::tuple describe_member_py(const py::object& mesh_object, int points, const py
   const FileDescriptor d =
       without_gil(mesh.name(), [&](const RepairNotes& notes) { return describe_argument(mesh, a, notes); });
   const py::object rows =
-      points > 0 ? py::object(float_array(d.sampling_rows.rowRange(0, points).clone())) : py::object(py::none());
+      points > 0 ? py::object(float_array(matching_rows(d.sampling_rows, points))) : py::object(py::none());
   return py::make_tuple(float_array(d.descriptor.matrix), rows, floats_array(d.descriptor.global.shape_dna),
                         floats_array(d.descriptor.global.distances));
 }

@@ -203,7 +203,7 @@ class Bank {
     const MeshArgument mesh = mesh_argument(mesh_object);
     const auto results = without_gil(mesh.name(), [&](const RepairNotes& notes) {
       const FileDescriptor d = describe_argument(mesh, a, notes);
-      const cv::Mat rows = points > 0 ? d.sampling_rows.rowRange(0, points).clone() : cv::Mat();
+      const cv::Mat rows = matching_rows(d.sampling_rows, points);
       return named(mesh, [&] {
         return classify_query(bank_, method, metrics, d.descriptor.matrix, rows, d.descriptor.global, a.threads);
       });

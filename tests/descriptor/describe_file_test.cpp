@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -99,6 +101,46 @@ TEST(PointRows, AreAFarthestPointSamplingInTheSamplingAndSortedOrdersOnly) {
   EXPECT_EQ(point_rows_unavailable(o, 0), "");
   EXPECT_EQ(point_rows_unavailable(o, 100),
             "points needs the sampling or sorted row order (the canonical order reorders the samples)");
+}
+
+/// x rounded to the nearest IEEE half, ties to even, worked out in double:
+/// the spacing of halves is 2^(e − 10) for x in [2^e, 2^(e+1)), e ≥ −14,
+/// and 2^−24 below 2^−14 (subnormals).
+double nearest_half(double x) {
+  const int e = std::max(static_cast<int>(std::floor(std::log2(std::abs(x)))), -14);
+  const double spacing = std::ldexp(1.0, e - 10);
+  return std::nearbyint(x / spacing) * spacing;
+}
+
+TEST(MatchingRows, AreTheFirstRowsEachValueRoundedToTheNearestHalf) {
+  cv::Mat rows(40, 7, CV_32FC1);
+  cv::RNG rng(7);
+  for (int r = 0; r < rows.rows; ++r)
+    for (int c = 0; c < rows.cols; ++c) rows.at<float>(r, c) = static_cast<float>(std::exp(rng.uniform(-16.0, 1.5)));
+  // Exact halves stay; 1 + 2⁻¹¹ is a tie between 1 and 1 + 2⁻¹⁰ and goes
+  // to the even one, 1; 1 + 3·2⁻¹² goes up; a subnormal half and zero.
+  const float given[] = {1.0f, 1.0f + 0x1p-11f, 1.0f + 0x3p-12f, 0.1f, 3.999f, 1e-6f, 0.0f};
+  for (int c = 0; c < 7; ++c) rows.at<float>(0, c) = given[c];
+  const float expected[] = {
+      1.0f, 1.0f, 1.0f + 0x1p-10f, 0.0999755859375f, 3.998046875f, static_cast<float>(nearest_half(1e-6)), 0.0f};
+
+  const cv::Mat kept = matching_rows(rows, 30);
+  ASSERT_EQ(kept.type(), CV_32FC1);
+  ASSERT_EQ(kept.rows, 30);
+  ASSERT_EQ(kept.cols, 7);
+  for (int c = 0; c < 7; ++c) EXPECT_EQ(kept.at<float>(0, c), expected[c]) << "column " << c;
+  for (int r = 0; r < kept.rows; ++r)
+    for (int c = 0; c < kept.cols; ++c) {
+      const double x = rows.at<float>(r, c), y = kept.at<float>(r, c);
+      EXPECT_EQ(y, nearest_half(x)) << r << ", " << c;
+      if (x >= 0x1p-14) {
+        EXPECT_LE(std::abs(y - x), 0x1p-11 * x);
+      }
+    }
+  EXPECT_TRUE(matching_rows(rows, 0).empty());
+  EXPECT_EQ(matching_rows(rows, 40).rows, 40);
+  EXPECT_THROW(matching_rows(rows, 41), InvalidInput);
+  EXPECT_THROW(matching_rows(rows, -1), InvalidInput);
 }
 
 TEST_F(DescribeFile, AStoreThatFailsIsReportedAndTheResultStillGiven) {

@@ -14,6 +14,17 @@ std::string point_rows_unavailable(const DescriptorOptions& options, int points)
   return "";
 }
 
+cv::Mat matching_rows(const cv::Mat& sampling_rows, int points) {
+  if (points == 0) return cv::Mat();
+  if (sampling_rows.type() != CV_32FC1 || points < 0 || points > sampling_rows.rows)
+    throw InvalidInput("matching rows: " + std::to_string(points) + " rows asked of a descriptor of " +
+                       std::to_string(sampling_rows.rows));
+  cv::Mat half, rows;
+  sampling_rows.rowRange(0, points).convertTo(half, CV_16F);
+  half.convertTo(rows, CV_32F);
+  return rows;
+}
+
 FileDescriptor describe_file(const std::string& path, const IntakeOptions& intake, const DescriptorOptions& options,
                              const DescriptorCache* cache, int threads, const RepairNotes& notes,
                              const std::function<void(const std::string&)>& store_failed) {
