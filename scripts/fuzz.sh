@@ -39,9 +39,16 @@ fuzz_one() {
   # New inputs go to a scratch corpus so that the committed seeds stay small.
   local work="$build_dir/fuzz/corpus/$target"
   mkdir -p "$work"
-  "$build_dir/fuzz/$target" "$work" "$seeds" "${regressions[@]}" -max_total_time="$seconds" \
+  # The targets that read files write them to a folder of their own under
+  # TMPDIR (tests/fuzz/fuzz_file_input.h), which libFuzzer's exit leaves
+  # behind: a scratch TMPDIR, removed after the run, keeps /tmp clean.
+  local tmp="$build_dir/fuzz/tmp/$target" status=0
+  rm -rf "$tmp" && mkdir -p "$tmp"
+  TMPDIR="$tmp" "$build_dir/fuzz/$target" "$work" "$seeds" "${regressions[@]}" -max_total_time="$seconds" \
     -seed="${ISC_FUZZ_SEED:-1}" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536 \
-    -print_final_stats=1 -artifact_prefix="$artifacts/$target-" >"$build_dir/fuzz/$target.log" 2>&1
+    -print_final_stats=1 -artifact_prefix="$artifacts/$target-" >"$build_dir/fuzz/$target.log" 2>&1 || status=$?
+  rm -rf "$tmp"
+  return "$status"
 }
 echo "fuzz: ${targets[*]}, ${seconds} s each, $jobs at a time"
 pids=()
