@@ -35,14 +35,16 @@ std::string point_rows_unavailable(const DescriptorOptions& options, int points)
 /// The per-point rows that classification by matching compares: the first
 /// `points` rows of `sampling_rows` (CV_32FC1; 0 ≤ points ≤ rows, checked
 /// by point_rows_unavailable), each value rounded to the nearest IEEE half
-/// (binary16: 11 significant bits, a relative error of at most 2⁻¹² for
-/// values from 6.1e-5 to 65504, an absolute one of 3e-8 below; descriptor
-/// values lie in [0, angular bins]) and kept as CV_32FC1. Queries, bank
-/// members and leave-one-out runs all compare these rounded rows. The
-/// rounding moves matching costs by about 1e-4 relative, and makes a bank's
-/// point sets compress to about half (their low mantissa bytes are zero):
-/// the 20-class bank with 100 points per member takes 7.5 MB instead of
-/// 10.6 MB (BENCHMARKS.md). An empty matrix for points = 0.
+/// (binary16, ties to even: 11 significant bits, a relative error of at
+/// most 2⁻¹¹ for values from 6.1e-5 to 65504, an absolute one of 3e-8
+/// below; descriptor values lie in [0, angular bins]) and kept as
+/// CV_32FC1. Queries, bank members and leave-one-out runs all compare these
+/// rounded rows. The rounding moved no leave-one-out prediction on the
+/// shared set and no best matching cost by more than 5.3e-5 of itself; it
+/// makes a bank's point sets compress to about half (their low mantissa
+/// bits are zero): the 20-class bank with 100 points per member takes
+/// 7.5 MB instead of 10.6 MB (BENCHMARKS.md). An empty matrix for
+/// points = 0.
 cv::Mat matching_rows(const cv::Mat& sampling_rows, int points);
 
 /// Describes the mesh in `path`: intake_mesh(path, intake, notes), then
