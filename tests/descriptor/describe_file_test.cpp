@@ -107,6 +107,7 @@ TEST(PointRows, AreAFarthestPointSamplingInTheSamplingAndSortedOrdersOnly) {
 /// the spacing of halves is 2^(e − 10) for x in [2^e, 2^(e+1)), e ≥ −14,
 /// and 2^−24 below 2^−14 (subnormals).
 double nearest_half(double x) {
+  if (x == 0.0) return x;
   const int e = std::max(static_cast<int>(std::floor(std::log2(std::abs(x)))), -14);
   const double spacing = std::ldexp(1.0, e - 10);
   return std::nearbyint(x / spacing) * spacing;
