@@ -202,10 +202,9 @@ inline TriMesh closed_cone(int rings, int segments) {
   const int n = rings * segments + 2;
   mesh.V.resize(n, 3);
   mesh.V.row(0) << 0, 0, 1;
-  const double pi = std::acos(-1.0);
   for (int r = 1; r <= rings; ++r)
     for (int k = 0; k < segments; ++k) {
-      const double t = static_cast<double>(r) / rings, a = 2 * pi * k / segments;
+      const double t = static_cast<double>(r) / rings, a = 2 * M_PI * k / segments;
       mesh.V.row(1 + (r - 1) * segments + k) << t * std::cos(a), t * std::sin(a), 1 - t;
     }
   mesh.V.row(n - 1) << 0, 0, 0;
