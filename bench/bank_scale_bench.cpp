@@ -39,7 +39,7 @@ isc::LabelledDescriptor item(int i, std::uint64_t seed) {
   isc::LabelledDescriptor d{m + noise, label, "synthetic" + std::to_string(i)};
   cv::RNG g(seed * 7 + static_cast<std::uint64_t>(i));
   for (int k = 0; k < 30; ++k) d.global.shape_dna.push_back(static_cast<float>(0.1 * label + g.gaussian(0.5)));
-  for (int k = 0; k < 32; ++k) d.global.distances.push_back(static_cast<float>(g.uniform(0.0, 0.06)));
+  for (int k = 0; k < 64; ++k) d.global.harmonics.push_back(static_cast<float>(g.uniform(0.0, 0.06)));
   return d;
 }
 

@@ -7,7 +7,7 @@ BANK: a bank built (mode all) from MANIFEST, whose first MEMBERS rows are
 the reference set and the rest queries (e.g. the shared SHREC set followed
 by TOSCA poses and libcgal-demo meshes); TEMPLATE_DISTANCES: `isc
 evaluate-retrieval MANIFEST --bank BANK --by template --distances`.
-Recomputes the Shape-DNA and D2 distances from the bank's global
+Recomputes the Shape-DNA and shell-harmonics distances from the bank's global
 descriptors and, for each subset of channels, the fused distance as isc
 defines it (each channel over the two shapes' 7th-neighbour scales among the
 members, summed): the members' leave-one-out nearest-neighbour rate, and the
@@ -23,7 +23,7 @@ import numpy as np
 
 bank, template_csv, manifest, members = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
 text = gzip.open(bank, "rt").read()
-found = re.findall(r'source: "([^"]+)"\s*\n\s*matrix:.*?shape_dna: \[(.*?)\]\s*d2: \[(.*?)\]', text, re.S)
+found = re.findall(r'source: "([^"]+)"\s*\n\s*matrix:.*?shape_dna: \[(.*?)\]\s*harmonics: \[(.*?)\]', text, re.S)
 rows = list(csv.reader(open(template_csv)))
 files = rows[0][1:]
 channels = {"template": np.array([[float(x) for x in r[1:]] for r in rows[1:]])}
@@ -37,8 +37,8 @@ def values(k):
 
 dna = values(1)
 channels["shape-dna"] = np.linalg.norm(dna[:, None] - dna[None], axis=2)
-d2 = values(2)
-channels["d2"] = np.abs(d2[:, None] - d2[None]).sum(2)
+harmonics = values(2)
+channels["harmonics"] = np.linalg.norm(harmonics[:, None] - harmonics[None], axis=2)
 labels = np.array([label[f] for f in files])
 
 

@@ -84,10 +84,11 @@ RetrievalSetup set_up_retrieval(RetrievalOptions& o) {
                : bank.settings.points > 0  ? bank.settings.points
                                            : kDefaultMatchingPoints;
   if (matching && s.points < 1) throw UsageError("--points must be at least 1 with --by matching");
-  s.description = matching ? "matching on " + std::to_string(s.points) + " points"
-                  : s.scoring.by == ScoringMethod::Fused
-                      ? "fused (template, Shape-DNA, D2), " + to_string(s.scoring.normalization) + " columns"
-                      : to_string(s.scoring.metric) + ", " + to_string(s.scoring.normalization) + " columns";
+  s.description =
+      matching ? "matching on " + std::to_string(s.points) + " points"
+      : s.scoring.by == ScoringMethod::Fused
+          ? "fused (template, Shape-DNA, shell harmonics), " + to_string(s.scoring.normalization) + " columns"
+          : to_string(s.scoring.metric) + ", " + to_string(s.scoring.normalization) + " columns";
   return s;
 }
 

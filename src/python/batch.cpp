@@ -51,7 +51,7 @@ py::array floats_array(const std::vector<float>& values) {
 }
 
 /// One member as build-bank describes it: (descriptor, point rows or None,
-/// Shape-DNA, D2), every part plain arrays so that it pickles.
+/// Shape-DNA, shell harmonics), every part plain arrays so that it pickles.
 py::tuple describe_member_py(const py::object& mesh_object, int points, const py::kwargs& kwargs) {
   DescribeArguments a;
   Keywords keywords("describe member");
@@ -65,7 +65,7 @@ py::tuple describe_member_py(const py::object& mesh_object, int points, const py
   const py::object rows =
       points > 0 ? py::object(float_array(matching_rows(d.sampling_rows, points))) : py::object(py::none());
   return py::make_tuple(float_array(d.descriptor.matrix), rows, floats_array(d.descriptor.global.shape_dna),
-                        floats_array(d.descriptor.global.distances));
+                        floats_array(d.descriptor.global.harmonics));
 }
 
 /// build_bank of the gathered members [(source, label, described)] and
@@ -95,7 +95,7 @@ py::tuple write_bank_py(const py::object& out, const std::vector<std::string>& c
     item.matrix = matrix_of(described[0], item.source);
     if (!described[1].is_none()) item.points = matrix_of(described[1], item.source);
     item.global.shape_dna = floats_of(described[2]);
-    item.global.distances = floats_of(described[3]);
+    item.global.harmonics = floats_of(described[3]);
     items.push_back(std::move(item));
   }
   const TemplateBank bank = without_gil(path, [&](const RepairNotes&) {

@@ -47,12 +47,7 @@ GlobalDescriptor random_global(std::uint64_t seed, const GlobalDescriptor& base,
   cv::RNG rng(seed);
   GlobalDescriptor g = base;
   for (float& v : g.shape_dna) v += static_cast<float>(rng.gaussian(noise));
-  double sum = 0.0;
-  for (float& v : g.distances) {
-    v = std::max(0.0f, v + static_cast<float>(rng.gaussian(noise * 0.1)));
-    sum += v;
-  }
-  for (float& v : g.distances) v = static_cast<float>(v / sum);
+  for (float& v : g.harmonics) v = std::max(0.0f, v + static_cast<float>(rng.gaussian(noise * 0.1)));
   return g;
 }
 
@@ -65,7 +60,7 @@ std::vector<LabelledDescriptor> noisy_classes(double noise) {
     const cv::Mat base = random_matrix(50 + static_cast<std::uint64_t>(c));
     GlobalDescriptor g;
     for (int k = 0; k < 10; ++k) g.shape_dna.push_back(static_cast<float>(0.3 * k + 0.2 * c * (k % 3)));
-    for (int k = 0; k < 8; ++k) g.distances.push_back(static_cast<float>(1 + ((k + c) % 4)));
+    for (int k = 0; k < 8; ++k) g.harmonics.push_back(static_cast<float>(0.1 * (1 + ((k + c) % 4))));
     g = random_global(7 + static_cast<std::uint64_t>(c), g, 0.0);
     for (int k = 0; k < 6; ++k) {
       const auto seed = static_cast<std::uint64_t>(100 * c + k);
@@ -117,8 +112,8 @@ TEST(FusedDistance, SetHoldsEveryPairAndEachShapesScales) {
     EXPECT_DOUBLE_EQ(one.channels[static_cast<std::size_t>(c)](2, 11), d[static_cast<std::size_t>(c)]);
   EXPECT_DOUBLE_EQ(d[0], 1.0 - match_score(m[2], m[11], MatchMetric::CCoeffNormed));
   EXPECT_DOUBLE_EQ(d[1], shape_dna_distance(g[2], g[11]));
-  EXPECT_DOUBLE_EQ(d[2], distance_histogram_distance(g[2], g[11]));
-  // Item 5's scale in the D2 channel: its 7th nearest other item there.
+  EXPECT_DOUBLE_EQ(d[2], harmonics_distance(g[2], g[11]));
+  // Item 5's scale in the shell-harmonics channel: its 7th nearest other item there.
   std::vector<double> row;
   for (std::size_t j = 0; j < items.size(); ++j)
     if (j != 5) row.push_back(one.channels[2](5, static_cast<Eigen::Index>(j)));
@@ -176,7 +171,7 @@ TEST(FusedDistance, BankKeepsGlobalsAndScalesAndClassifiesItsMembers) {
   EXPECT_EQ(back.scales, bank.scales);
   for (std::size_t t = 0; t < bank.templates.size(); ++t) {
     EXPECT_EQ(back.templates[t].global.shape_dna, bank.templates[t].global.shape_dna);
-    EXPECT_EQ(back.templates[t].global.distances, bank.templates[t].global.distances);
+    EXPECT_EQ(back.templates[t].global.harmonics, bank.templates[t].global.harmonics);
   }
   const Prediction p = classify_fused(back, items[4].matrix, items[4].global);
   EXPECT_EQ(p.label, items[4].label);
@@ -218,7 +213,7 @@ TEST(FusedDistance, AQueryBeyondTheBanksOwnNearestDistancesIsUnknown) {
   // Another class altogether: a descriptor and global descriptor of its own.
   GlobalDescriptor far = items[0].global;
   for (float& v : far.shape_dna) v = -v * 3.0f;
-  std::reverse(far.distances.begin(), far.distances.end());
+  std::reverse(far.harmonics.begin(), far.harmonics.end());
   const Prediction p = classify_fused(bank, random_matrix(999), far);
   EXPECT_TRUE(p.unknown);
   EXPECT_GT(p.score, bank.unknown_above);

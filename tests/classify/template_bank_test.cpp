@@ -415,7 +415,7 @@ TEST_F(BankFile, MissingAndForeignFilesAreRefused) {
   expect_refused(path("text.yml"));
   write_text(path("binary.yml.gz"), std::string("\x01\x02\x00\xff garbage", 12));
   expect_refused(path("binary.yml.gz"));
-  write_text(path("other.yml"), "%YAML:1.0\n---\nformat: isc-bank-2\n");
+  write_text(path("other.yml"), "%YAML:1.0\n---\nformat: isc-bank-3\n");
   expect_refused(path("other.yml"), "not an isc template bank");
   // A descriptor file is not a bank.
   DescriptorRecord record;
@@ -424,6 +424,24 @@ TEST_F(BankFile, MissingAndForeignFilesAreRefused) {
   record.descriptor.samples.assign(kRows, 0);
   write_descriptor(path("descriptor.yml.gz"), record);
   expect_refused(path("descriptor.yml.gz"), "not an isc template bank");
+}
+
+TEST_F(BankFile, BanksOfTheFormatsBeforeShellHarmonicsAreRefusedWithWhatToDo) {
+  // Their global descriptors are D2 histograms, which the fused distance no
+  // longer compares: read as they are, they would be scored wrongly.
+  const std::string why =
+      "a bank of an older isc format (its global descriptors are D2 histograms, this isc's are "
+      "shell harmonics): rebuild it with isc build-bank";
+  write_text(path("old.yml"), "%YAML:1.0\n---\nformat: isc-bank-1\nvertices: 200\n");
+  expect_refused(path("old.yml"), why);
+  gzFile out = gzopen(path("old.yml.gz").c_str(), "wb");
+  ASSERT_NE(out, nullptr);
+  const std::string text = "%YAML:1.0\n---\nformat: isc-bank-1\n";
+  ASSERT_EQ(gzwrite(out, text.data(), static_cast<unsigned>(text.size())), static_cast<int>(text.size()));
+  gzclose(out);
+  expect_refused(path("old.yml.gz"), why);
+  write_text(path("old.iscbank"), std::string("isc-bank-b1\n") + std::string(40, '\0'));
+  expect_refused(path("old.iscbank"), why);
 }
 
 // ---- evaluation -----------------------------------------------------------
@@ -624,7 +642,7 @@ TEST(ClassifyQuery, GivesWhatEachMethodGivesUnderItsName) {
 
 TEST_F(BankFile, FilesThatInflateBeyondTheLimitAreRefusedBeforeParsing) {
   // isc's header, then 4 MiB of blank lines: a few kB of gzip.
-  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-1\n", what = "an isc template bank";
+  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-2\n", what = "an isc template bank";
   const std::string gz = path("bomb.yml.gz");
   gzFile out = gzopen(gz.c_str(), "wb9");
   ASSERT_NE(out, nullptr);
@@ -650,10 +668,10 @@ TEST_F(BankFile, FilesThatInflateBeyondTheLimitAreRefusedBeforeParsing) {
 }
 
 TEST_F(BankFile, OnlyTextThatBeginsWithTheHeaderReachesTheParser) {
-  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-1\n", what = "an isc template bank";
+  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-2\n", what = "an isc template bank";
   for (const std::string& text :
        std::vector<std::string>{std::string(), header.substr(0, header.size() - 1),
-                                "%YAML:1.0\n---\nformat: isc-bank-2\n", "%YAML:1.0\n---\nformat: isc-descriptor-1\n"}) {
+                                "%YAML:1.0\n---\nformat: isc-bank-3\n", "%YAML:1.0\n---\nformat: isc-descriptor-1\n"}) {
     write_text(path("head.yml"), text);
     try {
       check_storage(path("head.yml"), header, what);
@@ -676,7 +694,7 @@ TEST_F(BankFile, DeeplyNestedTextIsRefusedBeforeTheParser) {
   // overflow its stack (SIGSEGV; 30 000 did not, on an 8 MiB stack). 20 000
   // make a small file, far past the limit (the crash itself is kept in
   // tests/fuzz/regressions/fuzz_bank/deep-nesting.yml, run by the CLI test).
-  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-1\n", what = "an isc template bank";
+  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-2\n", what = "an isc template bank";
   const auto nested = [](std::size_t n, char open, char close) {
     return "x: " + std::string(n, open) + std::string(n, close) + "\n";
   };

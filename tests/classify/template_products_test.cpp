@@ -124,7 +124,7 @@ std::vector<LabelledDescriptor> noisy_items(int count) {
     LabelledDescriptor d{m + noise, label, "item" + std::to_string(i) + ".off"};
     cv::RNG g(static_cast<std::uint64_t>(200 + i));
     for (int k = 0; k < 30; ++k) d.global.shape_dna.push_back(static_cast<float>(label + g.gaussian(0.8)));
-    for (int k = 0; k < 32; ++k) d.global.distances.push_back(static_cast<float>(g.uniform(0.0, 0.06)));
+    for (int k = 0; k < 64; ++k) d.global.harmonics.push_back(static_cast<float>(g.uniform(0.0, 0.06)));
     items.push_back(d);
   }
   return items;

@@ -155,9 +155,9 @@ TEST_F(BankCli, BinaryAndYamlBanksGiveTheSameAnswers) {
   ASSERT_EQ(isc("build-bank train.csv -o bank.yml.gz --points 20" + kFast + cache()).status, 0);
   ASSERT_EQ(isc("build-bank train.csv -o forced.yml --format binary --points 20" + kFast + cache()).status, 0);
   ASSERT_EQ(isc("build-bank train.csv -o forced.bank --format yaml --points 20" + kFast + cache()).status, 0);
-  EXPECT_EQ(slurp(file("bank.iscbank")).substr(0, 12), "isc-bank-b1\n");
+  EXPECT_EQ(slurp(file("bank.iscbank")).substr(0, 12), "isc-bank-b2\n");
   EXPECT_EQ(slurp(file("forced.yml")), slurp(file("bank.iscbank")));
-  EXPECT_EQ(slurp(file("forced.bank")).rfind("%YAML:1.0\n---\nformat: isc-bank-1\n", 0), 0u);
+  EXPECT_EQ(slurp(file("forced.bank")).rfind("%YAML:1.0\n---\nformat: isc-bank-2\n", 0), 0u);
   const std::string query = " sphere1.off torus0.off torus2.off --json" + cache();
   for (const std::string by : {"fused", "template --metric all", "matching"}) {
     const RunResult yaml = isc("classify --bank bank.yml.gz --by " + by + query);

@@ -83,7 +83,7 @@ TEST_F(DescribeFile, OfAMeshInMemoryIsThatOfItsFile) {
   EXPECT_TRUE(same_bytes(from_memory.sampling_rows, from_file.sampling_rows));
   EXPECT_EQ(from_memory.descriptor.samples, from_file.descriptor.samples);
   EXPECT_EQ(from_memory.descriptor.global.shape_dna, from_file.descriptor.global.shape_dna);
-  EXPECT_EQ(from_memory.descriptor.global.distances, from_file.descriptor.global.distances);
+  EXPECT_EQ(from_memory.descriptor.global.harmonics, from_file.descriptor.global.harmonics);
   EXPECT_EQ(from_memory.sampling_rows.rows, options.samples) << "the sampling form keeps a row per sample";
   EXPECT_EQ(from_memory.descriptor.matrix.rows, options.quantiles);
 }

@@ -19,7 +19,7 @@ namespace isc::detail {
 namespace {
 
 constexpr std::uint32_t kByteOrder = 0x01020304u;
-constexpr char kHeaderPrefix[] = "%YAML:1.0\n---\nformat: isc-bank-b1\n";
+constexpr char kHeaderPrefix[] = "%YAML:1.0\n---\nformat: isc-bank-b2\n";
 /// The header holds parameters and class names only.
 constexpr std::uint64_t kMaxHeaderBytes = std::uint64_t{1} << 20;
 
@@ -96,7 +96,7 @@ cv::Mat get_matrix(Reader& r, std::size_t payload, std::uint64_t& budget) {
 std::string header_text(const TemplateBank& bank) {
   cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
   fs << "format"
-     << "isc-bank-b1";
+     << "isc-bank-b2";
   write_bank_header(fs, bank);
   if (bank.settings.points > 0) fs << "points" << bank.settings.points;
   return fs.releaseAndGetString();
@@ -126,7 +126,7 @@ std::string payload_of(const TemplateBank& bank) {
       put_matrix(w, t.matrix);
       if (with_global) {
         w.floats(t.global.shape_dna);
-        w.floats(t.global.distances);
+        w.floats(t.global.harmonics);
       }
     }
   };
@@ -158,7 +158,7 @@ TemplateBank parse_binary_bank_payload(const char* data, std::size_t size, const
         t.matrix = get_matrix(r, size, budget);
         if (with_global) {
           t.global.shape_dna = r.floats();
-          t.global.distances = r.floats();
+          t.global.harmonics = r.floats();
         }
         into.push_back(std::move(t));
       }

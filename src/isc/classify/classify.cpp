@@ -207,7 +207,7 @@ void check_fused_query(const TemplateBank& bank, const cv::Mat& descriptor, cons
     throw InvalidInput("classify fused: the bank holds no global descriptors (rebuild it with this version of isc)");
   check_query_shape(bank, descriptor);
   const GlobalDescriptor& first = bank.templates.front().global;
-  if (global.shape_dna.empty() || global.distances.size() != first.distances.size())
+  if (global.shape_dna.empty() || global.harmonics.size() != first.harmonics.size())
     throw InvalidInput("classify fused: the query's global descriptor does not fit the bank's");
 }
 

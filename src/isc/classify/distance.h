@@ -33,7 +33,7 @@ struct EnumTable<ScoringMethod> {
   static constexpr EnumEntry<ScoringMethod> entries[] = {
       {ScoringMethod::Template, "template", "cv::matchTemplate of the descriptors"},
       {ScoringMethod::Matching, "matching", "minimum-cost chi-squared assignment of the points"},
-      {ScoringMethod::Fused, "fused", "template, Shape-DNA and D2 distances, each over its local scale"},
+      {ScoringMethod::Fused, "fused", "template, Shape-DNA and shell-harmonics distances, each over its local scale"},
   };
 };
 

@@ -22,7 +22,7 @@ ChannelDistances channel_distances(const cv::Mat& a, const GlobalDescriptor& glo
 
 ChannelDistances channel_distances(double template_distance, const GlobalDescriptor& global_a,
                                    const GlobalDescriptor& global_b) {
-  return {template_distance, shape_dna_distance(global_a, global_b), distance_histogram_distance(global_a, global_b)};
+  return {template_distance, shape_dna_distance(global_a, global_b), harmonics_distance(global_a, global_b)};
 }
 
 double local_scale(std::vector<double> distances, int k) {

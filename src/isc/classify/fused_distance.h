@@ -4,7 +4,7 @@
 //
 //   channels: the template distance (1 − ccoeff_normed of the two
 //             column-normalized ISC-HKS matrices), the Shape-DNA distance
-//             and the D2 distance (global_descriptor.h);
+//             and the shell-harmonics distance (global_descriptor.h);
 //   scale σ:  of a shape in a channel, its distance to its k-th nearest
 //             other shape of the set it is compared with (k = 7), the
 //             "local scaling" of Zelnik-Manor and Perona (NIPS 2004);
@@ -29,7 +29,7 @@
 
 namespace isc {
 
-constexpr int kFusedChannels = 3;  ///< template, Shape-DNA, D2
+constexpr int kFusedChannels = 3;  ///< template, Shape-DNA, shell harmonics
 /// The neighbour whose distance is a shape's local scale (Zelnik-Manor and
 /// Perona's choice; leave-one-out on the shared set moves by a mesh or two
 /// between 5 and 9).

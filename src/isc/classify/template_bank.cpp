@@ -60,7 +60,7 @@ std::string bank_checksum(const TemplateBank& bank) {
     for (const auto& t : bank.templates) {
       h.add(t.global.shape_dna.data(), sizeof(float) * t.global.shape_dna.size());
       h.add("|");
-      h.add(t.global.distances.data(), sizeof(float) * t.global.distances.size());
+      h.add(t.global.harmonics.data(), sizeof(float) * t.global.harmonics.size());
     }
     for (const auto& s : bank.scales) h.add(s.data(), sizeof(double) * s.size());
     h.add(&bank.unknown_above, sizeof(bank.unknown_above));
@@ -77,31 +77,31 @@ std::string bank_checksum(const TemplateBank& bank) {
 GlobalDescriptor mean_global(const std::vector<GlobalDescriptor>& group) {
   std::size_t dna = group.front().shape_dna.size();
   for (const auto& g : group) dna = std::min(dna, g.shape_dna.size());
-  std::vector<double> a(dna, 0.0), b(group.front().distances.size(), 0.0);
+  std::vector<double> a(dna, 0.0), b(group.front().harmonics.size(), 0.0);
   for (const auto& g : group) {
     for (std::size_t k = 0; k < dna; ++k) a[k] += g.shape_dna[k];
-    for (std::size_t k = 0; k < b.size(); ++k) b[k] += g.distances[k];
+    for (std::size_t k = 0; k < b.size(); ++k) b[k] += g.harmonics[k];
   }
   const auto n = static_cast<double>(group.size());
   GlobalDescriptor mean;
   for (double v : a) mean.shape_dna.push_back(static_cast<float>(v / n));
-  for (double v : b) mean.distances.push_back(static_cast<float>(v / n));
+  for (double v : b) mean.harmonics.push_back(static_cast<float>(v / n));
   return mean;
 }
 
-/// A template's global descriptor: nodes "shape_dna" and "d2" (number
+/// A template's global descriptor: nodes "shape_dna" and "harmonics" (number
 /// sequences, both or neither); finite values, at most 10 000 in each.
 GlobalDescriptor read_global(const cv::FileNode& node, const std::string& path) {
-  const char* names[] = {"shape_dna", "d2"};
+  const char* names[] = {"shape_dna", "harmonics"};
   GlobalDescriptor g;
-  std::vector<float>* lists[] = {&g.shape_dna, &g.distances};
+  std::vector<float>* lists[] = {&g.shape_dna, &g.harmonics};
   int present = 0;
   for (const char* name : names) present += !node[name].empty();
   if (present == 0) return g;
   for (int k = 0; k < 2; ++k) {
     const cv::FileNode list = node[names[k]];
     if (!list.isSeq() || list.size() == 0 || list.size() > 10000)
-      throw IoError(path + ": a template's 'shape_dna' and 'd2' must both be non-empty lists");
+      throw IoError(path + ": a template's 'shape_dna' and 'harmonics' must both be non-empty lists");
     for (const auto& v : list) {
       if (!v.isReal() && !v.isInt()) throw IoError(path + ": a template's '" + names[k] + "' holds a non-number");
       const auto x = static_cast<float>(static_cast<double>(v));
@@ -112,10 +112,10 @@ GlobalDescriptor read_global(const cv::FileNode& node, const std::string& path) 
   return g;
 }
 
-/// Every member has a global descriptor, all with histograms of one length.
+/// Every member has a global descriptor, all with shell harmonics of one length.
 bool all_have_global(const std::vector<LabelledDescriptor>& members) {
   for (const auto& m : members)
-    if (!m.global.complete() || m.global.distances.size() != members.front().global.distances.size()) return false;
+    if (!m.global.complete() || m.global.harmonics.size() != members.front().global.harmonics.size()) return false;
   return true;
 }
 
@@ -255,10 +255,15 @@ void read_bank_header(const cv::FileNode& root, const std::string& path, Templat
 
 namespace {
 
+/// Why a bank of the formats before shell harmonics is refused.
+constexpr char kOlderBank[] =
+    "a bank of an older isc format (its global descriptors are D2 histograms, this isc's are shell harmonics): "
+    "rebuild it with isc build-bank";
+
 void write_yaml_bank(const std::string& path, const TemplateBank& bank) {
   write_storage(path, "bank", [&](cv::FileStorage& fs) {
     fs << "format"
-       << "isc-bank-1";
+       << "isc-bank-2";
     detail::write_bank_header(fs, bank);
     auto write_list = [&fs](const std::string& name, const std::vector<Template>& list) {
       fs << name << "[";
@@ -267,7 +272,7 @@ void write_yaml_bank(const std::string& path, const TemplateBank& bank) {
         fs << "class" << t.label;
         fs << "source" << t.source;
         fs << "matrix" << t.matrix;
-        if (!t.global.empty()) fs << "shape_dna" << t.global.shape_dna << "d2" << t.global.distances;
+        if (!t.global.empty()) fs << "shape_dna" << t.global.shape_dna << "harmonics" << t.global.harmonics;
         fs << "}";
       }
       fs << "]";
@@ -292,14 +297,25 @@ void write_yaml_bank(const std::string& path, const TemplateBank& bank) {
 /// Reads a YAML bank: its nodes, then its checksum once check_bank has
 /// passed. Returns the bank and the stored checksum.
 std::pair<TemplateBank, std::string> read_yaml_bank(const std::string& path) {
-  check_storage(path, "%YAML:1.0\n---\nformat: isc-bank-1\n", "an isc template bank");
+  try {
+    check_storage(path, "%YAML:1.0\n---\nformat: isc-bank-2\n", "an isc template bank");
+  } catch (const IoError&) {
+    bool older = true;
+    try {
+      check_storage(path, "%YAML:1.0\n---\nformat: isc-bank-1\n", "an isc template bank");
+    } catch (const IoError&) {
+      older = false;
+    }
+    if (older) throw IoError(path + ": " + kOlderBank);
+    throw;
+  }
   TemplateBank bank;
   std::string checksum;
   detail::with_storage_errors(path, "bank file", [&] {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) throw IoError(path + ": cannot open bank file");
     const cv::FileNode format = fs["format"];
-    if (!format.isString() || format.string() != "isc-bank-1") throw IoError(path + ": not an isc template bank");
+    if (!format.isString() || format.string() != "isc-bank-2") throw IoError(path + ": not an isc template bank");
     detail::read_bank_header(fs.root(), path, bank);
     auto read_list = [&](const cv::FileNode& list, std::vector<Template>& into) {
       for (const auto& node : list) {
@@ -363,7 +379,7 @@ void check_bank(const std::string& path, const TemplateBank& bank) {
   const std::string shape = std::to_string(o.rows()) + " x " + std::to_string(o.columns());
   for (const auto& t : bank.templates)
     if (bank.has_global() != t.global.complete() || (!bank.has_global() && !t.global.empty()) ||
-        (bank.has_global() && t.global.distances.size() != bank.templates.front().global.distances.size()))
+        (bank.has_global() && t.global.harmonics.size() != bank.templates.front().global.harmonics.size()))
       throw IoError(path +
                     ": global descriptors and 'scales' must be given for every template or none, histograms "
                     "of one length");
@@ -407,6 +423,7 @@ void write_bank(const std::string& path, const TemplateBank& bank, BankFormat fo
 }
 
 TemplateBank read_bank(const std::string& path) {
+  // (Format 1 and b1 held D2 histograms where shell harmonics are now.)
   // Only regular files: opening a named pipe nobody writes to would hang.
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
@@ -415,6 +432,9 @@ TemplateBank read_bank(const std::string& path) {
   if (!in) throw IoError(path + ": cannot open bank file");
   char magic[detail::kBinaryBankMagicSize] = {};
   in.read(magic, sizeof magic);
+  if (in.gcount() == static_cast<std::streamsize>(sizeof magic) &&
+      std::memcmp(magic, detail::kOldBinaryBankMagic, sizeof magic) == 0)
+    throw IoError(path + ": " + kOlderBank);
   if (in.gcount() != static_cast<std::streamsize>(sizeof magic) ||
       std::memcmp(magic, detail::kBinaryBankMagic, sizeof magic) != 0) {
     auto [bank, checksum] = read_yaml_bank(path);

@@ -135,8 +135,8 @@ enum class BankFormat {
   /// classify reads fastest, and a third the size of the YAML.
   Binary,
   /// OpenCV FileStorage (YAML, gzip when the name ends in .gz): format
-  /// "isc-bank-1", the parameters, the class names, the templates (with
-  /// global descriptors: each also "shape_dna" and "d2", and the bank nodes
+  /// "isc-bank-2", the parameters, the class names, the templates (with
+  /// global descriptors: each also "shape_dna" and "harmonics", and the bank nodes
   /// "scales", templates × kFusedChannels, and "unknown_above") and, with
   /// settings.points > 0, nodes "points" and "point_sets". For reading by
   /// eye or by other programs.
@@ -163,7 +163,8 @@ void write_bank(const std::string& path, const TemplateBank& bank);
 /// Reads what write_bank wrote, in either format (told apart by the first
 /// bytes, not the name), and checks it (shapes, labels, parameters). Throws
 /// IoError naming the path for a missing, truncated, tampered or otherwise
-/// malformed file.
+/// malformed file, and for a bank of the formats before shell harmonics
+/// (isc-bank-1, isc-bank-b1: D2 histograms), which must be rebuilt.
 TemplateBank read_bank(const std::string& path);
 
 }  // namespace isc

@@ -225,7 +225,7 @@ Descriptor describe_near_origin(const TriMesh& mesh, const DescriptorOptions& op
   Descriptor d;
   d.samples = samples.vertices;
   d.global.shape_dna = shape_dna(eigen.values);
-  d.global.distances = distance_histogram(mesh.V, samples.vertices);
+  d.global.harmonics = shell_harmonics(mesh);
   switch (options.order) {
     case RowOrder::Sampling:
       d.matrix = matrix;

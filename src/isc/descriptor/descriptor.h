@@ -21,8 +21,8 @@ namespace isc {
 struct Descriptor {
   cv::Mat matrix;            ///< samples × (R·A·T), CV_32FC1
   std::vector<int> samples;  ///< the sample vertices: of each row, or for ColumnSorted in sampling order
-  /// The shape's Shape-DNA profile (of the descriptor's spectrum) and the D2
-  /// histogram of its samples (global_descriptor.h).
+  /// The shape's Shape-DNA profile (of the descriptor's spectrum) and its
+  /// surface's shell harmonics (global_descriptor.h).
   GlobalDescriptor global;
 };
 

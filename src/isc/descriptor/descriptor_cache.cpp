@@ -26,7 +26,7 @@ namespace {
 
 // Entry layout (native byte order; the byte-order mark makes a file from a
 // machine of the other order a miss, not garbage):
-//   "isc-cache-5\n"                       12 bytes
+//   "isc-cache-6\n"                       12 bytes
 //   uint32 0x01020304                     byte-order mark
 //   uint32 length, then that many bytes   the entry's own key, so that an
 //                                         entry copied or linked under
@@ -38,11 +38,11 @@ namespace {
 //   float  rows·cols                      row-major
 //   int32 count, then count int32         sample vertices
 //   int32 count, then count float         the global Shape-DNA profile
-//   int32 count, then count float         the global D2 histogram
+//   int32 count, then count float         the global shell harmonics
 //   uint32 count, then count texts        the intake's repair notes (each
 //                                         uint32 length, then the bytes)
 //   uint64 FNV-1a of every byte before it
-constexpr char kMagic[] = "isc-cache-5\n";
+constexpr char kMagic[] = "isc-cache-6\n";
 constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
 constexpr std::uint32_t kByteOrder = 0x01020304u;
 // No descriptor comes near this (500 × 1200 floats is 2.4 MB); a larger
@@ -100,7 +100,9 @@ std::string DescriptorCache::key(const std::string& mesh_path, std::size_t verti
   Fnv1a64 h;
   // Bump when a change to the pipeline changes descriptors for the same
   // parameters, so old entries are not reused.
-  h.add("isc-cache-2");  // 2: far meshes resampled and described near the origin (working_origin)
+  // 2: far meshes resampled and described near the origin (working_origin);
+  // 3: shell harmonics instead of the D2 histogram.
+  h.add("isc-cache-3");
   h.add(bytes.data(), bytes.size());
   h.add(std::to_string(vertices));
   h.add(to_string(options));
@@ -153,7 +155,7 @@ std::optional<Descriptor> DescriptorCache::load(const std::string& key, std::siz
     if (count > 0)
       std::memcpy(d.samples.data(), r.take(d.samples.size() * sizeof(int)), d.samples.size() * sizeof(int));
     d.global.shape_dna = r.floats();
-    d.global.distances = r.floats();
+    d.global.harmonics = r.floats();
     const auto notes = r.get<std::uint32_t>();
     if (notes > body) throw IoError("notes");
     std::vector<std::string> stored_repairs;
@@ -194,7 +196,7 @@ void DescriptorCache::store(const std::string& key, const DescriptorRecord& reco
   w.put(static_cast<std::int32_t>(record.descriptor.samples.size()));
   w.bytes(record.descriptor.samples.data(), record.descriptor.samples.size() * sizeof(int));
   w.floats(record.descriptor.global.shape_dna);
-  w.floats(record.descriptor.global.distances);
+  w.floats(record.descriptor.global.harmonics);
   w.put(static_cast<std::uint32_t>(record.repairs.size()));
   for (const std::string& note : record.repairs) w.text(note);
   const std::uint64_t checksum = Fnv1a64().add(w.buffer().data(), w.buffer().size()).value();

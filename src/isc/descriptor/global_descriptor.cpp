@@ -1,8 +1,10 @@
 #include "isc/descriptor/global_descriptor.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "isc/core/exceptions.h"
 
@@ -26,53 +28,110 @@ std::vector<float> shape_dna(const Eigen::VectorXd& eigenvalues, int count) {
   return out;
 }
 
-namespace {
+std::vector<float> shell_harmonics(const TriMesh& mesh, int shells, int bands) {
+  if (shells < 1 || bands < 1) throw InvalidInput("shell harmonics: shells and bands must be at least 1");
+  const auto n = mesh.V.rows();
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (mesh.F(f, k) < 0 || mesh.F(f, k) >= n)
+        throw InvalidInput("shell harmonics: face " + std::to_string(f) + " refers to vertex " +
+                           std::to_string(mesh.F(f, k)) + " (" + std::to_string(n) + " vertices)");
+  // The quadrature points and their weights (a third of their face's area).
+  const std::size_t count = 3 * static_cast<std::size_t>(mesh.F.rows());
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> weights;
+  points.reserve(count);
+  weights.reserve(count);
+  double area = 0.0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
+    const double third = (b - a).cross(c - a).norm() / 6.0;
+    const Eigen::Vector3d at[3] = {(4 * a + b + c) / 6, (a + 4 * b + c) / 6, (a + b + 4 * c) / 6};
+    for (const Eigen::Vector3d& p : at) {
+      points.push_back(p);
+      weights.push_back(third);
+      centre += third * p;
+    }
+    area += 3 * third;
+  }
+  if (!(area > 0.0) || !std::isfinite(area)) throw InvalidInput("shell harmonics: the surface has no area");
+  centre /= area;
+  double rho = 0.0;
+  for (std::size_t i = 0; i < count; ++i) rho += weights[i] * (points[i] - centre).norm();
+  rho /= area;
+  if (!(rho > 0.0) || !std::isfinite(rho)) throw InvalidInput("shell harmonics: the surface's points all coincide");
 
-void check_samples(const char* what, const std::vector<int>& samples, Eigen::Index vertices, int bins) {
-  if (bins < 1) throw InvalidInput(std::string(what) + ": bins must be at least 1");
-  if (samples.size() < 2) throw InvalidInput(std::string(what) + ": needs at least two samples");
-  for (int s : samples)
-    if (s < 0 || s >= vertices)
-      throw InvalidInput(std::string(what) + ": sample " + std::to_string(s) + " is not a vertex (" +
-                         std::to_string(vertices) + " vertices)");
-}
-
-/// The histogram of the pair distances `d`, each over their mean.
-std::vector<float> relative_histogram(const char* what, const std::vector<double>& d, int bins) {
-  double sum = 0.0;
-  for (double v : d) sum += v;
-  const double mean = sum / static_cast<double>(d.size());
-  if (!(mean > 0.0) || !std::isfinite(mean)) throw InvalidInput(std::string(what) + ": the samples all coincide");
-  std::vector<double> counts(static_cast<std::size_t>(bins), 0.0);
-  for (double v : d) {
-    const double at = v / mean / kDistanceRange * bins;
-    counts[static_cast<std::size_t>(std::clamp(static_cast<int>(at), 0, bins - 1))] += 1.0;
+  // re + i·im at cell (s · bands + l) · bands + m: Σ_p w_ps y_lm(θ_p) e^{i m φ_p}
+  // for m ≥ 0, y_lm(θ) = Y_lm(θ, 0); each m < 0 has the modulus of −m.
+  const auto at_lm = [bands](int l, int m) { return static_cast<std::size_t>(l * bands + m); };
+  const auto cells =
+      static_cast<std::size_t>(shells) * static_cast<std::size_t>(bands) * static_cast<std::size_t>(bands);
+  std::vector<double> re(cells, 0.0), im(cells, 0.0);
+  std::vector<double> y(static_cast<std::size_t>(bands) * static_cast<std::size_t>(bands));
+  std::vector<double> cos_m(static_cast<std::size_t>(bands), 0.0), sin_m(static_cast<std::size_t>(bands), 0.0);
+  cos_m[0] = 1.0;
+  // y_lm = a_lm (cos θ y_{l−1,m} − b_lm y_{l−2,m}) for l ≥ m + 2.
+  std::vector<double> recurrence_a(y.size(), 0.0), recurrence_b(y.size(), 0.0);
+  for (int l = 2; l < bands; ++l)
+    for (int m = 0; m + 2 <= l; ++m) {
+      const double l2 = static_cast<double>(l) * l, m2 = static_cast<double>(m) * m, k2 = (l - 1.0) * (l - 1.0);
+      recurrence_a[at_lm(l, m)] = std::sqrt((4 * l2 - 1) / (l2 - m2));
+      recurrence_b[at_lm(l, m)] = std::sqrt((k2 - m2) / (4 * k2 - 1));
+    }
+  for (std::size_t i = 0; i < count; ++i) {
+    const Eigen::Vector3d x = (points[i] - centre) / rho;
+    const double r = x.norm();
+    const double w = weights[i] / area;
+    // The shells whose middles r lies between, and the share of the outer.
+    const double at = std::clamp(r / kHarmonicRange * shells - 0.5, 0.0, shells - 1.0);
+    const int inner = std::min(static_cast<int>(at), shells - 1);
+    const double outer_share = at - inner;
+    // A point at the centre has no direction: it counts in degree 0 only.
+    const int top = r > 0.0 ? bands : 1;
+    // y_lm = Y_lm(θ, 0) by the three-term recurrences of the orthonormal
+    // associated Legendre functions in cos θ and sin θ, and e^{i m φ} by
+    // powers of e^{i φ}: no trigonometric call.
+    const double rxy = std::hypot(x.x(), x.y());
+    const double cos_theta = r > 0.0 ? x.z() / r : 1.0, sin_theta = r > 0.0 ? rxy / r : 0.0;
+    const double cos_phi = rxy > 0.0 ? x.x() / rxy : 1.0, sin_phi = rxy > 0.0 ? x.y() / rxy : 0.0;
+    for (int m = 1; m < top; ++m) {
+      const auto k = static_cast<std::size_t>(m);
+      cos_m[k] = cos_m[k - 1] * cos_phi - sin_m[k - 1] * sin_phi;
+      sin_m[k] = sin_m[k - 1] * cos_phi + cos_m[k - 1] * sin_phi;
+    }
+    y[0] = 0.5 / std::sqrt(M_PI);
+    for (int m = 0; m < top; ++m) {
+      if (m > 0) y[at_lm(m, m)] = -std::sqrt((2.0 * m + 1) / (2.0 * m)) * sin_theta * y[at_lm(m - 1, m - 1)];
+      if (m + 1 < top) y[at_lm(m + 1, m)] = std::sqrt(2.0 * m + 3) * cos_theta * y[at_lm(m, m)];
+      for (int l = m + 2; l < top; ++l)
+        y[at_lm(l, m)] = recurrence_a[at_lm(l, m)] *
+                         (cos_theta * y[at_lm(l - 1, m)] - recurrence_b[at_lm(l, m)] * y[at_lm(l - 2, m)]);
+    }
+    for (const auto& [shell, share] : {std::pair{inner, 1.0 - outer_share}, std::pair{inner + 1, outer_share}}) {
+      if (shell >= shells || share == 0.0) continue;
+      const double ws = w * share;
+      for (int l = 0; l < top; ++l)
+        for (int m = 0; m <= l; ++m) {
+          const std::size_t cell = static_cast<std::size_t>(shell) * bands * bands + at_lm(l, m);
+          const double v = ws * y[at_lm(l, m)];
+          re[cell] += v * cos_m[static_cast<std::size_t>(m)];
+          im[cell] += v * sin_m[static_cast<std::size_t>(m)];
+        }
+    }
   }
   std::vector<float> out;
-  out.reserve(counts.size());
-  for (double c : counts) out.push_back(static_cast<float>(c / static_cast<double>(d.size())));
+  out.reserve(static_cast<std::size_t>(shells) * static_cast<std::size_t>(bands));
+  for (int s = 0; s < shells; ++s)
+    for (int l = 0; l < bands; ++l) {
+      double energy = 0.0;
+      for (int m = 0; m <= l; ++m) {
+        const std::size_t cell = static_cast<std::size_t>(s) * bands * bands + at_lm(l, m);
+        energy += (m == 0 ? 1.0 : 2.0) * (re[cell] * re[cell] + im[cell] * im[cell]);
+      }
+      out.push_back(static_cast<float>(std::sqrt(energy)));
+    }
   return out;
-}
-
-double l1(const std::vector<float>& a, const std::vector<float>& b, const char* what) {
-  if (a.empty() || a.size() != b.size())
-    throw InvalidInput(std::string(what) + ": histograms of " + std::to_string(a.size()) + " and " +
-                       std::to_string(b.size()) + " bins");
-  double s = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) s += std::abs(static_cast<double>(a[k]) - b[k]);
-  return s;
-}
-
-}  // namespace
-
-std::vector<float> distance_histogram(const Eigen::MatrixXd& vertices, const std::vector<int>& samples, int bins) {
-  check_samples("D2 histogram", samples, vertices.rows(), bins);
-  const std::size_t n = samples.size();
-  std::vector<double> d;
-  d.reserve(n * (n - 1) / 2);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) d.push_back((vertices.row(samples[i]) - vertices.row(samples[j])).norm());
-  return relative_histogram("D2 histogram", d, bins);
 }
 
 double shape_dna_distance(const GlobalDescriptor& a, const GlobalDescriptor& b) {
@@ -86,8 +145,16 @@ double shape_dna_distance(const GlobalDescriptor& a, const GlobalDescriptor& b) 
   return std::sqrt(s);
 }
 
-double distance_histogram_distance(const GlobalDescriptor& a, const GlobalDescriptor& b) {
-  return l1(a.distances, b.distances, "D2 distance");
+double harmonics_distance(const GlobalDescriptor& a, const GlobalDescriptor& b) {
+  if (a.harmonics.empty() || a.harmonics.size() != b.harmonics.size())
+    throw InvalidInput("shell harmonics distance: " + std::to_string(a.harmonics.size()) + " and " +
+                       std::to_string(b.harmonics.size()) + " values");
+  double s = 0.0;
+  for (std::size_t k = 0; k < a.harmonics.size(); ++k) {
+    const double e = static_cast<double>(a.harmonics[k]) - b.harmonics[k];
+    s += e * e;
+  }
+  return std::sqrt(s);
 }
 
 }  // namespace isc

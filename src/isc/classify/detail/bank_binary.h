@@ -3,7 +3,7 @@
 //
 // File (native byte order; the byte-order mark makes a file from a machine
 // of the other order an error, not garbage):
-//   "isc-bank-b1\n"                       12 bytes (kBinaryBankMagic)
+//   "isc-bank-b2\n"                       12 bytes (kBinaryBankMagic)
 //   uint32 0x01020304                     byte-order mark
 //   uint64 payload size                   at most kMaxStorageBytes
 //   uint64 FNV-1a of the payload
@@ -17,7 +17,8 @@
 //                                         matrix, then the global
 //                                         descriptor: int32 count + floats
 //                                         (Shape-DNA), int32 count + floats
-//                                         (D2); both empty for none
+//                                         (shell harmonics); both empty
+//                                         for none
 //   uint8 has scales                      1: count × kFusedChannels doubles
 //                                         (template order), then double
 //                                         unknown_above
@@ -37,7 +38,10 @@
 
 namespace isc::detail {
 
-constexpr char kBinaryBankMagic[] = "isc-bank-b1\n";
+constexpr char kBinaryBankMagic[] = "isc-bank-b2\n";
+/// The magic of the format before shell harmonics (D2 histograms instead),
+/// which read_bank names in its refusal.
+constexpr char kOldBinaryBankMagic[] = "isc-bank-b1\n";
 constexpr std::size_t kBinaryBankMagicSize = sizeof(kBinaryBankMagic) - 1;
 
 /// The nodes both formats share, written into and read from a FileStorage

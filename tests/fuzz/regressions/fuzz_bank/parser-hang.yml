@@ -1,6 +1,6 @@
 %YAML:1.0
 ---amt:orf
- isc-bank-1
+ isc-bank-2
 vertices: 200
 laplacian: idt
 eigenpairs: 20
