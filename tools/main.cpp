@@ -11,6 +11,11 @@
 #include <vector>
 #ifdef __GLIBC__
 #include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdlib>
 #endif
 
 #include "build_commit.h"
@@ -73,6 +78,29 @@ int run(int argc, char** argv) {
   return 0;
 }
 
+#ifdef __GLIBC__
+/// Asks for transparent huge pages on the heap's first 46 MiB: the heap is
+/// grown that far (a 30 MiB block, below the mmap threshold, plus the top
+/// pad) and given back to malloc, then madvise(MADV_HUGEPAGE) marks it. A
+/// 2 MiB page faults once where 512 small ones fault each: describe of a
+/// 10k-vertex mesh takes 1,400 page faults instead of 7,000 (BENCHMARKS.md).
+/// What glibc's tunable glibc.malloc.hugetlb=1 does, which a program cannot
+/// set for itself. Where the kernel says no (THP off), or malloc does not
+/// grow the heap by sbrk (a sanitizer's allocator), nothing changes.
+void heap_on_huge_pages() {
+  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+  void* const before = sbrk(0);
+  static void* volatile block;  // volatile: the pair below is not elided
+  block = std::malloc(std::size_t{30} << 20);
+  std::free(block);
+  void* const after = sbrk(0);
+  if (before == reinterpret_cast<void*>(-1) || after == reinterpret_cast<void*>(-1)) return;
+  const std::uintptr_t from = (reinterpret_cast<std::uintptr_t>(before) + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t to = reinterpret_cast<std::uintptr_t>(after) & ~(kHugePage - 1);
+  if (to > from) madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE);  // a refusal changes nothing
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -86,6 +114,7 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
   mallopt(M_TOP_PAD, 16 << 20);
+  heap_on_huge_pages();
 #endif
   // A closed pipe is a write error to report (below), not a silent death.
   std::signal(SIGPIPE, SIG_IGN);
