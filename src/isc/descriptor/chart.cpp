@@ -30,6 +30,11 @@ class VertexQueue {
     }
     up(where_[v]);
   }
+  /// Empties the queue (what an early stop leaves in it).
+  void clear() {
+    for (int v : heap_) where_[v] = -1;
+    heap_.clear();
+  }
   int pop() {
     const int top = heap_.front();
     where_[top] = -1;
@@ -163,35 +168,60 @@ double triangle_update(double ta, double tb, double ab, double cx, double cy, do
 
 }  // namespace
 
-void PolarChartBuilder::march(const std::vector<char>& allowed, const std::vector<int>& sources,
-                              const std::vector<int>& needed, std::vector<double>& dist,
-                              std::vector<int>& label) const {
-  std::fill(dist.begin(), dist.end(), kInf);
-  std::fill(label.begin(), label.end(), -1);
-  // Per vertex: 0 outside `allowed`, 1 reachable, 2 frozen.
-  std::vector<char> state(allowed.begin(), allowed.end()), wanted(dist.size(), 0);
+struct PolarChartBuilder::MarchState {
+  /// in_chart: 1 for the chart's vertices, 0 for the others.
+  explicit MarchState(const std::vector<char>& in_chart)
+      : dist(in_chart.size(), kInf),
+        label(in_chart.size(), -1),
+        state(in_chart),
+        allowed(in_chart),
+        wanted(in_chart.size(), 0),
+        queue(dist.data(), in_chart.size()) {}
+  /// Back to before any march: every vertex the last one reached unset
+  /// again, and unfrozen.
+  void reset() {
+    for (int v : reached) {
+      dist[v] = kInf;
+      label[v] = -1;
+      state[v] = allowed[v];
+    }
+    reached.clear();
+    queue.clear();
+  }
+  std::vector<double> dist;
+  std::vector<int> label;
+  std::vector<char> state;    // per vertex: 0 outside the chart, 1 reachable, 2 frozen
+  std::vector<char> allowed;  // the state before any march
+  std::vector<char> wanted;   // the `needed` of the march under way
+  std::vector<int> reached;   // the vertices the last march gave a distance
+  VertexQueue queue;
+};
+
+void PolarChartBuilder::march(MarchState& m, const std::vector<int>& sources, const std::vector<int>& needed) const {
+  m.reset();
   std::size_t remaining = 0;
   for (int v : needed)
-    if (!wanted[v]) {
-      wanted[v] = 1;
+    if (!m.wanted[v]) {
+      m.wanted[v] = 1;
       ++remaining;
     }
   // Plain pointers: stores through the char arrays could alias a vector's
   // own pointers, which would then be read again at every step.
-  double* const d = dist.data();
-  int* const lab = label.data();
-  char* const st = state.data();
-  const char* const want = wanted.data();
+  double* const d = m.dist.data();
+  int* const lab = m.label.data();
+  char* const st = m.state.data();
+  const char* const want = m.wanted.data();
   const int* const offsets = around_offsets_.data();
   const FaceAround* const around = around_.data();
+  std::vector<int>& reached = m.reached;
+  VertexQueue& queue = m.queue;
   constexpr char kFrozen = 2;
-  for (std::size_t i = 0; i < state.size(); ++i) st[i] = st[i] != 0 ? 1 : 0;
-  VertexQueue queue(d, dist.size());
   for (std::size_t s = 0; s < sources.size(); ++s) {
     const int v = sources[s];
     if (lab[v] >= 0) continue;  // a repeated landmark
     d[v] = 0.0;
     lab[v] = static_cast<int>(s);
+    reached.push_back(v);
     queue.lowered(v);
   }
   while (!queue.empty()) {
@@ -220,6 +250,7 @@ void PolarChartBuilder::march(const std::vector<char>& allowed, const std::vecto
           }
         }
         if (t < d[target]) {
+          if (d[target] == kInf) reached.push_back(target);
           d[target] = t;
           lab[target] = lab[from];
           queue.lowered(target);
@@ -227,6 +258,7 @@ void PolarChartBuilder::march(const std::vector<char>& allowed, const std::vecto
       }
     }
   }
+  for (int v : needed) m.wanted[v] = 0;
 }
 
 namespace {
@@ -244,35 +276,39 @@ void check_chart_arguments(int n, int center, const Eigen::VectorXd& distance, c
       throw InvalidInput("polar chart: radii must be positive and increasing");
 }
 
-/// Step 1, the chart: in_chart[v] for d ≤ r_max, and for the centre. Throws
-/// InvalidInput if no vertex lies beyond r_max.
-std::vector<char> chart_vertices(const Eigen::VectorXd& distance, double r_max, int center) {
+/// Step 1, the chart: in_chart[v] for d ≤ r_max, and for the centre; and
+/// its vertices in increasing order. Throws InvalidInput if no vertex lies
+/// beyond r_max.
+struct ChartVertices {
+  std::vector<char> in_chart;
+  std::vector<int> members;
+};
+ChartVertices chart_vertices(const Eigen::VectorXd& distance, double r_max, int center) {
   const auto n = static_cast<int>(distance.size());
-  std::vector<char> in_chart(n);
+  ChartVertices c;
+  c.in_chart.resize(static_cast<std::size_t>(n));
   bool outside = false;
   for (int v = 0; v < n; ++v) {
-    in_chart[v] = distance[v] <= r_max;
-    outside |= !in_chart[v];
+    c.in_chart[v] = distance[v] <= r_max || v == center;
+    outside |= !(distance[v] <= r_max);
+    if (c.in_chart[v]) c.members.push_back(v);
   }
   if (!outside) {
     throw InvalidInput("polar chart: radius " + std::to_string(r_max) + " covers the whole shape around vertex " +
                        std::to_string(center) + " (radii larger than the shape)");
   }
-  in_chart[center] = 1;
-  return in_chart;
+  return c;
 }
 
 /// Step 1, the borders: border i holds the chart vertices within r_i that
 /// touch (CSR adjacency) a vertex beyond r_i, in vertex order. An empty
 /// outermost border gets the centre.
-std::vector<std::vector<int>> ring_borders(const std::vector<char>& in_chart, const Eigen::VectorXd& distance,
+std::vector<std::vector<int>> ring_borders(const std::vector<int>& members, const Eigen::VectorXd& distance,
                                            const std::vector<double>& radii, const std::vector<int>& offsets,
                                            const std::vector<int>& neighbours, int center) {
-  const auto n = static_cast<int>(in_chart.size());
   const auto R = static_cast<int>(radii.size());
   std::vector<std::vector<int>> border(R);
-  for (int v = 0; v < n; ++v) {
-    if (!in_chart[v]) continue;
+  for (int v : members) {
     for (int i = 0; i < R; ++i) {
       const double r = radii[i];
       if (distance[v] > r) continue;
@@ -289,19 +325,19 @@ std::vector<std::vector<int>> ring_borders(const std::vector<char>& in_chart, co
 }
 
 /// The outermost ring's landmarks in the order chosen, each with its
-/// in-chart distance field (exact on the borders; the last one's on the
-/// inner borders only, the one place it is read).
+/// in-chart distance field on the inner borders (exact there), the one
+/// place it is read: field[a][i][k] at border[i][k].
 struct OuterLandmarks {
   std::vector<int> chosen;
-  std::vector<std::vector<double>> field;
+  std::vector<std::vector<std::vector<double>>> field;
 };
 
 /// Step 2: A landmarks on the outermost border, N (largest key) first, then
-/// farthest-first. march(sources, needed, dist, label) marches inside the chart.
+/// farthest-first. march(sources, needed) marches inside the chart, leaving
+/// its distances in dist.
 template <class March>
 OuterLandmarks outer_landmarks(const std::vector<std::vector<int>>& border, const Eigen::VectorXd& distance,
-                               const Eigen::VectorXd& key, int A, const March& march) {
-  const auto n = static_cast<int>(distance.size());
+                               const Eigen::VectorXd& key, int A, const std::vector<double>& dist, const March& march) {
   const auto& outer = border.back();
   // The landmark fields are read on the borders only: the outer one for the
   // next pick, the inner ones for the inner rings' landmarks (step 4). The
@@ -313,8 +349,7 @@ OuterLandmarks outer_landmarks(const std::vector<std::vector<int>>& border, cons
   on_borders.insert(on_borders.end(), outer.begin(), outer.end());
 
   OuterLandmarks result;
-  std::vector<double> nearest(n, kInf), dist(n);
-  std::vector<int> label(n);
+  std::vector<double> nearest(outer.size(), kInf);                   // at outer[k]
   auto better = [&](int a, int b, double score_a, double score_b) {  // is a a better pick than b?
     if (score_a != score_b) return score_a > score_b;
     if (key[a] != key[b]) return key[a] > key[b];
@@ -324,10 +359,11 @@ OuterLandmarks outer_landmarks(const std::vector<std::vector<int>>& border, cons
   for (int a = 0; a < A; ++a) {
     int pick = -1;
     double pick_score = -kInf;
-    for (int v : outer) {
+    for (std::size_t k = 0; k < outer.size(); ++k) {
+      const int v = outer[k];
       // N maximizes the key alone; later landmarks the distance to the chosen
       // ones (an unreachable border vertex is never picked over a reachable one).
-      const double score = a == 0 ? 0.0 : (std::isfinite(nearest[v]) ? nearest[v] : -1.0);
+      const double score = a == 0 ? 0.0 : (std::isfinite(nearest[k]) ? nearest[k] : -1.0);
       if (pick < 0 || better(v, pick, score, pick_score)) {
         pick = v;
         pick_score = score;
@@ -335,14 +371,15 @@ OuterLandmarks outer_landmarks(const std::vector<std::vector<int>>& border, cons
     }
     result.chosen.push_back(pick);
     if (a + 1 < A) {
-      march({pick}, on_borders, dist, label);
-      for (int v = 0; v < n; ++v) nearest[v] = std::min(nearest[v], dist[v]);
+      march({pick}, on_borders);
+      for (std::size_t k = 0; k < outer.size(); ++k) nearest[k] = std::min(nearest[k], dist[outer[k]]);
     } else if (!inner_borders.empty()) {
-      march({pick}, inner_borders, dist, label);
-    } else {
-      std::fill(dist.begin(), dist.end(), kInf);  // one ring: not read
+      march({pick}, inner_borders);
     }
-    result.field.push_back(dist);
+    std::vector<std::vector<double>> field(border.size() - 1);  // none for one ring
+    for (std::size_t i = 0; i + 1 < border.size(); ++i)
+      for (int v : border[i]) field[i].push_back(dist[v]);
+    result.field.push_back(std::move(field));
   }
   return result;
 }
@@ -387,13 +424,19 @@ std::vector<int> all_landmarks(const OuterLandmarks& outer, const std::vector<in
   for (int a = 0; a < A; ++a) {
     const int slot = order[a];
     landmarks[((R - 1) * A + a)] = outer.chosen[slot];
-    const auto& from_outer = outer.field[slot];
     for (int i = 0; i < R - 1; ++i) {
       const auto& b = border[i];
+      const std::vector<double>& from_outer = outer.field[slot][i];  // at b[k]
       int best = center;
-      for (int v : b)
-        if (best == center || from_outer[v] < from_outer[best] || (from_outer[v] == from_outer[best] && v < best))
+      double best_value = 0.0;
+      for (std::size_t k = 0; k < b.size(); ++k) {
+        const int v = b[k];
+        const double value = from_outer[k];
+        if (best == center || value < best_value || (value == best_value && v < best)) {
           best = v;
+          best_value = value;
+        }
+      }
       landmarks[(i * A + a)] = best;
     }
   }
@@ -401,12 +444,13 @@ std::vector<int> all_landmarks(const OuterLandmarks& outer, const std::vector<in
 }
 
 /// Step 5: the bin ring·A + a of each chart vertex, a its nearest landmark of
-/// its ring (−1 outside the chart or unreached). march as for outer_landmarks.
+/// its ring (−1 outside the chart or unreached). march as for outer_landmarks,
+/// leaving its labels in label.
 template <class March>
-std::vector<int> assign_bins(const std::vector<char>& in_chart, const Eigen::VectorXd& distance,
+std::vector<int> assign_bins(const std::vector<int>& members, const Eigen::VectorXd& distance,
                              const std::vector<double>& radii, const std::vector<int>& landmarks, int A,
-                             const March& march) {
-  const auto n = static_cast<int>(in_chart.size());
+                             const std::vector<int>& label, const March& march) {
+  const auto n = static_cast<int>(distance.size());
   const auto R = static_cast<int>(radii.size());
   auto ring_of = [&](double d) {
     int i = 0;
@@ -415,13 +459,10 @@ std::vector<int> assign_bins(const std::vector<char>& in_chart, const Eigen::Vec
   };
   std::vector<int> bin(n, -1);
   std::vector<std::vector<int>> ring(R);
-  for (int v = 0; v < n; ++v)
-    if (in_chart[v]) ring[ring_of(distance[v])].push_back(v);
-  std::vector<double> dist(n);
-  std::vector<int> label(n);
+  for (int v : members) ring[ring_of(distance[v])].push_back(v);
   for (int i = 0; i < R; ++i) {
     const std::vector<int> sources(landmarks.begin() + i * A, landmarks.begin() + (i + 1) * A);
-    march(sources, ring[i], dist, label);
+    march(sources, ring[i]);
     for (int v : ring[i])
       if (label[v] >= 0) bin[v] = i * A + label[v];
   }
@@ -434,11 +475,14 @@ PolarChart PolarChartBuilder::chart(int center, const Eigen::VectorXd& distance,
                                     const std::vector<double>& radii, int angular_bins) const {
   const auto n = static_cast<int>(V_.rows());
   check_chart_arguments(n, center, distance, key, radii, angular_bins);
-  const std::vector<char> in_chart = chart_vertices(distance, radii.back(), center);
-  const std::vector<std::vector<int>> border = ring_borders(in_chart, distance, radii, offsets_, neighbours_, center);
-  auto march_in_chart = [&](const std::vector<int>& sources, const std::vector<int>& needed, std::vector<double>& dist,
-                            std::vector<int>& label) { march(in_chart, sources, needed, dist, label); };
-  const OuterLandmarks outer = outer_landmarks(border, distance, key, angular_bins, march_in_chart);
+  const ChartVertices vertices = chart_vertices(distance, radii.back(), center);
+  const std::vector<std::vector<int>> border =
+      ring_borders(vertices.members, distance, radii, offsets_, neighbours_, center);
+  MarchState state(vertices.in_chart);
+  auto march_in_chart = [&](const std::vector<int>& sources, const std::vector<int>& needed) {
+    march(state, sources, needed);
+  };
+  const OuterLandmarks outer = outer_landmarks(border, distance, key, angular_bins, state.dist, march_in_chart);
   const std::vector<int> order = cyclic_order(outer.chosen, V_, center, normals_.row(center).transpose());
 
   PolarChart chart;
@@ -446,7 +490,8 @@ PolarChart PolarChartBuilder::chart(int center, const Eigen::VectorXd& distance,
   chart.rings = static_cast<int>(radii.size());
   chart.angular_bins = angular_bins;
   chart.landmarks = all_landmarks(outer, order, border, center);
-  chart.bin = assign_bins(in_chart, distance, radii, chart.landmarks, angular_bins, march_in_chart);
+  chart.bin =
+      assign_bins(vertices.members, distance, radii, chart.landmarks, angular_bins, state.label, march_in_chart);
   return chart;
 }
 

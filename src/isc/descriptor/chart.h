@@ -87,13 +87,16 @@ class PolarChartBuilder {
   std::vector<int> around_offsets_;  // CSR incidence: the faces around v are
   std::vector<FaceAround> around_;   //   around_[around_offsets_[v] .. around_offsets_[v+1])
 
-  /// Fast marching inside `allowed` from `sources`: dist[v] the geodesic
-  /// distance to the nearest source, label[v] that source's index. Stops
-  /// once every vertex of `needed` is final (frozen): values there, and at
-  /// every vertex frozen before, are those of the full march; elsewhere they
-  /// may be tentative or unset.
-  void march(const std::vector<char>& allowed, const std::vector<int>& sources, const std::vector<int>& needed,
-             std::vector<double>& dist, std::vector<int>& label) const;
+  /// The march's per-vertex arrays (chart.cpp), made once per chart and
+  /// reset between its marches at the vertices a march reached only.
+  struct MarchState;
+  /// Fast marching inside the chart `state` was made for, from `sources`:
+  /// state.dist[v] the geodesic distance to the nearest source,
+  /// state.label[v] that source's index (+inf and −1 where the march did
+  /// not reach). Stops once every vertex of `needed` is final (frozen):
+  /// values there, and at every vertex frozen before, are those of the full
+  /// march; elsewhere they may be tentative or unset.
+  void march(MarchState& state, const std::vector<int>& sources, const std::vector<int>& needed) const;
   Eigen::Matrix<double, Eigen::Dynamic, 3> normals_;
 };
 
