@@ -17,70 +17,71 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// The march's queue: the vertices not yet frozen that a front reached,
 /// each once, the least (dist[v], v) first, with a decrease when a vertex's
 /// distance falls. The order is that total order alone, so it is the order
-/// of any queue of those keys.
+/// of any queue of those keys. A 4-ary heap holding its keys beside the
+/// vertices: half the levels of a binary one, and each level's children in
+/// one cache line.
 class VertexQueue {
  public:
-  VertexQueue(const double* dist, std::size_t n) : dist_(dist), where_(n, -1) {}
+  explicit VertexQueue(std::size_t n) : where_(n, -1) {}
   bool empty() const { return heap_.empty(); }
-  /// v's distance has just been set lower (or first set): queue it, or move it up.
-  void lowered(int v) {
+  /// v's distance has just been set lower (or first set) to d: queue it, or
+  /// move it up.
+  void lowered(int v, double d) {
     if (where_[v] < 0) {
       where_[v] = static_cast<int>(heap_.size());
-      heap_.push_back(v);
+      heap_.push_back({d, v});
     }
-    up(where_[v]);
+    up(where_[v], {d, v});
   }
   /// Empties the queue (what an early stop leaves in it).
   void clear() {
-    for (int v : heap_) where_[v] = -1;
+    for (const Entry& e : heap_) where_[e.v] = -1;
     heap_.clear();
   }
   int pop() {
-    const int top = heap_.front();
+    const int top = heap_.front().v;
     where_[top] = -1;
-    const int last = heap_.back();
+    const Entry last = heap_.back();
     heap_.pop_back();
-    if (!heap_.empty()) {
-      heap_[0] = last;
-      where_[last] = 0;
-      down(0);
-    }
+    if (!heap_.empty()) down(0, last);
     return top;
   }
 
  private:
-  bool before(int a, int b) const { return dist_[a] < dist_[b] || (dist_[a] == dist_[b] && a < b); }
-  void place(int slot, int v) {
-    heap_[static_cast<std::size_t>(slot)] = v;
-    where_[v] = slot;
+  struct Entry {
+    double d;
+    int v;
+  };
+  static bool before(const Entry& a, const Entry& b) { return a.d < b.d || (a.d == b.d && a.v < b.v); }
+  void place(int slot, const Entry& e) {
+    heap_[static_cast<std::size_t>(slot)] = e;
+    where_[e.v] = slot;
   }
-  void up(int slot) {
-    const int v = heap_[static_cast<std::size_t>(slot)];
+  void up(int slot, const Entry& e) {
     while (slot > 0) {
-      const int parent = (slot - 1) / 2;
-      if (!before(v, heap_[static_cast<std::size_t>(parent)])) break;
+      const int parent = (slot - 1) / 4;
+      if (!before(e, heap_[static_cast<std::size_t>(parent)])) break;
       place(slot, heap_[static_cast<std::size_t>(parent)]);
       slot = parent;
     }
-    place(slot, v);
+    place(slot, e);
   }
-  void down(int slot) {
-    const int v = heap_[static_cast<std::size_t>(slot)];
+  void down(int slot, const Entry& e) {
     const auto size = static_cast<int>(heap_.size());
     while (true) {
-      int child = 2 * slot + 1;
-      if (child >= size) break;
-      if (child + 1 < size &&
-          before(heap_[static_cast<std::size_t>(child + 1)], heap_[static_cast<std::size_t>(child)]))
-        ++child;
-      if (!before(heap_[static_cast<std::size_t>(child)], v)) break;
+      const int first = 4 * slot + 1;
+      if (first >= size) break;
+      int child = first;
+      const int stop = std::min(first + 4, size);
+      for (int c = first + 1; c < stop; ++c)
+        if (before(heap_[static_cast<std::size_t>(c)], heap_[static_cast<std::size_t>(child)])) child = c;
+      if (!before(heap_[static_cast<std::size_t>(child)], e)) break;
       place(slot, heap_[static_cast<std::size_t>(child)]);
       slot = child;
     }
-    place(slot, v);
+    place(slot, e);
   }
-  const double* dist_;
-  std::vector<int> heap_;
+  std::vector<Entry> heap_;
   std::vector<int> where_;  // v's slot in heap_, −1 when not queued
 };
 
@@ -176,7 +177,7 @@ struct PolarChartBuilder::MarchState {
         state(in_chart),
         allowed(in_chart),
         wanted(in_chart.size(), 0),
-        queue(dist.data(), in_chart.size()) {}
+        queue(in_chart.size()) {}
   /// Back to before any march: every vertex the last one reached unset
   /// again, and unfrozen.
   void reset() {
@@ -222,7 +223,7 @@ void PolarChartBuilder::march(MarchState& m, const std::vector<int>& sources, co
     d[v] = 0.0;
     lab[v] = static_cast<int>(s);
     reached.push_back(v);
-    queue.lowered(v);
+    queue.lowered(v, 0.0);
   }
   while (!queue.empty()) {
     const int v = queue.pop();
@@ -253,7 +254,7 @@ void PolarChartBuilder::march(MarchState& m, const std::vector<int>& sources, co
           if (d[target] == kInf) reached.push_back(target);
           d[target] = t;
           lab[target] = lab[from];
-          queue.lowered(target);
+          queue.lowered(target, t);
         }
       }
     }
