@@ -20,16 +20,20 @@ cd "$(dirname "$0")/.."
 #   on dozens of large meshes what the procedural and libcgal-demo tests do,
 #   and 500 heat-method samples on the CGAL elephant, whose code the
 #   descriptor tests take;
-# - three numeric properties of the whole pipeline (the descriptor's and the
-#   global descriptor's invariance, the row orders), each several full
-#   describe() runs (Descriptor.DefaultShapeIs500By12AndDeterministic runs
-#   that pipeline here, at several thread counts);
+# - four numeric properties of the whole pipeline (the descriptor's and the
+#   global descriptor's invariance, the row orders, the sphere's closed
+#   forms), each one or several full describe() runs
+#   (Descriptor.DefaultShapeIs500By12AndDeterministic runs that pipeline
+#   here, at several thread counts; the shell harmonics have tests of their
+#   own);
+# - the resampling run twice for the same bytes (Resample.Deterministic:
+#   the other resampling tests take its code);
 # - the heat method's accuracy against exact geodesics from 20 sources on a
 #   2000-vertex torus (23 s here), whose code both solvers' other tests take;
 # - the refusal of exact sampling on a 2000-vertex cone (17 costly exact
 #   fields), whose limit the sphere's refusal test takes too.
 # The release suite runs them every time; --all runs them here.
-selection=(-L 'unit|hostile' -E 'Shrec|Tosca|Mech|RealMeshes|Descriptor\.InvariantUnder|Descriptor\.RowOrders|GlobalDescriptor\.DoesNotChange|HeatAgreesWithExact|ConeIsRefusedEarly|FiveHundredSamplesOnRealMesh')
+selection=(-L 'unit|hostile' -E 'Shrec|Tosca|Mech|RealMeshes|Descriptor\.InvariantUnder|Descriptor\.RowOrders|GlobalDescriptor\.DoesNotChange|GlobalDescriptor\.OfTheSphere|Resample\.Deterministic|HeatAgreesWithExact|ConeIsRefusedEarly|FiveHundredSamplesOnRealMesh')
 target=isc_sanitize_suite
 if [ "${1:-}" = "--all" ]; then
   selection=()

@@ -78,12 +78,24 @@ int run(int argc, char** argv) {
   return 0;
 }
 
-#ifdef __GLIBC__
+#if defined(__SANITIZE_ADDRESS__)
+#define ISC_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ISC_ADDRESS_SANITIZER 1
+#endif
+#endif
+#ifndef ISC_ADDRESS_SANITIZER
+#define ISC_ADDRESS_SANITIZER 0
+#endif
+
+#if defined(__GLIBC__) && !ISC_ADDRESS_SANITIZER
 /// Asks for transparent huge pages on the heap's first 46 MiB: the heap is
 /// grown that far (a 30 MiB block, below the mmap threshold, plus the top
 /// pad) and given back to malloc, then madvise(MADV_HUGEPAGE) marks it. A
 /// 2 MiB page faults once where 512 small ones fault each: describe of a
-/// 10k-vertex mesh takes 1,400 page faults instead of 7,000 (BENCHMARKS.md).
+/// 10k-vertex mesh takes 1,000–1,300 page faults instead of 7,000
+/// (BENCHMARKS.md).
 /// What glibc's tunable glibc.malloc.hugetlb=1 does, which a program cannot
 /// set for itself. Where the kernel says no (THP off), or malloc does not
 /// grow the heap by sbrk (a sanitizer's allocator), nothing changes.
@@ -114,7 +126,9 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
   mallopt(M_TOP_PAD, 16 << 20);
+#if !ISC_ADDRESS_SANITIZER  // ASan's allocator grows no heap: the block would only cost its shadow
   heap_on_huge_pages();
+#endif
 #endif
   // A closed pipe is a write error to report (below), not a silent death.
   std::signal(SIGPIPE, SIG_IGN);
