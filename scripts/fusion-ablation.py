@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """Which channels of the fused distance pay their way (docs/RESULTS.md).
 
-    python3 scripts/fusion-ablation.py BANK.yml.gz TEMPLATE_DISTANCES.csv MANIFEST.csv MEMBERS
+    python3 scripts/fusion-ablation.py BANK.yml.gz TEMPLATE_DISTANCES.csv MANIFEST.csv MEMBERS [MATCHING_DISTANCES.csv]
 
 BANK: a bank built (mode all) from MANIFEST, whose first MEMBERS rows are
 the reference set and the rest queries (e.g. the shared SHREC set followed
 by TOSCA poses and libcgal-demo meshes); TEMPLATE_DISTANCES: `isc
-evaluate-retrieval MANIFEST --bank BANK --by template --distances`.
+evaluate-retrieval MANIFEST --bank BANK --by template --distances`;
+MATCHING_DISTANCES, if given: the same with `--by matching` (a bank built
+with --points), a fourth channel.
 Recomputes the Shape-DNA and shell-harmonics distances from the bank's global
 descriptors and, for each subset of channels, the fused distance as isc
 defines it (each channel over the two shapes' 7th-neighbour scales among the
@@ -22,6 +24,7 @@ from itertools import combinations
 import numpy as np
 
 bank, template_csv, manifest, members = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+matching_csv = sys.argv[5] if len(sys.argv) > 5 else None
 text = gzip.open(bank, "rt").read()
 found = re.findall(r'source: "([^"]+)"\s*\n\s*matrix:.*?shape_dna: \[(.*?)\]\s*harmonics: \[(.*?)\]', text, re.S)
 rows = list(csv.reader(open(template_csv)))
@@ -39,6 +42,11 @@ dna = values(1)
 channels["shape-dna"] = np.linalg.norm(dna[:, None] - dna[None], axis=2)
 harmonics = values(2)
 channels["harmonics"] = np.linalg.norm(harmonics[:, None] - harmonics[None], axis=2)
+if matching_csv:
+    rows = list(csv.reader(open(matching_csv)))
+    order = [rows[0][1:].index(f) for f in files]
+    m = np.array([[float(x) for x in r[1:]] for r in rows[1:]])
+    channels["matching"] = m[np.ix_(order, order)]
 labels = np.array([label[f] for f in files])
 
 
