@@ -63,12 +63,35 @@ CostMatrix chi2_costs(const cv::Mat& ha, const cv::Mat& hb, int threads) {
   if (ha.type() != CV_64FC1 || hb.type() != CV_64FC1 || ha.cols != hb.cols)
     throw InvalidInput("chi2 costs: expected two CV_64FC1 histogram matrices with the same columns");
   CostMatrix costs(ha.rows, hb.rows);
+  // B bin by bin (bin k of every row of B together), so that one row of A
+  // is compared with every row of B at once: the rows of B are the vector
+  // lanes, and each pair's sum still runs over the bins in order, as
+  // chi2_cost sums, to the same bits. The division runs on every lane,
+  // by 1 where g + h = 0, and that lane's term is then multiplied by 0.
+  const int bins = ha.cols, nb = hb.rows;
+  std::vector<double> by_bin(static_cast<std::size_t>(bins) * static_cast<std::size_t>(nb));
+  for (int j = 0; j < nb; ++j) {
+    const double* h = hb.ptr<double>(j);
+    for (int k = 0; k < bins; ++k) by_bin[static_cast<std::size_t>(k) * nb + static_cast<std::size_t>(j)] = h[k];
+  }
   run_threads(
       threads,
       [&](int first, int step) {
+        std::vector<double> sum(static_cast<std::size_t>(nb));
         for (int i = first; i < ha.rows; i += step) {
           const double* g = ha.ptr<double>(i);
-          for (int j = 0; j < hb.rows; ++j) costs(i, j) = chi2_cost(g, hb.ptr<double>(j), ha.cols);
+          std::fill(sum.begin(), sum.end(), 0.0);
+          for (int k = 0; k < bins; ++k) {
+            const double gk = g[k];
+            const double* __restrict h = by_bin.data() + static_cast<std::size_t>(k) * nb;
+            double* __restrict out = sum.data();
+            for (int j = 0; j < nb; ++j) {
+              const double s = gk + h[j], d = gk - h[j];
+              const auto empty = static_cast<double>(s == 0.0);  // 1 for two empty bins, without a branch
+              out[j] += d * d / (s + empty) * (1.0 - empty);
+            }
+          }
+          for (int j = 0; j < nb; ++j) costs(i, j) = 0.5 * sum[static_cast<std::size_t>(j)];
         }
       },
       static_cast<std::size_t>(ha.rows));
