@@ -97,6 +97,22 @@ TEST(Chi2, CostMatrixDoesNotDependOnThreads) {
   EXPECT_THROW(chi2_costs(a, point_histograms(random_descriptor(3, 5, 6))), InvalidInput);
 }
 
+TEST(Chi2, CostMatrixIsChi2CostBitForBit) {
+  // Empty bins in both (0/0, skipped by chi2_cost), in one only, and an
+  // all-zero row: the matrix, which divides in vector lanes, gives
+  // chi2_cost's every bit.
+  cv::Mat da = random_descriptor(9, 12, 7), db = random_descriptor(13, 12, 8);
+  da.col(3).setTo(0.0f);
+  db.col(3).setTo(0.0f);
+  da.col(5).setTo(0.0f);
+  db.row(4).setTo(0.0f);
+  const cv::Mat a = point_histograms(da), b = point_histograms(db);
+  const CostMatrix costs = chi2_costs(a, b, 2);
+  for (int i = 0; i < a.rows; ++i)
+    for (int j = 0; j < b.rows; ++j) EXPECT_EQ(costs(i, j), chi2(a, i, b, j)) << i << " " << j;
+  EXPECT_DOUBLE_EQ(costs(2, 4), 0.5);  // B's empty row against a histogram: half its mass
+}
+
 TEST(MatchPoints, RecoversAShuffleOfTheRows) {
   const cv::Mat a = random_descriptor(60, 12, 7);
   std::vector<int> perm(60);
