@@ -1,11 +1,13 @@
 // All-pairs scoring for large banks (issue 16, part 4): a bank of N
-// synthetic members (the shipped bank's 50 × 120 descriptors, z-scored, and
-// global descriptors; 20 classes) built and then evaluated against Q
-// queries under every metric and the fused distance, as `isc
-// compare-metrics --bank B --test T` does. Times the batched path
-// (TemplateProducts, the default from kBatchedPairs pairs on) and, on a
-// few queries, the pair-by-pair path (one matchTemplate call per pair and
-// metric), extrapolated to Q. See BENCHMARKS.md.
+// synthetic members (the shipped bank's 50 × 120 descriptors, z-scored, 30
+// point rows and global descriptors; 20 classes) built and then evaluated
+// against Q queries, as `isc compare-metrics --bank B --test T` does.
+// First by template under every metric: the batched path (TemplateProducts,
+// the default from kBatchedPairs pairs on) and, on a few queries, the
+// pair-by-pair path (one matchTemplate call per pair and metric),
+// extrapolated to Q. Then with point sets, by matching and the fused
+// distance, whose bank needs every pair of members matched (N²/2
+// assignments) and each query every member (N). See BENCHMARKS.md.
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -27,16 +29,17 @@ double seconds(const F& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-constexpr int kRows = 50, kCols = 120, kClasses = 20;
+constexpr int kRows = 50, kCols = 120, kClasses = 20, kPoints = 30;
 
-/// Item i: its class's pattern plus noise, and a global descriptor near its
-/// class's.
+/// Item i: its class's pattern plus noise, point rows likewise (non-negative,
+/// as ISC rows are), and a global descriptor near its class's.
 isc::LabelledDescriptor item(int i, std::uint64_t seed) {
   const int label = i % kClasses;
   cv::Mat m(kRows, kCols, CV_32FC1), noise(kRows, kCols, CV_32FC1);
   cv::RNG(static_cast<std::uint64_t>(label) + 1).fill(m, cv::RNG::UNIFORM, 0.0, 1.0);
   cv::RNG(seed + static_cast<std::uint64_t>(i)).fill(noise, cv::RNG::NORMAL, 0.0, 0.5);
   isc::LabelledDescriptor d{m + noise, label, "synthetic" + std::to_string(i)};
+  d.points = cv::abs(m.rowRange(0, kPoints) + noise.rowRange(0, kPoints));
   cv::RNG g(seed * 7 + static_cast<std::uint64_t>(i));
   for (int k = 0; k < 30; ++k) d.global.shape_dna.push_back(static_cast<float>(0.1 * label + g.gaussian(0.5)));
   for (int k = 0; k < 64; ++k) d.global.harmonics.push_back(static_cast<float>(g.uniform(0.0, 0.06)));
@@ -47,16 +50,18 @@ isc::LabelledDescriptor item(int i, std::uint64_t seed) {
 
 int main(int argc, char** argv) {
   CLI::App app{"bank_scale_bench: building and evaluating banks of N synthetic members against Q queries"};
-  std::vector<int> sizes = {1000, 2000, 5000, 10000};
+  std::vector<int> sizes = {1000, 2000, 5000, 10000}, fused_sizes = {500, 1000, 2000};
   int queries = 1000, threads = 2, sampled = 8;
-  app.add_option("--sizes", sizes, "Bank sizes N")->delimiter(',')->capture_default_str();
+  app.add_option("--sizes", sizes, "Bank sizes N by template")->delimiter(',')->capture_default_str();
+  app.add_option("--fused-sizes", fused_sizes, "Bank sizes N with point sets (matching and fused)")
+      ->delimiter(',')
+      ->capture_default_str();
   app.add_option("--queries", queries, "Queries Q")->capture_default_str();
   app.add_option("--threads", threads, "Threads")->capture_default_str();
   app.add_option("--sampled", sampled, "Queries timed pair by pair (extrapolated to Q)")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   isc::DescriptorOptions options;
-  options.quantiles = kRows;
   options.hks = isc::hks_options_from_string("log:10");
   options.field = isc::FieldMode::AllTimes;  // 3 rings x 4 bins x 10 fields = 120 columns
   std::vector<std::string> classes;
@@ -68,35 +73,40 @@ int main(int argc, char** argv) {
   std::printf("Q = %d queries, %d threads; pair by pair: %d queries timed, extrapolated to Q\n", queries, threads,
               static_cast<int>(few.size()));
   std::printf(
-      "| N | build (batched) | evaluate, batched | evaluate, pair by pair | fused errors on the sampled "
-      "queries, batched / pair by pair |\n|---|---|---|---|---|\n");
-  double pairwise_build = 0.0;
+      "By template:\n| N | build (batched) | evaluate, batched | evaluate, pair by pair | ccoeff_normed errors on the "
+      "sampled queries, batched / pair by pair |\n|---|---|---|---|---|\n");
+  const isc::BankSettings templates_only{isc::BankMode::All, isc::ColumnNormalization::ZScore, 0};
   for (int n : sizes) {
     std::vector<isc::LabelledDescriptor> members;
     for (int i = 0; i < n; ++i) members.push_back(item(i, 1));
     isc::TemplateBank bank;
-    const double build = seconds([&] { bank = isc::build_bank(classes, members, options, 2000, {}, threads); });
-    if (n == sizes.front()) {
-      // The bank's scales pair by pair, once, at the smallest size.
-      std::vector<cv::Mat> matrices;
-      std::vector<isc::GlobalDescriptor> globals;
-      for (const auto& t : bank.templates) {
-        matrices.push_back(t.matrix);
-        globals.push_back(t.global);
-      }
-      pairwise_build = seconds(
-          [&] { isc::fused_set(matrices, globals, threads, nullptr, std::numeric_limits<std::size_t>::max()); });
-    }
+    const double build =
+        seconds([&] { bank = isc::build_bank(classes, members, options, 2000, templates_only, threads); });
     isc::Evaluation batched, sample, sample_batched;
     const double fast = seconds([&] { batched = isc::evaluate(bank, test, threads, 0); });
     const double slow =
         seconds([&] { sample = isc::evaluate(bank, few, threads, std::numeric_limits<std::size_t>::max()); });
     sample_batched = isc::evaluate(bank, few, threads, 0);
+    const auto ccoeff_normed = static_cast<std::size_t>(isc::MatchMetric::CCoeffNormed);
     std::printf("| %d | %.1f s | %.1f s | %.0f s | %d / %d |\n", n, build, fast,
-                slow * queries / static_cast<double>(few.size()), sample_batched.metrics.back().errors,
-                sample.metrics.back().errors);
+                slow * queries / static_cast<double>(few.size()), sample_batched.metrics[ccoeff_normed].errors,
+                sample.metrics[ccoeff_normed].errors);
     std::fflush(stdout);
   }
-  std::printf("The scales of the %d-member bank pair by pair: %.1f s (N^2/2 template matches)\n", sizes.front(),
-              pairwise_build);
+  std::printf(
+      "With %d point rows per member (matching and fused; the templates batched):\n| N | build (N^2/2 "
+      "matchings) | evaluate (N Q matchings) | per matching, from the build |\n|---|---|---|---|\n",
+      kPoints);
+  const isc::BankSettings with_points{isc::BankMode::All, isc::ColumnNormalization::ZScore, kPoints};
+  for (int n : fused_sizes) {
+    std::vector<isc::LabelledDescriptor> members;
+    for (int i = 0; i < n; ++i) members.push_back(item(i, 1));
+    isc::TemplateBank bank;
+    const double build =
+        seconds([&] { bank = isc::build_bank(classes, members, options, 2000, with_points, threads); });
+    const double evaluate = seconds([&] { isc::evaluate(bank, test, threads, 0); });
+    const double pairs = 0.5 * n * (n - 1.0);
+    std::printf("| %d | %.1f s | %.1f s | %.3f ms |\n", n, build, evaluate, 1e3 * build * threads / pairs);
+    std::fflush(stdout);
+  }
 }

@@ -6,7 +6,8 @@
 #
 # The parameters are the ones docs/RESULTS.md found best on the shared set
 # (leave-one-out); descriptors come from isc's cache when it has them. The
-# banks keep their members' global descriptors, so classify defaults to the
+# banks keep their members' first 30 farthest-point samples (build-bank's
+# default --points) and global descriptors, so classify defaults to the
 # fused distance with them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,5 +21,4 @@ options=(--field all --times log:10 --quantiles 50 --mode all --normalization zs
 { head -n 1 "$data/manifest.csv"; grep -E ',(human|teddy|ant)$' "$data/manifest.csv"; } > "$data/manifest-3class.csv"
 
 "$isc" build-bank "$data/manifest.csv" -o templates/shrec07-20class.iscbank "${options[@]}"
-# The 3-class bank also keeps 50 points per member for `classify --by matching`.
-"$isc" build-bank "$data/manifest-3class.csv" -o templates/shrec07-3class.iscbank "${options[@]}" --points 50
+"$isc" build-bank "$data/manifest-3class.csv" -o templates/shrec07-3class.iscbank "${options[@]}"

@@ -24,7 +24,7 @@ struct BuildBankOptions {
   std::string output;
   BankMode mode = BankSettings{}.mode;
   ColumnNormalization normalization = BankSettings{}.normalization;
-  int points = 0;
+  int points = BankSettings{}.points;
   std::string format = "auto";
   bool skip_failed = false;
   std::string png_dir;
@@ -79,7 +79,7 @@ void run_build_bank(const BuildBankOptions& o) {
   BankSettings settings;
   settings.mode = o.mode;
   settings.normalization = o.normalization;
-  settings.points = o.points;
+  settings.points = o.batch.was_given("points") ? o.points : default_bank_points(descriptor);
   check_outputs({{"-o", o.output}}, {o.manifest});  // a bad destination fails before any work
   if (!o.png_dir.empty()) check_output_folder(o.png_dir);
   const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
@@ -87,7 +87,7 @@ void run_build_bank(const BuildBankOptions& o) {
 
   std::vector<std::string> paths;
   for (const auto& e : entries) paths.push_back(e.file);
-  const BatchResult described = describe_meshes(paths, o.intake, descriptor, o.batch, o.points);
+  const BatchResult described = describe_meshes(paths, o.intake, descriptor, o.batch, settings.points);
   std::vector<LabelledDescriptor> members;
   for (std::size_t i = 0; i < entries.size(); ++i) {
     if (!described.descriptors[i]) continue;
@@ -139,9 +139,9 @@ Command make_build_bank_command(CLI::App& parent) {
   add_enum_option(*app, "--mode", options->mode, "Templates per class");
   add_enum_option(*app, "--normalization", options->normalization, "Per-column normalization before matching");
   app->add_option("--points", options->points,
-                  "Also keep this many farthest-point samples' descriptor rows per member, for classify --by "
-                  "matching (0: none)")
-      ->capture_default_str();
+                  "Keep this many farthest-point samples' descriptor rows per member, for classify --by fused (the "
+                  "default) and --by matching (0: none; the bank then classifies by template only). Default: 30, or "
+                  "every sample when --samples is fewer");
   app->add_option("--png", options->png_dir, "Also write each template as a picture into this folder");
   app->add_flag("--skip-failed", options->skip_failed,
                 "When some meshes fail, build the bank from the others (still exit status 1); without it, no bank "
@@ -149,7 +149,10 @@ Command make_build_bank_command(CLI::App& parent) {
   add_mesh_options(*app, options->intake);
   add_descriptor_options(*app, options->descriptor);
   add_batch_options(*app, options->batch);
-  return {app, [options] { run_build_bank(*options); }};
+  return {app, [options, app] {
+            options->batch.given = given_options(*app);
+            run_build_bank(*options);
+          }};
 }
 
 }  // namespace isc::cli

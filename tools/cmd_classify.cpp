@@ -1,5 +1,7 @@
-// isc classify MESH... [--bank BANK] [--metric NAME|all] [--json]: the class
-// of each mesh by cv::matchTemplate against a template bank.
+// isc classify MESH... [--bank BANK] [--by fused|matching|template]
+// [--metric NAME|all] [--json]: the class of each mesh against a template
+// bank, by the fused distance (the default), by matching cost or by
+// cv::matchTemplate.
 
 #include <iomanip>
 #include <iostream>
@@ -71,14 +73,14 @@ void run_classify(ClassifyOptions o) {
   const ScoringMethod by = !o.by.empty()                 ? from_string<ScoringMethod>(o.by)
                            : o.batch.was_given("metric") ? ScoringMethod::Template
                                                          : default_scoring(bank);
-  const bool by_matching = by == ScoringMethod::Matching;
+  const bool by_points = by == ScoringMethod::Matching || by == ScoringMethod::Fused;  // both match point sets
   if (by != ScoringMethod::Template && o.batch.was_given("metric"))
     throw UsageError("--metric goes with --by template");
   if (const std::string why = scoring_unavailable(bank, by); !why.empty()) throw UsageError(bank_path + ": " + why);
   const std::vector<MatchMetric> metrics = chosen_metrics(o, by);
 
   const BatchResult described =
-      describe_meshes(o.meshes, o.intake, bank.options, o.batch, by_matching ? bank.settings.points : 0);
+      describe_meshes(o.meshes, o.intake, bank.options, o.batch, by_points ? bank.settings.points : 0);
   nlohmann::json report = nlohmann::json::array();
   for (std::size_t i = 0; i < o.meshes.size(); ++i) {
     if (!described.descriptors[i]) {
@@ -98,18 +100,19 @@ void run_classify(ClassifyOptions o) {
 
 Command make_classify_command(CLI::App& parent) {
   auto options = std::make_shared<ClassifyOptions>();
-  CLI::App* app = parent.add_subcommand("classify", "Classify meshes by template matching against a bank");
+  CLI::App* app = parent.add_subcommand(
+      "classify", "Classify meshes against a template bank (fused distance, matching cost or template matching)");
   app->add_option("meshes", options->meshes, "Mesh files (.off, .ply, .obj, .stl)")->required();
   app->add_option("--bank", options->bank, "Template bank (default: the shipped 20-class SHREC 2007 bank)");
   add_enum_text_option<MatchMetric>(*app, "--metric", options->metric, "cv::matchTemplate metric", {"all"});
   app->add_option("--by", options->by,
                   "How the mesh is compared with the templates: " + enum_help<ScoringMethod>() +
-                      " (matching needs a bank built with --points). Default: fused when the bank has global "
-                      "descriptors, else template; --metric alone means template")
+                      " (fused and matching need a bank built with --points). Default: fused when the bank has "
+                      "global descriptors, else template; --metric alone means template")
       ->check(CLI::IsMember(enum_names<ScoringMethod>()));
   app->add_flag("--json", options->json,
                 "Print [{\"file\", \"predictions\": {\"<metric>\": {\"class\", \"score\"}}}] as JSON; with --by "
-                "fused also \"unknown\": true when the mesh is farther from every template than 95% of the bank's "
+                "fused also \"unknown\": true when the mesh is farther from every member than 95% of the bank's "
                 "members are from their nearest other member (\"class\" is then only the nearest)");
   add_mesh_options(*app, options->intake);
   add_descriptor_options(*app, options->descriptor);

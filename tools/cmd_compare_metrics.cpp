@@ -31,7 +31,7 @@ struct CompareOptions {
   std::string loo;
   BankMode mode = BankSettings{}.mode;
   ColumnNormalization normalization = BankSettings{}.normalization;
-  int points = 0;
+  int points = BankSettings{}.points;
   bool markdown = false;
   bool json = false;
   std::string plot_dir;
@@ -182,7 +182,7 @@ Setup set_up(CompareOptions& o) {
     setup.descriptor = checked_descriptor_options(o.descriptor);
     setup.settings.mode = o.mode;
     setup.settings.normalization = o.normalization;
-    setup.settings.points = o.points;
+    setup.settings.points = o.batch.was_given("points") ? o.points : default_bank_points(setup.descriptor);
     return setup;
   }
   if (o.batch.was_given("mode") || o.batch.was_given("normalization") || o.batch.was_given("points"))
@@ -269,9 +269,9 @@ Command make_compare_metrics_command(CLI::App& parent) {
   add_enum_option(*app, "--mode", options->mode, "With --loo: bank mode");
   add_enum_option(*app, "--normalization", options->normalization, "With --loo: column normalization");
   app->add_option("--points", options->points,
-                  "With --loo: also classify by matching cost (a seventh row, \"matching\") on this many "
-                  "farthest-point samples per mesh (0: off; e.g. 100; costs about 1.5 ms per pair of meshes)")
-      ->capture_default_str();
+                  "With --loo: also classify by matching cost and by the fused distance (rows \"matching\" and "
+                  "\"fused\") on this many farthest-point samples per mesh (0: off; about 0.15 ms per pair of meshes "
+                  "at 30, 1.7 ms at 100). Default: 30, or every sample when --samples is fewer");
   CLI::Option* markdown = app->add_flag("--markdown", options->markdown, "Print Markdown tables");
   CLI::Option* json = app->add_flag("--json", options->json,
                                     "Print {\"n\", \"metrics\": {\"<metric>\": {\"error_rate\", \"confusion\"}}, ...}");

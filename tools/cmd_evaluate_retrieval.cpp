@@ -28,8 +28,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Matching without a bank that keeps point sets: this many points.
-constexpr int kDefaultMatchingPoints = 100;
+/// Matching or fused scoring with a bank that keeps no point sets: this many
+/// points (BankSettings' default).
+constexpr int kDefaultMatchingPoints = BankSettings{}.points;
 
 struct RetrievalOptions {
   std::string manifest;
@@ -50,7 +51,7 @@ struct RetrievalSetup {
   std::string bank_path;
   DescriptorOptions descriptor;
   ScoringOptions scoring;
-  int points = 0;  ///< per-point rows for matching (0: template scoring)
+  int points = 0;  ///< per-point rows for matching and fused (0: template scoring)
   std::string description;
 };
 
@@ -74,21 +75,19 @@ RetrievalSetup set_up_retrieval(RetrievalOptions& o) {
   if (!o.batch.was_given("by"))
     s.scoring.by = o.batch.was_given("metric") ? ScoringMethod::Template : default_scoring(bank);
   const bool matching = s.scoring.by == ScoringMethod::Matching;
-  if (s.scoring.by == ScoringMethod::Fused && o.batch.was_given("metric"))
-    throw UsageError("--metric goes with --by template");
-  if (matching && (o.batch.was_given("metric") || o.batch.was_given("normalization")))
+  const bool by_points = matching || s.scoring.by == ScoringMethod::Fused;  // both match point sets
+  if (by_points && (o.batch.was_given("metric") || o.batch.was_given("normalization")))
     throw UsageError("--metric and --normalization go with --by template");
-  if (!matching && o.batch.was_given("points")) throw UsageError("--points goes with --by matching");
-  if (matching)
+  if (!by_points && o.batch.was_given("points")) throw UsageError("--points goes with --by matching or fused");
+  if (by_points)
     s.points = o.batch.was_given("points") ? o.points
                : bank.settings.points > 0  ? bank.settings.points
                                            : kDefaultMatchingPoints;
-  if (matching && s.points < 1) throw UsageError("--points must be at least 1 with --by matching");
-  s.description =
-      matching ? "matching on " + std::to_string(s.points) + " points"
-      : s.scoring.by == ScoringMethod::Fused
-          ? "fused (template, Shape-DNA, shell harmonics), " + to_string(s.scoring.normalization) + " columns"
-          : to_string(s.scoring.metric) + ", " + to_string(s.scoring.normalization) + " columns";
+  if (by_points && s.points < 1) throw UsageError("--points must be at least 1 with --by matching or fused");
+  s.description = matching ? "matching on " + std::to_string(s.points) + " points"
+                  : s.scoring.by == ScoringMethod::Fused
+                      ? "fused (matching on " + std::to_string(s.points) + " points, Shape-DNA, shell harmonics)"
+                      : to_string(s.scoring.metric) + ", " + to_string(s.scoring.normalization) + " columns";
   return s;
 }
 
@@ -258,7 +257,7 @@ Command make_evaluate_retrieval_command(CLI::App& parent) {
                   "With --by template: column normalization (default: the bank's)")
       ->default_str("");
   app->add_option("--points", options->points,
-                  "With --by matching: farthest-point samples per mesh (default: the bank's, else " +
+                  "With --by matching or fused: farthest-point samples per mesh (default: the bank's, else " +
                       std::to_string(kDefaultMatchingPoints) + ")");
   app->add_flag("--json", options->json,
                 "Print {\"nn\", \"first_tier\", \"second_tier\", \"e_measure\", \"dcg\", \"n\", \"classes\": "

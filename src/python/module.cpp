@@ -196,7 +196,7 @@ class Bank {
       metrics = name == "all" ? all_metrics()
                               : std::vector<MatchMetric>{enum_named<MatchMetric>(name, "metric", " (or all)")};
     }
-    const int points = method == ScoringMethod::Matching ? bank_.settings.points : 0;
+    const int points = method != ScoringMethod::Template ? bank_.settings.points : 0;  // fused matches points too
     if (const std::string why = point_rows_unavailable(bank_.options, points); !why.empty())
       throw UsageError(path_ + ": " + why);
 
@@ -309,6 +309,7 @@ PYBIND11_MODULE(_isc, m) {
   using namespace pybind11::literals;
   m.doc() = "isc: intrinsic shape context (ISC-HKS) descriptors, classification and matching of triangle meshes";
   m.attr("__version__") = isc::version();
+  m.attr("_default_bank_points") = isc::BankSettings{}.points;
 
   // Every error the library throws on purpose carries one line naming its
   // file; a caller's wrong call is a UsageError, as the command line's exit 2.

@@ -162,7 +162,7 @@ TEST_F(BankBinary, BothFormatsReadBackBitForBit) {
   expect_same(bank, read_bank(path("binary.yml.gz")));
   write_bank(path("yaml.iscbank"), bank, BankFormat::Yaml);
   expect_same(bank, read_bank(path("yaml.iscbank")));
-  EXPECT_EQ(read_bytes(path("bank.iscbank")).substr(0, 12), "isc-bank-b2\n");
+  EXPECT_EQ(read_bytes(path("bank.iscbank")).substr(0, 12), "isc-bank-b3\n");
   EXPECT_EQ(read_bytes(path("yaml.iscbank")).substr(0, 10), "%YAML:1.0\n");
 }
 
@@ -284,13 +284,13 @@ TEST_F(BankBinary, ForgedPayloadsAreRefusedNamingTheFile) {
   forge("trailing.iscbank", payload + "x", "trailing bytes");
   forge("short.iscbank", payload.substr(0, payload.size() - 3), "malformed bank file");
   // The header is YAML: deep nesting never reaches OpenCV's recursive parser.
-  std::string deep = "%YAML:1.0\n---\nformat: isc-bank-b2\nx: " + std::string(100, '[') + "\n";
+  std::string deep = "%YAML:1.0\n---\nformat: isc-bank-b3\nx: " + std::string(100, '[') + "\n";
   std::string nested = payload;
   const std::uint32_t length = static_cast<std::uint32_t>(deep.size());
   nested.replace(0, 4 + header, std::string(reinterpret_cast<const char*>(&length), 4) + deep);
   forge("nested.iscbank", nested, "nested more than");
   std::string retagged = payload;
-  const std::size_t tag = retagged.find("isc-bank-b2");
+  const std::size_t tag = retagged.find("isc-bank-b3");
   ASSERT_LT(tag, 4 + header);
   retagged.replace(tag, 11, "isc-bank-x1");
   forge("retagged.iscbank", retagged, "not an isc template bank");

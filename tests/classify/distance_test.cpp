@@ -113,7 +113,9 @@ TEST(Distance, NearestNeighbourRateIsTheLeaveOneOutAccuracyOfNearestMember) {
   std::vector<int> labels;
   for (const auto& item : items) labels.push_back(item.label);
   const std::vector<std::string> classes = {"a", "b", "c", "d"};
-  const Evaluation loo = evaluate_leave_one_out(classes, items, DescriptorOptions{}, 0, BankSettings{});
+  BankSettings with_points;
+  with_points.points = 6;
+  const Evaluation loo = evaluate_leave_one_out(classes, items, DescriptorOptions{}, 0, with_points);
   for (MatchMetric metric : all_metrics()) {
     const ScoringOptions scoring{ScoringMethod::Template, metric, ColumnNormalization::ZScore};
     const RetrievalEvaluation r = evaluate_retrieval(pairwise_distances(items, scoring), labels, classes.size());
@@ -124,11 +126,9 @@ TEST(Distance, NearestNeighbourRateIsTheLeaveOneOutAccuracyOfNearestMember) {
   }
   ScoringOptions matching;
   matching.by = ScoringMethod::Matching;
-  BankSettings with_points;
-  with_points.points = 6;
-  const Evaluation loo_matching = evaluate_leave_one_out(classes, items, DescriptorOptions{}, 0, with_points);
   const RetrievalEvaluation r = evaluate_retrieval(pairwise_distances(items, matching), labels, classes.size());
-  EXPECT_DOUBLE_EQ(r.overall.nn, 1.0 - loo_matching.metrics.back().error_rate);
+  ASSERT_EQ(loo.metrics.back().name, kMatchingName);
+  EXPECT_DOUBLE_EQ(r.overall.nn, 1.0 - loo.metrics.back().error_rate);
   EXPECT_LT(r.overall.nn, 1.0);
 }
 

@@ -66,7 +66,7 @@ DescriptorOptions options_for_50_rows() {
 
 TemplateBank bank_of(BankMode mode, const std::vector<LabelledDescriptor>& items,
                      ColumnNormalization normalization = ColumnNormalization::ZScore) {
-  return build_bank(kClasses, items, options_for_50_rows(), 2000, {mode, normalization});
+  return build_bank(kClasses, items, options_for_50_rows(), 2000, {mode, normalization, 0});
 }
 
 const std::vector<BankMode> kModes = {BankMode::Exemplar, BankMode::Mean, BankMode::All};
@@ -220,20 +220,26 @@ TEST(TemplateBank, QueriesAreNormalizedLikeTheTemplates) {
 TEST(TemplateBank, BuildRefusesBadMembers) {
   const auto items = members(3, 2, 7);
   const auto opts = options_for_50_rows();
-  EXPECT_THROW(build_bank(kClasses, {}, opts, 0, {}), InvalidInput);
-  EXPECT_THROW(build_bank({}, items, opts, 0, {}), InvalidInput);
+  EXPECT_THROW(build_bank(kClasses, {}, opts, 0, BankSettings{BankMode::All, ColumnNormalization::ZScore, 0}),
+               InvalidInput);
+  EXPECT_THROW(build_bank({}, items, opts, 0, BankSettings{BankMode::All, ColumnNormalization::ZScore, 0}),
+               InvalidInput);
   auto bad = items;
   bad[3].label = 3;
-  EXPECT_THROW(build_bank(kClasses, bad, opts, 0, {}), InvalidInput);
+  EXPECT_THROW(build_bank(kClasses, bad, opts, 0, BankSettings{BankMode::All, ColumnNormalization::ZScore, 0}),
+               InvalidInput);
   bad = items;
   bad[2].label = -1;
-  EXPECT_THROW(build_bank(kClasses, bad, opts, 0, {}), InvalidInput);
+  EXPECT_THROW(build_bank(kClasses, bad, opts, 0, BankSettings{BankMode::All, ColumnNormalization::ZScore, 0}),
+               InvalidInput);
   bad = items;
   bad[4].matrix = bad[4].matrix.rowRange(0, 49).clone();
-  EXPECT_THROW(build_bank(kClasses, bad, opts, 0, {}), InvalidInput);
+  EXPECT_THROW(build_bank(kClasses, bad, opts, 0, BankSettings{BankMode::All, ColumnNormalization::ZScore, 0}),
+               InvalidInput);
   bad = items;
   bad[1].matrix.convertTo(bad[1].matrix, CV_64FC1);
-  EXPECT_THROW(build_bank(kClasses, bad, opts, 0, {}), InvalidInput);
+  EXPECT_THROW(build_bank(kClasses, bad, opts, 0, BankSettings{BankMode::All, ColumnNormalization::ZScore, 0}),
+               InvalidInput);
 }
 
 TEST(TemplateBank, ClassifyRefusesADescriptorOfAnotherShape) {
@@ -281,7 +287,7 @@ class BankFile : public ::testing::Test {
     o.radii = {0.1, 0.2, 0.3000000000000001};
     o.absolute_radii = true;
     o.order = RowOrder::Canonical;
-    return build_bank(kClasses, members(3, 2, 9), o, 1234, {BankMode::All, ColumnNormalization::ZScore});
+    return build_bank(kClasses, members(3, 2, 9), o, 1234, {BankMode::All, ColumnNormalization::ZScore, 0});
   }
 
   static std::string read_text(const std::string& p) {
@@ -326,7 +332,7 @@ TEST_F(BankFile, RoundTripIsExact) {
   EXPECT_EQ(read_text(path("again.yml")), read_text(path("bank.yml")));
   // Other settings survive too.
   TemplateBank mean = build_bank(kClasses, members(3, 2, 10), options_for_50_rows(), 0,
-                                 {BankMode::Exemplar, ColumnNormalization::None});
+                                 {BankMode::Exemplar, ColumnNormalization::None, 0});
   write_bank(path("exemplar.yml.gz"), mean);
   const TemplateBank back = read_bank(path("exemplar.yml.gz"));
   EXPECT_EQ(back.settings.mode, BankMode::Exemplar);
@@ -415,7 +421,7 @@ TEST_F(BankFile, MissingAndForeignFilesAreRefused) {
   expect_refused(path("text.yml"));
   write_text(path("binary.yml.gz"), std::string("\x01\x02\x00\xff garbage", 12));
   expect_refused(path("binary.yml.gz"));
-  write_text(path("other.yml"), "%YAML:1.0\n---\nformat: isc-bank-3\n");
+  write_text(path("other.yml"), "%YAML:1.0\n---\nformat: isc-bank-4\n");
   expect_refused(path("other.yml"), "not an isc template bank");
   // A descriptor file is not a bank.
   DescriptorRecord record;
@@ -426,22 +432,24 @@ TEST_F(BankFile, MissingAndForeignFilesAreRefused) {
   expect_refused(path("descriptor.yml.gz"), "not an isc template bank");
 }
 
-TEST_F(BankFile, BanksOfTheFormatsBeforeShellHarmonicsAreRefusedWithWhatToDo) {
-  // Their global descriptors are D2 histograms, which the fused distance no
-  // longer compares: read as they are, they would be scored wrongly.
+TEST_F(BankFile, BanksOfOlderFormatsAreRefusedWithWhatToDo) {
+  // Formats 1 and b1 hold D2 histograms, 2 and b2 scales of a fused
+  // distance over the templates: read as they are, they would be scored
+  // wrongly.
   const std::string why =
-      "a bank of an older isc format (its global descriptors are D2 histograms, this isc's are "
-      "shell harmonics): rebuild it with isc build-bank";
-  write_text(path("old.yml"), "%YAML:1.0\n---\nformat: isc-bank-1\nvertices: 200\n");
-  expect_refused(path("old.yml"), why);
-  gzFile out = gzopen(path("old.yml.gz").c_str(), "wb");
-  ASSERT_NE(out, nullptr);
-  const std::string text = "%YAML:1.0\n---\nformat: isc-bank-1\n";
-  ASSERT_EQ(gzwrite(out, text.data(), static_cast<unsigned>(text.size())), static_cast<int>(text.size()));
-  gzclose(out);
-  expect_refused(path("old.yml.gz"), why);
-  write_text(path("old.iscbank"), std::string("isc-bank-b1\n") + std::string(40, '\0'));
-  expect_refused(path("old.iscbank"), why);
+      "a bank of an older isc format, whose fused distance this isc does not compute: rebuild it with isc build-bank";
+  for (const std::string version : {"1", "2"}) {
+    const std::string text = "%YAML:1.0\n---\nformat: isc-bank-" + version + "\nvertices: 200\n";
+    write_text(path("old.yml"), text);
+    expect_refused(path("old.yml"), why);
+    gzFile out = gzopen(path("old.yml.gz").c_str(), "wb");
+    ASSERT_NE(out, nullptr);
+    ASSERT_EQ(gzwrite(out, text.data(), static_cast<unsigned>(text.size())), static_cast<int>(text.size()));
+    gzclose(out);
+    expect_refused(path("old.yml.gz"), why);
+    write_text(path("old.iscbank"), "isc-bank-b" + version + "\n" + std::string(40, '\0'));
+    expect_refused(path("old.iscbank"), why);
+  }
 }
 
 // ---- evaluation -----------------------------------------------------------
@@ -517,7 +525,7 @@ TEST(Evaluate, LeaveOneOutCountsExactlyTheMislabelledItem) {
   const std::size_t wrong = 5;
   items.insert(items.begin() + static_cast<std::ptrdiff_t>(wrong), {noisy(pattern(0), 999, 0.3), 1, "wrong.off"});
   for (auto mode : kModes) {
-    const BankSettings settings{mode, ColumnNormalization::ZScore};
+    const BankSettings settings{mode, ColumnNormalization::ZScore, 0};
     const Evaluation e = evaluate_leave_one_out(kClasses, items, options_for_50_rows(), 2000, settings);
     expect_consistent(e, items);
     for (std::size_t m = 0; m < e.metrics.size(); ++m) {
@@ -596,7 +604,8 @@ TEST(MatchingClassify, PicksTheClassOfTheCheapestPointSet) {
   EXPECT_EQ(own.score, 0.0);
 
   EXPECT_THROW(classify_by_matching(bank, point_rows(0, 1).colRange(0, 7).clone()), InvalidInput);
-  const TemplateBank without = build_bank(kClasses, items, options_for_50_rows(), 2000, {});
+  const TemplateBank without = build_bank(kClasses, items, options_for_50_rows(), 2000,
+                                          BankSettings{BankMode::All, ColumnNormalization::ZScore, 0});
   EXPECT_TRUE(without.point_sets.empty());
   EXPECT_THROW(classify_by_matching(without, point_rows(0, 1)), InvalidInput);
   auto missing = items;
@@ -635,14 +644,15 @@ TEST(ClassifyQuery, GivesWhatEachMethodGivesUnderItsName) {
   EXPECT_EQ(scoring_unavailable(bank, ScoringMethod::Matching), "");
   EXPECT_THROW(classify_query(bank, ScoringMethod::Fused, {}, query, points, {}), InvalidInput);
   EXPECT_THROW(classify_query(bank, ScoringMethod::Template, {}, query, points, {}), InvalidInput);
-  const TemplateBank without = build_bank(kClasses, items, options_for_50_rows(), 2000, {});
+  const TemplateBank without = build_bank(kClasses, items, options_for_50_rows(), 2000,
+                                          BankSettings{BankMode::All, ColumnNormalization::ZScore, 0});
   EXPECT_EQ(scoring_unavailable(without, ScoringMethod::Matching),
             "the bank holds no per-point descriptors for --by matching (build it with --points N)");
 }
 
 TEST_F(BankFile, FilesThatInflateBeyondTheLimitAreRefusedBeforeParsing) {
   // isc's header, then 4 MiB of blank lines: a few kB of gzip.
-  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-2\n", what = "an isc template bank";
+  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-3\n", what = "an isc template bank";
   const std::string gz = path("bomb.yml.gz");
   gzFile out = gzopen(gz.c_str(), "wb9");
   ASSERT_NE(out, nullptr);
@@ -668,10 +678,10 @@ TEST_F(BankFile, FilesThatInflateBeyondTheLimitAreRefusedBeforeParsing) {
 }
 
 TEST_F(BankFile, OnlyTextThatBeginsWithTheHeaderReachesTheParser) {
-  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-2\n", what = "an isc template bank";
+  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-3\n", what = "an isc template bank";
   for (const std::string& text :
        std::vector<std::string>{std::string(), header.substr(0, header.size() - 1),
-                                "%YAML:1.0\n---\nformat: isc-bank-3\n", "%YAML:1.0\n---\nformat: isc-descriptor-1\n"}) {
+                                "%YAML:1.0\n---\nformat: isc-bank-4\n", "%YAML:1.0\n---\nformat: isc-descriptor-1\n"}) {
     write_text(path("head.yml"), text);
     try {
       check_storage(path("head.yml"), header, what);
@@ -694,7 +704,7 @@ TEST_F(BankFile, DeeplyNestedTextIsRefusedBeforeTheParser) {
   // overflow its stack (SIGSEGV; 30 000 did not, on an 8 MiB stack). 20 000
   // make a small file, far past the limit (the crash itself is kept in
   // tests/fuzz/regressions/fuzz_bank/deep-nesting.yml, run by the CLI test).
-  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-2\n", what = "an isc template bank";
+  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-3\n", what = "an isc template bank";
   const auto nested = [](std::size_t n, char open, char close) {
     return "x: " + std::string(n, open) + std::string(n, close) + "\n";
   };
@@ -756,7 +766,8 @@ TEST_F(BankFile, ForgedOptionsAndShapesAreRefusedNamingTheBank) {
   // forger with tools/forge.py makes. read_bank holds the options to the
   // command line's ranges and the matrices to the shape the options imply.
   const auto forged = [&](const std::string& part, auto&& edit) {
-    TemplateBank bank = build_bank(kClasses, members(3, 2, 12), options_for_50_rows(), 2000, {});
+    TemplateBank bank = build_bank(kClasses, members(3, 2, 12), options_for_50_rows(), 2000,
+                                   BankSettings{BankMode::All, ColumnNormalization::ZScore, 0});
     edit(bank);
     write_bank(path("forged.yml"), bank);
     SCOPED_TRACE(part);
@@ -841,7 +852,8 @@ TEST_F(BankFile, PointSetsRoundTripAndAreChecksummed) {
     EXPECT_TRUE(same_bytes(back.point_sets[i].matrix, bank.point_sets[i].matrix)) << i;
   }
   // A bank without point sets writes no such nodes (older banks read alike).
-  write_bank(path("plain.yml"), build_bank(kClasses, items, options_for_50_rows(), 2000, {}));
+  write_bank(path("plain.yml"), build_bank(kClasses, items, options_for_50_rows(), 2000,
+                                           BankSettings{BankMode::All, ColumnNormalization::ZScore, 0}));
   EXPECT_EQ(read_text(path("plain.yml")).find("point"), std::string::npos);
   EXPECT_EQ(read_bank(path("plain.yml")).settings.points, 0);
   // One changed number among the point rows is refused.

@@ -110,8 +110,11 @@ DescriptorOptions small_options() {
   return options;
 }
 
-/// Three noisy classes with global descriptors, so that every row of an
-/// evaluation (six metrics and the fused distance) is scored.
+/// Banks and leave-one-out runs of templates alone: the batched products
+/// serve the six metrics (the fused distance matches point sets instead).
+const BankSettings kTemplatesOnly{BankMode::All, ColumnNormalization::ZScore, 0};
+
+/// Three noisy classes.
 std::vector<LabelledDescriptor> noisy_items(int count) {
   std::vector<LabelledDescriptor> items;
   for (int i = 0; i < count; ++i) {
@@ -121,11 +124,7 @@ std::vector<LabelledDescriptor> noisy_items(int count) {
     rng.fill(m, cv::RNG::UNIFORM, 0.0, 1.0);
     cv::Mat noise(16, 8, CV_32FC1);
     cv::RNG(static_cast<std::uint64_t>(100 + i)).fill(noise, cv::RNG::NORMAL, 0.0, 0.4);
-    LabelledDescriptor d{m + noise, label, "item" + std::to_string(i) + ".off"};
-    cv::RNG g(static_cast<std::uint64_t>(200 + i));
-    for (int k = 0; k < 30; ++k) d.global.shape_dna.push_back(static_cast<float>(label + g.gaussian(0.8)));
-    for (int k = 0; k < 64; ++k) d.global.harmonics.push_back(static_cast<float>(g.uniform(0.0, 0.06)));
-    items.push_back(d);
+    items.push_back({m + noise, label, "item" + std::to_string(i) + ".off"});
   }
   return items;
 }
@@ -135,11 +134,10 @@ TEST(TemplateProducts, EvaluateGivesTheSameAnswersBatched) {
   const std::vector<LabelledDescriptor> members(items.begin(), items.begin() + 24),
       queries(items.begin() + 24, items.end());
   const DescriptorOptions options = small_options();
-  const TemplateBank bank = build_bank({"a", "b", "c"}, members, options, 0, BankSettings{});
-  ASSERT_TRUE(bank.has_global());
+  const TemplateBank bank = build_bank({"a", "b", "c"}, members, options, 0, kTemplatesOnly);
   const Evaluation pairwise = evaluate(bank, queries, 1, std::numeric_limits<std::size_t>::max());
   const Evaluation batched = evaluate(bank, queries, 2, 0);
-  ASSERT_EQ(pairwise.metrics.size(), 7u);  // six metrics and fused
+  ASSERT_EQ(pairwise.metrics.size(), 6u);  // the six metrics
   ASSERT_EQ(batched.metrics.size(), pairwise.metrics.size());
   int errors = 0;
   for (std::size_t m = 0; m < pairwise.metrics.size(); ++m) {
@@ -162,10 +160,10 @@ TEST(TemplateProducts, EvaluateGivesTheSameAnswersBatched) {
 TEST(TemplateProducts, LeaveOneOutGivesTheSameAnswersBatched) {
   const std::vector<LabelledDescriptor> items = noisy_items(30);
   const std::vector<std::string> classes = {"a", "b", "c"};
-  const Evaluation pairwise = evaluate_leave_one_out(classes, items, small_options(), 0, BankSettings{}, 1,
+  const Evaluation pairwise = evaluate_leave_one_out(classes, items, small_options(), 0, kTemplatesOnly, 1,
                                                      std::numeric_limits<std::size_t>::max());
-  const Evaluation batched = evaluate_leave_one_out(classes, items, small_options(), 0, BankSettings{}, 2, 0);
-  ASSERT_EQ(pairwise.metrics.size(), 7u);
+  const Evaluation batched = evaluate_leave_one_out(classes, items, small_options(), 0, kTemplatesOnly, 2, 0);
+  ASSERT_EQ(pairwise.metrics.size(), 6u);
   for (std::size_t m = 0; m < pairwise.metrics.size(); ++m) {
     EXPECT_EQ(batched.metrics[m].confusion, pairwise.metrics[m].confusion) << pairwise.metrics[m].name;
     for (std::size_t i = 0; i < items.size(); ++i)
@@ -179,7 +177,6 @@ TEST(TemplateProducts, PairwiseDistancesAreTheSameBatched) {
   const std::vector<LabelledDescriptor> items = noisy_items(30);
   std::vector<ScoringOptions> scorings;
   for (MatchMetric metric : all_metrics()) scorings.push_back({ScoringMethod::Template, metric});
-  scorings.push_back({ScoringMethod::Fused});
   for (const ScoringOptions& scoring : scorings) {
     const Eigen::MatrixXd pairwise =
         pairwise_distances(items, scoring, 1, nullptr, std::numeric_limits<std::size_t>::max());
@@ -187,7 +184,7 @@ TEST(TemplateProducts, PairwiseDistancesAreTheSameBatched) {
     for (Eigen::Index i = 0; i < pairwise.rows(); ++i)
       for (Eigen::Index j = 0; j < pairwise.cols(); ++j)
         EXPECT_NEAR(batched(i, j), pairwise(i, j), 1e-5 * std::max(1.0, std::abs(pairwise(i, j))))
-            << to_string(scoring.by) << " " << to_string(scoring.metric) << " " << i << " " << j;
+            << to_string(scoring.metric) << " " << i << " " << j;
   }
 }
 

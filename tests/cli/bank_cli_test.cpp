@@ -155,9 +155,9 @@ TEST_F(BankCli, BinaryAndYamlBanksGiveTheSameAnswers) {
   ASSERT_EQ(isc("build-bank train.csv -o bank.yml.gz --points 20" + kFast + cache()).status, 0);
   ASSERT_EQ(isc("build-bank train.csv -o forced.yml --format binary --points 20" + kFast + cache()).status, 0);
   ASSERT_EQ(isc("build-bank train.csv -o forced.bank --format yaml --points 20" + kFast + cache()).status, 0);
-  EXPECT_EQ(slurp(file("bank.iscbank")).substr(0, 12), "isc-bank-b2\n");
+  EXPECT_EQ(slurp(file("bank.iscbank")).substr(0, 12), "isc-bank-b3\n");
   EXPECT_EQ(slurp(file("forced.yml")), slurp(file("bank.iscbank")));
-  EXPECT_EQ(slurp(file("forced.bank")).rfind("%YAML:1.0\n---\nformat: isc-bank-2\n", 0), 0u);
+  EXPECT_EQ(slurp(file("forced.bank")).rfind("%YAML:1.0\n---\nformat: isc-bank-3\n", 0), 0u);
   const std::string query = " sphere1.off torus0.off torus2.off --json" + cache();
   for (const std::string by : {"fused", "template --metric all", "matching"}) {
     const RunResult yaml = isc("classify --bank bank.yml.gz --by " + by + query);
@@ -234,9 +234,11 @@ TEST_F(BankCli, CompareMetricsReportsEveryMetricAndGoesOnAfterAFailure) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["n"], 6);
   EXPECT_EQ(j["failed"], 1);
-  // The six metrics and the fused distance (the meshes have global descriptors).
-  ASSERT_EQ(j["metrics"].size(), 7u);
-  for (const char* m : {"sqdiff", "sqdiff_normed", "ccorr", "ccorr_normed", "ccoeff", "ccoeff_normed", "fused"}) {
+  // The six metrics, matching and the fused distance (by default every mesh
+  // keeps point rows, and the meshes have global descriptors).
+  ASSERT_EQ(j["metrics"].size(), 8u);
+  for (const char* m :
+       {"sqdiff", "sqdiff_normed", "ccorr", "ccorr_normed", "ccoeff", "ccoeff_normed", "matching", "fused"}) {
     ASSERT_TRUE(j["metrics"].contains(m)) << m;
     const auto& confusion = j["metrics"][m]["confusion"];
     int total = 0, diagonal = 0;
@@ -251,7 +253,9 @@ TEST_F(BankCli, CompareMetricsReportsEveryMetricAndGoesOnAfterAFailure) {
   EXPECT_TRUE(fs::exists(file("plots") / "error_rates.png"));
   EXPECT_TRUE(fs::exists(file("plots") / "confusion_ccoeff_normed.png"));
   const std::string csv = slurp(file("p.csv"));
-  EXPECT_EQ(csv.rfind("file,class,sqdiff,sqdiff_normed,ccorr,ccorr_normed,ccoeff,ccoeff_normed,fused\n", 0), 0u) << csv;
+  EXPECT_EQ(csv.rfind("file,class,sqdiff,sqdiff_normed,ccorr,ccorr_normed,ccoeff,ccoeff_normed,matching,fused\n", 0),
+            0u)
+      << csv;
   EXPECT_EQ(lines(csv), 7);
 
   r = isc("compare-metrics --loo train.csv --markdown" + kFast + cache());
@@ -319,7 +323,7 @@ TEST_F(BankCli, ClassifyByMatchingCostAndItsRowInTheComparison) {
 
   // Usage errors: a bank without point sets, --metric with --by matching,
   // --points with a bank of its own, more points than samples, canonical order.
-  ASSERT_EQ(isc("build-bank train.csv -o plain.yml.gz" + kFast + cache()).status, 0);
+  ASSERT_EQ(isc("build-bank train.csv -o plain.yml.gz --points 0" + kFast + cache()).status, 0);
   for (const std::string& bad :
        std::vector<std::string>{"classify torus0.off --bank plain.yml.gz --by matching",
                                 "classify torus0.off --bank bank.yml.gz --by matching --metric sqdiff",

@@ -137,7 +137,7 @@ TEST_F(RetrievalCli, OptionsComeFromTheBankUnlessGiven) {
 
 TEST_F(RetrievalCli, UsageErrorsExitTwoWithOneLine) {
   for (const std::string& bad : std::vector<std::string>{
-           "evaluate-retrieval set.csv --bank bank.yml.gz --points 5",
+           "evaluate-retrieval set.csv --bank bank.yml.gz --by template --points 5",
            "evaluate-retrieval set.csv --bank bank.yml.gz --by matching --metric sqdiff",
            "evaluate-retrieval set.csv --bank bank.yml.gz --by fused --metric sqdiff",
            "evaluate-retrieval set.csv --bank bank.yml.gz --by matching --points 0",

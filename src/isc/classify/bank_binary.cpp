@@ -19,7 +19,7 @@ namespace isc::detail {
 namespace {
 
 constexpr std::uint32_t kByteOrder = 0x01020304u;
-constexpr char kHeaderPrefix[] = "%YAML:1.0\n---\nformat: isc-bank-b2\n";
+constexpr char kHeaderPrefix[] = "%YAML:1.0\n---\nformat: isc-bank-b3\n";
 /// The header holds parameters and class names only.
 constexpr std::uint64_t kMaxHeaderBytes = std::uint64_t{1} << 20;
 
@@ -96,7 +96,7 @@ cv::Mat get_matrix(Reader& r, std::size_t payload, std::uint64_t& budget) {
 std::string header_text(const TemplateBank& bank) {
   cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
   fs << "format"
-     << "isc-bank-b2";
+     << "isc-bank-b3";
   write_bank_header(fs, bank);
   if (bank.settings.points > 0) fs << "points" << bank.settings.points;
   return fs.releaseAndGetString();
@@ -130,13 +130,13 @@ std::string payload_of(const TemplateBank& bank) {
       }
     }
   };
-  put_list(bank.templates, true);
+  put_list(bank.templates, false);
+  put_list(bank.point_sets, true);
   w.put(static_cast<std::uint8_t>(bank.has_global()));
   if (bank.has_global()) {
     for (const auto& s : bank.scales) w.bytes(s.data(), sizeof(double) * s.size());
     w.put(bank.unknown_above);
   }
-  put_list(bank.point_sets, false);
   return std::string(w.buffer().begin(), w.buffer().end());
 }
 
@@ -163,12 +163,14 @@ TemplateBank parse_binary_bank_payload(const char* data, std::size_t size, const
         into.push_back(std::move(t));
       }
     };
-    get_list(bank.templates, true, "templates");
+    get_list(bank.templates, false, "templates");
     if (bank.templates.empty()) throw IoError("no templates");
+    get_list(bank.point_sets, true, "point sets");
+    if ((bank.settings.points > 0) != !bank.point_sets.empty()) throw IoError("'points' without point sets");
     const auto has_scales = r.get<std::uint8_t>();
     if (has_scales > 1) throw IoError("a bad scales flag");
     if (has_scales == 1) {
-      for (std::size_t t = 0; t < bank.templates.size(); ++t) {
+      for (std::size_t t = 0; t < bank.point_sets.size(); ++t) {
         ChannelDistances row{};
         for (double& v : row) {
           v = r.get<double>();
@@ -179,8 +181,6 @@ TemplateBank parse_binary_bank_payload(const char* data, std::size_t size, const
       bank.unknown_above = r.get<double>();
       if (!(bank.unknown_above >= 0.0)) throw IoError("'unknown_above' is negative or not a number");
     }
-    get_list(bank.point_sets, false, "point sets");
-    if ((bank.settings.points > 0) != !bank.point_sets.empty()) throw IoError("'points' without point sets");
     if (!r.done()) throw IoError("trailing bytes");
   } catch (const Error& e) {
     const std::string what = e.what();

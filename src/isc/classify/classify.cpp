@@ -69,15 +69,13 @@ std::vector<Prediction> classify_all_normalized(const TemplateBank& bank, const 
       bank, [&](std::size_t t, MatchMetric m) { return match_score(query, bank.templates[t].matrix, m); });
 }
 
-/// The fused prediction of a query given its template distances (the
-/// fused channel: 1 − ccoeff_normed) to each template.
-Prediction fused_scored(const TemplateBank& bank, const GlobalDescriptor& global,
-                        const std::function<double(std::size_t t)>& template_distance) {
+/// The fused prediction of a query given its matching costs to each of the
+/// bank's point sets.
+Prediction fused_scored(const TemplateBank& bank, const GlobalDescriptor& global, const std::vector<double>& costs) {
   std::vector<ChannelDistances> d;
-  d.reserve(bank.templates.size());
-  for (std::size_t t = 0; t < bank.templates.size(); ++t) {
-    d.push_back(channel_distances(template_distance(t), global, bank.templates[t].global));
-  }
+  d.reserve(bank.point_sets.size());
+  for (std::size_t k = 0; k < bank.point_sets.size(); ++k)
+    d.push_back(channel_distances(costs[k], global, bank.point_sets[k].global));
   ChannelDistances scale{};
   std::vector<double> column;
   for (std::size_t c = 0; c < scale.size(); ++c) {
@@ -86,11 +84,32 @@ Prediction fused_scored(const TemplateBank& bank, const GlobalDescriptor& global
     scale[c] = local_scale(column);
   }
   ClassScores scores(true, bank.classes.size());
-  for (std::size_t t = 0; t < d.size(); ++t)
-    scores.offer(bank.templates[t].label, fused_distance(d[t], scale, bank.scales[t]));
+  for (std::size_t k = 0; k < d.size(); ++k)
+    scores.offer(bank.point_sets[k].label, fused_distance(d[k], scale, bank.scales[k]));
   Prediction p = scores.finished();
   p.unknown = p.score > bank.unknown_above;
   return p;
+}
+
+/// The query's matching cost to each of the bank's point sets, on
+/// `threads` threads.
+std::vector<double> matching_costs(const TemplateBank& bank, const cv::Mat& points, int threads) {
+  if (bank.point_sets.empty())
+    throw InvalidInput("classify by matching: the bank holds no per-point descriptors (build it with --points)");
+  const cv::Mat& first = bank.point_sets.front().matrix;
+  if (points.type() != CV_32FC1 || points.rows < 1 || points.cols != first.cols)
+    throw InvalidInput("classify by matching: the query has " + std::to_string(points.cols) +
+                       " columns per point, the bank's point sets " + std::to_string(first.cols));
+  std::vector<double> costs(bank.point_sets.size());
+  parallel_for(costs.size(), threads,
+               [&](std::size_t k) { costs[k] = matching_cost(points, bank.point_sets[k].matrix); });
+  return costs;
+}
+
+Prediction matching_scored(const TemplateBank& bank, const std::vector<double>& costs) {
+  ClassScores scores(true, bank.classes.size());
+  for (std::size_t k = 0; k < costs.size(); ++k) scores.offer(bank.point_sets[k].label, costs[k]);
+  return scores.finished();
 }
 
 void check_query_shape(const TemplateBank& bank, const cv::Mat& descriptor) {
@@ -202,11 +221,10 @@ void check_points(const std::vector<LabelledDescriptor>& items, int rows, int co
                          std::to_string(cols));
 }
 
-void check_fused_query(const TemplateBank& bank, const cv::Mat& descriptor, const GlobalDescriptor& global) {
+void check_fused_query(const TemplateBank& bank, const GlobalDescriptor& global) {
   if (!bank.has_global())
     throw InvalidInput("classify fused: the bank holds no global descriptors (rebuild it with this version of isc)");
-  check_query_shape(bank, descriptor);
-  const GlobalDescriptor& first = bank.templates.front().global;
+  const GlobalDescriptor& first = bank.point_sets.front().global;
   if (global.shape_dna.empty() || global.harmonics.size() != first.harmonics.size())
     throw InvalidInput("classify fused: the query's global descriptor does not fit the bank's");
 }
@@ -222,27 +240,13 @@ std::vector<Prediction> classify_all(const TemplateBank& bank, const cv::Mat& de
 }
 
 Prediction classify_by_matching(const TemplateBank& bank, const cv::Mat& points, int threads) {
-  if (bank.point_sets.empty())
-    throw InvalidInput("classify by matching: the bank holds no per-point descriptors (build it with --points)");
-  const cv::Mat& first = bank.point_sets.front().matrix;
-  if (points.type() != CV_32FC1 || points.rows < 1 || points.cols != first.cols)
-    throw InvalidInput("classify by matching: the query has " + std::to_string(points.cols) +
-                       " columns per point, the bank's point sets " + std::to_string(first.cols));
-  std::vector<double> costs(bank.point_sets.size());
-  parallel_for(costs.size(), threads,
-               [&](std::size_t k) { costs[k] = matching_cost(points, bank.point_sets[k].matrix); });
-  ClassScores scores(true, bank.classes.size());
-  for (std::size_t k = 0; k < costs.size(); ++k) scores.offer(bank.point_sets[k].label, costs[k]);
-  return scores.finished();
+  return matching_scored(bank, matching_costs(bank, points, threads));
 }
 
-Prediction classify_fused(const TemplateBank& bank, const cv::Mat& descriptor, const GlobalDescriptor& global) {
-  check_fused_query(bank, descriptor, global);
-  const cv::Mat query = checked_query(bank, descriptor);
-  return fused_scored(bank, global, [&](std::size_t t) {
-    constexpr MatchMetric metric = MatchMetric::CCoeffNormed;
-    return score_distance(metric, match_score(query, bank.templates[t].matrix, metric));
-  });
+Prediction classify_fused(const TemplateBank& bank, const cv::Mat& points, const GlobalDescriptor& global,
+                          int threads) {
+  check_fused_query(bank, global);
+  return fused_scored(bank, global, matching_costs(bank, points, threads));
 }
 
 std::string scoring_unavailable(const TemplateBank& bank, ScoringMethod by) {
@@ -264,7 +268,7 @@ std::vector<std::pair<std::string, Prediction>> classify_query(const TemplateBan
       results.emplace_back(kMatchingName, classify_by_matching(bank, points, threads));
       break;
     case ScoringMethod::Fused:
-      results.emplace_back(kFusedName, classify_fused(bank, descriptor, global));
+      results.emplace_back(kFusedName, classify_fused(bank, points, global, threads));
       break;
     case ScoringMethod::Template: {
       if (metrics.empty()) throw InvalidInput("classify by template: no metric given");
@@ -299,12 +303,12 @@ Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescript
       return products ? products->score(i, t, metric) : match_score(query, bank.templates[t].matrix, metric);
     };
     predictions[i] = classify_all_scored(bank, score);
-    if (with_matching) predictions[i].push_back(classify_by_matching(bank, test[i].points));
+    if (!with_matching) return;
+    const std::vector<double> costs = matching_costs(bank, test[i].points, 1);
+    predictions[i].push_back(matching_scored(bank, costs));
     if (with_fused) {
-      check_fused_query(bank, test[i].matrix, test[i].global);
-      predictions[i].push_back(fused_scored(bank, test[i].global, [&](std::size_t t) {
-        return score_distance(MatchMetric::CCoeffNormed, score(t, MatchMetric::CCoeffNormed));
-      }));
+      check_fused_query(bank, test[i].global);
+      predictions[i].push_back(fused_scored(bank, test[i].global, costs));
     }
   });
   for (std::size_t i = 0; i < test.size(); ++i) record(e, test[i].label, std::move(predictions[i]));
@@ -317,7 +321,7 @@ Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes, const
                                   int threads, std::size_t batched_from) {
   if (items.size() < 2) throw InvalidInput("leave-one-out needs at least two meshes");
   const bool with_matching = settings.points > 0;
-  const bool with_fused = every_item_has_global(items);
+  const bool with_fused = with_matching && every_item_has_global(items);
   Evaluation e = start(classes, with_matching, with_fused);
   // Normalization is per descriptor: done once here, not in every bank.
   std::vector<LabelledDescriptor> normalized = items;
@@ -352,18 +356,25 @@ Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes, const
                                            : match_score(normalized[i].matrix, normalized[j].matrix, metric);
                          }});
   }
-  if (with_matching)
-    scorers.push_back(
-        {true, [&items](std::size_t i, std::size_t j) { return matching_cost(items[i].points, items[j].points); }});
   std::optional<FusedSet> fused;
   if (with_fused) {
-    std::vector<cv::Mat> matrices;
+    std::vector<cv::Mat> points;
     std::vector<GlobalDescriptor> globals;
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      matrices.push_back(normalized[i].matrix);
-      globals.push_back(items[i].global);
+    for (const auto& item : items) {
+      points.push_back(item.points);
+      globals.push_back(item.global);
     }
-    fused = fused_set(matrices, globals, threads, nullptr, batched_from);
+    fused = fused_set(points, globals, threads);
+  }
+  if (with_matching) {
+    // The fused set's first channel is the matching cost of every pair.
+    const FusedSet* f = fused ? &*fused : nullptr;
+    scorers.push_back({true, [&items, f](std::size_t i, std::size_t j) {
+                         return f ? f->channels[0](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j))
+                                  : matching_cost(items[i].points, items[j].points);
+                       }});
+  }
+  if (with_fused) {
     const FusedSet& f = *fused;
     scorers.push_back({true, [&f](std::size_t i, std::size_t j) { return f.fused(i, j); }});
   }

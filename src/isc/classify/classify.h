@@ -21,9 +21,10 @@ struct Prediction {
   /// Per class: the best score of its templates (the metric's worst value for
   /// a class without templates).
   std::vector<double> class_scores;
-  /// classify_fused only: the nearest template is farther than any the
-  /// bank's members have to each other (TemplateBank::unknown_above): the
-  /// query is like none of the classes, `label` is only the nearest.
+  /// classify_fused only: the nearest member is farther than nearly all the
+  /// bank's members are from their nearest other member
+  /// (TemplateBank::unknown_above): the query is like none of the classes,
+  /// `label` is only the nearest.
   bool unknown = false;
 };
 
@@ -50,15 +51,18 @@ std::vector<Prediction> classify_all(const TemplateBank& bank, const cv::Mat& de
 Prediction classify_by_matching(const TemplateBank& bank, const cv::Mat& points, int threads = 1);
 
 /// Classification by the fused distance (fused_distance.h): the class of
-/// the template nearest to the query, each template's local scales those
-/// the bank measured among its templates, the query's its distances to the
-/// templates (lower wins, ties: the first class). `descriptor` as
-/// describe() returns it (normalized here), `global` its
-/// Descriptor::global. Sets Prediction::unknown when the score exceeds
-/// bank.unknown_above. Throws InvalidInput for a bank without global
-/// descriptors (TemplateBank::has_global), a descriptor of another shape,
-/// or a global descriptor that does not fit the bank's.
-Prediction classify_fused(const TemplateBank& bank, const cv::Mat& descriptor, const GlobalDescriptor& global);
+/// the bank's point set (TemplateBank::point_sets) nearest to the query,
+/// each point set's local scales those the bank measured among its point
+/// sets, the query's its distances to the point sets (lower wins, ties:
+/// the first class). `points`: the query's per-point rows, as for
+/// classify_by_matching; `global` its Descriptor::global. Point sets are
+/// matched on `threads` threads; the result does not depend on the count.
+/// Sets Prediction::unknown when the score exceeds bank.unknown_above.
+/// Throws InvalidInput for a bank without global descriptors
+/// (TemplateBank::has_global), points of another width, or a global
+/// descriptor that does not fit the bank's.
+Prediction classify_fused(const TemplateBank& bank, const cv::Mat& points, const GlobalDescriptor& global,
+                          int threads = 1);
 
 /// Why `bank` cannot be scored `by`, as one line: "the bank holds no
 /// per-point descriptors for --by matching (build it with --points N)" or
@@ -71,7 +75,8 @@ std::string scoring_unavailable(const TemplateBank& bank, ScoringMethod by);
 /// (named to_string(metric), in that order), for Matching one named
 /// kMatchingName from `points` (the query's first BankSettings::points
 /// sampling-order rows) on `threads` threads, for Fused one named
-/// kFusedName from `descriptor` and `global`. Throws InvalidInput with
+/// kFusedName from `points` and `global`, also on `threads` threads.
+/// Throws InvalidInput with
 /// scoring_unavailable's reason, or for Template without metrics.
 std::vector<std::pair<std::string, Prediction>> classify_query(const TemplateBank& bank, ScoringMethod by,
                                                                const std::vector<MatchMetric>& metrics,
@@ -98,7 +103,8 @@ struct Evaluation {
   std::vector<std::string> classes;
   int n = 0;  ///< test items
   /// all_metrics() order, then (when matching was evaluated) kMatchingName,
-  /// then (when every item and the bank have global descriptors) kFusedName.
+  /// then (when matching was evaluated and every item and the bank have
+  /// global descriptors) kFusedName.
   std::vector<MetricResult> metrics;
   /// predictions[i][m]: item i under metric m.
   std::vector<std::vector<Prediction>> predictions;
@@ -106,8 +112,9 @@ struct Evaluation {
 
 /// Classifies every test item with the bank under every metric, when the
 /// bank holds point sets by matching cost (then every item needs its point
-/// rows, LabelledDescriptor::points), and when the bank and every item have
-/// global descriptors by the fused distance. Labels of the items index the
+/// rows, LabelledDescriptor::points), and when its point sets and every item
+/// also have global descriptors by the fused distance (from the same
+/// matching costs). Labels of the items index the
 /// bank's classes. Items are spread over `threads` threads (0: one per
 /// core); the result does not depend on the count. From `batched_from`
 /// pairs of an item and a template on (default kBatchedPairs), the template
@@ -119,16 +126,16 @@ Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescript
 
 /// Leave-one-out: item i is classified by the bank built (with `settings`)
 /// from all items but i, and with settings.points > 0 also by matching cost
-/// against every other item (each needs that many point rows), and when
-/// every item has a global descriptor by the fused distance (every other
-/// item a candidate, whatever the bank mode), each item's local scales
-/// measured among all the others (the set's, as
-/// evaluate-retrieval measures them: leaving item i out would move the
-/// k-th neighbour of a few others by one place). In mode
-/// `all` and for matching, each pair is scored once (the earlier item
-/// first) and serves both directions; from `batched_from` pairs on, the
-/// template scores of mode `all` and the fused distance come from one
-/// TemplateProducts (template_products.h). Deterministic at any thread count;
+/// against every other item (each needs that many point rows) and, when
+/// every item also has a global descriptor, by the fused distance (every
+/// other item a candidate, whatever the bank mode), each item's local
+/// scales measured among all the others (the set's, as evaluate-retrieval
+/// measures them: leaving item i out would move the k-th neighbour of a few
+/// others by one place). In mode `all`, for matching and for the fused
+/// distance each pair is scored once (the earlier item first) and serves
+/// both directions; from `batched_from` pairs on, the template scores of
+/// mode `all` come from one TemplateProducts (template_products.h).
+/// Deterministic at any thread count;
 /// the order of the items does not change any single prediction beyond
 /// exemplar tie-breaking and rounding.
 Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes, const std::vector<LabelledDescriptor>& items,

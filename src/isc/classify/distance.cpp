@@ -33,18 +33,17 @@ std::vector<cv::Mat> compared(const std::vector<LabelledDescriptor>& items, cons
   return out;
 }
 
-Eigen::MatrixXd fused_distances(const std::vector<LabelledDescriptor>& items, const ScoringOptions& scoring,
-                                int threads, const std::function<void(std::size_t, std::size_t)>& progress,
-                                std::size_t batched_from) {
-  ScoringOptions template_scoring = scoring;
-  template_scoring.by = ScoringMethod::Template;
-  const std::vector<cv::Mat> matrices = compared(items, template_scoring);
+Eigen::MatrixXd fused_distances(const std::vector<LabelledDescriptor>& items, int threads,
+                                const std::function<void(std::size_t, std::size_t)>& progress) {
+  ScoringOptions matching;
+  matching.by = ScoringMethod::Matching;
+  const std::vector<cv::Mat> points = compared(items, matching);
   std::vector<GlobalDescriptor> globals;
   for (const auto& item : items) {
     if (!item.global.complete()) throw InvalidInput("distances: " + item.source + " has no global descriptor");
     globals.push_back(item.global);
   }
-  const FusedSet set = fused_set(matrices, globals, threads, progress, batched_from);
+  const FusedSet set = fused_set(points, globals, threads, progress);
   const std::size_t n = items.size();
   Eigen::MatrixXd d = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < n; ++i)
@@ -79,7 +78,7 @@ Eigen::MatrixXd pairwise_distances(const std::vector<LabelledDescriptor>& items,
                                    int threads, const std::function<void(std::size_t, std::size_t)>& progress,
                                    std::size_t batched_from) {
   if (items.empty()) throw InvalidInput("distances: no items");
-  if (scoring.by == ScoringMethod::Fused) return fused_distances(items, scoring, threads, progress, batched_from);
+  if (scoring.by == ScoringMethod::Fused) return fused_distances(items, threads, progress);
   const std::vector<cv::Mat> m = compared(items, scoring);
   const std::size_t n = m.size();
   std::optional<TemplateProducts> products;

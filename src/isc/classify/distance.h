@@ -23,8 +23,8 @@ enum class ScoringMethod {
   /// The χ² minimum-cost assignment of the per-point rows
   /// (classify_by_matching()).
   Matching,
-  /// The fused distance of the descriptors and the global descriptors
-  /// (fused_distance.h; classify_fused()).
+  /// The fused distance of the point sets' matching cost and the global
+  /// descriptors (fused_distance.h; classify_fused()).
   Fused,
 };
 template <>
@@ -33,7 +33,8 @@ struct EnumTable<ScoringMethod> {
   static constexpr EnumEntry<ScoringMethod> entries[] = {
       {ScoringMethod::Template, "template", "cv::matchTemplate of the descriptors"},
       {ScoringMethod::Matching, "matching", "minimum-cost chi-squared assignment of the points"},
-      {ScoringMethod::Fused, "fused", "template, Shape-DNA and shell-harmonics distances, each over its local scale"},
+      {ScoringMethod::Fused, "fused",
+       "matching cost, Shape-DNA and shell-harmonics distances, each over its local scale"},
   };
 };
 
@@ -63,14 +64,14 @@ double score_distance(MatchMetric metric, double score);
 /// the diagonal holds each item's distance to itself (0 up to rounding for
 /// every normed metric and for matching). Template: every item's `matrix`,
 /// all of one size; Matching: every item's `points`, all of one width and
-/// at least one row; Fused: every item's `matrix` and `global`, the local
-/// scales measured among the items themselves (each leaving itself out),
-/// the diagonal 0. Each unordered pair is scored once; rows are spread
+/// at least one row; Fused: every item's `points` (as for Matching) and
+/// `global`, the local scales measured among the items themselves (each
+/// leaving itself out), the diagonal 0. Each unordered pair is scored once; rows are spread
 /// over `threads` threads (0: one per core) and the result does not depend
 /// on the count. `progress`, when given, is called after each row of the
 /// triangle with (rows done, n), from any thread, one call at a time.
-/// From `batched_from` pairs on, Template and Fused take their template
-/// scores from one TemplateProducts (template_products.h, equal to
+/// From `batched_from` pairs on, Template takes its scores from one
+/// TemplateProducts (template_products.h, equal to
 /// match_score's to 1e-5). Throws InvalidInput for no items, descriptors
 /// of differing shapes or, for Fused, an item without a global descriptor.
 Eigen::MatrixXd pairwise_distances(const std::vector<LabelledDescriptor>& items, const ScoringOptions& scoring,

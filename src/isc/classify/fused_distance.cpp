@@ -4,25 +4,22 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
-#include <optional>
 #include <string>
 
-#include "isc/classify/distance.h"
-#include "isc/classify/matching.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/parallel.h"
+#include "isc/correspondence/correspondence.h"
 
 namespace isc {
 
-ChannelDistances channel_distances(const cv::Mat& a, const GlobalDescriptor& global_a, const cv::Mat& b,
+ChannelDistances channel_distances(const cv::Mat& points_a, const GlobalDescriptor& global_a, const cv::Mat& points_b,
                                    const GlobalDescriptor& global_b) {
-  constexpr MatchMetric metric = MatchMetric::CCoeffNormed;
-  return channel_distances(score_distance(metric, match_score(a, b, metric)), global_a, global_b);
+  return channel_distances(matching_cost(points_a, points_b), global_a, global_b);
 }
 
-ChannelDistances channel_distances(double template_distance, const GlobalDescriptor& global_a,
+ChannelDistances channel_distances(double matching, const GlobalDescriptor& global_a,
                                    const GlobalDescriptor& global_b) {
-  return {template_distance, shape_dna_distance(global_a, global_b), harmonics_distance(global_a, global_b)};
+  return {matching, shape_dna_distance(global_a, global_b), harmonics_distance(global_a, global_b)};
 }
 
 double local_scale(std::vector<double> distances, int k) {
@@ -32,29 +29,24 @@ double local_scale(std::vector<double> distances, int k) {
   return distances[at];
 }
 
-FusedSet fused_set(const std::vector<cv::Mat>& normalized, const std::vector<GlobalDescriptor>& globals, int threads,
-                   const std::function<void(std::size_t, std::size_t)>& progress, std::size_t batched_from) {
-  const std::size_t n = normalized.size();
+FusedSet fused_set(const std::vector<cv::Mat>& points, const std::vector<GlobalDescriptor>& globals, int threads,
+                   const std::function<void(std::size_t, std::size_t)>& progress) {
+  const std::size_t n = points.size();
   if (n == 0) throw InvalidInput("fused distance: no shapes");
   if (globals.size() != n) throw InvalidInput("fused distance: a global descriptor per shape is needed");
   for (std::size_t i = 0; i < n; ++i) {
-    if (normalized[i].empty() || normalized[i].type() != CV_32FC1 || normalized[i].size() != normalized[0].size())
-      throw InvalidInput("fused distance: shape " + std::to_string(i) + "'s descriptor differs in size or type");
+    if (points[i].empty() || points[i].type() != CV_32FC1 || points[i].cols != points[0].cols)
+      throw InvalidInput("fused distance: shape " + std::to_string(i) + "'s per-point rows differ in width or type");
     if (!globals[i].complete())
       throw InvalidInput("fused distance: shape " + std::to_string(i) + " has no global descriptor");
   }
   FusedSet set;
   for (auto& c : set.channels) c = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  std::optional<TemplateProducts> products;
-  if (n * (n - 1) / 2 >= batched_from) products.emplace(normalized, normalized, threads);
   std::mutex lock;  // serializes progress calls
   std::size_t done = 0;
   parallel_for(n, threads, [&](std::size_t i) {
     for (std::size_t j = i + 1; j < n; ++j) {
-      constexpr MatchMetric metric = MatchMetric::CCoeffNormed;
-      const ChannelDistances d =
-          products ? channel_distances(score_distance(metric, products->score(i, j, metric)), globals[i], globals[j])
-                   : channel_distances(normalized[i], globals[i], normalized[j], globals[j]);
+      const ChannelDistances d = channel_distances(points[i], globals[i], points[j], globals[j]);
       for (std::size_t c = 0; c < d.size(); ++c)
         set.channels[c](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = d[c];
     }

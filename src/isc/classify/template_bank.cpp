@@ -57,7 +57,7 @@ std::string bank_checksum(const TemplateBank& bank) {
   // Only when present, so that banks without them keep their checksum.
   if (bank.has_global()) {
     h.add("global");
-    for (const auto& t : bank.templates) {
+    for (const auto& t : bank.point_sets) {
       h.add(t.global.shape_dna.data(), sizeof(float) * t.global.shape_dna.size());
       h.add("|");
       h.add(t.global.harmonics.data(), sizeof(float) * t.global.harmonics.size());
@@ -72,24 +72,7 @@ std::string bank_checksum(const TemplateBank& bank) {
   return h.hex();
 }
 
-/// The element-wise mean of global descriptors (over the common length of
-/// their Shape-DNA profiles).
-GlobalDescriptor mean_global(const std::vector<GlobalDescriptor>& group) {
-  std::size_t dna = group.front().shape_dna.size();
-  for (const auto& g : group) dna = std::min(dna, g.shape_dna.size());
-  std::vector<double> a(dna, 0.0), b(group.front().harmonics.size(), 0.0);
-  for (const auto& g : group) {
-    for (std::size_t k = 0; k < dna; ++k) a[k] += g.shape_dna[k];
-    for (std::size_t k = 0; k < b.size(); ++k) b[k] += g.harmonics[k];
-  }
-  const auto n = static_cast<double>(group.size());
-  GlobalDescriptor mean;
-  for (double v : a) mean.shape_dna.push_back(static_cast<float>(v / n));
-  for (double v : b) mean.harmonics.push_back(static_cast<float>(v / n));
-  return mean;
-}
-
-/// A template's global descriptor: nodes "shape_dna" and "harmonics" (number
+/// A point set's global descriptor: nodes "shape_dna" and "harmonics" (number
 /// sequences, both or neither); finite values, at most 10 000 in each.
 GlobalDescriptor read_global(const cv::FileNode& node, const std::string& path) {
   const char* names[] = {"shape_dna", "harmonics"};
@@ -101,11 +84,11 @@ GlobalDescriptor read_global(const cv::FileNode& node, const std::string& path) 
   for (int k = 0; k < 2; ++k) {
     const cv::FileNode list = node[names[k]];
     if (!list.isSeq() || list.size() == 0 || list.size() > 10000)
-      throw IoError(path + ": a template's 'shape_dna' and 'harmonics' must both be non-empty lists");
+      throw IoError(path + ": a point set's 'shape_dna' and 'harmonics' must both be non-empty lists");
     for (const auto& v : list) {
-      if (!v.isReal() && !v.isInt()) throw IoError(path + ": a template's '" + names[k] + "' holds a non-number");
+      if (!v.isReal() && !v.isInt()) throw IoError(path + ": a point set's '" + names[k] + "' holds a non-number");
       const auto x = static_cast<float>(static_cast<double>(v));
-      if (!std::isfinite(x)) throw IoError(path + ": a template's '" + names[k] + "' holds a non-finite value");
+      if (!std::isfinite(x)) throw IoError(path + ": a point set's '" + names[k] + "' holds a non-finite value");
       lists[k]->push_back(x);
     }
   }
@@ -121,6 +104,10 @@ bool all_have_global(const std::vector<LabelledDescriptor>& members) {
 
 }  // namespace
 
+int default_bank_points(const DescriptorOptions& options) {
+  return std::max(0, std::min(BankSettings{}.points, options.samples));
+}
+
 // BankSettings' defaults (mode all, z-scored columns) come from
 // leave-one-out runs on the shared SHREC 2007 set (docs/RESULTS.md): every
 // exemplar and z-scored columns gave the lowest error; with z-scored columns
@@ -134,8 +121,7 @@ TemplateBank build_bank(const std::vector<std::string>& classes, const std::vect
   const cv::Size shape = members.front().matrix.size();
   std::vector<std::vector<cv::Mat>> by_class(classes.size());
   std::vector<std::vector<std::string>> sources(classes.size());
-  std::vector<std::vector<GlobalDescriptor>> globals(classes.size());
-  const bool with_global = all_have_global(members);
+  const bool with_global = settings.points > 0 && all_have_global(members);
   for (const auto& m : members) {
     if (m.label < 0 || m.label >= static_cast<int>(classes.size()))
       throw InvalidInput("bank: label out of range for " + m.source);
@@ -143,7 +129,6 @@ TemplateBank build_bank(const std::vector<std::string>& classes, const std::vect
       throw InvalidInput("bank: " + m.source + " has a descriptor of another shape or type");
     by_class[static_cast<std::size_t>(m.label)].push_back(normalize_columns(m.matrix, settings.normalization));
     sources[static_cast<std::size_t>(m.label)].push_back(m.source);
-    if (with_global) globals[static_cast<std::size_t>(m.label)].push_back(m.global);
   }
   TemplateBank bank;
   if (settings.points > 0) {
@@ -152,7 +137,7 @@ TemplateBank build_bank(const std::vector<std::string>& classes, const std::vect
       if (m.points.type() != CV_32FC1 || m.points.rows != settings.points || m.points.cols != width || width == 0)
         throw InvalidInput("bank: " + m.source + " lacks " + std::to_string(settings.points) +
                            " per-point rows of the others' width");
-      bank.point_sets.push_back({m.label, m.points.clone(), m.source});
+      bank.point_sets.push_back({m.label, m.points.clone(), m.source, with_global ? m.global : GlobalDescriptor{}});
     }
   }
   bank.options = options;
@@ -163,17 +148,15 @@ TemplateBank build_bank(const std::vector<std::string>& classes, const std::vect
     const auto& group = by_class[c];
     if (group.empty()) continue;
     const int label = static_cast<int>(c);
-    const auto global = [&](std::size_t i) { return with_global ? globals[c][i] : GlobalDescriptor{}; };
     switch (settings.mode) {
       case BankMode::All:
-        for (std::size_t i = 0; i < group.size(); ++i)
-          bank.templates.push_back({label, group[i], sources[c][i], global(i)});
+        for (std::size_t i = 0; i < group.size(); ++i) bank.templates.push_back({label, group[i], sources[c][i]});
         break;
       case BankMode::Exemplar: {
         std::vector<const cv::Mat*> pointers;
         for (const auto& g : group) pointers.push_back(&g);
         const std::size_t m = medoid(pointers);
-        bank.templates.push_back({label, group[m], sources[c][m], global(m)});
+        bank.templates.push_back({label, group[m], sources[c][m]});
         break;
       }
       case BankMode::Mean: {
@@ -184,35 +167,34 @@ TemplateBank build_bank(const std::vector<std::string>& classes, const std::vect
         }
         cv::Mat mean;
         sum.convertTo(mean, CV_32FC1, 1.0 / static_cast<double>(group.size()));
-        bank.templates.push_back({label, mean, "mean of " + std::to_string(group.size()) + " meshes",
-                                  with_global ? mean_global(globals[c]) : GlobalDescriptor{}});
+        bank.templates.push_back({label, mean, "mean of " + std::to_string(group.size()) + " meshes"});
         break;
       }
     }
   }
   if (with_global) {
-    TemplateFusion fusion = template_fusion(bank.templates, threads);
+    BankFusion fusion = bank_fusion(bank.point_sets, threads);
     bank.scales = std::move(fusion.scales);
     bank.unknown_above = fusion.unknown_above;
   }
   return bank;
 }
 
-TemplateFusion template_fusion(const std::vector<Template>& templates, int threads) {
-  std::vector<cv::Mat> matrices;
+BankFusion bank_fusion(const std::vector<Template>& point_sets, int threads) {
+  std::vector<cv::Mat> points;
   std::vector<GlobalDescriptor> globals;
-  for (const auto& t : templates) {
-    matrices.push_back(t.matrix);
+  for (const auto& t : point_sets) {
+    points.push_back(t.matrix);
     globals.push_back(t.global);
   }
-  const FusedSet set = fused_set(matrices, globals, threads);
-  TemplateFusion fusion;
+  const FusedSet set = fused_set(points, globals, threads);
+  BankFusion fusion;
   fusion.scales = set.scales;
-  if (templates.size() < 2) return fusion;
-  std::vector<double> nearest_of(templates.size());
-  for (std::size_t i = 0; i < templates.size(); ++i) {
+  if (point_sets.size() < 2) return fusion;
+  std::vector<double> nearest_of(point_sets.size());
+  for (std::size_t i = 0; i < point_sets.size(); ++i) {
     double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < templates.size(); ++j) {
+    for (std::size_t j = 0; j < point_sets.size(); ++j) {
       if (j == i) continue;
       nearest = std::min(nearest, set.fused(i, j));
     }
@@ -243,6 +225,7 @@ void read_bank_header(const cv::FileNode& root, const std::string& path, Templat
   if (!mode.isString() || !normalization.isString()) throw IoError(path + ": missing 'mode' or 'normalization'");
   bank.settings.mode = from_string<BankMode>(mode.string());
   bank.settings.normalization = from_string<ColumnNormalization>(normalization.string());
+  bank.settings.points = 0;  // unless the file says otherwise
   const cv::FileNode classes = root["classes"];
   if (!classes.isSeq() || classes.size() == 0) throw IoError(path + ": the bank lists no classes");
   for (const auto& c : classes) {
@@ -255,15 +238,17 @@ void read_bank_header(const cv::FileNode& root, const std::string& path, Templat
 
 namespace {
 
-/// Why a bank of the formats before shell harmonics is refused.
+/// Why a bank of an older format is refused: formats 1 and b1 held D2
+/// histograms where shell harmonics are now, 2 and b2 a fused distance
+/// over the templates where it is now over the point sets.
 constexpr char kOlderBank[] =
-    "a bank of an older isc format (its global descriptors are D2 histograms, this isc's are shell harmonics): "
-    "rebuild it with isc build-bank";
+    "a bank of an older isc format, whose fused distance this isc does not compute: rebuild it with isc build-bank";
+constexpr const char* kOlderYamlFormats[] = {"isc-bank-1", "isc-bank-2"};
 
 void write_yaml_bank(const std::string& path, const TemplateBank& bank) {
   write_storage(path, "bank", [&](cv::FileStorage& fs) {
     fs << "format"
-       << "isc-bank-2";
+       << "isc-bank-3";
     detail::write_bank_header(fs, bank);
     auto write_list = [&fs](const std::string& name, const std::vector<Template>& list) {
       fs << name << "[";
@@ -278,6 +263,10 @@ void write_yaml_bank(const std::string& path, const TemplateBank& bank) {
       fs << "]";
     };
     write_list("templates", bank.templates);
+    if (bank.settings.points > 0) {
+      fs << "points" << bank.settings.points;
+      write_list("point_sets", bank.point_sets);
+    }
     if (bank.has_global()) {
       cv::Mat scales(static_cast<int>(bank.scales.size()), kFusedChannels, CV_64FC1);
       for (std::size_t t = 0; t < bank.scales.size(); ++t)
@@ -285,10 +274,6 @@ void write_yaml_bank(const std::string& path, const TemplateBank& bank) {
           scales.at<double>(static_cast<int>(t), c) = bank.scales[t][static_cast<std::size_t>(c)];
       fs << "scales" << scales;
       fs << "unknown_above" << bank.unknown_above;
-    }
-    if (bank.settings.points > 0) {
-      fs << "points" << bank.settings.points;
-      write_list("point_sets", bank.point_sets);
     }
     fs << "checksum" << bank_checksum(bank);
   });
@@ -298,15 +283,17 @@ void write_yaml_bank(const std::string& path, const TemplateBank& bank) {
 /// passed. Returns the bank and the stored checksum.
 std::pair<TemplateBank, std::string> read_yaml_bank(const std::string& path) {
   try {
-    check_storage(path, "%YAML:1.0\n---\nformat: isc-bank-2\n", "an isc template bank");
+    check_storage(path, "%YAML:1.0\n---\nformat: isc-bank-3\n", "an isc template bank");
   } catch (const IoError&) {
-    bool older = true;
-    try {
-      check_storage(path, "%YAML:1.0\n---\nformat: isc-bank-1\n", "an isc template bank");
-    } catch (const IoError&) {
-      older = false;
+    for (const char* format : kOlderYamlFormats) {
+      bool older = true;
+      try {
+        check_storage(path, std::string("%YAML:1.0\n---\nformat: ") + format + "\n", "an isc template bank");
+      } catch (const IoError&) {
+        older = false;
+      }
+      if (older) throw IoError(path + ": " + kOlderBank);
     }
-    if (older) throw IoError(path + ": " + kOlderBank);
     throw;
   }
   TemplateBank bank;
@@ -315,7 +302,7 @@ std::pair<TemplateBank, std::string> read_yaml_bank(const std::string& path) {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) throw IoError(path + ": cannot open bank file");
     const cv::FileNode format = fs["format"];
-    if (!format.isString() || format.string() != "isc-bank-2") throw IoError(path + ": not an isc template bank");
+    if (!format.isString() || format.string() != "isc-bank-3") throw IoError(path + ": not an isc template bank");
     detail::read_bank_header(fs.root(), path, bank);
     auto read_list = [&](const cv::FileNode& list, std::vector<Template>& into) {
       for (const auto& node : list) {
@@ -332,10 +319,17 @@ std::pair<TemplateBank, std::string> read_yaml_bank(const std::string& path) {
     const cv::FileNode templates = fs["templates"];
     if (!templates.isSeq() || templates.size() == 0) throw IoError(path + ": the bank holds no templates");
     read_list(templates, bank.templates);
+    if (const cv::FileNode points = fs["points"]; !points.empty()) {
+      if (!points.isInt() || static_cast<int>(points) <= 0) throw IoError(path + ": bad 'points'");
+      bank.settings.points = static_cast<int>(points);
+      const cv::FileNode sets = fs["point_sets"];
+      if (!sets.isSeq() || sets.size() == 0) throw IoError(path + ": 'points' without 'point_sets'");
+      read_list(sets, bank.point_sets);
+    }
     if (const cv::FileNode scales = fs["scales"]; !scales.empty()) {
       const cv::Mat m = read_matrix(scales, path, "'scales'");
-      if (m.type() != CV_64FC1 || m.cols != kFusedChannels || m.rows != static_cast<int>(bank.templates.size()))
-        throw IoError(path + ": 'scales' is not a " + std::to_string(bank.templates.size()) + " x " +
+      if (m.type() != CV_64FC1 || m.cols != kFusedChannels || m.rows != static_cast<int>(bank.point_sets.size()))
+        throw IoError(path + ": 'scales' is not a " + std::to_string(bank.point_sets.size()) + " x " +
                       std::to_string(kFusedChannels) + " matrix of doubles");
       for (int t = 0; t < m.rows; ++t) {
         ChannelDistances row{};
@@ -350,13 +344,6 @@ std::pair<TemplateBank, std::string> read_yaml_bank(const std::string& path) {
       if (!above.isReal() || !(static_cast<double>(above) >= 0.0))
         throw IoError(path + ": 'scales' without a non-negative 'unknown_above'");
       bank.unknown_above = static_cast<double>(above);
-    }
-    if (const cv::FileNode points = fs["points"]; !points.empty()) {
-      if (!points.isInt() || static_cast<int>(points) <= 0) throw IoError(path + ": bad 'points'");
-      bank.settings.points = static_cast<int>(points);
-      const cv::FileNode sets = fs["point_sets"];
-      if (!sets.isSeq() || sets.size() == 0) throw IoError(path + ": 'points' without 'point_sets'");
-      read_list(sets, bank.point_sets);
     }
     const cv::FileNode sum = fs["checksum"];
     if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated?)");
@@ -378,10 +365,12 @@ void check_bank(const std::string& path, const TemplateBank& bank) {
                   std::to_string(o.samples) + " samples");
   const std::string shape = std::to_string(o.rows()) + " x " + std::to_string(o.columns());
   for (const auto& t : bank.templates)
+    if (!t.global.empty()) throw IoError(path + ": a template holds a global descriptor (only point sets do)");
+  for (const auto& t : bank.point_sets)
     if (bank.has_global() != t.global.complete() || (!bank.has_global() && !t.global.empty()) ||
-        (bank.has_global() && t.global.harmonics.size() != bank.templates.front().global.harmonics.size()))
+        (bank.has_global() && t.global.harmonics.size() != bank.point_sets.front().global.harmonics.size()))
       throw IoError(path +
-                    ": global descriptors and 'scales' must be given for every template or none, histograms "
+                    ": global descriptors and 'scales' must be given for every point set or none, shell harmonics "
                     "of one length");
   for (const auto& t : bank.templates) {
     if (t.label < 0 || t.label >= static_cast<int>(bank.classes.size()))
@@ -423,7 +412,6 @@ void write_bank(const std::string& path, const TemplateBank& bank, BankFormat fo
 }
 
 TemplateBank read_bank(const std::string& path) {
-  // (Format 1 and b1 held D2 histograms where shell harmonics are now.)
   // Only regular files: opening a named pipe nobody writes to would hang.
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
@@ -432,9 +420,9 @@ TemplateBank read_bank(const std::string& path) {
   if (!in) throw IoError(path + ": cannot open bank file");
   char magic[detail::kBinaryBankMagicSize] = {};
   in.read(magic, sizeof magic);
-  if (in.gcount() == static_cast<std::streamsize>(sizeof magic) &&
-      std::memcmp(magic, detail::kOldBinaryBankMagic, sizeof magic) == 0)
-    throw IoError(path + ": " + kOlderBank);
+  for (const char* old : detail::kOldBinaryBankMagics)
+    if (in.gcount() == static_cast<std::streamsize>(sizeof magic) && std::memcmp(magic, old, sizeof magic) == 0)
+      throw IoError(path + ": " + kOlderBank);
   if (in.gcount() != static_cast<std::streamsize>(sizeof magic) ||
       std::memcmp(magic, detail::kBinaryBankMagic, sizeof magic) != 0) {
     auto [bank, checksum] = read_yaml_bank(path);

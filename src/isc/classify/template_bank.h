@@ -51,12 +51,19 @@ struct BankSettings {
   BankMode mode = BankMode::All;
   ColumnNormalization normalization = ColumnNormalization::ZScore;
   /// Per-point descriptors kept per member for classification by matching
-  /// cost (classify.h, classify_by_matching): the first `points` rows of
-  /// each member's sampling-order descriptor, i.e. its `points`-point
-  /// farthest-point sampling. 0 (default): none; the bank matches templates
-  /// only. Costs `points` × R·A·T floats per member in the file.
-  int points = 0;
+  /// cost and by the fused distance (classify.h): the first `points` rows
+  /// of each member's sampling-order descriptor, i.e. its `points`-point
+  /// farthest-point sampling. 30 by leave-one-out on the shared SHREC set
+  /// (the fused distance with 30, 50 and 100 points: 93.8, 93.3 and 92.9%,
+  /// docs/RESULTS.md), and the cheapest of the three to match. 0: none; the
+  /// bank matches templates only. Costs `points` × R·A·T floats per member
+  /// in the file.
+  int points = 30;
 };
+
+/// The points a bank keeps by default for descriptors of `options`:
+/// BankSettings' 30, or every sample when options.samples is fewer.
+int default_bank_points(const DescriptorOptions& options);
 
 /// One labelled descriptor: a bank member or a test item.
 struct LabelledDescriptor {
@@ -76,8 +83,8 @@ struct Template {
   int label = 0;       ///< index into TemplateBank::classes
   cv::Mat matrix;      ///< CV_32FC1, already column-normalized
   std::string source;  ///< member mesh (exemplar, all) or "mean of N meshes"
-  /// The member's global descriptor (the element-wise mean of the members'
-  /// for BankMode::Mean); empty in a bank without them.
+  /// A point set's (TemplateBank::point_sets): the member's global
+  /// descriptor, empty in a bank without them. A template's: empty.
   GlobalDescriptor global = {};
 };
 
@@ -88,22 +95,24 @@ struct TemplateBank {
   std::vector<std::string> classes;  ///< class names; Template::label indexes this
   std::vector<Template> templates;   ///< grouped by class, classes in order
   /// settings.points > 0: every member's per-point rows (matrix: points ×
-  /// R·A·T, not normalized), in member order; else empty.
+  /// R·A·T, not normalized) and, when every member had one, its global
+  /// descriptor, in member order; else empty. The members that the fused
+  /// distance compares a query with, whatever the mode.
   std::vector<Template> point_sets;
-  /// With global descriptors: per template, its local scale in each channel
-  /// of the fused distance (fused_distance.h, FusedScales), measured among
-  /// the templates when the bank was built; else empty.
+  /// With global descriptors: per point set, its local scale in each
+  /// channel of the fused distance (fused_distance.h), measured among the
+  /// point sets when the bank was built; else empty.
   std::vector<std::array<double, kFusedChannels>> scales;
   /// With global descriptors: the kUnknownQuantile quantile (nearest rank)
-  /// of the fused distances of the templates to their nearest other
-  /// template (each classified leave-one-out within the bank). A query whose
-  /// nearest template is farther than this lies beyond what nearly all the
+  /// of the fused distances of the members to their nearest other member
+  /// (each classified leave-one-out within the bank). A query whose
+  /// nearest member is farther than this lies beyond what nearly all the
   /// bank's own members saw: it is reported as unknown
   /// (Prediction::unknown). +inf without global descriptors or with a
-  /// single template.
+  /// single member.
   double unknown_above = std::numeric_limits<double>::infinity();
 
-  /// True when every template has a global descriptor (and the bank its
+  /// True when every point set has a global descriptor (and the bank its
   /// scales): classification by the fused distance is possible.
   bool has_global() const { return !scales.empty(); }
 };
@@ -111,23 +120,24 @@ struct TemplateBank {
 /// Builds a bank from labelled descriptors (all of one shape). A class
 /// without members gets no template (it can never be predicted). With
 /// settings.points > 0 every member must carry that many point rows (of one
-/// width). When every member has a global descriptor the templates keep
-/// theirs and the bank its local scales and unknown_above (template_fusion, on `threads`
-/// threads: T²/2 template matches). Throws InvalidInput for no members, a label out of range,
-/// differing shapes or missing point rows.
+/// width), and when every member also has a global descriptor the point
+/// sets keep theirs and the bank its local scales and unknown_above
+/// (bank_fusion, on `threads` threads: P²/2 matchings of P members).
+/// Throws InvalidInput for no members, a label out of range, differing
+/// shapes or missing point rows.
 TemplateBank build_bank(const std::vector<std::string>& classes, const std::vector<LabelledDescriptor>& members,
                         const DescriptorOptions& options, std::size_t vertices, const BankSettings& settings,
                         int threads = 1);
 
-/// What build_bank measures among the templates of a bank whose templates
+/// What build_bank measures among the point sets of a bank whose point sets
 /// all have global descriptors: each one's local scales (fused_distance.h)
 /// and TemplateBank::unknown_above; the pairs are measured on `threads`
 /// threads.
-struct TemplateFusion {
+struct BankFusion {
   std::vector<ChannelDistances> scales;
   double unknown_above = std::numeric_limits<double>::infinity();
 };
-TemplateFusion template_fusion(const std::vector<Template>& templates, int threads = 1);
+BankFusion bank_fusion(const std::vector<Template>& point_sets, int threads = 1);
 
 /// How a bank file is written. Both hold the same bank, bit for bit.
 enum class BankFormat {
@@ -135,11 +145,11 @@ enum class BankFormat {
   /// classify reads fastest, and a third the size of the YAML.
   Binary,
   /// OpenCV FileStorage (YAML, gzip when the name ends in .gz): format
-  /// "isc-bank-2", the parameters, the class names, the templates (with
-  /// global descriptors: each also "shape_dna" and "harmonics", and the bank nodes
-  /// "scales", templates × kFusedChannels, and "unknown_above") and, with
-  /// settings.points > 0, nodes "points" and "point_sets". For reading by
-  /// eye or by other programs.
+  /// "isc-bank-3", the parameters, the class names, the templates and,
+  /// with settings.points > 0, nodes "points" and "point_sets" (with
+  /// global descriptors: each point set also "shape_dna" and "harmonics",
+  /// and the bank nodes "scales", point sets × kFusedChannels, and
+  /// "unknown_above"). For reading by eye or by other programs.
   Yaml,
 };
 template <>
@@ -163,8 +173,10 @@ void write_bank(const std::string& path, const TemplateBank& bank);
 /// Reads what write_bank wrote, in either format (told apart by the first
 /// bytes, not the name), and checks it (shapes, labels, parameters). Throws
 /// IoError naming the path for a missing, truncated, tampered or otherwise
-/// malformed file, and for a bank of the formats before shell harmonics
-/// (isc-bank-1, isc-bank-b1: D2 histograms), which must be rebuilt.
+/// malformed file, and for a bank of an older format, which must be rebuilt:
+/// isc-bank-1 and b1 (D2 histograms where shell harmonics are now),
+/// isc-bank-2 and b2 (a fused distance over the templates' images where it
+/// is now over the point sets' matching cost).
 TemplateBank read_bank(const std::string& path);
 
 }  // namespace isc

@@ -30,9 +30,10 @@
 
 namespace isc {
 
-/// Pairs from which evaluate(), pairwise_distances() and fused_set() take
-/// their template scores from a TemplateProducts instead of one
-/// match_score call (some 0.1 ms) per pair and metric: 100 000, some 400
+/// Pairs from which evaluate(), evaluate_leave_one_out() and
+/// pairwise_distances() take their template scores from a TemplateProducts
+/// instead of one match_score call (some 0.1 ms) per pair and metric:
+/// 100 000, some 400
 /// queries against the shipped 240-member bank, or a set of 448 against
 /// itself. Below it every run scores as it always did, byte for byte;
 /// above it the batched scores turn an hour into a minute (BENCHMARKS.md).

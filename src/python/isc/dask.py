@@ -87,19 +87,22 @@ def describe_many(paths, client=None, **options):
     return dict(zip(paths, _map(_describe, paths, client, options=options)))
 
 
-def build_bank(manifest, out, client=None, mode="all", normalization="zscore", points=0, format="auto",
+def build_bank(manifest, out, client=None, mode="all", normalization="zscore", points=None, format="auto",
                skip_failed=False, **options):
     """Writes the template bank of a labelled manifest (CSV with header
     file,class, paths relative to it) to `out`, as `isc build-bank MANIFEST
     -o OUT` does with the same options, byte for byte; the members are
     described on the cluster of `client` (here when it is None). mode,
     normalization, points and format are build-bank's --mode,
-    --normalization, --points and --format. When meshes fail no bank is
+    --normalization, --points and --format (points=None: build-bank's
+    default). When meshes fail no bank is
     written (isc.InvalidInput naming the manifest and the first failure)
     unless skip_failed, which builds it from the others and warns of each
     failure. Returns the bank written, as an isc.Bank."""
     from . import Bank, InvalidInput
 
+    if points is None:
+        points = _isc._default_bank_points
     entries, classes = _isc._read_manifest(manifest)
     files = [file for file, _, _ in entries]
     results = _map(_member, files, client, points=points, options=options)

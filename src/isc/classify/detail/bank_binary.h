@@ -3,7 +3,7 @@
 //
 // File (native byte order; the byte-order mark makes a file from a machine
 // of the other order an error, not garbage):
-//   "isc-bank-b2\n"                       12 bytes (kBinaryBankMagic)
+//   "isc-bank-b3\n"                       12 bytes (kBinaryBankMagic)
 //   uint32 0x01020304                     byte-order mark
 //   uint64 payload size                   at most kMaxStorageBytes
 //   uint64 FNV-1a of the payload
@@ -14,15 +14,15 @@
 //                                         bank), mode, normalization,
 //                                         classes, points
 //   uint32 count, then count templates    int32 label, uint32 length + source,
-//                                         matrix, then the global
-//                                         descriptor: int32 count + floats
-//                                         (Shape-DNA), int32 count + floats
-//                                         (shell harmonics); both empty
-//                                         for none
+//                                         matrix
+//   uint32 count, then count point sets   int32 label, source, matrix, then
+//                                         the global descriptor: int32
+//                                         count + floats (Shape-DNA), int32
+//                                         count + floats (shell harmonics);
+//                                         both empty for none
 //   uint8 has scales                      1: count × kFusedChannels doubles
-//                                         (template order), then double
+//                                         (point-set order), then double
 //                                         unknown_above
-//   uint32 count, then count point sets   int32 label, source, matrix
 // Matrix: int32 rows, int32 cols, then per column an int32: −1 when its
 // values follow, else the index of an earlier column it equals bit for bit
 // (|DFT| columns over the angle repeat: with 4 bins the third harmonic is
@@ -38,11 +38,12 @@
 
 namespace isc::detail {
 
-constexpr char kBinaryBankMagic[] = "isc-bank-b2\n";
-/// The magic of the format before shell harmonics (D2 histograms instead),
-/// which read_bank names in its refusal.
-constexpr char kOldBinaryBankMagic[] = "isc-bank-b1\n";
+constexpr char kBinaryBankMagic[] = "isc-bank-b3\n";
 constexpr std::size_t kBinaryBankMagicSize = sizeof(kBinaryBankMagic) - 1;
+/// The magics of older formats, which read_bank refuses with what to do:
+/// b1 held D2 histograms where shell harmonics are now, b2 a fused
+/// distance over the templates where it is now over the point sets.
+constexpr const char* kOldBinaryBankMagics[] = {"isc-bank-b1\n", "isc-bank-b2\n"};
 
 /// The nodes both formats share, written into and read from a FileStorage
 /// (template_bank.cpp): vertices, every descriptor option, mode,

@@ -1,6 +1,6 @@
 %YAML:1.0
 ---
-format: isc-bank-2
+format: isc-bank-3
 vertices: 200
 laplacian: idt
 eigenpairs: 20
