@@ -68,6 +68,16 @@ py::tuple describe_member_py(const py::object& mesh_object, int points, const py
                         floats_array(d.descriptor.global.harmonics));
 }
 
+/// The points build-bank keeps by default with these descriptor options
+/// (default_bank_points: 30, or every sample when there are fewer).
+int default_bank_points_py(const py::kwargs& kwargs) {
+  DescribeArguments a;
+  Keywords keywords("build_bank");
+  add_describe_keywords(keywords, a);
+  keywords.apply(kwargs);
+  return default_bank_points(checked(a.descriptor));
+}
+
 /// build_bank of the gathered members [(source, label, described)] and
 /// write_bank, as build-bank does; returns (classes, templates).
 py::tuple write_bank_py(const py::object& out, const std::vector<std::string>& classes, const py::list& members,
@@ -111,6 +121,7 @@ py::tuple write_bank_py(const py::object& out, const std::vector<std::string>& c
 void add_batch_functions(py::module_& m) {
   m.def("_read_manifest", &read_manifest_py, "manifest"_a);
   m.def("_describe_member", &describe_member_py, "mesh"_a, "points"_a = 0);
+  m.def("_default_bank_points", &default_bank_points_py);
   m.def("_write_bank", &write_bank_py, "out"_a, "classes"_a, "members"_a, "mode"_a, "normalization"_a, "points"_a,
         "format"_a);
 }

@@ -62,14 +62,17 @@ def test_the_workers_share_the_cache_with_each_other_and_the_command_line(client
     assert sorted(os.listdir(cache)) == entries
 
 
-@pytest.mark.parametrize("points, name", [(0, "bank.iscbank"), (12, "bank.yml.gz")])
+@pytest.mark.parametrize("points, name", [(0, "bank.iscbank"), (12, "bank.yml.gz"), (None, "default.iscbank")])
 def test_build_bank_writes_the_bytes_of_isc_build_bank(client, collection, tmp_path, points, name):
     _, _, manifest = collection
     cli = tmp_path / ("cli-" + name)
-    run_tool("build-bank", manifest, "-o", str(cli), "--no-cache", "--points", str(points), *CLI_OPTIONS)
+    given = [] if points is None else ["--points", str(points)]
+    run_tool("build-bank", manifest, "-o", str(cli), "--no-cache", *given, *CLI_OPTIONS)
     remote = isc.dask.build_bank(manifest, str(tmp_path / ("dask-" + name)), client, points=points, **OPTIONS)
     local = isc.dask.build_bank(manifest, str(tmp_path / ("local-" + name)), points=points, **OPTIONS)
-    assert isinstance(remote, isc.Bank) and remote.classes == ["thin", "fat"] and remote.points == points
+    expected = 30 if points is None else points  # unless given, build-bank's default
+    assert isinstance(remote, isc.Bank) and remote.classes == ["thin", "fat"] and remote.points == expected
+    assert remote.has_global == (expected > 0)  # the fused distance needs the point sets
     assert (tmp_path / ("dask-" + name)).read_bytes() == cli.read_bytes()
     assert (tmp_path / ("local-" + name)).read_bytes() == cli.read_bytes()
     assert local.templates == remote.templates == 4

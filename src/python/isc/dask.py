@@ -95,14 +95,14 @@ def build_bank(manifest, out, client=None, mode="all", normalization="zscore", p
     described on the cluster of `client` (here when it is None). mode,
     normalization, points and format are build-bank's --mode,
     --normalization, --points and --format (points=None: build-bank's
-    default). When meshes fail no bank is
+    default, 30 or every sample when there are fewer). When meshes fail no bank is
     written (isc.InvalidInput naming the manifest and the first failure)
     unless skip_failed, which builds it from the others and warns of each
     failure. Returns the bank written, as an isc.Bank."""
     from . import Bank, InvalidInput
 
     if points is None:
-        points = _isc._default_bank_points
+        points = _isc._default_bank_points(**options)
     entries, classes = _isc._read_manifest(manifest)
     files = [file for file, _, _ in entries]
     results = _map(_member, files, client, points=points, options=options)
