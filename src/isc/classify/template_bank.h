@@ -41,8 +41,8 @@ struct EnumTable<BankMode> {
 
 /// The share of a bank's members whose leave-one-out nearest distance
 /// TemplateBank::unknown_above covers. On the shared SHREC set the 5% of
-/// members beyond it are three quarters misclassified (9 of 12) against
-/// one in ten overall (docs/RESULTS.md).
+/// members beyond it are half misclassified (6 of 12) against one in
+/// sixteen overall (15 of 240; docs/RESULTS.md).
 constexpr double kUnknownQuantile = 0.95;
 
 /// How a bank is built. The defaults were chosen by leave-one-out
