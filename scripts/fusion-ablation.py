@@ -8,7 +8,9 @@ the reference set and the rest queries (e.g. the shared SHREC set followed
 by TOSCA poses and libcgal-demo meshes); TEMPLATE_DISTANCES: `isc
 evaluate-retrieval MANIFEST --bank BANK --by template --distances`;
 MATCHING_DISTANCES, if given: the same with `--by matching` (a bank built
-with --points), a fourth channel.
+with --points), a fourth channel; then also 50 random half splits of the
+members (6 of each class's 12 as the bank, its scales measured among
+them, the other 6 as unseen queries), template against matching fusion.
 Recomputes the Shape-DNA and shell-harmonics distances from the bank's global
 descriptors and, for each subset of channels, the fused distance as isc
 defines it (each channel over the two shapes' 7th-neighbour scales among the
@@ -74,3 +76,38 @@ for r in range(1, len(names) + 1):
         queries = ", ".join(f"{files[i].split('/')[-1]}→{guess[i]}" for i in range(members, len(files)))
         right = (guess[members:] == labels[members:]).sum()
         print(f"{'+'.join(subset):24s} leave-one-out {100 * loo:5.1f}%  queries {right}/{len(files) - members}: {queries}")
+
+
+def split_rate(names, bank, query, k=7):
+    """The rate of the queries against a bank of `bank` members alone."""
+    total = 0.0
+    for name in names:
+        c = channels[name][:members, :members]
+        own = c[np.ix_(bank, bank)].copy()
+        np.fill_diagonal(own, np.inf)
+        member_scale = np.sort(own, 1)[:, k - 1]
+        d = c[np.ix_(query, bank)]
+        total = total + d / np.sqrt(np.outer(np.sort(d, 1)[:, k - 1], member_scale))
+    return (labels[bank][total.argmin(1)] == labels[query]).mean()
+
+
+if "matching" in channels:
+    rng = np.random.default_rng(1)
+    configs = [("template",), ("matching",), ("template", "shape-dna", "harmonics"),
+               ("matching", "shape-dna", "harmonics")]
+    rates = {c: [] for c in configs}
+    for _ in range(50):
+        bank, query = [], []
+        for c in np.unique(labels[:members]):
+            p = rng.permutation(np.where(labels[:members] == c)[0])
+            bank += list(p[: len(p) // 2])
+            query += list(p[len(p) // 2:])
+        for c in configs:
+            rates[c].append(split_rate(c, np.array(bank), np.array(query)))
+    print("half splits (50, seed 1): bank of half of each class, the other half as unseen queries")
+    for c in configs:
+        r = 100 * np.array(rates[c])
+        print(f"  {'+'.join(c):28s} mean {r.mean():5.1f}%  min {r.min():5.1f}  max {r.max():5.1f}")
+    gain = np.array(rates[configs[3]]) - np.array(rates[configs[2]])
+    print(f"  matching fusion - template fusion: {100 * gain.mean():+.1f} points on average, better in "
+          f"{(gain > 0).sum()} splits, worse in {(gain < 0).sum()}")
