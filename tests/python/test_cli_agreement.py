@@ -69,7 +69,7 @@ def test_classify_refuses_what_the_command_line_refuses(tmp_path):
     assert plain.points == 0 and not plain.has_global
     with pytest.raises(isc.UsageError, match=r": the bank holds no per-point descriptors for --by matching"):
         plain.classify(mesh, by="matching")
-    with pytest.raises(isc.UsageError, match=r": the bank holds no global descriptors for --by fused"):
+    with pytest.raises(isc.UsageError, match=r": the bank holds no per-point descriptors for --by fused"):
         plain.classify(mesh, by="fused")
     with pytest.raises(isc.UsageError, match="^by: unknown scoring 'nearest'"):
         bank.classify(mesh, by="nearest")

@@ -92,14 +92,15 @@ Prediction fused_scored(const TemplateBank& bank, const GlobalDescriptor& global
 }
 
 /// The query's matching cost to each of the bank's point sets, on
-/// `threads` threads.
-std::vector<double> matching_costs(const TemplateBank& bank, const cv::Mat& points, int threads) {
+/// `threads` threads; `what` begins the error messages.
+std::vector<double> matching_costs(const TemplateBank& bank, const cv::Mat& points, int threads,
+                                   const std::string& what = "classify by matching") {
   if (bank.point_sets.empty())
-    throw InvalidInput("classify by matching: the bank holds no per-point descriptors (build it with --points)");
+    throw InvalidInput(what + ": the bank holds no per-point descriptors (build it with --points)");
   const cv::Mat& first = bank.point_sets.front().matrix;
   if (points.type() != CV_32FC1 || points.rows < 1 || points.cols != first.cols)
-    throw InvalidInput("classify by matching: the query has " + std::to_string(points.cols) +
-                       " columns per point, the bank's point sets " + std::to_string(first.cols));
+    throw InvalidInput(what + ": the query has " + std::to_string(points.cols) + " columns per point, the bank's " +
+                       "point sets " + std::to_string(first.cols));
   std::vector<double> costs(bank.point_sets.size());
   parallel_for(costs.size(), threads,
                [&](std::size_t k) { costs[k] = matching_cost(points, bank.point_sets[k].matrix); });
@@ -246,12 +247,14 @@ Prediction classify_by_matching(const TemplateBank& bank, const cv::Mat& points,
 Prediction classify_fused(const TemplateBank& bank, const cv::Mat& points, const GlobalDescriptor& global,
                           int threads) {
   check_fused_query(bank, global);
-  return fused_scored(bank, global, matching_costs(bank, points, threads));
+  return fused_scored(bank, global, matching_costs(bank, points, threads, "classify fused"));
 }
 
 std::string scoring_unavailable(const TemplateBank& bank, ScoringMethod by) {
   if (by == ScoringMethod::Matching && bank.point_sets.empty())
     return "the bank holds no per-point descriptors for --by matching (build it with --points N)";
+  if (by == ScoringMethod::Fused && bank.point_sets.empty())
+    return "the bank holds no per-point descriptors for --by fused (build it with --points N)";
   if (by == ScoringMethod::Fused && !bank.has_global())
     return "the bank holds no global descriptors for --by fused (rebuild it)";
   return "";

@@ -65,9 +65,9 @@ Prediction classify_fused(const TemplateBank& bank, const cv::Mat& points, const
                           int threads = 1);
 
 /// Why `bank` cannot be scored `by`, as one line: "the bank holds no
-/// per-point descriptors for --by matching (build it with --points N)" or
-/// "the bank holds no global descriptors for --by fused (rebuild it)";
-/// empty when it can.
+/// per-point descriptors for --by matching (build it with --points N)",
+/// the same for --by fused, or "the bank holds no global descriptors for
+/// --by fused (rebuild it)"; empty when it can.
 std::string scoring_unavailable(const TemplateBank& bank, ScoringMethod by);
 
 /// One described query classified `by` a method, as `isc classify` does
