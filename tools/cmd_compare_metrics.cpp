@@ -270,7 +270,7 @@ Command make_compare_metrics_command(CLI::App& parent) {
   add_enum_option(*app, "--normalization", options->normalization, "With --loo: column normalization");
   app->add_option("--points", options->points,
                   "With --loo: also classify by matching cost and by the fused distance (rows \"matching\" and "
-                  "\"fused\") on this many farthest-point samples per mesh (0: off; about 0.15 ms per pair of meshes "
+                  "\"fused\") on this many farthest-point samples per mesh (0: off; about 0.12 ms per pair of meshes "
                   "at 30, 1.7 ms at 100). Default: 30, or every sample when --samples is fewer");
   CLI::Option* markdown = app->add_flag("--markdown", options->markdown, "Print Markdown tables");
   CLI::Option* json = app->add_flag("--json", options->json,
