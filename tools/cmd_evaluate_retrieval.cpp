@@ -28,10 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Matching or fused scoring with a bank that keeps no point sets: this many
-/// points (BankSettings' default).
-constexpr int kDefaultMatchingPoints = BankSettings{}.points;
-
 struct RetrievalOptions {
   std::string manifest;
   std::string bank;
@@ -82,7 +78,7 @@ RetrievalSetup set_up_retrieval(RetrievalOptions& o) {
   if (by_points)
     s.points = o.batch.was_given("points") ? o.points
                : bank.settings.points > 0  ? bank.settings.points
-                                           : kDefaultMatchingPoints;
+                                           : default_bank_points(s.descriptor);
   if (by_points && s.points < 1) throw UsageError("--points must be at least 1 with --by matching or fused");
   s.description = matching ? "matching on " + std::to_string(s.points) + " points"
                   : s.scoring.by == ScoringMethod::Fused
@@ -257,8 +253,8 @@ Command make_evaluate_retrieval_command(CLI::App& parent) {
                   "With --by template: column normalization (default: the bank's)")
       ->default_str("");
   app->add_option("--points", options->points,
-                  "With --by matching or fused: farthest-point samples per mesh (default: the bank's, else " +
-                      std::to_string(kDefaultMatchingPoints) + ")");
+                  "With --by matching or fused: farthest-point samples per mesh (default: the bank's, else 30 or "
+                  "every sample when --samples is fewer)");
   app->add_flag("--json", options->json,
                 "Print {\"nn\", \"first_tier\", \"second_tier\", \"e_measure\", \"dcg\", \"n\", \"classes\": "
                 "[{\"class\", ...}], \"precision_recall\", ...} as JSON");

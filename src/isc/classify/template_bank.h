@@ -122,7 +122,7 @@ struct TemplateBank {
 /// settings.points > 0 every member must carry that many point rows (of one
 /// width), and when every member also has a global descriptor the point
 /// sets keep theirs and the bank its local scales and unknown_above
-/// (bank_fusion, on `threads` threads: P²/2 matchings of P members).
+/// (bank_fusion, on `threads` threads: N²/2 matchings of N members).
 /// Throws InvalidInput for no members, a label out of range, differing
 /// shapes or missing point rows.
 TemplateBank build_bank(const std::vector<std::string>& classes, const std::vector<LabelledDescriptor>& members,
