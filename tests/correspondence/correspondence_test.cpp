@@ -113,6 +113,15 @@ TEST(Chi2, CostMatrixIsChi2CostBitForBit) {
   EXPECT_DOUBLE_EQ(costs(2, 4), 0.5);  // B's empty row against a histogram: half its mass
 }
 
+TEST(MatchPoints, CostFromHistogramsIsTheCostBitForBit) {
+  // Fewer rows on either side: the smaller side is assigned either way.
+  const cv::Mat a = random_descriptor(12, 10, 21), b = random_descriptor(17, 10, 22);
+  for (const auto& [x, y] : {std::pair{a, b}, std::pair{b, a}, std::pair{a, a}})
+    EXPECT_EQ(histogram_matching_cost(point_histograms(x), point_histograms(y)), match_points(x, y).total_cost);
+  EXPECT_THROW(histogram_matching_cost(point_histograms(a), point_histograms(random_descriptor(3, 5, 6))),
+               InvalidInput);
+}
+
 TEST(MatchPoints, RecoversAShuffleOfTheRows) {
   const cv::Mat a = random_descriptor(60, 12, 7);
   std::vector<int> perm(60);

@@ -91,19 +91,31 @@ Prediction fused_scored(const TemplateBank& bank, const GlobalDescriptor& global
   return p;
 }
 
-/// The query's matching cost to each of the bank's point sets, on
-/// `threads` threads; `what` begins the error messages.
-std::vector<double> matching_costs(const TemplateBank& bank, const cv::Mat& points, int threads,
-                                   const std::string& what = "classify by matching") {
+/// Each of the bank's point sets as point_histograms, computed once for
+/// every query matched against them.
+std::vector<cv::Mat> point_set_histograms(const TemplateBank& bank) {
+  std::vector<cv::Mat> out;
+  out.reserve(bank.point_sets.size());
+  for (const auto& t : bank.point_sets) out.push_back(point_histograms(t.matrix));
+  return out;
+}
+
+/// The query's matching cost to each of the bank's point sets (`members`:
+/// their point_set_histograms; empty: computed here), on `threads` threads;
+/// `what` begins the error messages.
+std::vector<double> matching_costs(const TemplateBank& bank, const std::vector<cv::Mat>& members, const cv::Mat& points,
+                                   int threads, const std::string& what = "classify by matching") {
   if (bank.point_sets.empty())
     throw InvalidInput(what + ": the bank holds no per-point descriptors (build it with --points)");
   const cv::Mat& first = bank.point_sets.front().matrix;
   if (points.type() != CV_32FC1 || points.rows < 1 || points.cols != first.cols)
     throw InvalidInput(what + ": the query has " + std::to_string(points.cols) + " columns per point, the bank's " +
                        "point sets " + std::to_string(first.cols));
+  const std::vector<cv::Mat> own = members.empty() ? point_set_histograms(bank) : std::vector<cv::Mat>();
+  const std::vector<cv::Mat>& sets = members.empty() ? own : members;
+  const cv::Mat query = point_histograms(points);
   std::vector<double> costs(bank.point_sets.size());
-  parallel_for(costs.size(), threads,
-               [&](std::size_t k) { costs[k] = matching_cost(points, bank.point_sets[k].matrix); });
+  parallel_for(costs.size(), threads, [&](std::size_t k) { costs[k] = histogram_matching_cost(query, sets[k]); });
   return costs;
 }
 
@@ -241,13 +253,13 @@ std::vector<Prediction> classify_all(const TemplateBank& bank, const cv::Mat& de
 }
 
 Prediction classify_by_matching(const TemplateBank& bank, const cv::Mat& points, int threads) {
-  return matching_scored(bank, matching_costs(bank, points, threads));
+  return matching_scored(bank, matching_costs(bank, {}, points, threads));
 }
 
 Prediction classify_fused(const TemplateBank& bank, const cv::Mat& points, const GlobalDescriptor& global,
                           int threads) {
   check_fused_query(bank, global);
-  return fused_scored(bank, global, matching_costs(bank, points, threads, "classify fused"));
+  return fused_scored(bank, global, matching_costs(bank, {}, points, threads, "classify fused"));
 }
 
 std::string scoring_unavailable(const TemplateBank& bank, ScoringMethod by) {
@@ -299,6 +311,7 @@ Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescript
     for (const auto& t : bank.templates) templates.push_back(t.matrix);
     products.emplace(queries, templates, threads);
   }
+  const std::vector<cv::Mat> members = with_matching ? point_set_histograms(bank) : std::vector<cv::Mat>();
   std::vector<std::vector<Prediction>> predictions(test.size());
   parallel_for(test.size(), threads, [&](std::size_t i) {
     const cv::Mat query = products ? cv::Mat() : checked_query(bank, test[i].matrix);
@@ -307,7 +320,7 @@ Evaluation evaluate(const TemplateBank& bank, const std::vector<LabelledDescript
     };
     predictions[i] = classify_all_scored(bank, score);
     if (!with_matching) return;
-    const std::vector<double> costs = matching_costs(bank, test[i].points, 1);
+    const std::vector<double> costs = matching_costs(bank, members, test[i].points, 1);
     predictions[i].push_back(matching_scored(bank, costs));
     if (with_fused) {
       check_fused_query(bank, test[i].global);
@@ -369,12 +382,15 @@ Evaluation evaluate_leave_one_out(const std::vector<std::string>& classes, const
     }
     fused = fused_set(points, globals, threads);
   }
+  std::vector<cv::Mat> histograms;  // the matching scorer's own, without a fused set
+  if (with_matching && !fused)
+    for (const auto& item : items) histograms.push_back(point_histograms(item.points));
   if (with_matching) {
     // The fused set's first channel is the matching cost of every pair.
     const FusedSet* f = fused ? &*fused : nullptr;
-    scorers.push_back({true, [&items, f](std::size_t i, std::size_t j) {
+    scorers.push_back({true, [&histograms, f](std::size_t i, std::size_t j) {
                          return f ? f->channels[0](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j))
-                                  : matching_cost(items[i].points, items[j].points);
+                                  : histogram_matching_cost(histograms[i], histograms[j]);
                        }});
   }
   if (with_fused) {

@@ -79,12 +79,14 @@ Eigen::MatrixXd pairwise_distances(const std::vector<LabelledDescriptor>& items,
                                    std::size_t batched_from) {
   if (items.empty()) throw InvalidInput("distances: no items");
   if (scoring.by == ScoringMethod::Fused) return fused_distances(items, threads, progress);
-  const std::vector<cv::Mat> m = compared(items, scoring);
+  std::vector<cv::Mat> m = compared(items, scoring);
+  if (scoring.by == ScoringMethod::Matching)
+    for (auto& points : m) points = point_histograms(points);  // once per item, not per pair
   const std::size_t n = m.size();
   std::optional<TemplateProducts> products;
   if (scoring.by == ScoringMethod::Template && n * (n + 1) / 2 >= batched_from) products.emplace(m, m, threads);
   const auto distance = [&](std::size_t i, std::size_t j) {
-    if (scoring.by == ScoringMethod::Matching) return matching_cost(m[i], m[j]);
+    if (scoring.by == ScoringMethod::Matching) return histogram_matching_cost(m[i], m[j]);
     if (products) return score_distance(scoring.metric, products->score(i, j, scoring.metric));
     return score_distance(scoring.metric, match_score(m[i], m[j], scoring.metric));
   };

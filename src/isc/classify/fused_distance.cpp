@@ -40,13 +40,17 @@ FusedSet fused_set(const std::vector<cv::Mat>& points, const std::vector<GlobalD
     if (!globals[i].complete())
       throw InvalidInput("fused distance: shape " + std::to_string(i) + " has no global descriptor");
   }
+  std::vector<cv::Mat> histograms;  // each shape's once, for its n − 1 matchings
+  histograms.reserve(n);
+  for (const auto& p : points) histograms.push_back(point_histograms(p));
   FusedSet set;
   for (auto& c : set.channels) c = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   std::mutex lock;  // serializes progress calls
   std::size_t done = 0;
   parallel_for(n, threads, [&](std::size_t i) {
     for (std::size_t j = i + 1; j < n; ++j) {
-      const ChannelDistances d = channel_distances(points[i], globals[i], points[j], globals[j]);
+      const ChannelDistances d =
+          channel_distances(histogram_matching_cost(histograms[i], histograms[j]), globals[i], globals[j]);
       for (std::size_t c = 0; c < d.size(); ++c)
         set.channels[c](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = d[c];
     }

@@ -122,7 +122,16 @@ PointMatching match_points(const cv::Mat& a, const cv::Mat& b, int threads) {
   return result;
 }
 
-double matching_cost(const cv::Mat& a, const cv::Mat& b, int threads) { return match_points(a, b, threads).total_cost; }
+double matching_cost(const cv::Mat& a, const cv::Mat& b, int threads) {
+  check_descriptors(a, b);
+  return histogram_matching_cost(point_histograms(a), point_histograms(b), threads);
+}
+
+double histogram_matching_cost(const cv::Mat& ha, const cv::Mat& hb, int threads) {
+  // The smaller side's rows are assigned, as match_points assigns them.
+  const bool flip = ha.rows > hb.rows;
+  return min_cost_assignment(chi2_costs(flip ? hb : ha, flip ? ha : hb, threads)).cost;
+}
 
 std::vector<int> nearest_vertices(const Vertices& from, const Vertices& to) {
   if (to.rows() == 0) throw InvalidInput("nearest vertices: no vertices to search");

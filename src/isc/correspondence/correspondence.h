@@ -71,6 +71,12 @@ PointMatching match_points(const cv::Mat& descriptor_a, const cv::Mat& descripto
 /// of two shapes (lower: more alike). Symmetric in a and b up to rounding.
 double matching_cost(const cv::Mat& descriptor_a, const cv::Mat& descriptor_b, int threads = 1);
 
+/// matching_cost from the two descriptors' point_histograms (CV_64FC1, the
+/// same columns), to the same bits: for comparing each of many shapes with
+/// many others, each shape's histograms computed once. Throws InvalidInput
+/// for mismatched or non-CV_64FC1 inputs.
+double histogram_matching_cost(const cv::Mat& histograms_a, const cv::Mat& histograms_b, int threads = 1);
+
 /// For each row of `from` (#from by 3 positions) the index of the nearest
 /// row of `to` (Euclidean; ties: lowest index). Used to carry vertices of a
 /// resampled mesh back to the input mesh's ids and back. Throws InvalidInput
