@@ -75,13 +75,16 @@ int main(int argc, char** argv) {
   std::printf(
       "By template:\n| N | build (batched) | evaluate, batched | evaluate, pair by pair | ccoeff_normed errors on the "
       "sampled queries, batched / pair by pair |\n|---|---|---|---|---|\n");
-  const isc::BankSettings templates_only{isc::BankMode::All, isc::ColumnNormalization::ZScore, 0};
-  for (int n : sizes) {
+  // A bank of n synthetic members built with `settings`, and its build time.
+  const auto timed_bank = [&](int n, const isc::BankSettings& settings, isc::TemplateBank& bank) {
     std::vector<isc::LabelledDescriptor> members;
     for (int i = 0; i < n; ++i) members.push_back(item(i, 1));
+    return seconds([&] { bank = isc::build_bank(classes, members, options, 2000, settings, threads); });
+  };
+  const isc::BankSettings templates_only{isc::BankMode::All, isc::ColumnNormalization::ZScore, 0};
+  for (int n : sizes) {
     isc::TemplateBank bank;
-    const double build =
-        seconds([&] { bank = isc::build_bank(classes, members, options, 2000, templates_only, threads); });
+    const double build = timed_bank(n, templates_only, bank);
     isc::Evaluation batched, sample, sample_batched;
     const double fast = seconds([&] { batched = isc::evaluate(bank, test, threads, 0); });
     const double slow =
@@ -99,11 +102,8 @@ int main(int argc, char** argv) {
       kPoints);
   const isc::BankSettings with_points{isc::BankMode::All, isc::ColumnNormalization::ZScore, kPoints};
   for (int n : fused_sizes) {
-    std::vector<isc::LabelledDescriptor> members;
-    for (int i = 0; i < n; ++i) members.push_back(item(i, 1));
     isc::TemplateBank bank;
-    const double build =
-        seconds([&] { bank = isc::build_bank(classes, members, options, 2000, with_points, threads); });
+    const double build = timed_bank(n, with_points, bank);
     const double evaluate = seconds([&] { isc::evaluate(bank, test, threads, 0); });
     const double pairs = 0.5 * n * (n - 1.0);
     std::printf("| %d | %.1f s | %.1f s | %.3f ms |\n", n, build, evaluate, 1e3 * build * threads / pairs);
