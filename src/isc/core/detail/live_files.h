@@ -1,6 +1,7 @@
 #pragma once
 // The table of files an interrupt must remove (interrupt.h): AtomicFile's
-// temporaries and the outputs of a commit_together() in progress. A fixed
+// temporaries and the outputs of a commit_together() in progress, and the
+// folders an OutputFolder made. A fixed
 // number of fixed-size slots, so that the signal handler reads it without
 // locks or allocation; a path that does not fit, or a full table, is simply
 // not protected.
@@ -13,6 +14,9 @@ namespace isc::detail {
 
 /// A slot holding `path` (−1 when none is free or the path is too long).
 int keep_live_file(const std::string& path);
+/// A slot holding the folder `path`, which an interrupt removes if it is
+/// empty by then (after the files; deepest first whatever the slots' order).
+int keep_live_folder(const std::string& path);
 /// Frees a slot from keep_live_file (−1: nothing).
 void release_live_file(int slot);
 
