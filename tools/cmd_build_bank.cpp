@@ -80,7 +80,8 @@ void run_build_bank(const BuildBankOptions& o) {
   settings.mode = o.mode;
   settings.normalization = o.normalization;
   settings.points = o.batch.was_given("points") ? o.points : default_bank_points(descriptor);
-  check_outputs({{"-o", o.output}}, {o.manifest});  // a bad destination fails before any work
+  // A bad destination fails before any work, and no output replaces a mesh it reads.
+  check_outputs({{"-o", o.output}}, inputs_with_members({}, {o.manifest}));
   if (!o.png_dir.empty()) check_output_folder(o.png_dir);
   const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
   const std::vector<std::string> classes = manifest_classes(entries);

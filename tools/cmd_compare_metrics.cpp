@@ -150,7 +150,7 @@ void print_run_json(const Run& run) {
 void write_plots(const Run& run, const std::string& dir, std::vector<std::unique_ptr<AtomicFile>>& pending) {
   const auto stage = [&](const std::string& name, const cv::Mat& image) {
     pending.push_back(std::make_unique<AtomicFile>((fs::path(dir) / name).string()));
-    write_png(pending.back()->temp_path(), image);
+    pending.back()->fill([&](const std::string& temp) { write_png(temp, image); });
   };
   const Evaluation& e = run.evaluation;
   std::vector<std::string> names;
@@ -210,7 +210,7 @@ std::vector<LabelledDescriptor> describe_items(const CompareOptions& o, const Se
 void run_compare_metrics(CompareOptions o) {
   const Setup setup = set_up(o);
   // Before any work, and never over an input.
-  check_outputs({{"--predictions", o.predictions_csv}}, {o.loo, o.test, o.bank});
+  check_outputs({{"--predictions", o.predictions_csv}}, inputs_with_members({o.bank}, {o.loo, o.test}));
   if (!o.plot_dir.empty()) check_output_folder(o.plot_dir);
   const std::string manifest = o.loo.empty() ? o.test : o.loo;
   Run run;

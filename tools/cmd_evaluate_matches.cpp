@@ -206,7 +206,7 @@ void print_text_report(const EvaluateOptions& o, const std::vector<ManifestEntry
 
 void run_evaluate_matches(const EvaluateOptions& o) {
   const DescriptorOptions descriptor = checked_match_options(o.match);
-  check_outputs({{"--plot", o.plot}}, {o.manifest});
+  check_outputs({{"--plot", o.plot}}, inputs_with_members({}, {o.manifest}));
   const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
   std::vector<std::string> labels;
   for (const auto& entry : entries) labels.push_back(entry.label);

@@ -192,7 +192,8 @@ std::vector<LabelledDescriptor> describe_retrieval_items(const RetrievalOptions&
 
 void run_evaluate_retrieval(RetrievalOptions o) {
   const RetrievalSetup setup = set_up_retrieval(o);
-  check_outputs({{"--distances", o.distances_csv}, {"--plot", o.plot}}, {o.manifest, setup.bank_path});
+  check_outputs({{"--distances", o.distances_csv}, {"--plot", o.plot}},
+                inputs_with_members({setup.bank_path}, {o.manifest}));
   RetrievalRun run;
   const std::vector<LabelledDescriptor> items = describe_retrieval_items(o, setup, run);
   {
@@ -214,10 +215,11 @@ void run_evaluate_retrieval(RetrievalOptions o) {
     std::vector<double> precision = {e.precision.front()};
     recall.insert(recall.end(), e.recall.begin(), e.recall.end());
     precision.insert(precision.end(), e.precision.begin(), e.precision.end());
-    write_png(plot->temp_path(), line_chart(recall, {{"isc: " + setup.description, precision}},
-                                            "Precision-recall, " + fs::path(o.manifest).filename().string() +
-                                                " (n = " + std::to_string(e.overall.n) + ")",
-                                            "recall", "precision (interpolated)"));
+    const cv::Mat chart = line_chart(
+        recall, {{"isc: " + setup.description, precision}},
+        "Precision-recall, " + fs::path(o.manifest).filename().string() + " (n = " + std::to_string(e.overall.n) + ")",
+        "recall", "precision (interpolated)");
+    plot->fill([&](const std::string& temp) { write_png(temp, chart); });
   }
   std::optional<AtomicFile> distances;
   if (!o.distances_csv.empty()) {

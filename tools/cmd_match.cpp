@@ -189,17 +189,17 @@ void run_match(const MatchCliOptions& o) {
   std::unique_ptr<AtomicFile> csv, ply;
   if (!o.output.empty()) {
     csv = std::make_unique<AtomicFile>(o.output);
-    std::ofstream out(csv->temp_path(), std::ios::binary);
-    write_csv(out, pairs);
-    out.close();
-    if (!out) throw IoError(o.output + ": cannot write");
+    write_temporary(
+        *csv, [&](std::ostream& out) { write_csv(out, pairs); }, /*binary=*/true);
   }
   if (!o.ply.empty()) {
     ply = std::make_unique<AtomicFile>(o.ply);
-    if (dense)
-      write_dense_map(ply->temp_path(), result.input_a, result.input_b, result.dense_target);
-    else
-      write_sample_pairs(ply->temp_path(), result.input_a, result.input_b, pairs);
+    ply->fill([&](const std::string& temp) {
+      if (dense)
+        write_dense_map(temp, result.input_a, result.input_b, result.dense_target);
+      else
+        write_sample_pairs(temp, result.input_a, result.input_b, pairs);
+    });
   }
   std::vector<AtomicFile*> outputs;
   for (const auto& f : {csv.get(), ply.get()})

@@ -1,15 +1,20 @@
 #include "common.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <type_traits>
 
 #include "isc/core/atomic_file.h"
+#include "isc/io/manifest.h"
 #include "isc/io/mesh_io.h"
 #include "isc/mesh/mesh_check.h"
 #include "isc/mesh/resample.h"
@@ -26,12 +31,65 @@ CLI::Validator whole_number() {
       "", "whole number");
 }
 
-void require_decimal_integers(CLI::App& app) {
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::string lower;
+        for (const char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        const bool parsed = end != text.c_str() && *end == '\0';
+        if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos ||
+            (parsed && !std::isfinite(value)))
+          return "'" + one_line(text) + "' is not a finite number";
+        return "";  // anything else that is no number, CLI11's conversion refuses
+      },
+      "", "finite number");
+}
+
+CLI::Validator nonempty_value() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string { return text.empty() ? "an empty value (or list item) is no value" : ""; },
+      "", "non-empty");
+}
+
+void check_option_values(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
     for (CLI::Option* option : sub->get_options()) {
+      if (option->get_expected_min() > 0) option->check(nonempty_value());
       const std::string type = option->get_type_name();
       if (type.rfind("INT", 0) == 0 || type.rfind("UINT", 0) == 0) option->check(whole_number());
+      if (type.rfind("FLOAT", 0) == 0) option->check(finite_number());
     }
+}
+
+void refuse_empty_list_items(const CLI::App& app, int argc, const char* const* argv) {
+  const CLI::App* sub = nullptr;
+  for (int i = 1; i < argc && !sub; ++i)
+    for (const CLI::App* candidate : app.get_subcommands([](const CLI::App*) { return true; }))
+      if (candidate->get_name() == argv[i]) sub = candidate;
+  if (!sub) return;
+  const auto check = [](const CLI::Option* option, const std::string& value) {
+    const char d = option->get_delimiter();
+    const std::string twice(2, d);
+    if (value.empty() || value.front() == d || value.back() == d || value.find(twice) != std::string::npos)
+      throw CLI::ValidationError(option->get_name(), "'" + one_line(value) + "' has an empty item (list items are " +
+                                                         std::string(1, d) + "-separated values)");
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;
+    if (arg.rfind("--", 0) != 0) continue;
+    const std::size_t equals = arg.find('=');
+    const std::string name = arg.substr(0, equals);
+    for (const CLI::Option* option : sub->get_options()) {
+      if (option->get_delimiter() == '\0' || !option->check_name(name)) continue;
+      if (equals != std::string::npos)
+        check(option, arg.substr(equals + 1));
+      else if (i + 1 < argc)
+        check(option, argv[i + 1]);
+    }
+  }
 }
 
 std::string percent(double rate) {
@@ -86,15 +144,29 @@ void check_outputs(const std::vector<std::pair<std::string, std::string>>& outpu
     fs::path same = fs::weakly_canonical(fs::absolute(path, ec), ec);
     return ec ? fs::path(path).lexically_normal() : same;
   };
-  const auto same_file = [](const std::string& a, const std::string& b) {
-    std::error_code ec;
-    return fs::equivalent(a, b, ec) && !ec;  // hard links too; false when either does not exist
+  // Each input once, by where its links lead and by its inode (hard links).
+  struct Input {
+    fs::path at;
+    bool exists = false;
+    dev_t device = 0;
+    ino_t inode = 0;
   };
+  const auto identify = [&](const std::string& path) {
+    Input id{where(path)};
+    struct stat s;
+    if (::stat(path.c_str(), &s) == 0) id = {id.at, true, s.st_dev, s.st_ino};
+    return id;
+  };
+  std::vector<Input> read;
+  if (std::any_of(outputs.begin(), outputs.end(), [](const auto& o) { return !o.second.empty(); }))
+    for (const std::string& input : inputs)
+      if (!input.empty()) read.push_back(identify(input));
   std::vector<std::pair<std::string, fs::path>> seen;
   for (const auto& [option, path] : outputs) {
     if (path.empty()) continue;
-    for (const std::string& input : inputs)
-      if (!input.empty() && (where(input) == where(path) || same_file(input, path)))
+    const Input out = identify(path);
+    for (const Input& in : read)
+      if (in.at == out.at || (in.exists && out.exists && in.device == out.device && in.inode == out.inode))
         throw UsageError(option + " " + path + " is an input of this command: it would be overwritten");
     check_output_path(path);
     const fs::path here = where(path);
@@ -102,6 +174,20 @@ void check_outputs(const std::vector<std::pair<std::string, std::string>>& outpu
       if (at == here) throw UsageError(other + " and " + option + " name the same file " + path);
     seen.emplace_back(option, here);
   }
+}
+
+std::vector<std::string> inputs_with_members(std::vector<std::string> inputs,
+                                             const std::vector<std::string>& manifests) {
+  for (const std::string& manifest : manifests) {
+    if (manifest.empty()) continue;
+    inputs.push_back(manifest);
+    try {
+      for (const ManifestEntry& entry : read_manifest(manifest)) inputs.push_back(entry.file);
+    } catch (const Error&) {
+      // The command reports it when it reads the manifest, before any output.
+    }
+  }
+  return inputs;
 }
 
 void add_mesh_options(CLI::App& app, MeshOptions& options) {

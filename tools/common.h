@@ -123,11 +123,27 @@ bool stderr_is_terminal();
 /// "0x100" or "-1", which CLI11 would read as 256 and as a huge number).
 CLI::Validator whole_number();
 
-/// Adds whole_number() to every integer option of every subcommand of `app`
-/// (main calls it once all are declared). The --threads options also check
-/// it before their range, so that "-1" is said not to be a number rather
-/// than out of range.
-void require_decimal_integers(CLI::App& app);
+/// A CLI11 check: the value is no NaN or infinity ("nan", "inf", "1e999"),
+/// which would pass every range check (NaN compares false) and fail, or
+/// mislead, only after the computation.
+CLI::Validator finite_number();
+
+/// A CLI11 check: the value is not empty: `--shard ''` (an unset $K/$N)
+/// must not mean "no sharding", nor `-o ''` "no output".
+CLI::Validator nonempty_value();
+
+/// Adds nonempty_value() to every option that takes a value, whole_number()
+/// to every integer one and finite_number() to every floating one, in every
+/// subcommand of `app` (main calls it once all are declared). The --threads
+/// options also check whole_number() before their range, so that "-1" is
+/// said not to be a number rather than out of range.
+void check_option_values(CLI::App& app);
+
+/// Throws CLI::ValidationError (a usage error) for a list option given an
+/// empty item: `--basis 6,,8`, `--radii 0.1,0.2,`. CLI11 drops empty items
+/// as it splits a list, before any check sees them, so main calls this on
+/// the arguments before parsing them.
+void refuse_empty_list_items(const CLI::App& app, int argc, const char* const* argv);
 
 /// A rate as a percentage with one decimal ("17.1%").
 std::string percent(double rate);
@@ -160,5 +176,12 @@ void warn(const std::string& message);
 /// same file through a link: UsageError). `outputs`: {option name, path}.
 void check_outputs(const std::vector<std::pair<std::string, std::string>>& outputs,
                    const std::vector<std::string>& inputs = {});
+
+/// `inputs`, the `manifests` and every mesh each of them lists: what a
+/// command that reads those manifests reads, for check_outputs. A manifest
+/// that cannot be read lists nothing here (the command reports it when it
+/// reads it, before writing anything).
+std::vector<std::string> inputs_with_members(std::vector<std::string> inputs,
+                                             const std::vector<std::string>& manifests);
 
 }  // namespace isc::cli

@@ -44,8 +44,9 @@ int run(int argc, char** argv) {
       isc::cli::make_evaluate_matches_command(app),
       isc::cli::make_evaluate_retrieval_command(app),
   };
-  isc::cli::require_decimal_integers(app);
+  isc::cli::check_option_values(app);
   try {
+    isc::cli::refuse_empty_list_items(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
@@ -130,8 +131,11 @@ int main(int argc, char** argv) {
   heap_on_huge_pages();
 #endif
 #endif
-  // A closed pipe is a write error to report (below), not a silent death.
+  // A closed pipe is a write error to report (below), not a silent death;
+  // so is a file-size limit (ulimit -f): the write fails with "File too
+  // large", the temporaries go, and the status is 1, not a death by SIGXFSZ.
   std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGXFSZ, SIG_IGN);
   // An interrupted run leaves no temporary and no half of a pair of outputs.
   isc::remove_temporaries_on_signal();
   errno = 0;  // what is left in it below is, as a rule, the failed write's reason
