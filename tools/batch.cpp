@@ -68,7 +68,7 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
     } catch (const Error& e) {
       error = e.what();
     } catch (const std::bad_alloc&) {
-      error = path + ": out of memory";
+      error = path + ": out of memory while describing it";
     }
     {
       std::lock_guard<std::mutex> guard(lock);

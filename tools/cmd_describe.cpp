@@ -87,7 +87,7 @@ void run_chart(const DescribeOptions& o, const DescriptorOptions& descriptor) {
   const std::string& path = o.meshes.front();
   const TriMesh mesh = prepare_mesh(path, o.intake);
   PolarChart chart;
-  with_file(path, [&] { chart = descriptor_chart(mesh, o.chart_vertex, descriptor); });
+  with_file(path, "computing the chart", [&] { chart = descriptor_chart(mesh, o.chart_vertex, descriptor); });
   const RgbColors colors = chart_colors(chart);
   write_mesh(o.chart_ply, mesh, &colors);
   std::ostringstream line;

@@ -75,7 +75,7 @@ std::vector<std::optional<Shape>> describe_used(const std::vector<ManifestEntry>
     } catch (const Error& e) {
       error = e.what();
     } catch (const std::bad_alloc&) {
-      error = entries[i].file + ": out of memory";
+      error = entries[i].file + ": out of memory while preparing it for matching";
     }
     progress.finish(error);
   });

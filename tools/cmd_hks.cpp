@@ -54,8 +54,9 @@ void run_hks(const HksCommandOptions& o) {
   if (auto_k && hks_options.preset == HksPreset::Log)
     throw UsageError("-k auto needs times that do not depend on the spectrum (seed or a list), not log");
   const TriMesh mesh = prepare_mesh(o.mesh, o.intake);
-  const MeshHks signature =
-      with_file(o.mesh, [&] { return mesh_hks(mesh, mesh_spectrum_options(o.spectral), hks_options, auto_k); });
+  const MeshHks signature = with_file(o.mesh, "computing its heat kernel signature", [&] {
+    return mesh_hks(mesh, mesh_spectrum_options(o.spectral), hks_options, auto_k);
+  });
   if (auto_k) std::cerr << "isc: -k auto chose k = " << signature.spectrum.values.size() << '\n';
   const std::vector<double>& times = signature.times;
   const Eigen::MatrixXd& h = signature.signature;

@@ -62,7 +62,7 @@ void print_text(const std::string& path, const MeshReport& r) {
 
 void run_info(const InfoOptions& o) {
   MeshReport report;
-  with_file(o.mesh, [&] { report = check_mesh(read_mesh(o.mesh)); });
+  with_file(o.mesh, "reading and checking it", [&] { report = check_mesh(read_mesh(o.mesh)); });
   if (o.json)
     print_json(to_json(o.mesh, report));
   else

@@ -151,7 +151,8 @@ MatchResult match_assignment(const MatchCliOptions& o, const DescriptorOptions& 
   const PointShape a = describe_points(o.a, o.intake, descriptor, o.match.dense_rows, o.threads, repair_warnings(o.a));
   const PointShape b = describe_points(o.b, o.intake, descriptor, o.match.dense_rows, o.threads, repair_warnings(o.b));
   PointMatching matching;
-  with_file(o.a, [&] { matching = match_points(a.descriptor.matrix, b.descriptor.matrix, o.threads); });
+  with_file(o.a, "assigning its points",
+            [&] { matching = match_points(a.descriptor.matrix, b.descriptor.matrix, o.threads); });
   MatchResult r;
   for (const auto& m : matching.matches)
     r.pairs.push_back({a.input_ids[static_cast<std::size_t>(m.a)], b.input_ids[static_cast<std::size_t>(m.b)], m.cost});

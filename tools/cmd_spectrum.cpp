@@ -18,7 +18,8 @@ struct SpectrumCommandOptions {
 
 void run_spectrum(const SpectrumCommandOptions& o) {
   const TriMesh mesh = prepare_mesh(o.mesh, o.intake);
-  const Spectrum s = with_file(o.mesh, [&] { return mesh_spectrum(mesh, mesh_spectrum_options(o.spectral)); });
+  const Spectrum s = with_file(o.mesh, "computing its spectrum",
+                               [&] { return mesh_spectrum(mesh, mesh_spectrum_options(o.spectral)); });
   if (o.json) {
     nlohmann::json j;
     j["file"] = o.mesh;

@@ -413,12 +413,12 @@ TEST_F(Cli, AnInterruptedRunLeavesWholePairsAndNoTemporaries) {
 
 TEST_F(Cli, RunningOutOfMemoryNamesTheFile) {
   // Once "isc: out of memory", which does not say which input was too
-  // large. 2000 eigenvectors of 10 242 vertices (and Spectra's Lanczos
+  // large, nor at which stage. 2000 eigenvectors of 10 242 vertices (and Spectra's Lanczos
   // basis, twice as wide) do not fit in 300 MB.
   write_mesh(file("big.off").string(), test::icosphere(5));
   const RunResult r = isc_bounded("spectrum big.off --vertices 0 -k 2000", {60, 300LL << 10});
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_EQ(r.err, "isc: big.off: out of memory\n");
+  EXPECT_EQ(r.err, "isc: big.off: out of memory while computing its spectrum\n");
   EXPECT_TRUE(r.out.empty());
 }
 

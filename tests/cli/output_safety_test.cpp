@@ -81,10 +81,11 @@ TEST_F(OutputSafety, NoOutputReplacesAMeshAManifestLists) {
   fs::create_symlink("m1.off", file("soft.off"));
   fs::create_hard_link(file("m1.off"), file("hard.off"));
   for (const std::string& out : std::vector<std::string>{"m1.off", "soft.off", "hard.off"}) {
-    for (const std::string& args : std::vector<std::string>
-         {"evaluate-retrieval list.csv --distances " + out, "evaluate-retrieval list.csv --plot " + out,
-          "evaluate-matches list.csv --plot " + out, "compare-metrics --loo list.csv --predictions " + out,
-          "compare-metrics --test list.csv --bank '" + bank + "' --predictions " + out, "build-bank list.csv -o " + out}) {
+    for (const std::string& args : std::vector<std::string>{
+             "evaluate-retrieval list.csv --distances " + out, "evaluate-retrieval list.csv --plot " + out,
+             "evaluate-matches list.csv --plot " + out, "compare-metrics --loo list.csv --predictions " + out,
+             "compare-metrics --test list.csv --bank '" + bank + "' --predictions " + out,
+             "build-bank list.csv -o " + out}) {
       const RunResult r = isc_bounded(args, {30});
       EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
       EXPECT_NE(r.err.find(out + " is an input of this command"), std::string::npos) << args << "\n" << r.err;
@@ -146,8 +147,8 @@ TEST_F(OutputSafety, AFifoIsWrittenThroughToItsReader) {
   // Standard output through a pipe, as -o /dev/stdout names it: a
   // stand-in link here to the same /proc/self/fd/1 (never the real /dev).
   fs::create_symlink("/proc/self/fd/1", file("stdout.csv"));
-  const std::string match = "'" + std::string(ISC_TOOL) +
-                            "' match m0.off m0.off --vertices 0 --method assignment --samples 20 -o stdout.csv";
+  const std::string match =
+      "'" + std::string(ISC_TOOL) + "' match m0.off m0.off --vertices 0 --method assignment --samples 20 -o stdout.csv";
   const RunResult stdout_pipe = run_shell("(" + match + " | cat > piped.csv)");
   EXPECT_EQ(type_of("stdout.csv"), S_IFLNK);
   EXPECT_EQ(stdout_pipe.status, 0) << stdout_pipe.err;
@@ -198,15 +199,17 @@ TEST_F(OutputSafety, AFileSizeLimitIsAWriteErrorThatLeavesNothing) {
   write_mesh(file("m0.off").string(), test::icosphere(3));
   write_text("list.csv", "file,class\nm0.off,ball\n");
   const std::string fast = " --vertices 0 --samples 40 -k 30 --times log:4";
-  for (const std::string& args : std::vector<std::string>
-       {std::string("simplify m0.off -n 400 -o out.ply"), "hks m0.off --vertices 0 -k 30 -o out.ply --csv out.csv",
-        "describe m0.off -o out --vertices 0 --samples 150 -k 30 --times log:4", "build-bank list.csv -o out.iscbank --format yaml --no-cache" + fast}) {
+  for (const std::string& args : std::vector<std::string>{
+           std::string("simplify m0.off -n 400 -o out.ply"), "hks m0.off --vertices 0 -k 30 -o out.ply --csv out.csv",
+           "describe m0.off -o out --vertices 0 --samples 150 -k 30 --times log:4",
+           "build-bank list.csv -o out.iscbank --format yaml --no-cache" + fast}) {
     const RunResult r = run_shell("ulimit -f 8 && '" + std::string(ISC_TOOL) + "' " + args);
     EXPECT_EQ(r.status, 1) << args << "\n" << r.err;
     EXPECT_NE(r.err.find("File too large"), std::string::npos) << args << "\n" << r.err;
     EXPECT_EQ(r.err.find(".tmp-"), std::string::npos) << r.err;
     EXPECT_EQ(r.err.rfind("isc: out", 0), 0u) << r.err;
-    for (const std::string& name : std::vector<std::string>{"out.ply", "out.csv", "out.iscbank"}) EXPECT_FALSE(fs::exists(file(name))) << args;
+    for (const std::string& name : std::vector<std::string>{"out.ply", "out.csv", "out.iscbank"})
+      EXPECT_FALSE(fs::exists(file(name))) << args;
     expect_no_temporaries();
     if (fs::exists(file("out"))) expect_no_temporaries(file("out"));
     fs::remove_all(file("out"));
@@ -223,10 +226,11 @@ TEST_F(OutputSafety, AnErrorNamesTheUsersPathNotATemporary) {
   if (!tmpfs.mounted()) GTEST_SKIP() << tmpfs.why_not();
   write_text("full/filler", std::string(4096, 'x'));
   const std::string fast = " --vertices 0 --samples 40 -k 30 --times log:4";
-  for (const std::string& args : std::vector<std::string>{std::string("hks m0.off --vertices 0 -k 20 -o full/x.ply"),
-                                  "hks m0.off --vertices 0 -k 20 -o x.ply --csv full/x.csv",
-                                  "match m0.off m1.off --vertices 0 --method assignment --samples 20 --ply full/x.ply",
-                                  "describe m0.off -o full/d" + fast}) {
+  for (const std::string& args :
+       std::vector<std::string>{std::string("hks m0.off --vertices 0 -k 20 -o full/x.ply"),
+                                "hks m0.off --vertices 0 -k 20 -o x.ply --csv full/x.csv",
+                                "match m0.off m1.off --vertices 0 --method assignment --samples 20 --ply full/x.ply",
+                                "describe m0.off -o full/d" + fast}) {
     const RunResult r = isc(args);
     EXPECT_EQ(r.status, 1) << args << "\n" << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -257,12 +261,12 @@ TEST_F(OutputSafety, OptionValuesMustBeFiniteAndNonEmpty) {
   // computation, blaming the mesh; `--shard ''` (an unset $K/$N) meant no
   // sharding; `--basis 6,,8` was the list 6,8. Each is a usage error now.
   write_mesh(file("m0.off").string(), test::icosphere(2));
-  for (const std::string& args : std::vector<std::string>
-       {"match m0.off m0.off --orientation-weight nan", "match m0.off m0.off --orientation-weight inf",
-        "match m0.off m0.off --orientation-weight -Infinity", "match m0.off m0.off --orientation-weight 1e999",
-        "describe m0.off -o d --radii 0.1,nan", "describe m0.off --cache c --shard ''",
-        "match m0.off m0.off --basis 6,,8", "match m0.off m0.off --basis=6,8,", "describe m0.off -o d --radii ,0.2",
-        "describe m0.off -o ''"}) {
+  for (const std::string& args : std::vector<std::string>{
+           "match m0.off m0.off --orientation-weight nan", "match m0.off m0.off --orientation-weight inf",
+           "match m0.off m0.off --orientation-weight -Infinity", "match m0.off m0.off --orientation-weight 1e999",
+           "describe m0.off -o d --radii 0.1,nan", "describe m0.off --cache c --shard ''",
+           "match m0.off m0.off --basis 6,,8", "match m0.off m0.off --basis=6,8,", "describe m0.off -o d --radii ,0.2",
+           "describe m0.off -o ''"}) {
     const RunResult r = isc_bounded(args, {10});
     EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;

@@ -39,10 +39,11 @@ class SolverError : public Error {
 /// Runs f() and returns what it returns; an Error whose message does not
 /// already begin with "<path>:" is rethrown as the same type with
 /// "<path>: " in front, so that every message names its file once. An
-/// exhausted memory becomes Error "<path>: out of memory", any other
-/// exception Error "<path>: internal error: <what>".
+/// exhausted memory becomes Error "<path>: out of memory while <stage>"
+/// (`stage` says what f() does to the file: "computing its spectrum"), any
+/// other exception Error "<path>: internal error: <what>".
 template <typename F>
-decltype(auto) with_file(const std::string& path, F&& f) {
+decltype(auto) with_file(const std::string& path, const char* stage, F&& f) {
   const auto prefixed = [&](const std::exception& e) {
     const std::string what = e.what();
     return what.rfind(path + ":", 0) == 0 ? what : path + ": " + what;
@@ -60,12 +61,18 @@ decltype(auto) with_file(const std::string& path, F&& f) {
   } catch (const std::bad_alloc&) {
     // Named here, where the file is known: "isc: out of memory" alone does
     // not say which of a run's inputs was too large.
-    throw Error(path + ": out of memory");
+    throw Error(path + ": out of memory" + (stage ? std::string(" while ") + stage : std::string()));
   } catch (const std::exception& e) {
     // A library's own exception (OpenCV, CGAL, the standard library):
     // still a failure of this file, reported as such.
     throw Error(path + ": internal error: " + e.what());
   }
+}
+
+/// with_file without a stage: memory exhausted is "<path>: out of memory".
+template <typename F>
+decltype(auto) with_file(const std::string& path, F&& f) {
+  return with_file(path, nullptr, std::forward<F>(f));
 }
 
 }  // namespace isc

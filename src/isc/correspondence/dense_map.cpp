@@ -31,7 +31,7 @@ DenseShape dense_shape(TriMesh input, TriMesh mesh, const DenseMatchOptions& opt
 DenseShape read_dense_shape(const std::string& path, const IntakeOptions& intake, const DenseMatchOptions& options,
                             const RepairNotes& notes) {
   DenseShape shape;
-  with_file(path, [&] {
+  with_file(path, "preparing it for matching", [&] {
     TriMesh input = read_mesh(path);
     TriMesh mesh = intake_mesh(input, intake, notes);
     shape = dense_shape(std::move(input), std::move(mesh), options);
@@ -56,7 +56,7 @@ double laplacian_defect(const Eigen::MatrixXd& C, const SpectralShape& a, const 
 
 DenseMap dense_match(const DenseShape& a, const DenseShape& b, const DenseMatchOptions& options, int threads) {
   DenseMap out;
-  with_file(a.path, [&] {
+  with_file(a.path, "matching it", [&] {
     if (options.bases.empty()) throw InvalidInput("dense match: no initial basis sizes to try");
     for (const int k : options.bases)
       if (k < 2 || k > options.select_at)

@@ -11,9 +11,9 @@ PointShape describe_points(const std::string& path, const IntakeOptions& intake,
                            bool every_vertex, int threads, const RepairNotes& notes) {
   PointShape shape;
   shape.path = path;
-  with_file(path, [&] { shape.input = read_mesh(path); });
+  with_file(path, "reading it", [&] { shape.input = read_mesh(path); });
   shape.mesh = intake_mesh(path, intake, notes);
-  with_file(path, [&] {
+  with_file(path, "computing its point descriptors", [&] {
     shape.descriptor = point_descriptor(shape.mesh, options, every_vertex, threads);
     Vertices points(static_cast<Eigen::Index>(shape.descriptor.samples.size()), 3);
     for (std::size_t r = 0; r < shape.descriptor.samples.size(); ++r)

@@ -49,7 +49,7 @@ FileDescriptor describe_file(const std::string& path, const IntakeOptions& intak
       record.repairs.push_back(note);
       if (notes) notes(note);
     });
-    with_file(path, [&] { record.descriptor = describe(mesh, base, threads); });
+    with_file(path, "computing its descriptor", [&] { record.descriptor = describe(mesh, base, threads); });
     record.options = base;
     record.vertices = intake.vertices;
     record.source = path;

@@ -31,7 +31,8 @@ TriMesh intake_mesh(const TriMesh& raw, const IntakeOptions& options, const Repa
 }
 
 TriMesh intake_mesh(const std::string& path, const IntakeOptions& options, const RepairNotes& notes) {
-  return with_file(path, [&] { return intake_mesh(read_mesh(path), options, notes); });
+  return with_file(path, "reading, repairing and resampling it",
+                   [&] { return intake_mesh(read_mesh(path), options, notes); });
 }
 
 }  // namespace isc
