@@ -79,6 +79,8 @@ isc_test(test_retrieval_cli SOURCES cli/retrieval_cli_test.cpp DEPS isc_io nlohm
 add_dependencies(test_retrieval_cli isc)
 isc_test(test_determinism_cli SOURCES cli/determinism_cli_test.cpp DEPS isc_io LABEL cli)
 add_dependencies(test_determinism_cli isc)
+isc_test(test_cache_cli SOURCES cli/cache_cli_test.cpp DEPS isc_io LABEL cli)
+add_dependencies(test_cache_cli isc)
 isc_test(test_hostile_input SOURCES cli/hostile_input_test.cpp DEPS isc_io isc_classify LABEL hostile)
 add_dependencies(test_hostile_input isc)
 isc_test(test_pipeline SOURCES spectral/pipeline_test.cpp DEPS isc_spectral isc_mesh isc_io)

@@ -142,9 +142,15 @@ void run_describe(const DescribeOptions& o) {
     std::string error;
     try {
       DescriptorRecord record;
-      const FileDescriptor described =
-          describe_file(path, o.intake, descriptor, cache ? &*cache : nullptr, o.chart_threads, repair_warnings(path),
-                        [](const std::string& why) { warn("cache not written: " + why); });
+      // With -o the descriptor files are the output, and a cache that cannot
+      // be written is a warning; with --cache alone it is the output, and a
+      // failure (a job array's task must not pass for done).
+      const auto store_failed = [&](const std::string& why) {
+        if (!write_files) throw IoError(path + ": cannot store its descriptor in the cache: " + why);
+        warn("cache not written: " + why);
+      };
+      const FileDescriptor described = describe_file(path, o.intake, descriptor, cache ? &*cache : nullptr,
+                                                     o.chart_threads, repair_warnings(path), store_failed);
       record.descriptor = described.descriptor;
       record.options = descriptor;
       record.vertices = o.intake.vertices;

@@ -53,7 +53,8 @@ cv::Mat matching_rows(const cv::Mat& sampling_rows, int points);
 /// (DescriptorCache::key of the file's bytes, intake.vertices, the sampling
 /// form and intake_key_text) and stored after it is computed, so that both
 /// row orders and every quantile count share one entry; a failed store is
-/// passed to `store_failed` (its IoError's message) and is no error. The
+/// passed to `store_failed` (its IoError's message) and is no error unless
+/// `store_failed` throws (describe --cache without -o: the run's output). The
 /// entry keeps the intake's repair notes, and a hit passes them to `notes`
 /// again, so that a run says the same with the cache as without.
 /// Results do not depend on the cache or the thread count. Throws what

@@ -178,9 +178,10 @@ std::optional<Descriptor> DescriptorCache::load(const std::string& key, std::siz
 void DescriptorCache::store(const std::string& key, const DescriptorRecord& record) const {
   const cv::Mat& m = record.descriptor.matrix;
   if (m.type() != CV_32FC1 || m.empty()) throw InvalidInput("descriptor cache: the matrix must be non-empty CV_32FC1");
-  std::error_code ec;
-  fs::create_directories(folder_, ec);
-  if (!fs::is_directory(folder_, ec)) throw IoError(folder_ + ": cannot create cache folder");
+  std::error_code made, ec;
+  fs::create_directories(folder_, made);
+  if (!fs::is_directory(folder_, ec))
+    throw IoError(folder_ + ": cannot create cache folder" + (made ? " (" + made.message() + ")" : ""));
 
   static_assert(sizeof(int) == sizeof(std::int32_t), "sample vertices are stored as int32");
   Writer w;

@@ -1,0 +1,69 @@
+// End-to-end tests of the descriptor cache through the `isc` tool: a cache
+// that cannot be written, forged entries, repair warnings on a hit.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "isc/io/mesh_io.h"
+#include "support/cli_fixture.h"
+#include "support/files.h"
+#include "support/shapes.h"
+
+namespace isc {
+namespace {
+
+const std::string kFast = " --vertices 0 --samples 30 -k 30";
+
+// A cluster's array task runs `describe --cache DIR` alone: a cache it
+// could not write once still exited 0, and the task counted as done.
+TEST_F(Cli, DescribeWithTheCacheAloneFailsWhenTheCacheCannotBeWritten) {
+  write_mesh(file("sphere.off").string(), test::icosphere(2));
+  write_text("blocker", "a file where the cache's folder would go");
+  RunResult r = isc("describe sphere.off --cache blocker/cache" + kFast);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("isc: sphere.off: cannot store its descriptor in the cache: blocker/cache: ", 0), 0u)
+      << r.err;
+
+  // Several meshes: each failure said, the run fails.
+  write_mesh(file("torus.off").string(), test::torus(24, 12));
+  r = isc("describe sphere.off torus.off --cache blocker/cache" + kFast);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("isc: torus.off: cannot store its descriptor in the cache: blocker/cache"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("2 of 2 meshes failed"), std::string::npos) << r.err;
+
+  // With -o the descriptor files are the output: written, and the cache's
+  // failure a warning.
+  r = isc("describe sphere.off --cache blocker/cache -o out" + kFast);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err.rfind("isc: warning: cache not written: blocker/cache: ", 0), 0u) << r.err;
+  EXPECT_TRUE(fs::exists(file("out/sphere.yml.gz")));
+
+  // A full disk (a 4 KiB tmpfs, filled).
+  const test::SmallTmpfs tmpfs(file("full"));
+  if (!tmpfs.mounted()) GTEST_SKIP() << tmpfs.why_not();
+  write_text("full/filler", std::string(16384, 'x'));  // as much as fits
+  r = isc("describe sphere.off --cache full/cache" + kFast);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("isc: sphere.off: cannot store its descriptor in the cache: full/cache", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+}
+
+// A mesh that needs repair says so with the cache cold and warm alike.
+TEST_F(Cli, DescribeWarnsOfRepairsOnACacheHitAsOnAMiss) {
+  write_mesh(file("two.off").string(), test::two_spheres());
+  const RunResult cold = isc("describe two.off --cache cache --json" + kFast);
+  ASSERT_EQ(cold.status, 0) << cold.err;
+  EXPECT_NE(cold.err.find("isc: warning: two.off: kept the largest of 2 components"), std::string::npos) << cold.err;
+  const RunResult warm = isc("describe two.off --cache cache --json" + kFast);
+  ASSERT_EQ(warm.status, 0) << warm.err;
+  EXPECT_NE(warm.out.find("\"cached\": true"), std::string::npos) << warm.out;
+  EXPECT_EQ(warm.err, cold.err);
+}
+
+}  // namespace
+}  // namespace isc
