@@ -35,6 +35,9 @@ find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Nettle (nettle-dev): SHA-256 and HMAC for the descriptor cache.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 
 # Warnings on our own targets only; dependencies come in as system headers.
 add_library(isc_warnings INTERFACE)

@@ -12,12 +12,13 @@ cd "$(dirname "$0")/.."
 # VTK, Qt, GDAL, FFmpeg and more. libcgal-demo ships the sample meshes of
 # README's first command and of the tests. pybind11, NumPy, SciPy (the
 # sparse matrices' path), pytest and distributed (Dask) build and test the
-# Python package (README, "Python").
+# Python package (README, "Python"). nettle-dev: the descriptor cache's
+# SHA-256 and HMAC.
 bash scripts/apt-install.sh \
   build-essential cmake ninja-build git \
   libcgal-dev libcgal-demo libeigen3-dev libspectra-dev \
   libopencv-core-dev libopencv-imgproc-dev libpng-dev zlib1g-dev \
-  libcli11-dev nlohmann-json3-dev \
+  libcli11-dev nlohmann-json3-dev nettle-dev pkg-config \
   libgtest-dev libgmock-dev libbenchmark-dev \
   pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest python3-distributed
 

@@ -48,7 +48,9 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
   const bool no_cache = batch.no_cache || folder.empty();
   if (!batch.no_cache && folder.empty())
     warn("no descriptor cache: none of ISC_CACHE_DIR, XDG_CACHE_HOME and HOME is set (give --cache DIR)");
-  const DescriptorCache cache(folder);
+  // Only when used: a cache refuses an unsound secret (descriptor_cache.h).
+  std::optional<DescriptorCache> cache;
+  if (!no_cache) cache.emplace(folder);
 
   const int threads = resolve_threads(batch.threads);
   const int workers =
@@ -62,9 +64,8 @@ BatchResult describe_meshes(const std::vector<std::string>& paths, const MeshOpt
     std::optional<FileDescriptor> described;
     std::string error;
     try {
-      described =
-          describe_file(path, intake, options, no_cache ? nullptr : &cache, chart_threads, repair_warnings(path),
-                        [](const std::string& why) { warn("cache not written: " + why); });
+      described = describe_file(path, intake, options, cache ? &*cache : nullptr, chart_threads, repair_warnings(path),
+                                [](const std::string& why) { warn("cache not written: " + why); });
     } catch (const Error& e) {
       error = e.what();
     } catch (const std::bad_alloc&) {

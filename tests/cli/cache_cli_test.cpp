@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "isc/core/detail/hash.h"
 #include "isc/io/mesh_io.h"
 #include "support/cli_fixture.h"
 #include "support/files.h"
@@ -16,6 +17,14 @@ namespace {
 
 const std::string kFast = " --vertices 0 --samples 30 -k 30";
 
+/// The one entry ("<key>.isc") in a cache folder.
+fs::path only_entry(const fs::path& folder) {
+  fs::path found;
+  for (const auto& e : fs::directory_iterator(folder))
+    if (e.path().extension() == ".isc") found = found.empty() ? e.path() : fs::path("several");
+  return found;
+}
+
 // A cluster's array task runs `describe --cache DIR` alone: a cache it
 // could not write once still exited 0, and the task counted as done.
 TEST_F(Cli, DescribeWithTheCacheAloneFailsWhenTheCacheCannotBeWritten) {
@@ -24,8 +33,7 @@ TEST_F(Cli, DescribeWithTheCacheAloneFailsWhenTheCacheCannotBeWritten) {
   RunResult r = isc("describe sphere.off --cache blocker/cache" + kFast);
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
-  EXPECT_EQ(r.err.rfind("isc: sphere.off: cannot store its descriptor in the cache: blocker/cache: ", 0), 0u)
-      << r.err;
+  EXPECT_EQ(r.err.rfind("isc: sphere.off: cannot store its descriptor in the cache: blocker/cache: ", 0), 0u) << r.err;
 
   // Several meshes: each failure said, the run fails.
   write_mesh(file("torus.off").string(), test::torus(24, 12));
@@ -51,6 +59,39 @@ TEST_F(Cli, DescribeWithTheCacheAloneFailsWhenTheCacheCannotBeWritten) {
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_EQ(r.err.rfind("isc: sphere.off: cannot store its descriptor in the cache: full/cache", 0), 0u) << r.err;
   EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+}
+
+// Issue 30's attack: the torus's entry copied over the sphere's, its key
+// and its unkeyed checksum made to fit, made the sphere a torus.
+TEST_F(Cli, AForgedCacheEntryIsAMiss) {
+  write_mesh(file("sphere.off").string(), test::icosphere(2));
+  write_mesh(file("torus.off").string(), test::torus(24, 12));
+  ASSERT_EQ(isc("describe sphere.off -o fresh" + kFast).status, 0);
+  ASSERT_EQ(isc("describe torus.off --cache t" + kFast).status, 0);
+  ASSERT_EQ(isc("describe sphere.off --cache s" + kFast).status, 0);
+  const fs::path torus = only_entry(file("t")), sphere = only_entry(file("s"));
+  ASSERT_TRUE(fs::is_regular_file(torus) && fs::is_regular_file(sphere));
+  std::string forged = slurp(torus);
+  const std::string from = torus.stem().string(), to = sphere.stem().string();
+  const std::size_t at = forged.find(from);
+  ASSERT_NE(at, std::string::npos);
+  forged.replace(at, from.size(), to);
+  forged.resize(forged.size() - 8);
+  const std::uint64_t checksum = Fnv1a64().add(forged.data(), forged.size()).value();
+  forged.append(reinterpret_cast<const char*>(&checksum), sizeof(checksum));
+  write_bytes("s/" + sphere.filename().string(), forged);
+
+  const RunResult r = isc("describe sphere.off --cache s -o out --json" + kFast);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find("\"cached\": false"), std::string::npos) << r.out;
+  EXPECT_TRUE(slurp(file("out/sphere.yml.gz")) == slurp(file("fresh/sphere.yml.gz")))
+      << "not the sphere's own descriptor";
+  // The entry was replaced: the next run is a hit, with the same descriptor.
+  const RunResult again = isc("describe sphere.off --cache s -o again --json" + kFast);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.out.find("\"cached\": true"), std::string::npos) << again.out;
+  EXPECT_TRUE(slurp(file("again/sphere.yml.gz")) == slurp(file("fresh/sphere.yml.gz")));
 }
 
 // A mesh that needs repair says so with the cache cold and warm alike.

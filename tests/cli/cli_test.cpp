@@ -117,14 +117,15 @@ TEST_F(Cli, TheCacheNeverSkipsTheIntake) {
   const RunResult first_a = isc("classify a.off --cache d" + bank);
   ASSERT_EQ(first_a.status, 0) << first_a.err;
   std::set<fs::path> entries;
-  for (const auto& e : fs::directory_iterator(file("d"))) entries.insert(e.path());
+  for (const auto& e : fs::directory_iterator(file("d")))
+    if (e.path().extension() == ".isc") entries.insert(e.path());
   ASSERT_EQ(entries.size(), 1u);
   const fs::path entry_a = *entries.begin();
   const RunResult first_b = isc("classify b.off --cache d" + bank);
   ASSERT_EQ(first_b.status, 0) << first_b.err;
   fs::path entry_b;
   for (const auto& e : fs::directory_iterator(file("d")))
-    if (e.path() != entry_a) entry_b = e.path();
+    if (e.path() != entry_a && e.path().extension() == ".isc") entry_b = e.path();
   ASSERT_FALSE(entry_b.empty());
   fs::copy_file(entry_a, entry_b, fs::copy_options::overwrite_existing);
   EXPECT_EQ(isc("classify b.off --cache d" + bank).out, first_b.out);

@@ -1,6 +1,7 @@
 #include "isc/descriptor/descriptor_cache.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 #include <set>
 #include <thread>
 
+#include "isc/core/detail/hash.h"
 #include "isc/core/exceptions.h"
 #include "isc/descriptor/descriptor_io.h"
 #include "isc/io/mesh_io.h"
@@ -34,6 +36,20 @@ std::string read_text(const fs::path& p) {
 }
 
 void write_text(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+/// What a forger could do to the unkeyed checksum that once ended every
+/// entry: `entry` with the text `from` replaced by `to` (the entry's own
+/// key, say), its last 8 bytes replaced by FNV-1a of all before them.
+std::string with_checksum_recomputed(std::string entry, const std::string& from = "", const std::string& to = "") {
+  if (!from.empty()) {
+    const std::size_t at = entry.find(from);
+    if (at == std::string::npos || to.size() != from.size()) return "";
+    entry.replace(at, from.size(), to);
+  }
+  entry.resize(entry.size() - 8);
+  const std::uint64_t checksum = Fnv1a64().add(entry.data(), entry.size()).value();
+  return entry + std::string(reinterpret_cast<const char*>(&checksum), sizeof(checksum));
+}
 
 class DescriptorCacheTest : public ::testing::Test {
  protected:
@@ -73,7 +89,7 @@ TEST_F(DescriptorCacheTest, StoreThenLoadIsByteIdentical) {
   const DescriptorCache cache((dir_ / "cache" / "nested").string());  // created on the first store
   EXPECT_FALSE(fs::exists(cache.folder()));
   const std::string key = DescriptorCache::key(mesh_, 2000, options());
-  EXPECT_EQ(key.size(), 16u);
+  EXPECT_EQ(key.size(), 32u);
   EXPECT_EQ(key.find_first_not_of("0123456789abcdef"), std::string::npos) << key;
   EXPECT_FALSE(cache.load(key, 2000, options()).has_value());  // nothing stored yet
 
@@ -218,6 +234,187 @@ TEST_F(DescriptorCacheTest, AnEntryUnderAnotherKeysNameOrALinkIsAMiss) {
   EXPECT_TRUE(same_bytes(kept->matrix, record(5).descriptor.matrix));
 }
 
+TEST_F(DescriptorCacheTest, AForgedEntryIsAMissAndReplaced) {
+  // Issue 30: another mesh's descriptor put in an entry, its checksum
+  // recomputed, was believed ("sph3.off: torus"). Entries now end in a MAC
+  // keyed with the cache's own secret: a forger who cannot read it makes
+  // misses only.
+  const DescriptorCache cache((dir_ / "cache").string());
+  const std::string sphere_mesh = (dir_ / "sphere.off").string();
+  write_text(sphere_mesh, "OFF\n3 1 0\n0 0 0\n2 0 0\n0 2 0\n3 0 1 2\n");
+  const std::string torus = DescriptorCache::key(mesh_, 2000, options());
+  const std::string sphere = DescriptorCache::key(sphere_mesh, 2000, options());
+  cache.store(torus, record(11));
+  cache.store(sphere, record(12));
+  const std::string torus_entry = read_text(cache.entry_path(torus));
+  const std::string sphere_entry = read_text(cache.entry_path(sphere));
+
+  const auto expect_miss = [&](const std::string& forged, const std::string& what) {
+    ASSERT_FALSE(forged.empty()) << what;
+    write_text(cache.entry_path(sphere), forged);
+    const auto d = cache.load(sphere, 2000, options());
+    EXPECT_FALSE(d.has_value()) << what << ": believed";
+    EXPECT_FALSE(fs::exists(cache.entry_path(sphere))) << what << ": kept";
+    // A miss is recomputed and the entry replaced by a sound one.
+    cache.store(sphere, record(12));
+    const auto again = cache.load(sphere, 2000, options());
+    ASSERT_TRUE(again.has_value()) << what;
+    EXPECT_TRUE(same_bytes(again->matrix, record(12).descriptor.matrix)) << what;
+  };
+  expect_miss(with_checksum_recomputed(torus_entry, torus, sphere), "the torus's entry under the sphere's key");
+  // One edited byte of the matrix, with the checksum recomputed.
+  std::string edited = sphere_entry;
+  edited[edited.size() / 2] = static_cast<char>(edited[edited.size() / 2] ^ 0x01);
+  expect_miss(with_checksum_recomputed(edited), "an edited byte");
+  // An entry of another cache (its own secret), under the same key.
+  const DescriptorCache other((dir_ / "other").string());
+  other.store(sphere, record(11));
+  ASSERT_TRUE(other.load(sphere, 2000, options()).has_value());
+  expect_miss(read_text(other.entry_path(sphere)), "another cache's entry");
+  // The torus's own entry is untouched by all this.
+  const auto kept = cache.load(torus, 2000, options());
+  ASSERT_TRUE(kept.has_value());
+  EXPECT_TRUE(same_bytes(kept->matrix, record(11).descriptor.matrix));
+}
+
+TEST_F(DescriptorCacheTest, TheSecretIsMadeWithTheFolderReadableByItsOwnerOnly) {
+  const fs::path folder = dir_ / "cache";
+  const DescriptorCache cache(folder.string());
+  const std::string key = DescriptorCache::key(mesh_, 2000, options());
+  EXPECT_FALSE(cache.load(key, 2000, options()).has_value());
+  EXPECT_FALSE(fs::exists(folder)) << "a lookup creates nothing";
+  const mode_t saved = ::umask(0);  // the secret's mode does not follow the umask
+  cache.store(key, record(1));
+  ::umask(saved);
+  const fs::path secret = folder / "secret";
+  struct stat st {};
+  ASSERT_EQ(::lstat(secret.c_str(), &st), 0) << "no " << secret;
+  EXPECT_TRUE(S_ISREG(st.st_mode));
+  EXPECT_EQ(st.st_mode & 07777, 0600u);
+  EXPECT_EQ(st.st_uid, ::geteuid());
+  EXPECT_EQ(st.st_size, 32);
+  const std::string bytes = read_text(secret);
+  // Random bytes, not a constant: another folder's secret differs.
+  const DescriptorCache other((dir_ / "other").string());
+  other.store(key, record(1));
+  EXPECT_NE(read_text(dir_ / "other" / "secret"), bytes);
+  // Storing again keeps it; no temporary is left beside it.
+  cache.store(key, record(2));
+  EXPECT_EQ(read_text(secret), bytes);
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(folder)) names.insert(e.path().filename().string());
+  EXPECT_EQ(names, (std::set<std::string>{"secret", key + ".isc"}));
+  // A new cache object on the folder reads the same secret: the entry holds.
+  EXPECT_TRUE(DescriptorCache(folder.string()).load(key, 2000, options()).has_value());
+}
+
+TEST_F(DescriptorCacheTest, ProcessesCreatingOneCacheAtOnceAgreeOnOneSecret) {
+  // A cluster's array tasks start together on a new shared folder: each
+  // must end up with the same secret, or their entries are each other's
+  // misses.
+  constexpr int kProcesses = 6, kRounds = 8;
+  for (int round = 0; round < kRounds; ++round) {
+    const fs::path folder = dir_ / ("cache" + std::to_string(round));
+    int gate[2];
+    ASSERT_EQ(::pipe(gate), 0);
+    std::vector<pid_t> children;
+    for (int p = 0; p < kProcesses; ++p) {
+      const pid_t child = ::fork();
+      if (child == 0) {
+        ::close(gate[1]);
+        char c;
+        (void)!::read(gate[0], &c, 1);  // all start when the gate closes
+        int status = 0;
+        try {
+          const DescriptorCache cache(folder.string());
+          cache.store("000000000000000" + std::to_string(p), record(static_cast<std::uint64_t>(p)));
+        } catch (...) {
+          status = 1;
+        }
+        ::_exit(status);
+      }
+      children.push_back(child);
+    }
+    ::close(gate[0]);
+    ::close(gate[1]);
+    for (const pid_t child : children) {
+      int status = -1;
+      ::waitpid(child, &status, 0);
+      EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "round " << round;
+    }
+    // Every process's entry is sound under the one secret left.
+    const DescriptorCache cache(folder.string());
+    for (int p = 0; p < kProcesses; ++p) {
+      const auto d = cache.load("000000000000000" + std::to_string(p), 2000, options());
+      ASSERT_TRUE(d.has_value()) << "round " << round << ", process " << p;
+      EXPECT_TRUE(same_bytes(d->matrix, record(static_cast<std::uint64_t>(p)).descriptor.matrix));
+    }
+    int secrets = 0, others = 0;
+    for (const auto& e : fs::directory_iterator(folder))
+      (e.path().filename() == "secret" ? secrets : others) += e.path().extension() != ".isc";
+    EXPECT_EQ(secrets, 1) << "round " << round;
+    EXPECT_EQ(others, 0) << "round " << round << ": a temporary left";
+  }
+}
+
+TEST_F(DescriptorCacheTest, AnUnsoundSecretIsRefusedNamingTheFolder) {
+  // A secret that others could read or replace (or not one of ours) would
+  // let them forge entries: the cache refuses to run on it, on one line
+  // that says how to start afresh, rather than trust or silently replace it.
+  const fs::path folder = dir_ / "cache";
+  const std::string key = DescriptorCache::key(mesh_, 2000, options());
+  DescriptorCache(folder.string()).store(key, record(1));
+  const fs::path secret = folder / "secret";
+  const std::string good = read_text(secret);
+  const auto expect_refused = [&](const std::string& part) {
+    try {
+      const DescriptorCache cache(folder.string());
+      ADD_FAILURE() << part << ": no exception";
+    } catch (const IoError& e) {
+      const std::string message = e.what();
+      EXPECT_EQ(message.rfind(secret.string() + ": ", 0), 0u) << message;
+      EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
+      EXPECT_NE(message.find("remove it"), std::string::npos) << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+  };
+  fs::permissions(secret, fs::perms::owner_read | fs::perms::owner_write | fs::perms::others_read);
+  expect_refused("mode 0604");
+  fs::permissions(secret, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  expect_refused("mode 0640");
+  fs::permissions(secret, fs::perms::owner_read | fs::perms::owner_write);
+  EXPECT_NO_THROW(DescriptorCache(folder.string()).load(key, 2000, options()));
+
+  write_text(secret, good.substr(0, 31));
+  expect_refused("31 bytes");
+  write_text(secret, good + "x");
+  expect_refused("33 bytes");
+  fs::remove(secret);
+  write_text(dir_ / "elsewhere", good);
+  fs::permissions(dir_ / "elsewhere", fs::perms::owner_read | fs::perms::owner_write);
+  fs::create_symlink(dir_ / "elsewhere", secret);
+  expect_refused("link");
+  fs::remove(secret);
+  fs::create_directory(secret);
+  expect_refused("not a regular file");
+  fs::remove(secret);
+  if (::geteuid() == 0) {  // only root can give a file away
+    write_text(secret, good);
+    fs::permissions(secret, fs::perms::owner_read | fs::perms::owner_write);
+    ASSERT_EQ(::chown(secret.c_str(), 4242, 4242), 0);
+    expect_refused("user 4242");
+    fs::remove(secret);
+  }
+  // Removed, as the message says: the cache starts afresh, its old entries
+  // misses (they were made with the old secret).
+  write_text(secret, good);
+  fs::remove(secret);
+  const DescriptorCache fresh(folder.string());
+  EXPECT_FALSE(fresh.load(key, 2000, options()).has_value());
+  fresh.store(key, record(1));
+  EXPECT_TRUE(fresh.load(key, 2000, options()).has_value());
+}
+
 TEST_F(DescriptorCacheTest, OtherParametersThanStoredAreAMiss) {
   const DescriptorCache cache((dir_ / "cache").string());
   const std::string key = DescriptorCache::key(mesh_, 2000, options());
@@ -315,12 +512,9 @@ TEST_F(DescriptorCacheTest, TwoWritersAndAReaderAtOnceSeeWholeEntriesOnly) {
   EXPECT_EQ(torn.load(), 0);
   // Whatever the interleaving, a sound entry is left and no temporary file.
   EXPECT_TRUE(cache.load(key, 2000, options()).has_value());
-  int files = 0;
-  for (const auto& e : fs::directory_iterator(dir_ / "cache")) {
-    ++files;
-    EXPECT_EQ(e.path().filename().string(), key + ".isc");
-  }
-  EXPECT_EQ(files, 1);
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir_ / "cache")) names.insert(e.path().filename().string());
+  EXPECT_EQ(names, (std::set<std::string>{key + ".isc", "secret"}));
 }
 
 TEST_F(DescriptorCacheTest, ANewCacheSweepsTheStaleTemporariesOfKilledRuns) {

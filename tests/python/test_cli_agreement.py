@@ -31,7 +31,7 @@ def test_the_cache_gives_the_same_bytes_and_is_the_command_lines(tmp_path):
     cache = tmp_path / "cache"
     first = isc.describe(mesh, cache=str(cache), **FAST_KW)
     entries = os.listdir(cache)
-    assert len(entries) == 1
+    assert len([e for e in entries if e.endswith(".isc")]) == 1  # and the cache's secret
     again = isc.describe(mesh, cache=cache, **FAST_KW)
     assert first.tobytes() == again.tobytes() == isc.describe(mesh, **FAST_KW).tobytes()
     assert os.listdir(cache) == entries

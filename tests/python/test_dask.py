@@ -54,7 +54,7 @@ def test_the_workers_share_the_cache_with_each_other_and_the_command_line(client
     files = list(paths.values())
     first = isc.dask.describe_many(files, client, cache=str(cache), **OPTIONS)
     entries = sorted(os.listdir(cache))
-    assert len(entries) == len(files)
+    assert len([e for e in entries if e.endswith(".isc")]) == len(files)  # and the cache's secret
     again = isc.dask.describe_many(files, client, cache=str(cache), **OPTIONS)
     assert all(first[f].tobytes() == again[f].tobytes() for f in files)
     # build-bank finds every entry: the cache is unchanged.

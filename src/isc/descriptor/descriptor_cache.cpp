@@ -1,5 +1,8 @@
 #include "isc/descriptor/descriptor_cache.h"
 
+#include <nettle/hmac.h>
+#include <nettle/memops.h>
+#include <nettle/sha2.h>
 #include <signal.h>
 
 #include <cctype>
@@ -10,12 +13,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <vector>
 
 #include "isc/core/atomic_file.h"
 #include "isc/core/detail/binary_buffer.h"
-#include "isc/core/detail/hash.h"
 #include "isc/core/exceptions.h"
+#include "isc/descriptor/detail/cache_secret.h"
 #include "isc/io/mesh_io.h"
 
 namespace isc {
@@ -26,7 +30,7 @@ namespace {
 
 // Entry layout (native byte order; the byte-order mark makes a file from a
 // machine of the other order a miss, not garbage):
-//   "isc-cache-6\n"                       12 bytes
+//   "isc-cache-7\n"                       12 bytes
 //   uint32 0x01020304                     byte-order mark
 //   uint32 length, then that many bytes   the entry's own key, so that an
 //                                         entry copied or linked under
@@ -41,9 +45,14 @@ namespace {
 //   int32 count, then count float         the global shell harmonics
 //   uint32 count, then count texts        the intake's repair notes (each
 //                                         uint32 length, then the bytes)
-//   uint64 FNV-1a of every byte before it
-constexpr char kMagic[] = "isc-cache-6\n";
+//   32 bytes                              HMAC-SHA-256 of every byte before
+//                                         it, keyed with the folder's secret
+// (Format 6 ended in an unkeyed FNV-1a checksum, which anyone could
+// recompute over an edited entry; its entries are misses.)
+constexpr char kMagic[] = "isc-cache-7\n";
 constexpr std::size_t kMagicSize = sizeof(kMagic) - 1;
+constexpr std::size_t kTagSize = SHA256_DIGEST_SIZE;
+static_assert(detail::kCacheSecretBytes == 32, "DescriptorCache::secret() holds 32 bytes");
 constexpr std::uint32_t kByteOrder = 0x01020304u;
 // No descriptor comes near this (500 × 1200 floats is 2.4 MB); a larger
 // file is not one of ours and is not read into memory.
@@ -51,6 +60,45 @@ constexpr std::uintmax_t kMaxEntryBytes = std::uintmax_t{1} << 30;
 
 using detail::Reader;
 using detail::Writer;
+
+/// HMAC-SHA-256 of `size` bytes at `data`, keyed with `secret`.
+std::array<std::uint8_t, kTagSize> entry_tag(const detail::CacheSecret& secret, const void* data, std::size_t size) {
+  hmac_sha256_ctx context;
+  hmac_sha256_set_key(&context, secret.size(), secret.data());
+  hmac_sha256_update(&context, size, static_cast<const std::uint8_t*>(data));
+  std::array<std::uint8_t, kTagSize> tag{};
+  hmac_sha256_digest(&context, tag.size(), tag.data());
+  return tag;
+}
+
+/// SHA-256 over a sequence of texts, each after its length (so that "ab"
+/// then "c" differs from "a" then "bc").
+class KeyHash {
+ public:
+  KeyHash() { sha256_init(&context_); }
+  KeyHash& add(const void* data, std::size_t size) {
+    const auto length = static_cast<std::uint64_t>(size);
+    sha256_update(&context_, sizeof(length), reinterpret_cast<const std::uint8_t*>(&length));
+    sha256_update(&context_, size, static_cast<const std::uint8_t*>(data));
+    return *this;
+  }
+  KeyHash& add(const std::string& text) { return add(text.data(), text.size()); }
+  /// The digest's first 16 bytes as 32 lowercase hex digits.
+  std::string hex() {
+    std::array<std::uint8_t, SHA256_DIGEST_SIZE> digest{};
+    sha256_digest(&context_, digest.size(), digest.data());
+    static const char* digits = "0123456789abcdef";
+    std::string out;
+    for (std::size_t i = 0; i < 16; ++i) {
+      out += digits[digest[i] >> 4];
+      out += digits[digest[i] & 0xF];
+    }
+    return out;
+  }
+
+ private:
+  sha256_ctx context_;
+};
 
 }  // namespace
 
@@ -85,7 +133,23 @@ void sweep_stale_temporaries(const std::string& folder) {
 
 }  // namespace
 
-DescriptorCache::DescriptorCache(std::string folder) : folder_(std::move(folder)) { sweep_stale_temporaries(folder_); }
+struct DescriptorCache::Secret {
+  std::mutex lock;
+  std::optional<detail::CacheSecret> value;
+};
+
+DescriptorCache::DescriptorCache(std::string folder) : folder_(std::move(folder)), secret_(std::make_shared<Secret>()) {
+  sweep_stale_temporaries(folder_);
+  // An unsound secret is refused here, before any work.
+  std::error_code ec;
+  if (fs::is_directory(folder_, ec)) secret(false);
+}
+
+std::optional<detail::CacheSecret> DescriptorCache::secret(bool make) const {
+  const std::lock_guard<std::mutex> guard(secret_->lock);
+  if (!secret_->value) secret_->value = make ? detail::make_cache_secret(folder_) : detail::read_cache_secret(folder_);
+  return secret_->value;
+}
 
 std::string DescriptorCache::entry_path(const std::string& key) const {
   return (fs::path(folder_) / (key + ".isc")).string();
@@ -97,12 +161,13 @@ std::string DescriptorCache::key(const std::string& mesh_path, std::size_t verti
   // file over the size limit or with an impossible header is refused here,
   // before any of it is hashed, exactly as without the cache.
   const std::string bytes = read_mesh_bytes(mesh_path);
-  Fnv1a64 h;
+  KeyHash h;
   // Bump when a change to the pipeline changes descriptors for the same
   // parameters, so old entries are not reused.
   // 2: far meshes resampled and described near the origin (working_origin);
-  // 3: shell harmonics instead of the D2 histogram.
-  h.add("isc-cache-3");
+  // 3: shell harmonics instead of the D2 histogram;
+  // 4: SHA-256 instead of FNV-1a, whose collisions can be made at will.
+  h.add("isc-cache-4");
   h.add(bytes.data(), bytes.size());
   h.add(std::to_string(vertices));
   h.add(to_string(options));
@@ -122,18 +187,21 @@ std::optional<Descriptor> DescriptorCache::load(const std::string& key, std::siz
     return std::nullopt;
   }
   if (!fs::is_regular_file(path, ec)) return std::nullopt;
+  // Without the folder's secret no entry can be one of ours (read afresh
+  // each time while there is none: another process may be making it).
+  const std::optional<detail::CacheSecret> key_of_tags = secret(false);
   try {
+    if (!key_of_tags) throw IoError("no secret");
     const std::uintmax_t size = fs::file_size(path, ec);
-    if (ec || size > kMaxEntryBytes || size < kMagicSize + sizeof(std::uint64_t)) throw IoError("bad size");
+    if (ec || size > kMaxEntryBytes || size < kMagicSize + kTagSize) throw IoError("bad size");
     std::vector<char> bytes(static_cast<std::size_t>(size));
     std::ifstream in(path, std::ios::binary);
     if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())) ||
         in.peek() != std::ifstream::traits_type::eof())
       throw IoError("short read");
-    const std::size_t body = bytes.size() - sizeof(std::uint64_t);
-    std::uint64_t stored = 0;
-    std::memcpy(&stored, bytes.data() + body, sizeof(stored));
-    if (Fnv1a64().add(bytes.data(), body).value() != stored) throw IoError("checksum");
+    const std::size_t body = bytes.size() - kTagSize;
+    const auto tag = entry_tag(*key_of_tags, bytes.data(), body);
+    if (memeql_sec(tag.data(), bytes.data() + body, kTagSize) == 0) throw IoError("forged or damaged");
 
     Reader r(bytes.data(), body);
     if (std::memcmp(r.take(kMagicSize), kMagic, kMagicSize) != 0) throw IoError("magic");
@@ -200,8 +268,8 @@ void DescriptorCache::store(const std::string& key, const DescriptorRecord& reco
   w.floats(record.descriptor.global.harmonics);
   w.put(static_cast<std::uint32_t>(record.repairs.size()));
   for (const std::string& note : record.repairs) w.text(note);
-  const std::uint64_t checksum = Fnv1a64().add(w.buffer().data(), w.buffer().size()).value();
-  w.put(checksum);
+  const auto tag = entry_tag(*secret(true), w.buffer().data(), w.buffer().size());
+  w.bytes(tag.data(), tag.size());
   const std::string path = entry_path(key);
   write_atomically(
       path, [&](std::ostream& out) { out.write(w.buffer().data(), static_cast<std::streamsize>(w.buffer().size())); },
