@@ -144,6 +144,30 @@ TEST(MatchingRows, AreTheFirstRowsEachValueRoundedToTheNearestHalf) {
   EXPECT_THROW(matching_rows(rows, -1), InvalidInput);
 }
 
+TEST_F(DescribeFile, AHitPassesOnTheRepairsOfTheRunThatMadeTheEntry) {
+  // Two components and a duplicated vertex: the intake repairs both.
+  TriMesh needy = test::two_spheres();
+  needy.V.conservativeResize(needy.V.rows() + 1, 3);
+  needy.V.row(needy.V.rows() - 1) = needy.V.row(needy.F(0, 0));
+  needy.F(0, 0) = static_cast<int>(needy.V.rows() - 1);
+  const std::string path = (dir / "two.off").string();
+  write_mesh(path, needy);
+  const DescriptorCache cache((dir / "cache").string());
+  std::vector<std::string> cold, warm, uncached;
+  const auto into = [](std::vector<std::string>& notes) {
+    return [&notes](const std::string& note) { notes.push_back(note); };
+  };
+  const FileDescriptor miss = describe_file(path, intake, options, &cache, 1, into(cold));
+  const FileDescriptor hit = describe_file(path, intake, options, &cache, 1, into(warm));
+  describe_file(path, intake, options, nullptr, 1, into(uncached));
+  EXPECT_FALSE(miss.from_cache);
+  EXPECT_TRUE(hit.from_cache);
+  ASSERT_EQ(cold.size(), 2u) << "a merge and a component dropped";
+  EXPECT_EQ(warm, cold);
+  EXPECT_EQ(uncached, cold);
+  EXPECT_TRUE(same_bytes(hit.descriptor.matrix, miss.descriptor.matrix));
+}
+
 TEST_F(DescribeFile, AStoreThatFailsIsReportedAndTheResultStillGiven) {
   const fs::path blocker = dir / "not-a-folder";
   std::ofstream(blocker) << "a file where the cache folder should be";
