@@ -2,7 +2,11 @@
 // that cannot be written, forged entries, repair warnings on a hit.
 
 #include <gtest/gtest.h>
+#include <sys/mount.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <string>
 
@@ -92,6 +96,46 @@ TEST_F(Cli, AForgedCacheEntryIsAMiss) {
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_NE(again.out.find("\"cached\": true"), std::string::npos) << again.out;
   EXPECT_TRUE(slurp(file("again/sphere.yml.gz")) == slurp(file("fresh/sphere.yml.gz")));
+}
+
+// A read-only folder (as root, whom file modes do not stop: a read-only
+// tmpfs mounted there) stores nothing: with --cache alone, a failure.
+TEST_F(Cli, DescribeIntoAReadOnlyCacheFolderFails) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to mount a read-only tmpfs";
+  const fs::path folder = file("ro");
+  fs::create_directories(folder);
+  if (::mount("tmpfs", folder.c_str(), "tmpfs", MS_RDONLY, "size=4k") != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
+  write_mesh(file("sphere.off").string(), test::icosphere(2));
+  const RunResult r = isc("describe sphere.off --cache ro" + kFast);
+  ::umount2(folder.c_str(), MNT_DETACH);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("isc: sphere.off: cannot store its descriptor in the cache: ro: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("Read-only file system"), std::string::npos) << r.err;
+}
+
+// A secret others can read lets them forge: the cache is refused, on one
+// line naming it, before any mesh is described.
+TEST_F(Cli, ACacheWhoseSecretOthersCanReadIsRefused) {
+  write_mesh(file("sphere.off").string(), test::icosphere(2));
+  ASSERT_EQ(isc("describe sphere.off --cache c" + kFast).status, 0);
+  fs::permissions(file("c/secret"), fs::perms::group_read | fs::perms::others_read, fs::perm_options::add);
+  for (const std::string command :
+       {"describe sphere.off --cache c -o out", "build-bank m.csv -o b.iscbank --cache c"}) {
+    write_text("m.csv", "file,class\nsphere.off,sphere\n");
+    const RunResult r = isc(command + kFast);
+    EXPECT_EQ(r.status, 1) << command << ": " << r.err;
+    EXPECT_EQ(r.err,
+              "isc: c/secret: the descriptor cache's secret can be read or written by others (mode 0644, not 0600); "
+              "remove it to start the cache afresh (its entries are then recomputed)\n")
+        << command;
+  }
+  EXPECT_FALSE(fs::exists(file("out")));
+  EXPECT_FALSE(fs::exists(file("b.iscbank")));
+  // Removed, as the message says: the cache works again.
+  fs::remove(file("c/secret"));
+  EXPECT_EQ(isc("describe sphere.off --cache c -o out" + kFast).status, 0);
 }
 
 // A mesh that needs repair says so with the cache cold and warm alike.
