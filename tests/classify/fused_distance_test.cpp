@@ -214,6 +214,83 @@ TEST(FusedDistance, BankKeepsGlobalsAndScalesAndClassifiesItsMembers) {
             classify_fused(bank, items[9].points, items[9].global).class_scores);
 }
 
+TEST(FusedDistance, AQueryOutsideTheBankScoresByHand) {
+  // A query that is not a member: its three distances to each member,
+  // each over √(σ_query σ_member), where the query's scale is its 7th
+  // nearest member and the member's its 7th nearest other member, both per
+  // channel, recomputed here from the channel distances alone.
+  const auto items = noisy_classes(1.0);
+  const TemplateBank bank = build_bank({"a", "b", "c"}, items, small_options(), 0, fused_settings());
+  ASSERT_TRUE(bank.has_global());
+  const std::size_t n = items.size();
+  auto distances = [](const LabelledDescriptor& x, const LabelledDescriptor& y) {
+    return ChannelDistances{matching_cost(x.points, y.points), shape_dna_distance(x.global, y.global),
+                            harmonics_distance(x.global, y.global)};
+  };
+  auto seventh = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[kLocalScaleNeighbour - 1];
+  };
+  std::vector<ChannelDistances> member_scale(n);
+  for (std::size_t m = 0; m < n; ++m)
+    for (std::size_t c = 0; c < kFusedChannels; ++c) {
+      std::vector<double> others;
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != m) others.push_back(distances(items[m], items[j])[c]);
+      member_scale[m][c] = seventh(others);
+      EXPECT_NEAR(bank.scales[m][c], member_scale[m][c], 1e-12 * member_scale[m][c]) << m << " " << c;
+    }
+  // Queries: members disturbed, each nearer one class than the others but
+  // no copy of any member. Their local scales differ from the members'.
+  std::vector<LabelledDescriptor> queries;
+  for (std::size_t k = 0; k < n; k += 2) {
+    // A new matrix: assigning the expression to a copy of items[k] would
+    // write into the member's own rows, which it shares.
+    const cv::Mat disturbed = cv::abs(items[k].points + random_matrix(9000 + k, 0.4, kPoints));
+    queries.push_back({items[k].matrix, items[k].label, "query" + std::to_string(k), disturbed,
+                       random_global(9100 + k, items[k].global, 0.3)});
+  }
+  std::size_t scales_differ = 0;
+  for (const auto& q : queries) {
+    std::vector<ChannelDistances> d;
+    for (const auto& m : items) d.push_back(distances(q, m));
+    ChannelDistances own{};
+    for (std::size_t c = 0; c < kFusedChannels; ++c) {
+      std::vector<double> column;
+      for (const auto& row : d) column.push_back(row[c]);
+      own[c] = seventh(column);
+    }
+    std::vector<double> best(bank.classes.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t m = 0; m < n; ++m) {
+      double fused = 0.0;
+      for (std::size_t c = 0; c < kFusedChannels; ++c) {
+        fused += d[m][c] / std::sqrt(own[c] * member_scale[m][c]);
+        scales_differ += std::abs(own[c] - member_scale[m][c]) > 0.05 * member_scale[m][c];
+      }
+      auto& b = best[static_cast<std::size_t>(items[m].label)];
+      b = std::min(b, fused);
+    }
+    const int label = static_cast<int>(std::min_element(best.begin(), best.end()) - best.begin());
+    const Prediction p = classify_fused(bank, q.points, q.global);
+    ASSERT_EQ(p.class_scores.size(), best.size());
+    for (std::size_t c = 0; c < best.size(); ++c)
+      EXPECT_NEAR(p.class_scores[c], best[c], 1e-12 * best[c]) << q.source << " class " << c;
+    EXPECT_EQ(p.label, label) << q.source;
+    EXPECT_NEAR(p.score, best[static_cast<std::size_t>(label)], 1e-12 * p.score) << q.source;
+    EXPECT_EQ(p.unknown, p.score > bank.unknown_above) << q.source;
+  }
+  // The scales the query and its candidates bring differ, so that it
+  // matters whose is whose (most of the pairs by over 5%).
+  EXPECT_GT(scales_differ, queries.size() * n * kFusedChannels / 2);
+  // evaluate() scores a test set the same way.
+  const Evaluation e = evaluate(bank, queries);
+  ASSERT_EQ(e.metrics.back().name, kFusedName);
+  for (std::size_t i = 0; i < queries.size(); ++i)
+    EXPECT_EQ(e.predictions[i].back().class_scores,
+              classify_fused(bank, queries[i].points, queries[i].global).class_scores)
+        << queries[i].source;
+}
+
 TEST(FusedDistance, AQueryBeyondTheBanksOwnNearestDistancesIsUnknown) {
   const auto items = noisy_classes(0.5);
   const TemplateBank bank = build_bank({"a", "b", "c"}, items, small_options(), 0, fused_settings());
