@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <random>
 
 #include "isc/core/exceptions.h"
 #include "isc/correspondence/correspondence.h"
@@ -138,6 +140,82 @@ TEST(ZoomOut, KeepsAnExactMapAndRefusesBadSizes) {
   bad = o.zoomout;
   bad.step = 0;
   EXPECT_THROW(zoomout(Eigen::MatrixXd::Identity(10, 10), shape, shape, bad), InvalidInput);
+}
+
+TEST(ZoomOut, EachStepIsTheFunctionalMapOfThePreviousStepsPointwiseMap) {
+  // The egg against a moved, renumbered copy, from a 6 by 6 map that is the
+  // true one with noise: ZoomOut to 18 in steps of 4 is, exactly, the
+  // pointwise map of the 6 by 6 map, the 10 by 10 functional map of that,
+  // its pointwise map, the 14 by 14 map of that, and so on.
+  const TriMesh egg = test::mirror_symmetric_egg();
+  std::vector<int> perm;  // perm[id in A] = id in B
+  const TriMesh copy = test::renumber(test::rigid_motion(egg, 3, 2.0), 5, &perm);
+  const SpectralShape a = spectral_shape(egg, {LaplacianKind::IntrinsicCotan, 30});
+  const SpectralShape b = spectral_shape(copy, {LaplacianKind::IntrinsicCotan, 30});
+  Eigen::MatrixXd initial = functional_map_of(perm, a, b, 6);
+  std::mt19937 rng(17);
+  std::normal_distribution<double> noise(0.0, 0.25);
+  for (Eigen::Index i = 0; i < initial.size(); ++i) initial.data()[i] += noise(rng);
+  ZoomOutOptions o;
+  o.to = 18;
+  o.step = 4;
+  const ZoomOutResult z = zoomout(initial, a, b, o, 2);
+
+  std::vector<PointMap> steps = {pointwise_map(initial, a, b, 1)};
+  Eigen::MatrixXd C = initial;
+  for (int k : {10, 14, 18}) {
+    C = functional_map_of(steps.back().target, a, b, k);
+    steps.push_back(pointwise_map(C, a, b, 1));
+  }
+  EXPECT_EQ(z.map, C);
+  EXPECT_EQ(z.points.target, steps.back().target);
+  EXPECT_EQ(z.points.distance, steps.back().distance);
+  // Each step's pointwise map is another: a ZoomOut that started every step
+  // from the initial map would give the map of the first one instead.
+  for (std::size_t s = 1; s < steps.size(); ++s) EXPECT_NE(steps[s].target, steps[s - 1].target) << s;
+  EXPECT_NE(z.map, functional_map_of(steps.front().target, a, b, 18));
+  // And it refines: the mean distance (at unit area) from each vertex's
+  // image to its true partner falls at every step (measured: 0.095, 0.046,
+  // 0.039, 0.032).
+  std::vector<double> error;
+  for (const PointMap& m : steps) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < perm.size(); ++i) sum += (b.mesh.V.row(m.target[i]) - b.mesh.V.row(perm[i])).norm();
+    error.push_back(sum / static_cast<double>(perm.size()));
+  }
+  for (std::size_t s = 1; s < error.size(); ++s) EXPECT_LT(error[s], error[s - 1]) << s;
+  EXPECT_LT(error.back(), 0.4 * error.front());
+}
+
+TEST(ZoomOut, ThePointwiseMapIsTheNearestEmbeddedVertex) {
+  // Against a brute-force search in double precision: the vertex found is a
+  // nearest one to single-precision rounding, and its distance is exact.
+  const SpectralShape a = spectral_shape(test::mirror_symmetric_egg(), {LaplacianKind::IntrinsicCotan, 20});
+  const SpectralShape b =
+      spectral_shape(test::rigid_motion(test::mirror_symmetric_egg(), 2, 3.0), {LaplacianKind::IntrinsicCotan, 20});
+  Eigen::MatrixXd C = Eigen::MatrixXd::Identity(12, 15);
+  C(1, 2) = 0.5;
+  C(3, 1) = -0.7;
+  const PointMap map = pointwise_map(C, a, b, 2);
+  const Eigen::MatrixXd embedded = b.basis.leftCols(15) * C.transpose();  // nb by 12
+  for (Eigen::Index i = 0; i < a.basis.rows(); ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (Eigen::Index j = 0; j < embedded.rows(); ++j)
+      best = std::min(best, (a.basis.row(i).head(12) - embedded.row(j)).norm());
+    const int t = map.target[static_cast<std::size_t>(i)];
+    const double found = (a.basis.row(i).head(12) - embedded.row(t)).norm();
+    EXPECT_NEAR(map.distance[static_cast<std::size_t>(i)], found, 1e-12) << i;
+    EXPECT_LE(found * found, best * best + 1e-5 * (1.0 + a.basis.row(i).head(12).squaredNorm())) << i;
+  }
+  // The functional map of a pointwise map: Φ_Aᵀ M Φ_B(target, :), entry by entry.
+  const Eigen::MatrixXd F = functional_map_of(map.target, a, b, 7);
+  for (Eigen::Index r = 0; r < 7; ++r)
+    for (Eigen::Index c = 0; c < 7; ++c) {
+      double sum = 0.0;
+      for (Eigen::Index i = 0; i < a.basis.rows(); ++i)
+        sum += a.basis(i, r) * a.mass[i] * b.basis(map.target[static_cast<std::size_t>(i)], c);
+      EXPECT_NEAR(F(r, c), sum, 1e-12) << r << " " << c;
+    }
 }
 
 /// The share of A's vertices that `target` sends within 0.05 (of unit-area
