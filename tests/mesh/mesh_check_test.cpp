@@ -534,6 +534,69 @@ TEST(RepairMesh, TurnsInwardFacesOutward) {
   EXPECT_GT(check_mesh(result.mesh).signed_volume, 0.0);
 }
 
+/// The upper half of icosphere(2) (the faces whose corners all have
+/// z > −0.1), its vertices renumbered in order: an open cap, one boundary
+/// loop, outward faces and a positive signed volume.
+TriMesh open_cap() {
+  const TriMesh sphere = test::icosphere(2);
+  std::vector<int> index(static_cast<std::size_t>(sphere.V.rows()), -1);
+  std::vector<std::array<int, 3>> faces;
+  for (Eigen::Index f = 0; f < sphere.F.rows(); ++f) {
+    bool upper = true;
+    for (int c = 0; c < 3; ++c) upper = upper && sphere.V(sphere.F(f, c), 2) > -0.1;
+    if (!upper) continue;
+    faces.push_back({sphere.F(f, 0), sphere.F(f, 1), sphere.F(f, 2)});
+    for (int v : faces.back()) index[static_cast<std::size_t>(v)] = 0;
+  }
+  std::vector<Eigen::RowVector3d> vertices;
+  for (std::size_t v = 0; v < index.size(); ++v)
+    if (index[v] == 0) {
+      index[v] = static_cast<int>(vertices.size());
+      vertices.push_back(sphere.V.row(static_cast<Eigen::Index>(v)));
+    }
+  for (auto& t : faces)
+    for (int& v : t) v = index[static_cast<std::size_t>(v)];
+  return make(vertices, faces);
+}
+
+TEST(RepairMesh, KeepsTheOrientationOfAnOpenMeshEitherWay) {
+  // An open mesh has no inside: whichever way its faces point, repair keeps
+  // it, even with a negative signed volume, and says nothing about it.
+  const TriMesh cap = open_cap();
+  const MeshReport r = check_mesh(cap);
+  ASSERT_EQ(r.boundary_loops, 1u);
+  ASSERT_EQ(r.inconsistent_edges, 0u);
+  ASSERT_GT(r.signed_volume, 0.0);
+  for (bool inward : {false, true}) {
+    const TriMesh m = inward ? reversed(cap) : cap;
+    EXPECT_TRUE(check_mesh(m).problems().empty()) << check_mesh(m).problems()[0];
+    // An isolated vertex, so that repair has something to do.
+    const RepairResult result = repair_mesh(with_vertex(m, {5, 5, 5}));
+    EXPECT_EQ(result.notes, std::vector<std::string>{"removed 1 unused vertex"}) << "inward: " << inward;
+    EXPECT_EQ(result.mesh.V, m.V);
+    EXPECT_EQ(result.mesh.F, m.F) << "inward: " << inward;
+  }
+  EXPECT_LT(check_mesh(reversed(cap)).signed_volume, 0.0);
+}
+
+TEST(RepairMesh, TurnsExactlyTheOneFlippedFaceOfAnOpenMesh) {
+  const TriMesh cap = open_cap();
+  for (bool inward : {false, true}) {
+    const TriMesh m = inward ? reversed(cap) : cap;
+    // Face 0 is where CGAL starts; the other is in the middle of the cap.
+    for (Eigen::Index flipped : {Eigen::Index(0), Eigen::Index(cap.F.rows() / 2)}) {
+      TriMesh one = m;
+      std::swap(one.F(flipped, 1), one.F(flipped, 2));
+      ASSERT_GT(check_mesh(one).inconsistent_edges, 0u);
+      const RepairResult result = repair_mesh(one);
+      EXPECT_EQ(result.notes, std::vector<std::string>{"reversed 1 face to make the orientation consistent"})
+          << flipped;
+      EXPECT_EQ(result.mesh.V, m.V);
+      EXPECT_TRUE(same_oriented_faces(result.mesh.F, m.F)) << "face " << flipped << " inward: " << inward;
+    }
+  }
+}
+
 TEST(RepairMesh, KeepsTheLargestComponent) {
   const TriMesh small = test::icosphere(1), big = translated(test::icosphere(3), {4, 0, 0});
   const RepairResult result = repair_mesh(test::join(small, big));
