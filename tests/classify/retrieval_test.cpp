@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "isc/core/exceptions.h"
 
@@ -104,6 +106,48 @@ TEST(Retrieval, TiesAreRankedByIndexAndLoneItemsAreNotScored) {
   // Index order: query 0 ranks 1, 2, 3, 4 (relevant at 2); query 1 ranks 0, 2, 3
   // (relevant at 3); query 2 ranks 0 first (relevant); query 3 ranks 0, 1 (at 2).
   EXPECT_DOUBLE_EQ(e.overall.nn, 0.25);
+}
+
+/// Every measure of two evaluations, exactly.
+void expect_same(const RetrievalEvaluation& x, const RetrievalEvaluation& y) {
+  auto same = [](const RetrievalScores& p, const RetrievalScores& q, const std::string& what) {
+    EXPECT_EQ(p.n, q.n) << what;
+    EXPECT_EQ(p.nn, q.nn) << what;
+    EXPECT_EQ(p.first_tier, q.first_tier) << what;
+    EXPECT_EQ(p.second_tier, q.second_tier) << what;
+    EXPECT_EQ(p.e_measure, q.e_measure) << what;
+    EXPECT_EQ(p.dcg, q.dcg) << what;
+  };
+  same(x.overall, y.overall, "overall");
+  ASSERT_EQ(x.classes.size(), y.classes.size());
+  for (std::size_t c = 0; c < x.classes.size(); ++c) same(x.classes[c], y.classes[c], "class " + std::to_string(c));
+  EXPECT_EQ(x.precision, y.precision);
+  EXPECT_EQ(x.nearest, y.nearest);
+  EXPECT_EQ(x.unscored, y.unscored);
+}
+
+TEST(Retrieval, ManyTiesRankAsIfTheLowerIndexWereNearer) {
+  // 60 items of 4 classes, mixed: each query's distances take only 3
+  // values, so nearly every item ties with 19 or more others, more than an
+  // unstable sort keeps in order. Ranking ties by index is ranking by the
+  // distances with a tiny increasing amount added per index.
+  const int n = 60;
+  std::vector<int> labels;
+  for (int i = 0; i < n; ++i) labels.push_back((i * 7 + i / 5) % 4);
+  Eigen::MatrixXd tied(n, n), ordered(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      tied(i, j) = static_cast<double>((i + 2 * j) % 3);
+      ordered(i, j) = tied(i, j) + 1e-3 * j;
+    }
+  expect_same(evaluate_retrieval(tied, labels, 4), evaluate_retrieval(ordered, labels, 4));
+  // All at one distance: the nearest is the lowest other index.
+  const RetrievalEvaluation flat = evaluate_retrieval(Eigen::MatrixXd::Ones(n, n), labels, 4);
+  for (int i = 0; i < n; ++i) EXPECT_EQ(flat.nearest[static_cast<std::size_t>(i)], i == 0 ? 1 : 0) << i;
+  Eigen::MatrixXd by_index(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) by_index(i, j) = j;
+  expect_same(flat, evaluate_retrieval(by_index, labels, 4));
 }
 
 TEST(Retrieval, InfiniteDistancesRankLast) {
