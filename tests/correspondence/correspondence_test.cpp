@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -111,6 +112,45 @@ TEST(Chi2, CostMatrixIsChi2CostBitForBit) {
   for (int i = 0; i < a.rows; ++i)
     for (int j = 0; j < b.rows; ++j) EXPECT_EQ(costs(i, j), chi2(a, i, b, j)) << i << " " << j;
   EXPECT_DOUBLE_EQ(costs(2, 4), 0.5);  // B's empty row against a histogram: half its mass
+}
+
+/// Equation 1 of the report from its text, in long double: ½ Σ (g − h)² / (g + h)
+/// over the bins where g + h > 0.
+double equation_one(const cv::Mat& g, int i, const cv::Mat& h, int j) {
+  long double sum = 0.0L;
+  for (int k = 0; k < g.cols; ++k) {
+    const long double x = g.at<double>(i, k), y = h.at<double>(j, k);
+    if (x + y > 0.0L) sum += (x - y) * (x - y) / (x + y);
+  }
+  return static_cast<double>(sum / 2.0L);
+}
+
+TEST(Chi2, IsHalfTheSumOfSquaredDifferencesOverSums) {
+  // By hand: squared differences 0.09, 0.01, 0.01, 0.09 over sums of 0.5 each.
+  const double g[4] = {0.1, 0.2, 0.3, 0.4}, h[4] = {0.4, 0.3, 0.2, 0.1};
+  EXPECT_NEAR(chi2_cost(g, h, 4), 0.5 * (0.2 / 0.5), 1e-15);
+  // Every entry of the cost matrix, and the matching cost against a
+  // brute-force search of every one-to-one assignment of four rows to five.
+  cv::Mat da = random_descriptor(4, 9, 31), db = random_descriptor(5, 9, 32);
+  da.col(2).setTo(0.0f);
+  db.col(2).setTo(0.0f);
+  const cv::Mat a = point_histograms(da), b = point_histograms(db);
+  const CostMatrix costs = chi2_costs(a, b, 2);
+  for (int i = 0; i < a.rows; ++i)
+    for (int j = 0; j < b.rows; ++j) {
+      EXPECT_NEAR(costs(i, j), equation_one(a, i, b, j), 1e-15) << i << " " << j;
+      EXPECT_NEAR(chi2(a, i, b, j), equation_one(a, i, b, j), 1e-15) << i << " " << j;
+    }
+  std::vector<int> columns = {0, 1, 2, 3, 4};
+  double best = std::numeric_limits<double>::infinity();
+  do {
+    double total = 0.0;
+    for (int i = 0; i < a.rows; ++i) total += equation_one(a, i, b, columns[static_cast<std::size_t>(i)]);
+    best = std::min(best, total);
+  } while (std::next_permutation(columns.begin(), columns.end()));
+  EXPECT_NEAR(matching_cost(da, db), best, 1e-12);
+  EXPECT_NEAR(matching_cost(db, da), best, 1e-12);
+  EXPECT_NEAR(match_points(da, db).total_cost, best, 1e-12);
 }
 
 TEST(MatchPoints, CostFromHistogramsIsTheCostBitForBit) {
