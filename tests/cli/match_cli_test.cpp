@@ -56,7 +56,7 @@ class MatchCli : public Cli {
   std::vector<int> perm_;  // perm_[id in a] = id in b
 };
 
-TEST_F(MatchCli, CsvPairsAreValidIdsCheapestFirstAndMostlyTrue) {
+TEST_F(MatchCli, CsvPairsAreValidIdsCheapestFirstAndTrue) {
   // --dense: every vertex a row, so every true partner is among B's rows.
   const RunResult r = isc("match a.off b.off -o m.csv --ply both.ply --dense" + kQuick);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -79,7 +79,11 @@ TEST_F(MatchCli, CsvPairsAreValidIdsCheapestFirstAndMostlyTrue) {
     }
     truth += perm_[static_cast<std::size_t>(rows[k].a)] == rows[k].b;
   }
-  EXPECT_GE(truth, 400) << "of 600 pairs on the true partner";
+  // Measured: 600 of 600, here and for renumbering seeds 2, 5 and 11. (With
+  // seeds 1 and 4, 445: a few descriptor rows move with the numbering, and
+  // the torus's half-turn twins tie with their partners, as
+  // correspondence_test's MatchMeshes counts.)
+  EXPECT_EQ(truth, 600) << "of 600 pairs on the true partner";
   // Both meshes side by side, one vertex colour each.
   const TriMesh both = read_mesh(file("both.ply").string());
   EXPECT_EQ(both.V.rows(), 2 * mesh_.V.rows());

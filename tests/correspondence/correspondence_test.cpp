@@ -296,21 +296,36 @@ TEST(MatchMeshes, ARenumberedCopyIsMatchedToItself) {
   for (std::size_t r = 0; r < b.samples.size(); ++r)
     row_of_b[static_cast<std::size_t>(b.samples[r])] = static_cast<int>(r);
   const CostMatrix costs = chi2_costs(point_histograms(a.matrix), point_histograms(b.matrix), 2);
-  int exact = 0;
+  // The torus is symmetric under the half turn (x, y, z) → (−x, y, −z):
+  // grid vertex (u, w) to (15 − u, −w).
+  auto twin = [](int v) { return ((45 - v / 20) % 30) * 20 + (20 - v % 20) % 20; };
+  int exact = 0, either = 0;
   double truth_cost = 0.0;
   for (const auto& p : m.matches) {
-    const int truth = perm[static_cast<std::size_t>(a.samples[static_cast<std::size_t>(p.a)])];
-    exact += truth == b.samples[static_cast<std::size_t>(p.b)];
+    const auto v = static_cast<std::size_t>(a.samples[static_cast<std::size_t>(p.a)]);
+    const int truth = perm[v], image = b.samples[static_cast<std::size_t>(p.b)];
+    exact += image == truth;
+    either += image == truth || image == perm[static_cast<std::size_t>(twin(static_cast<int>(v)))];
     truth_cost += costs(p.a, row_of_b[static_cast<std::size_t>(truth)]);
     EXPECT_EQ(p.cost, costs(p.a, p.b));
   }
   // Whatever it picks, the assignment is optimal: no dearer than the true
   // pairing (measured: 0.047 against 0.175 for the truth).
   EXPECT_LE(m.total_cost, truth_cost + 1e-12);
-  // Measured: 445 of 600 on the true partner. Most of the rest go to
-  // near-twins: the torus's bumps repeat, so vertices far apart have close
-  // histograms (145 of the 600 land more than 2.5 edge lengths away).
-  EXPECT_GE(exact, 400) << "of 600 matches on the true partner";
+  // The renumbering leaves nearly every descriptor row as it was, to the
+  // bit (measured: 590 of 600; the other 10 move, the true pair costing up
+  // to 0.06).
+  int unmoved = 0;
+  for (std::size_t r = 0; r < a.samples.size(); ++r)
+    unmoved += costs(static_cast<Eigen::Index>(r),
+                     row_of_b[static_cast<std::size_t>(perm[static_cast<std::size_t>(a.samples[r])])]) == 0.0;
+  EXPECT_GE(unmoved, 585) << "of 600 rows the same on the renumbered copy";
+  // 258 vertices also have their twin's descriptor to the bit, and between
+  // partner and twin the assignment breaks a tie (by its fixed rule, free
+  // column first, then the lowest index): measured, 445 of 600 matches
+  // land on the partner, 586 on the partner or its twin.
+  EXPECT_GE(exact, 440) << "of 600 matches on the true partner";
+  EXPECT_GE(either, 580) << "of 600 matches on the true partner or its twin (" << exact << " on the partner)";
 }
 
 }  // namespace
