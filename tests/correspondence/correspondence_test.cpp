@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -111,6 +112,45 @@ TEST(Chi2, CostMatrixIsChi2CostBitForBit) {
   for (int i = 0; i < a.rows; ++i)
     for (int j = 0; j < b.rows; ++j) EXPECT_EQ(costs(i, j), chi2(a, i, b, j)) << i << " " << j;
   EXPECT_DOUBLE_EQ(costs(2, 4), 0.5);  // B's empty row against a histogram: half its mass
+}
+
+/// Equation 1 of the report from its text, in long double: ½ Σ (g − h)² / (g + h)
+/// over the bins where g + h > 0.
+double equation_one(const cv::Mat& g, int i, const cv::Mat& h, int j) {
+  long double sum = 0.0L;
+  for (int k = 0; k < g.cols; ++k) {
+    const long double x = g.at<double>(i, k), y = h.at<double>(j, k);
+    if (x + y > 0.0L) sum += (x - y) * (x - y) / (x + y);
+  }
+  return static_cast<double>(sum / 2.0L);
+}
+
+TEST(Chi2, IsHalfTheSumOfSquaredDifferencesOverSums) {
+  // By hand: squared differences 0.09, 0.01, 0.01, 0.09 over sums of 0.5 each.
+  const double g[4] = {0.1, 0.2, 0.3, 0.4}, h[4] = {0.4, 0.3, 0.2, 0.1};
+  EXPECT_NEAR(chi2_cost(g, h, 4), 0.5 * (0.2 / 0.5), 1e-15);
+  // Every entry of the cost matrix, and the matching cost against a
+  // brute-force search of every one-to-one assignment of four rows to five.
+  cv::Mat da = random_descriptor(4, 9, 31), db = random_descriptor(5, 9, 32);
+  da.col(2).setTo(0.0f);
+  db.col(2).setTo(0.0f);
+  const cv::Mat a = point_histograms(da), b = point_histograms(db);
+  const CostMatrix costs = chi2_costs(a, b, 2);
+  for (int i = 0; i < a.rows; ++i)
+    for (int j = 0; j < b.rows; ++j) {
+      EXPECT_NEAR(costs(i, j), equation_one(a, i, b, j), 1e-15) << i << " " << j;
+      EXPECT_NEAR(chi2(a, i, b, j), equation_one(a, i, b, j), 1e-15) << i << " " << j;
+    }
+  std::vector<int> columns = {0, 1, 2, 3, 4};
+  double best = std::numeric_limits<double>::infinity();
+  do {
+    double total = 0.0;
+    for (int i = 0; i < a.rows; ++i) total += equation_one(a, i, b, columns[static_cast<std::size_t>(i)]);
+    best = std::min(best, total);
+  } while (std::next_permutation(columns.begin(), columns.end()));
+  EXPECT_NEAR(matching_cost(da, db), best, 1e-12);
+  EXPECT_NEAR(matching_cost(db, da), best, 1e-12);
+  EXPECT_NEAR(match_points(da, db).total_cost, best, 1e-12);
 }
 
 TEST(MatchPoints, CostFromHistogramsIsTheCostBitForBit) {
@@ -256,21 +296,36 @@ TEST(MatchMeshes, ARenumberedCopyIsMatchedToItself) {
   for (std::size_t r = 0; r < b.samples.size(); ++r)
     row_of_b[static_cast<std::size_t>(b.samples[r])] = static_cast<int>(r);
   const CostMatrix costs = chi2_costs(point_histograms(a.matrix), point_histograms(b.matrix), 2);
-  int exact = 0;
+  // The torus is symmetric under the half turn (x, y, z) → (−x, y, −z):
+  // grid vertex (u, w) to (15 − u, −w).
+  auto twin = [](int v) { return ((45 - v / 20) % 30) * 20 + (20 - v % 20) % 20; };
+  int exact = 0, either = 0;
   double truth_cost = 0.0;
   for (const auto& p : m.matches) {
-    const int truth = perm[static_cast<std::size_t>(a.samples[static_cast<std::size_t>(p.a)])];
-    exact += truth == b.samples[static_cast<std::size_t>(p.b)];
+    const auto v = static_cast<std::size_t>(a.samples[static_cast<std::size_t>(p.a)]);
+    const int truth = perm[v], image = b.samples[static_cast<std::size_t>(p.b)];
+    exact += image == truth;
+    either += image == truth || image == perm[static_cast<std::size_t>(twin(static_cast<int>(v)))];
     truth_cost += costs(p.a, row_of_b[static_cast<std::size_t>(truth)]);
     EXPECT_EQ(p.cost, costs(p.a, p.b));
   }
   // Whatever it picks, the assignment is optimal: no dearer than the true
   // pairing (measured: 0.047 against 0.175 for the truth).
   EXPECT_LE(m.total_cost, truth_cost + 1e-12);
-  // Measured: 445 of 600 on the true partner. Most of the rest go to
-  // near-twins: the torus's bumps repeat, so vertices far apart have close
-  // histograms (145 of the 600 land more than 2.5 edge lengths away).
-  EXPECT_GE(exact, 400) << "of 600 matches on the true partner";
+  // The renumbering leaves nearly every descriptor row as it was, to the
+  // bit (measured: 590 of 600; the other 10 move, the true pair costing up
+  // to 0.06).
+  int unmoved = 0;
+  for (std::size_t r = 0; r < a.samples.size(); ++r)
+    unmoved += costs(static_cast<Eigen::Index>(r),
+                     row_of_b[static_cast<std::size_t>(perm[static_cast<std::size_t>(a.samples[r])])]) == 0.0;
+  EXPECT_GE(unmoved, 585) << "of 600 rows the same on the renumbered copy";
+  // 258 vertices also have their twin's descriptor to the bit, and between
+  // partner and twin the assignment breaks a tie (by its fixed rule, free
+  // column first, then the lowest index): measured, 445 of 600 matches
+  // land on the partner, 586 on the partner or its twin.
+  EXPECT_GE(exact, 440) << "of 600 matches on the true partner";
+  EXPECT_GE(either, 580) << "of 600 matches on the true partner or its twin (" << exact << " on the partner)";
 }
 
 }  // namespace
