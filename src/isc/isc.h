@@ -13,6 +13,7 @@
 #include "isc/classify/template_bank.h"
 #include "isc/classify/template_products.h"
 #include "isc/core/atomic_file.h"
+#include "isc/core/cancel.h"
 #include "isc/core/enum_table.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/input_file.h"

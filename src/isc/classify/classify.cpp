@@ -9,6 +9,7 @@
 #include "isc/classify/distance.h"
 #include "isc/classify/fused_distance.h"
 #include "isc/classify/template_products.h"
+#include "isc/core/cancel.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/parallel.h"
 #include "isc/correspondence/correspondence.h"
@@ -180,7 +181,8 @@ std::vector<std::vector<Prediction>> nearest_member(const std::vector<int>& labe
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t c = 0; c < C; ++c)
         for (std::size_t k = 0; k < K; ++k) best[at(i, c, k)] = ClassScores::worst(scorers[k].lower);
-    for (std::size_t i = t; i < n; i += T)
+    for (std::size_t i = t; i < n; i += T) {
+      check_cancelled();  // a row of the pair triangle
       for (std::size_t j = i + 1; j < n; ++j)
         for (std::size_t k = 0; k < K; ++k) {
           const double s = scorers[k].score(i, j);
@@ -189,6 +191,7 @@ std::vector<std::vector<Prediction>> nearest_member(const std::vector<int>& labe
           if (ClassScores::better(scorers[k].lower, s, for_i)) for_i = s;
           if (ClassScores::better(scorers[k].lower, s, for_j)) for_j = s;
         }
+    }
   });
   std::vector<std::vector<Prediction>> predictions(n);
   for (std::size_t i = 0; i < n; ++i)

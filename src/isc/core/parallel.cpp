@@ -6,6 +6,8 @@
 #include <thread>
 #include <vector>
 
+#include "isc/core/cancel.h"
+
 // Plain std::thread per call, no pool: the calls that use these run for
 // milliseconds to minutes, so a pool would save nothing measurable.
 
@@ -22,11 +24,13 @@ void run_threads(int threads, const std::function<void(int, int)>& body, std::si
     return;
   }
   const int count = static_cast<int>(T);
+  const bool listening = detail::cancel_listening();  // the workers stop when the caller is cancelled
   std::vector<std::exception_ptr> errors(T);
   std::vector<std::thread> workers;
   workers.reserve(T);
   for (int t = 0; t < count; ++t)
     workers.emplace_back([&, t] {
+      const detail::InheritCancel cancel(listening);
       try {
         body(t, count);
       } catch (...) {
@@ -47,6 +51,7 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
       [&](int, int) {
         for (std::size_t i = next++; i < n; i = next++) {
           try {
+            check_cancelled();  // once cancelled, the remaining items end at once
             job(i);
           } catch (...) {
             errors[i] = std::current_exception();

@@ -2,6 +2,8 @@
 // Running work on a few threads so that the result does not depend on how
 // many: every item (or every thread's share) writes only its own output, and
 // of several errors the one of the lowest item (or thread) is rethrown.
+// The threads listen for cancellation as their caller does (cancel.h), and
+// parallel_for polls it before each item.
 // Threads are plain std::thread, started per call (no pool).
 
 #include <cstddef>

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "isc/core/cancel.h"
 #include "isc/core/exceptions.h"
 
 // Written here because Debian packages no maintained C++ solver for real
@@ -34,6 +35,7 @@ Assignment min_cost_assignment(const CostMatrix& cost) {
   std::vector<char> row_seen(n), col_seen(m);
 
   for (int row = 0; row < n; ++row) {
+    check_cancelled();  // a shortest-path search per row
     // Dijkstra over the reduced costs from `row` to the nearest free column.
     std::fill(path_cost.begin(), path_cost.end(), inf);
     std::fill(row_seen.begin(), row_seen.end(), 0);

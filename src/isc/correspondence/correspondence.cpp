@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 
+#include "isc/core/cancel.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/parallel.h"
 
@@ -79,6 +80,7 @@ CostMatrix chi2_costs(const cv::Mat& ha, const cv::Mat& hb, int threads) {
       [&](int first, int step) {
         std::vector<double> sum(static_cast<std::size_t>(nb));
         for (int i = first; i < ha.rows; i += step) {
+          check_cancelled();
           const double* g = ha.ptr<double>(i);
           std::fill(sum.begin(), sum.end(), 0.0);
           for (int k = 0; k < bins; ++k) {
@@ -137,6 +139,7 @@ std::vector<int> nearest_vertices(const Vertices& from, const Vertices& to) {
   if (to.rows() == 0) throw InvalidInput("nearest vertices: no vertices to search");
   std::vector<int> out(static_cast<std::size_t>(from.rows()));
   for (Eigen::Index i = 0; i < from.rows(); ++i) {
+    if (i % 256 == 0) check_cancelled();  // every 256 searches of all of `to`
     const Eigen::RowVector3d p = from.row(i);
     Eigen::Index best = 0;
     double best_d = std::numeric_limits<double>::infinity();

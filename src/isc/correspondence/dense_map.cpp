@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "isc/core/cancel.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/parallel.h"
 #include "isc/correspondence/correspondence.h"
@@ -20,6 +21,7 @@ DenseShape dense_shape(TriMesh input, TriMesh mesh, const DenseMatchOptions& opt
   spectral.eigenpairs = std::max({spectral.eigenpairs, options.zoomout.to, options.fmap.probes.eigenpairs});
   spectral.eigenpairs = std::min<int>(spectral.eigenpairs, static_cast<int>(shape.mesh.V.rows()) - 1);
   shape.spectral = spectral_shape(shape.mesh, spectral);
+  check_cancelled();
   ProbeOptions probes = options.fmap.probes;
   probes.eigenpairs = std::min<int>(probes.eigenpairs, static_cast<int>(shape.spectral.basis.cols()));
   shape.probes = probe_functions(shape.spectral, probes);
@@ -83,6 +85,7 @@ DenseMap dense_match(const DenseShape& a, const DenseShape& b, const DenseMatchO
     for (std::size_t c = 1; c < refined.size(); ++c)
       if (out.defects[c] < out.defects[best]) best = c;
     out.basis = options.bases[best];
+    check_cancelled();
     ZoomOutResult last = zoomout(refined[best], a.spectral, b.spectral, last_options, threads);
     out.fmap = std::move(last.map);
     out.points = std::move(last.points);

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <opencv2/core.hpp>
 
+#include "isc/core/cancel.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/parallel.h"
 #include "isc/descriptor/global_descriptor.h"
@@ -195,6 +196,7 @@ Descriptor describe_near_origin(const TriMesh& mesh, const DescriptorOptions& op
     throw InvalidInput("descriptor: the mesh has " + std::to_string(n) + " vertices, fewer than the " +
                        std::to_string(options.samples) + " samples asked for");
   const Spectrum eigen = descriptor_spectrum(mesh, options);
+  check_cancelled();
   const Eigen::MatrixXd fields = fields_from_spectrum(eigen, options);
   const Eigen::VectorXd key = fields.col(0);
   const std::vector<double> radii = absolute_radii(mesh, options);
@@ -205,6 +207,7 @@ Descriptor describe_near_origin(const TriMesh& mesh, const DescriptorOptions& op
   sampling.start = argmax_lowest_index(key);
   sampling.keep = radii.back();  // the charts read no farther
   const FarthestPointSamples samples = farthest_point_samples(geodesics, sampling);
+  check_cancelled();
 
   const PolarChartBuilder builder(mesh);
   const int cols = static_cast<int>(radii.size()) * options.angular_bins * static_cast<int>(fields.cols());
@@ -213,6 +216,7 @@ Descriptor describe_near_origin(const TriMesh& mesh, const DescriptorOptions& op
   // result does not depend on the thread count.
   auto fill_rows = [&](int first, int step) {
     for (int j = first; j < options.samples; j += step) {
+      check_cancelled();
       const PolarChart chart =
           builder.chart(samples.vertices[j], samples.distances.col(j), key, radii, options.angular_bins);
       const std::vector<float> row =
@@ -225,6 +229,7 @@ Descriptor describe_near_origin(const TriMesh& mesh, const DescriptorOptions& op
   Descriptor d;
   d.samples = samples.vertices;
   d.global.shape_dna = shape_dna(eigen.values);
+  check_cancelled();
   d.global.harmonics = shell_harmonics(mesh);
   switch (options.order) {
     case RowOrder::Sampling:

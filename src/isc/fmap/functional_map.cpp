@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "isc/core/cancel.h"
 #include "isc/core/exceptions.h"
 
 namespace isc {
@@ -67,6 +68,7 @@ Eigen::MatrixXd functional_map(const SpectralShape& a, const SpectralShape& b, c
   std::vector<Eigen::MatrixXd> Xa, Xb, Oa, Ob;
   double multiplication_size = 0.0, orientation_size = 0.0;
   for (Eigen::Index p = 0; p < probes_a.cols(); ++p) {
+    check_cancelled();
     Xa.push_back(multiplication_operator(a, probes_a.col(p), k));
     Xb.push_back(multiplication_operator(b, probes_b.col(p), k));
     multiplication_size += Xa.back().squaredNorm() + Xb.back().squaredNorm();

@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "isc/core/cancel.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/parallel.h"
 
@@ -41,6 +42,7 @@ PointMap pointwise_map(const Eigen::MatrixXd& C, const SpectralShape& a, const S
       threads,
       [&](int t, int T) {
         for (Eigen::Index block = t; block < blocks; block += T) {
+          check_cancelled();
           const Eigen::Index first = block * kBlockRows, rows = std::min(kBlockRows, na - first);
           const Eigen::MatrixXf queries = a.basis.block(first, 0, rows, ka).cast<float>();
           // |q − e|² = |q|² + |e|² − 2 q·e; the argmin needs the last two.
@@ -93,6 +95,7 @@ ZoomOutResult zoomout(const Eigen::MatrixXd& initial, const SpectralShape& a, co
   result.map = initial;
   auto k = static_cast<int>(initial.rows());
   while (k < options.to) {
+    check_cancelled();
     const PointMap points = pointwise_map(result.map, a, b, threads);
     k = std::min(options.to, k + options.step);
     result.map = functional_map_of(points.target, a, b, k);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "isc/core/cancel.h"
 #include "isc/core/exceptions.h"
 
 namespace isc {
@@ -41,6 +42,7 @@ FarthestPointSamples farthest_point_samples(const GeodesicSolver& geodesics, con
   std::vector<bool> taken(static_cast<std::size_t>(n), false);
   int next = options.start;
   for (Eigen::Index j = 0; j < options.count; ++j) {
+    check_cancelled();  // a solve per sample
     out.vertices.push_back(next);
     taken[static_cast<std::size_t>(next)] = true;
     out.distances.col(j) = geodesics.distances(

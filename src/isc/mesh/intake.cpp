@@ -1,5 +1,6 @@
 #include "isc/mesh/intake.h"
 
+#include "isc/core/cancel.h"
 #include "isc/core/exceptions.h"
 #include "isc/io/mesh_io.h"
 #include "isc/mesh/mesh_check.h"
@@ -23,10 +24,12 @@ TriMesh intake_mesh(const TriMesh& raw, const IntakeOptions& options, const Repa
   RepairOptions repair_options;
   repair_options.strict = options.strict;
   RepairResult repaired = repair_mesh(raw, repair_options);
+  check_cancelled();
   if (notes)
     for (const auto& note : repaired.notes) notes(note);
   ResampleOptions resample_options;
   resample_options.vertices = options.vertices;
+  check_cancelled();
   return resample(repaired.mesh, resample_options);
 }
 

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "isc/core/cancel.h"
 #include "isc/core/exceptions.h"
 #include "isc/mesh/mesh_check.h"
 
@@ -151,11 +152,12 @@ TriMesh from_cgal(const Mesh& mesh) {
 
 /// Stops the collapse once the mesh has `target` vertices: every collapse
 /// removes exactly one, so the count is hit exactly unless no collapsible
-/// edge is left.
+/// edge is left; or by throwing Cancelled (cancel.h).
 struct StopAtVertexCount {
   std::size_t target;
   template <typename FT, typename Profile>
   bool operator()(const FT&, const Profile& profile, std::size_t, std::size_t) const {
+    check_cancelled();  // asked before every collapse
     return profile.surface_mesh().number_of_vertices() <= target;
   }
 };

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "isc/core/cancel.h"
 #include "isc/core/exceptions.h"
 
 namespace isc {
@@ -51,6 +52,7 @@ class ShiftInvertPower {
   Eigen::Index cols() const { return n_; }
 
   void perform_op(const double* x_in, double* y_out) const {
+    check_cancelled();  // Spectra's every step
     Eigen::Map<const Eigen::VectorXd> x(x_in, n_);
     Eigen::Map<Eigen::VectorXd> y(y_out, n_);
     y.noalias() = solver_.solve(x);
