@@ -4,7 +4,7 @@
 # PYTHONPATH=build/python imports it, and installed into the prefix's
 # Python path (ISC_PYTHON_INSTALL_DIR).
 
-pybind11_add_module(_isc MODULE NO_EXTRAS module.cpp arguments.cpp describing.cpp batch.cpp)
+pybind11_add_module(_isc MODULE NO_EXTRAS module.cpp arguments.cpp describing.cpp batch.cpp interrupts.cpp)
 target_link_libraries(_isc PRIVATE isc::isc isc_warnings)
 set(ISC_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/isc)
 set_target_properties(_isc PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ISC_PYTHON_PACKAGE_DIR})

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "interrupts.h"
 #include "isc/core/enum_table.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/mesh.h"
@@ -126,9 +127,10 @@ void warn_repairs(const std::string& name, const std::vector<std::string>& notes
 /// The isc.RepairWarning category (set by the module when it is imported).
 extern PyObject* repair_warning;
 
-/// Runs f(notes) with the GIL released, then, with it held again, issues
-/// the repair notes f passed to `notes` (warn_repairs) and returns what f
-/// returned or rethrows what it threw.
+/// Runs f(notes) with the GIL released, stopped by Ctrl-C (interrupts.h),
+/// then, with it held again, issues the repair notes f passed to `notes`
+/// (warn_repairs) and returns what f returned or rethrows what it threw
+/// (isc::Cancelled becomes the interrupt's Python exception, module.cpp).
 template <typename F>
 auto without_gil(const std::string& name, F&& f) {
   std::vector<std::string> notes;
@@ -136,6 +138,7 @@ auto without_gil(const std::string& name, F&& f) {
   std::optional<decltype(f(collect))> result;
   std::exception_ptr failure;
   {
+    const InterruptsCancel interrupts;  // Ctrl-C stops f (isc::Cancelled)
     py::gil_scoped_release release;
     try {
       result.emplace(f(collect));

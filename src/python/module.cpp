@@ -17,6 +17,7 @@
 #include "arguments.h"
 #include "batch.h"
 #include "describing.h"
+#include "interrupts.h"
 #include "isc/classify/classify.h"
 #include "isc/classify/distance.h"
 #include "isc/classify/template_bank.h"
@@ -321,6 +322,8 @@ PYBIND11_MODULE(_isc, m) {
       PyErr_SetString(invalid_input.ptr(), e.what());
     } catch (const UsageError& e) {
       PyErr_SetString(usage_error.ptr(), e.what());
+    } catch (const isc::Cancelled&) {
+      set_interrupted_error();  // KeyboardInterrupt for Ctrl-C (interrupts.h)
     }
   });
   repair_warning = PyErr_NewExceptionWithDoc("isc.RepairWarning",
