@@ -1,6 +1,7 @@
 #include "arguments.h"
 
 #include <climits>
+#include <cmath>
 #include <cstddef>
 #include <type_traits>
 
@@ -82,13 +83,25 @@ auto as_usage(const std::string& name, F&& f) {
   }
 }
 
+/// x, unless it is NaN or infinite: no option of isc's takes those, and a
+/// range check (x < lo) lets NaN through.
+double finite_argument(double x, const std::string& name) {
+  if (!std::isfinite(x))
+    throw UsageError(name + ": " + (std::isnan(x) ? "nan" : x > 0 ? "inf" : "-inf") + " is not a finite number");
+  return x;
+}
+
+}  // namespace
+
 double real_argument(const py::handle& value, const std::string& name) {
   if (py::isinstance<py::bool_>(value) || py::isinstance<py::str>(value) || !PyNumber_Check(value.ptr()))
     throw UsageError(name + ": expected a number, not " + type_name(value));
   const double x = PyFloat_AsDouble(value.ptr());
   if (x == -1.0 && PyErr_Occurred()) throw py::error_already_set();
-  return x;
+  return finite_argument(x, name);
 }
+
+namespace {
 
 /// A list or tuple of numbers, or text in the command line's spelling
 /// ("0.1,0.2"), as doubles.
@@ -109,7 +122,7 @@ std::vector<double> reals_argument(const py::handle& value, const std::string& n
       }
       if (item.empty() || used != item.size())
         throw UsageError(name + ": '" + item + "' is not a number (expected numbers separated by commas)");
-      values.push_back(x);
+      values.push_back(finite_argument(x, name));
       start = comma + 1;
     }
     return values;
@@ -189,8 +202,22 @@ HksOptions times_argument(const py::handle& value, const std::string& name) {
 std::string path_argument(const py::handle& value, const std::string& what) {
   if (!py::isinstance<py::str>(value) && !py::isinstance<py::bytes>(value) && !py::hasattr(value, "__fspath__"))
     throw UsageError(what + ": expected a file path, not " + type_name(value));
-  const std::string path = py::module_::import("os").attr("fsdecode")(value).cast<std::string>();
+  // The bytes the system takes (os.fsencode), so that a str holding
+  // os.fsdecode's escapes of undecodable bytes is read as those bytes.
+  const std::string path = py::module_::import("os").attr("fsencode")(value).cast<py::bytes>();
   if (path.empty()) throw UsageError(what + ": the path is empty");
+  const auto shown = [&] { return py::repr(py::bytes(path)).cast<std::string>(); };
+  if (path.find('\0') != std::string::npos)
+    throw InvalidInput(what + ": the path " + shown() + " holds a NUL byte, which no file name can");
+  // Paths go back to Python as str (messages, results, warnings): they must decode.
+  if (PyObject* text = PyUnicode_DecodeUTF8(path.data(), static_cast<Py_ssize_t>(path.size()), "strict")) {
+    Py_DECREF(text);
+  } else {
+    PyErr_Clear();
+    throw InvalidInput(what + ": the path " + shown() +
+                       " is not UTF-8, which the module's messages and results need (rename the file, or use the "
+                       "command line, which takes any name)");
+  }
   return path;
 }
 

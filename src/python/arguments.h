@@ -85,6 +85,9 @@ class Keywords {
 /// A Python int as an int in [lo, hi]; UsageError naming `name` otherwise
 /// (a bool is not a count).
 long long int_argument(const py::handle& value, const std::string& name, long long lo, long long hi);
+/// A real number (int or float, not bool), finite: NaN and infinity are
+/// refused, as every real option refuses them.
+double real_argument(const py::handle& value, const std::string& name);
 bool bool_argument(const py::handle& value, const std::string& name);
 std::string string_argument(const py::handle& value, const std::string& name);
 

@@ -265,9 +265,7 @@ py::tuple match_py(const py::object& a_object, const py::object& b_object, const
     options.zoomout.step = static_cast<int>(int_argument(v, "zoomout_step", 1, 1000));
   });
   keywords.add("orientation_weight", [&options](const py::handle& v) {
-    if (py::isinstance<py::bool_>(v) || !PyNumber_Check(v.ptr()))
-      throw UsageError("orientation_weight: expected a number");
-    const double w = v.cast<double>();
+    const double w = real_argument(v, "orientation_weight");
     if (!(w >= 0.0 && w <= 1e6)) throw UsageError("orientation_weight: " + std::to_string(w) + " is not in [0, 1e6]");
     options.fmap.orientation_weight = w;
   });

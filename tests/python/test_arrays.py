@@ -165,6 +165,14 @@ def test_computation_releases_the_gil():
         (lambda m: isc.describe((m[0], m[1].astype(float))), "F: expected an integer array of shape (m, 3), not an "
                                                                "array of dtype float64"),
         (lambda m: isc.match(m, m, basis=[50]), "basis 50 is beyond select_at 40"),
+        # Every real option refuses NaN and infinity, naming itself, before any work.
+        (lambda m: isc.describe(m, radii=[0.1, float("nan")]), "radii: nan is not a finite number"),
+        (lambda m: isc.describe(m, radii="0.1,inf"), "radii: inf is not a finite number"),
+        (lambda m: isc.describe(m, radii="-inf"), "radii: -inf is not a finite number"),
+        (lambda m: isc.hks(m, times=[1.0, float("inf")]), "times: inf is not a finite number"),
+        (lambda m: isc.describe(m, times=(float("nan"),)), "times: nan is not a finite number"),
+        (lambda m: isc.match(m, m, orientation_weight=float("nan")), "orientation_weight: nan is not a finite number"),
+        (lambda m: isc.match(m, m, orientation_weight=float("-inf")), "orientation_weight: -inf is not a finite "),
     ],
 )
 def test_wrong_calls_are_usage_errors(call, message):
@@ -198,6 +206,23 @@ def test_bad_meshes_and_files_are_invalid_input_naming_the_file(tmp_path):
         isc.read_descriptor(str(garbage))
     with pytest.raises(isc.InvalidInput, match="^" + str(garbage) + ": "):
         isc.Bank(str(garbage))
+
+
+@pytest.mark.parametrize("path, why", [
+    (b"/tmp/\xff\xfe.off", r"mesh: the path b'/tmp/\\xff\\xfe.off' is not UTF-8"),
+    ("/tmp/\udcff.off", r"mesh: the path b'/tmp/\\xff.off' is not UTF-8"),  # os.fsdecode's spelling of it
+    ("/tmp/a\0b.off", r"mesh: the path b'/tmp/a\\x00b.off' holds a NUL byte, which no file name can$"),
+    (b"/tmp/a\0b.off", r"mesh: the path b'/tmp/a\\x00b.off' holds a NUL byte"),
+])
+def test_paths_no_file_can_have_are_invalid_input_with_a_reason(path, why):
+    for call in (isc.describe, isc.simplify, isc.read_mesh, lambda p: isc.match(p, torus())):
+        with pytest.raises(isc.InvalidInput, match="^" + why.replace("mesh: ", "(mesh|path|a): ")) as e:
+            call(path)
+        assert "\n" not in str(e.value)
+    with pytest.raises(isc.InvalidInput, match="^path: the path"):
+        isc.Bank(path)
+    with pytest.raises(isc.InvalidInput, match="^cache: the path"):
+        isc.describe("/tmp/x.off", cache=path)
 
 
 def test_match_names_each_meshes_repairs(tmp_path):
