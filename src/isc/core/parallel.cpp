@@ -51,8 +51,11 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
       [&](int, int) {
         for (std::size_t i = next++; i < n; i = next++) {
           try {
-            check_cancelled();  // once cancelled, the remaining items end at once
+            check_cancelled();
             job(i);
+          } catch (const Cancelled&) {
+            errors[i] = std::current_exception();
+            break;  // once cancelled, this thread takes no more items
           } catch (...) {
             errors[i] = std::current_exception();
           }

@@ -3,7 +3,7 @@
 // many: every item (or every thread's share) writes only its own output, and
 // of several errors the one of the lowest item (or thread) is rethrown.
 // The threads listen for cancellation as their caller does (cancel.h), and
-// parallel_for polls it before each item.
+// parallel_for polls it before each item (a cancelled thread takes no more).
 // Threads are plain std::thread, started per call (no pool).
 
 #include <cstddef>
