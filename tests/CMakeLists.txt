@@ -131,7 +131,8 @@ endif()
 
 # The Python package (src/python): each pytest file of tests/python/ a test
 # (label python), run by Debian's python3 on build/python; skipped, saying
-# why, when NumPy or pytest is missing.
+# why, when NumPy or pytest is missing, or when any of its tests skips for
+# want of a package or data (run.py: exit 77).
 if(TARGET _isc)
   file(GLOB _python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
   foreach(file IN LISTS _python_tests)
