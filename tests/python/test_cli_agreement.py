@@ -42,20 +42,29 @@ def test_the_cache_gives_the_same_bytes_and_is_the_command_lines(tmp_path):
     assert os.listdir(cache) == entries
 
 
-def test_classify_returns_what_isc_classify_json_prints():
+def test_classify_returns_what_isc_classify_json_prints(tmp_path):
     mesh = cgal_mesh("man.off")
     bank = isc.Bank()
     assert len(bank.classes) == 20 and "human" in bank.classes
     assert bank.path.endswith("shrec07-20class.iscbank") and bank.has_global
-    cli = run_tool_json("classify", mesh, "--json", "--no-cache")
-    assert bank.classify(mesh) == cli[0]
+    # Each side describes the man once at the bank's 2000 vertices, into a
+    # cache of its own; the other metrics then read that cache, as they
+    # would the same description made again (test_the_cache_gives_...).
+    cli_cache, module_cache = str(tmp_path / "cli"), str(tmp_path / "module")
+    cli = run_tool_json("classify", mesh, "--json", "--cache", cli_cache)
+    assert bank.classify(mesh, cache=module_cache) == cli[0]
     assert cli[0]["predictions"]["fused"]["class"] == "human"
-    all_metrics = run_tool_json("classify", mesh, "--json", "--no-cache", "--metric", "all")
-    assert bank.classify(mesh, metric="all") == all_metrics[0]
+    # The two descriptions, stored under the same key, are the same bytes.
+    entries = os.listdir(cli_cache)
+    assert len(entries) == 1 and os.listdir(module_cache) == entries
+    with open(os.path.join(cli_cache, entries[0]), "rb") as a, open(os.path.join(module_cache, entries[0]), "rb") as b:
+        assert a.read() == b.read()
+    all_metrics = run_tool_json("classify", mesh, "--json", "--cache", cli_cache, "--metric", "all")
+    assert bank.classify(mesh, metric="all", cache=module_cache) == all_metrics[0]
     V, F = isc.read_mesh(mesh)
     from_arrays = bank.classify((V, F), by="template")
     assert from_arrays["file"] == "(V, F)"
-    assert from_arrays["predictions"] == run_tool_json("classify", mesh, "--json", "--no-cache", "--by",
+    assert from_arrays["predictions"] == run_tool_json("classify", mesh, "--json", "--cache", cli_cache, "--by",
                                                        "template")[0]["predictions"]
 
 
@@ -94,13 +103,17 @@ def test_a_bank_with_points_classifies_by_matching_as_the_command_line(tmp_path)
     manifest = tmp_path / "m.csv"
     manifest.write_text("file,class\n%s,human\n%s,torus\n" % (mesh, other))
     bank_path = str(tmp_path / "b.iscbank")
-    run_tool("build-bank", str(manifest), "-o", bank_path, "--points", "20", "--no-cache", *FAST)
+    # The man described once per side: by build-bank into the command line's
+    # cache (where its classify finds it), and by the module's first classify.
+    cli_cache, module_cache = str(tmp_path / "cli"), str(tmp_path / "module")
+    run_tool("build-bank", str(manifest), "-o", bank_path, "--points", "20", "--cache", cli_cache, *FAST)
     bank = isc.Bank(bank_path)
     assert bank.classes == ["human", "torus"] and bank.points == 20 and bank.vertices == 500
     assert bank.options["samples"] == "100"
     for by in ("matching", "template", "fused"):
-        cli = run_tool_json("classify", mesh, "--bank", bank_path, "--json", "--no-cache", "--by", by)
-        assert bank.classify(mesh, by=by) == cli[0]
+        cli = run_tool_json("classify", mesh, "--bank", bank_path, "--json", "--cache", cli_cache, "--by", by)
+        assert bank.classify(mesh, by=by, cache=module_cache) == cli[0]
+    assert len(os.listdir(cli_cache)) == 2 and len(os.listdir(module_cache)) == 1
 
 
 def test_hks_of_the_simplified_mesh_is_isc_hks(tmp_path):
