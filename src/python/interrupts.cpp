@@ -22,22 +22,27 @@ extern "C" void cancel_then_previous(int signal_number, siginfo_t* info, void* c
     g_previous.sa_handler(signal_number);
 }
 
-bool in_main_thread() {
-  namespace py = pybind11;
-  static const unsigned long main_ident =
-      py::module_::import("threading").attr("main_thread")().attr("ident").cast<unsigned long>();
-  return PyThread_get_thread_ident() == main_ident;
-}
+/// Python's main thread (remember_main_thread); 0 until then: no thread.
+unsigned long g_main_thread = 0;
+
+bool in_main_thread() { return g_main_thread != 0 && PyThread_get_thread_ident() == g_main_thread; }
 
 }  // namespace
+
+void remember_main_thread() {
+  // Not a function-local static: its first use could import `threading`
+  // (the GIL let go) while another thread waits on the static's guard
+  // with the GIL held.
+  g_main_thread = pybind11::module_::import("threading").attr("main_thread")().attr("ident").cast<unsigned long>();
+}
 
 InterruptsCancel::InterruptsCancel() {
   if (!in_main_thread()) return;
   struct sigaction current;
   if (::sigaction(SIGINT, nullptr, &current) != 0) return;
   // SIG_DFL ends the process and SIG_IGN ignores it: nothing to add.
-  const bool handled = (current.sa_flags & SA_SIGINFO) != 0 ||
-                       (current.sa_handler != SIG_DFL && current.sa_handler != SIG_IGN);
+  const bool handled =
+      (current.sa_flags & SA_SIGINFO) != 0 || (current.sa_handler != SIG_DFL && current.sa_handler != SIG_IGN);
   if (!handled) return;
   g_previous = current;
   struct sigaction mine;

@@ -28,6 +28,10 @@ class InterruptsCancel {
   bool installed_ = false;
 };
 
+/// Notes which thread is Python's main thread; the module calls it when it
+/// is imported.
+void remember_main_thread();
+
 /// Sets the Python error of a cancelled call: runs the pending signal
 /// handlers (Ctrl-C's raises KeyboardInterrupt), and raises
 /// KeyboardInterrupt when none raised anything. Needs the GIL.

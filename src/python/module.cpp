@@ -308,6 +308,7 @@ PYBIND11_MODULE(_isc, m) {
   using namespace pybind11::literals;
   m.doc() = "isc: intrinsic shape context (ISC-HKS) descriptors, classification and matching of triangle meshes";
   m.attr("__version__") = isc::version();
+  remember_main_thread();  // the thread whose calls Ctrl-C stops (interrupts.h)
 
   // Every error the library throws on purpose carries one line naming its
   // file; a caller's wrong call is a UsageError, as the command line's exit 2.
