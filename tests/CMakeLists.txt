@@ -60,6 +60,7 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 isc_test(test_atomic_file SOURCES core/atomic_file_test.cpp DEPS isc_core)
 isc_test(test_interrupt SOURCES core/interrupt_test.cpp DEPS isc_core)
 isc_test(test_parallel SOURCES core/parallel_test.cpp DEPS isc_core)
+isc_test(test_cancel SOURCES core/cancel_test.cpp DEPS isc_core)
 isc_test(test_mesh SOURCES core/mesh_test.cpp DEPS isc_core)
 isc_test(test_mesh_io SOURCES io/mesh_io_test.cpp DEPS isc_io)
 isc_test(test_mesh_check SOURCES mesh/mesh_check_test.cpp DEPS isc_mesh isc_io)
@@ -134,7 +135,8 @@ endif()
 
 # The Python package (src/python): each pytest file of tests/python/ a test
 # (label python), run by Debian's python3 on build/python; skipped, saying
-# why, when NumPy or pytest is missing.
+# why, when NumPy or pytest is missing, or when any of its tests skips for
+# want of a package or data (run.py: exit 77).
 if(TARGET _isc)
   file(GLOB _python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
   foreach(file IN LISTS _python_tests)

@@ -17,6 +17,7 @@
 #include "arguments.h"
 #include "batch.h"
 #include "describing.h"
+#include "interrupts.h"
 #include "isc/classify/classify.h"
 #include "isc/classify/distance.h"
 #include "isc/classify/template_bank.h"
@@ -264,9 +265,7 @@ py::tuple match_py(const py::object& a_object, const py::object& b_object, const
     options.zoomout.step = static_cast<int>(int_argument(v, "zoomout_step", 1, 1000));
   });
   keywords.add("orientation_weight", [&options](const py::handle& v) {
-    if (py::isinstance<py::bool_>(v) || !PyNumber_Check(v.ptr()))
-      throw UsageError("orientation_weight: expected a number");
-    const double w = v.cast<double>();
+    const double w = real_argument(v, "orientation_weight");
     if (!(w >= 0.0 && w <= 1e6)) throw UsageError("orientation_weight: " + std::to_string(w) + " is not in [0, 1e6]");
     options.fmap.orientation_weight = w;
   });
@@ -309,6 +308,7 @@ PYBIND11_MODULE(_isc, m) {
   using namespace pybind11::literals;
   m.doc() = "isc: intrinsic shape context (ISC-HKS) descriptors, classification and matching of triangle meshes";
   m.attr("__version__") = isc::version();
+  remember_main_thread();  // the thread whose calls Ctrl-C stops (interrupts.h)
 
   // Every error the library throws on purpose carries one line naming its
   // file; a caller's wrong call is a UsageError, as the command line's exit 2.
@@ -321,6 +321,8 @@ PYBIND11_MODULE(_isc, m) {
       PyErr_SetString(invalid_input.ptr(), e.what());
     } catch (const UsageError& e) {
       PyErr_SetString(usage_error.ptr(), e.what());
+    } catch (const isc::Cancelled&) {
+      set_interrupted_error();  // KeyboardInterrupt for Ctrl-C (interrupts.h)
     }
   });
   repair_warning = PyErr_NewExceptionWithDoc("isc.RepairWarning",
