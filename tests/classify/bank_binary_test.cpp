@@ -6,15 +6,19 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <limits>
 
 #include "isc/classify/template_bank.h"
 #include "isc/core/detail/hash.h"
 #include "isc/core/exceptions.h"
+#include "isc/descriptor/descriptor_io.h"
 #include "support/refusals.h"
 
 namespace isc {
@@ -294,6 +298,78 @@ TEST_F(BankBinary, ForgedPayloadsAreRefusedNamingTheFile) {
   ASSERT_LT(tag, 4 + header);
   retagged.replace(tag, 11, "isc-bank-x1");
   forge("retagged.iscbank", retagged, "not an isc template bank");
+}
+
+// Each field a bank's checksum covers, changed in the file as an editor
+// would change it (the file rewritten with that one change, its checksum
+// left as it was): refused by the checksum, in both formats. The edits keep
+// the bank consistent with itself, so that nothing but the checksum can
+// tell: without it each edited bank would be read and believed (a halved
+// unknown_above turns queries into "unknown").
+TEST_F(BankBinary, EveryFieldEditedWithoutItsChecksumIsRefused) {
+  const TemplateBank bank = full_bank();
+  ASSERT_TRUE(bank.has_global());
+  ASSERT_TRUE(std::isfinite(bank.unknown_above));
+  const std::vector<std::pair<std::string, std::function<void(TemplateBank&)>>> edits = {
+      {"unknown_above", [](TemplateBank& b) { b.unknown_above *= 0.5; }},
+      {"a scale", [](TemplateBank& b) { b.scales[2][1] *= 1.5; }},
+      {"a Shape-DNA value", [](TemplateBank& b) { b.point_sets[1].global.shape_dna[3] += 0.25f; }},
+      {"a shell harmonic", [](TemplateBank& b) { b.point_sets[4].global.harmonics[10] *= 0.5f; }},
+      {"no global descriptors",
+       [](TemplateBank& b) {
+         b.scales.clear();
+         b.unknown_above = std::numeric_limits<double>::infinity();
+         for (auto& t : b.point_sets) t.global = {};
+       }},
+      {"the mode", [](TemplateBank& b) { b.settings.mode = BankMode::Mean; }},
+      {"the normalization", [](TemplateBank& b) { b.settings.normalization = ColumnNormalization::None; }},
+      {"the resampling target", [](TemplateBank& b) { b.vertices = 2001; }},
+      {"a descriptor option", [](TemplateBank& b) { b.options.eigenpairs += 1; }},
+      {"a class name", [](TemplateBank& b) { b.classes[1] = "house"; }},
+      {"the class order", [](TemplateBank& b) { std::swap(b.classes[0], b.classes[1]); }},
+      {"a template's value", [](TemplateBank& b) { b.templates[2].matrix.at<float>(7, 4) += 0.125f; }},
+      {"a template's class", [](TemplateBank& b) { b.templates[0].label = 1; }},
+      {"a template's source", [](TemplateBank& b) { b.templates[3].source = "meshes/9.off"; }},
+      {"a point row's value", [](TemplateBank& b) { b.point_sets[3].matrix.at<float>(2, 4) += 0.125f; }},
+      {"a point set's class", [](TemplateBank& b) { b.point_sets[5].label = 0; }},
+      {"a point set's source", [](TemplateBank& b) { b.point_sets[0].source = "meshes/9.off"; }},
+      {"no point sets",
+       [](TemplateBank& b) {
+         b.settings.points = 0;
+         b.point_sets.clear();
+         b.scales.clear();
+         b.unknown_above = std::numeric_limits<double>::infinity();
+       }},
+  };
+  // The checksum's place: the YAML's last node, the binary head's bytes 24-31.
+  const auto yaml_sum = [](const std::string& text) { return text.rfind("\nchecksum: "); };
+  for (const std::string name : {"bank.yml", "bank.iscbank"}) {
+    write_bank(path(name), bank);
+    const std::string original = read_bytes(path(name));
+    const bool yaml = name == "bank.yml";
+    ASSERT_NE(yaml ? yaml_sum(original) : 0, std::string::npos);
+    for (const auto& [what, edit] : edits) {
+      SCOPED_TRACE(name + ": " + what);
+      TemplateBank edited = bank;
+      for (auto* list : {&edited.templates, &edited.point_sets})
+        for (auto& t : *list) t.matrix = t.matrix.clone();
+      edit(edited);
+      const std::string p = path("edited_" + name);
+      write_bank(p, edited);
+      ASSERT_NO_THROW(read_bank(p));  // sound with its own checksum
+      std::string file = read_bytes(p);
+      ASSERT_NE(file, original);
+      if (yaml) {
+        const std::size_t at = yaml_sum(file), from = yaml_sum(original);
+        ASSERT_NE(at, std::string::npos);
+        file.replace(at, std::string::npos, original.substr(from));
+      } else {
+        file.replace(24, 8, original.substr(24, 8));
+      }
+      write_bytes(p, file);
+      expect_refused(p, "checksum mismatch (the file was modified or damaged)");
+    }
+  }
 }
 
 }  // namespace
