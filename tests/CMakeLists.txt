@@ -79,7 +79,7 @@ isc_test(test_retrieval_cli SOURCES cli/retrieval_cli_test.cpp DEPS isc_io nlohm
 add_dependencies(test_retrieval_cli isc)
 isc_test(test_determinism_cli SOURCES cli/determinism_cli_test.cpp DEPS isc_io LABEL cli)
 add_dependencies(test_determinism_cli isc)
-isc_test(test_hostile_input SOURCES cli/hostile_input_test.cpp DEPS isc_io isc_classify LABEL hostile)
+isc_test(test_hostile_input SOURCES cli/hostile_input_test.cpp DEPS isc_io isc_classify ZLIB::ZLIB LABEL hostile)
 add_dependencies(test_hostile_input isc)
 isc_test(test_pipeline SOURCES spectral/pipeline_test.cpp DEPS isc_spectral isc_mesh isc_io)
 isc_test(test_geodesic SOURCES geodesic/geodesic_test.cpp DEPS isc_geodesic isc_mesh isc_io)

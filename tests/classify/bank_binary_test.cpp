@@ -237,6 +237,25 @@ TEST_F(BankBinary, DamagedFilesAreRefusedNamingTheFile) {
   std::memcpy(huge.data() + 16, &size, 8);
   write_bytes(path("huge.iscbank"), huge);
   expect_refused(path("huge.iscbank"), "more than the");
+  // So is a size within that limit that the stream cannot inflate to: zlib
+  // inflates at most 1032 bytes per byte. (A 1 GiB payload once was
+  // allocated, and zeroed, before inflating the few kB that followed.)
+  const std::uint64_t packed = file.size() - 32;
+  for (const std::uint64_t claim : {kMaxStorageBytes, 1032 * packed + 1}) {
+    std::memcpy(huge.data() + 16, &claim, 8);
+    write_bytes(path("claim.iscbank"), huge);
+    expect_refused(path("claim.iscbank"), "inflates to " + std::to_string(claim) + " bytes, more than its " +
+                                              std::to_string(packed) + " compressed bytes can hold");
+  }
+  // A size its stream could reach but does not, more or less than the
+  // stream holds: refused once the stream ends or passes it.
+  std::uint64_t real = 0;
+  std::memcpy(&real, file.data() + 16, 8);
+  for (const std::uint64_t claim : {1032 * packed, real + 1, real - 1, std::uint64_t{1}}) {
+    std::memcpy(huge.data() + 16, &claim, 8);
+    write_bytes(path("claim.iscbank"), huge);
+    expect_refused(path("claim.iscbank"), "its compressed data has another size");
+  }
   // A sound stream of another payload: the checksum.
   std::string swapped = file;
   std::uint64_t sum = 0;

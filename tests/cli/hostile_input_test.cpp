@@ -19,9 +19,11 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <zlib.h>
 
 #include <array>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -637,6 +639,59 @@ TEST_F(Cli, HostileBanksAreRefusedWithOneLineWithinBounds) {
     fs::remove(file(name));
     EXPECT_EQ(outputs_besides({"a.off", "test.csv"}), std::vector<std::string>{}) << name;
   }
+}
+
+// A binary bank's header says how large its payload inflates. A few kB that
+// claimed 1 GiB were believed: 1 GiB was allocated and zeroed before the
+// stream was read (26 s and 1.06 GB resident under the 2 GiB bound), and
+// under a smaller bound the run said "isc: out of memory", naming no file.
+// Now a claim beyond what the stream can inflate to (1032:1) is refused at
+// once, and a stream that really inflates past the memory there is (a
+// quarter MiB that makes 256 MiB of zeros) runs out naming the bank and the
+// stage.
+TEST_F(Cli, BankSizesAreBoundedByTheFileAndRunningOutOfMemoryNamesTheBank) {
+  write_mesh(file("a.off").string(), test::icosphere(2));
+  const Bounds small{20, 256LL << 10};  // 256 MiB of address space: isc itself needs less than 128
+  const std::string tiny = slurp(std::string(ISC_TEST_SOURCE_DIR) + "/fuzz/corpus/fuzz_bank/tiny.iscbank");
+  ASSERT_GT(tiny.size(), 32u);
+  const auto with_size = [](std::string bytes, std::uint64_t size) {
+    std::memcpy(bytes.data() + 16, &size, 8);  // the payload size (bank_binary.h)
+    return bytes;
+  };
+  for (const Bounds& bounds : {Bounds{}, small}) {
+    write_bytes("claim.iscbank", with_size(tiny, std::uint64_t{1} << 30));
+    const auto start = std::chrono::steady_clock::now();
+    const RunResult r = isc_bounded("classify a.off --no-cache --bank claim.iscbank", bounds);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.status, 1) << r.err;
+    expect_one_line_naming(r, "claim.iscbank", "classify");
+    EXPECT_NE(r.err.find("compressed bytes can hold"), std::string::npos) << r.err;
+    EXPECT_LT(seconds, 5.0);
+  }
+  // 256 MiB of zeros, deflated: a sound stream whose size the header tells truly.
+  const std::uint64_t size = std::uint64_t{256} << 20;
+  std::string stream(std::size_t{1} << 20, '\0');
+  {
+    z_stream z{};
+    ASSERT_EQ(deflateInit(&z, Z_BEST_COMPRESSION), Z_OK);
+    const std::string zeros(std::size_t{1} << 20, '\0');
+    z.next_out = reinterpret_cast<Bytef*>(stream.data());
+    z.avail_out = static_cast<uInt>(stream.size());
+    for (std::uint64_t done = 0; done < size; done += zeros.size()) {
+      z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(zeros.data()));
+      z.avail_in = static_cast<uInt>(zeros.size());
+      ASSERT_EQ(deflate(&z, done + zeros.size() < size ? Z_NO_FLUSH : Z_FINISH),
+                done + zeros.size() < size ? Z_OK : Z_STREAM_END);
+      ASSERT_EQ(z.avail_in, 0u);
+    }
+    stream.resize(z.total_out);
+    deflateEnd(&z);
+  }
+  ASSERT_LE(size, 1032 * stream.size());
+  write_bytes("zeros.iscbank", with_size(tiny.substr(0, 32), size) + stream);
+  const RunResult r = isc_bounded("classify a.off --no-cache --bank zeros.iscbank", small);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.err, "isc: zeros.iscbank: out of memory reading the bank\n");
 }
 
 }  // namespace

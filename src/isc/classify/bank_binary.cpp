@@ -115,6 +115,50 @@ void read_header(const std::string& text, const std::string& path, TemplateBank&
   });
 }
 
+/// zlib's deflate codes at best 258 repeated bytes in 2 bits: a stream
+/// inflates to at most 1032 times its size (zlib's FAQ, "the limit is
+/// 1032:1"). A payload size beyond that is a lie, refused before anything of
+/// its size is allocated.
+constexpr std::uint64_t kZlibMaxRatio = 1032;
+
+/// Inflates the zlib stream `packed` (all of it, nothing after) into exactly
+/// `size` bytes, into a buffer that grows (doubling) as the stream delivers,
+/// never past `size`: a header's claim costs memory only as the stream makes
+/// it good. Throws IoError "<path>: damaged or truncated bank file (...)".
+std::string inflate_payload(const char* packed, std::size_t packed_size, std::uint64_t size, const std::string& path) {
+  const auto damaged = [&](const std::string& why) {
+    return IoError(path + ": damaged or truncated bank file (its compressed data " + why + ")");
+  };
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) throw IoError(path + ": zlib could not start inflating the bank");
+  struct End {
+    z_stream& z;
+    ~End() { inflateEnd(&z); }
+  } end{z};
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(packed));
+  z.avail_in = static_cast<uInt>(packed_size);
+  const std::uint64_t first = std::max<std::uint64_t>(std::uint64_t{1} << 20, 4 * std::uint64_t{packed_size});
+  std::string payload(static_cast<std::size_t>(std::min(size, first)), '\0');
+  char past = 0;  // where a stream longer than `size` writes its next byte
+  for (;;) {
+    const auto done = static_cast<std::size_t>(z.total_out);
+    if (done == payload.size() && done < size)
+      payload.resize(static_cast<std::size_t>(std::min<std::uint64_t>(size, 2 * std::uint64_t{done})));
+    const bool full = done == payload.size();
+    z.next_out = reinterpret_cast<Bytef*>(full ? &past : payload.data() + done);
+    z.avail_out = full ? 1u : static_cast<uInt>(std::min<std::size_t>(payload.size() - done, std::size_t{1} << 30));
+    const int status = inflate(&z, Z_NO_FLUSH);
+    if (z.total_out > size) throw damaged("has another size");
+    if (status == Z_STREAM_END) break;
+    // No progress with room to write: the input ran out before the stream's end.
+    if (status == Z_BUF_ERROR) throw damaged("ends early");
+    if (status != Z_OK) throw damaged(z.msg != nullptr ? std::string(z.msg) : std::string(zError(status)));
+  }
+  if (z.total_out != size) throw damaged("has another size");
+  if (z.avail_in != 0) throw damaged("is followed by other bytes");
+  return payload;
+}
+
 std::string payload_of(const TemplateBank& bank) {
   Writer w;
   w.text(header_text(bank));
@@ -221,16 +265,12 @@ TemplateBank decode_binary_bank(const std::string& bytes, const std::string& pat
   if (size > kMaxStorageBytes)
     throw IoError(path + ": decompresses to " + std::to_string(size) + " bytes, more than the " +
                   std::to_string(kMaxStorageBytes) + " an isc file may hold");
-  std::string payload(static_cast<std::size_t>(size), '\0');
-  uLongf got = static_cast<uLongf>(size);
-  uLong used = static_cast<uLong>(bytes.size() - head);
-  const int status = uncompress2(reinterpret_cast<Bytef*>(payload.data()), &got,
-                                 reinterpret_cast<const Bytef*>(bytes.data() + head), &used);
-  if (status != Z_OK || got != size || used != bytes.size() - head)
-    throw IoError(path + ": damaged or truncated bank file (its compressed data " +
-                  (status == Z_OK ? std::string(got != size ? "has another size" : "is followed by other bytes")
-                                  : std::string(zError(status))) +
-                  ")");
+  const std::uint64_t packed = bytes.size() - head;
+  if (size > kZlibMaxRatio * packed)
+    throw IoError(path + ": damaged or truncated bank file (its header says the payload inflates to " +
+                  std::to_string(size) + " bytes, more than its " + std::to_string(packed) +
+                  " compressed bytes can hold)");
+  const std::string payload = inflate_payload(bytes.data() + head, static_cast<std::size_t>(packed), size, path);
   if (Fnv1a64().add(payload.data(), payload.size()).value() != checksum)
     throw IoError(path + ": checksum mismatch (the file was modified or damaged)");
   return parse_binary_bank_payload(payload.data(), payload.size(), path);

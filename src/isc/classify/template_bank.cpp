@@ -411,7 +411,9 @@ void write_bank(const std::string& path, const TemplateBank& bank, BankFormat fo
       path, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); }, true);
 }
 
-TemplateBank read_bank(const std::string& path) {
+namespace {
+
+TemplateBank read_bank_file(const std::string& path) {
   // Only regular files: opening a named pipe nobody writes to would hang.
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
@@ -441,6 +443,23 @@ TemplateBank read_bank(const std::string& path) {
   TemplateBank bank = detail::decode_binary_bank(bytes, path);
   check_bank(path, bank);
   return bank;
+}
+
+}  // namespace
+
+TemplateBank read_bank(const std::string& path) {
+  // Named here: "isc: out of memory" alone says neither which input nor
+  // what of the run was too large. A bank's sizes are bounded by the file
+  // (the readers allocate as the data arrives), so this is a bank that is
+  // that large, or a memory limit that small.
+  try {
+    return read_bank_file(path);
+  } catch (const std::bad_alloc&) {
+    throw Error(path + ": out of memory reading the bank");
+  } catch (const cv::Exception& e) {
+    if (e.code != cv::Error::StsNoMem) throw;
+    throw Error(path + ": out of memory reading the bank");
+  }
 }
 
 }  // namespace isc

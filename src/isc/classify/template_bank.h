@@ -176,7 +176,12 @@ void write_bank(const std::string& path, const TemplateBank& bank);
 /// malformed file, and for a bank of an older format, which must be rebuilt:
 /// isc-bank-1 and b1 (D2 histograms where shell harmonics are now),
 /// isc-bank-2 and b2 (a fused distance over the templates' images where it
-/// is now over the point sets' matching cost).
+/// is now over the point sets' matching cost). Memory follows what the file
+/// holds, not what it claims: a binary bank's payload size is refused
+/// beyond what its compressed bytes can inflate to (zlib: 1032 to 1), and
+/// the payload is inflated into a buffer that grows with the stream.
+/// Running out of memory all the same throws Error "<path>: out of memory
+/// reading the bank".
 TemplateBank read_bank(const std::string& path);
 
 }  // namespace isc

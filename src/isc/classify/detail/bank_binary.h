@@ -5,7 +5,8 @@
 // of the other order an error, not garbage):
 //   "isc-bank-b3\n"                       12 bytes (kBinaryBankMagic)
 //   uint32 0x01020304                     byte-order mark
-//   uint64 payload size                   at most kMaxStorageBytes
+//   uint64 payload size                   at most kMaxStorageBytes, and at
+//                                         most 1032 times the stream's size
 //   uint64 FNV-1a of the payload
 //   zlib stream of the payload            to the end of the file
 // Payload:
@@ -57,7 +58,9 @@ std::string encode_binary_bank(const TemplateBank& bank);
 
 /// Reads a whole binary bank file's bytes; throws IoError "<path>: ..." for
 /// anything but a sound file (wrong magic or byte order, a size beyond the
-/// limit, a damaged stream, a checksum mismatch, a malformed payload). The
+/// limit or beyond what the stream can inflate to, a damaged stream, a
+/// checksum mismatch, a malformed payload). The payload is inflated into a
+/// buffer that grows with the stream, never past the size claimed. The
 /// result is checked as far as the payload goes (shapes of what it holds);
 /// read_bank checks it against its options.
 TemplateBank decode_binary_bank(const std::string& bytes, const std::string& path);
