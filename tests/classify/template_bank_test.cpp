@@ -699,6 +699,52 @@ TEST_F(BankFile, OnlyTextThatBeginsWithTheHeaderReachesTheParser) {
   EXPECT_THROW(check_storage(path("absent.yml"), header, what), IoError);
 }
 
+TEST_F(BankFile, AGzipBankIsReadByItsContentWhateverItsName) {
+  // A gzipped YAML bank renamed (bank.yml.gz copied to bank.yml, or to a
+  // name without an extension) was refused as "not an isc template bank":
+  // the name decided, where binary banks are told by their first bytes.
+  const TemplateBank bank = sample_bank();
+  write_bank(path("bank.yml.gz"), bank);
+  const std::string zipped = read_text(path("bank.yml.gz"));
+  ASSERT_EQ(zipped.substr(0, 2), "\x1f\x8b");
+  for (const std::string name : {"zipped.yml", "zipped.iscbank", "zipped"}) {
+    SCOPED_TRACE(name);
+    write_text(path(name), zipped);
+    TemplateBank back;
+    ASSERT_NO_THROW(back = read_bank(path(name)));
+    EXPECT_EQ(back.classes, bank.classes);
+    EXPECT_EQ(to_string(back.options), to_string(bank.options));
+    ASSERT_EQ(back.templates.size(), bank.templates.size());
+    for (std::size_t i = 0; i < bank.templates.size(); ++i) {
+      EXPECT_EQ(back.templates[i].source, bank.templates[i].source);
+      EXPECT_TRUE(same_bytes(back.templates[i].matrix, bank.templates[i].matrix)) << i;
+    }
+  }
+  // And checked as a .gz is: cut, tampered, foreign, nested, of an older format.
+  write_text(path("cut.yml"), zipped.substr(0, zipped.size() / 2));
+  expect_refused(path("cut.yml"), "damaged or truncated gzip stream (unexpected end of file)");
+  const auto gzip_to = [&](const std::string& name, const std::string& text) {
+    gzFile out = gzopen(path(name).c_str(), "wb");
+    ASSERT_NE(out, nullptr);
+    ASSERT_EQ(gzwrite(out, text.data(), static_cast<unsigned>(text.size())), static_cast<int>(text.size()));
+    gzclose(out);
+  };
+  write_bank(path("plain.yml"), bank);
+  std::string tampered = read_text(path("plain.yml"));
+  const auto v = tampered.find("vertices: 1234");
+  ASSERT_NE(v, std::string::npos);
+  tampered.replace(v, 14, "vertices: 1235");
+  gzip_to("tampered.yml", tampered);
+  expect_refused(path("tampered.yml"), "checksum mismatch");
+  gzip_to("words.yml", "just some words, not a bank\n");
+  expect_refused(path("words.yml"), "not an isc template bank");
+  const std::string header = "%YAML:1.0\n---\nformat: isc-bank-3\n";
+  gzip_to("deep.yml", header + "x: " + std::string(20000, '[') + "\n");
+  expect_refused(path("deep.yml"), "not an isc template bank (nested more than 64 deep)");
+  gzip_to("old.yml", "%YAML:1.0\n---\nformat: isc-bank-2\nvertices: 200\n");
+  expect_refused(path("old.yml"), "a bank of an older isc format");
+}
+
 TEST_F(BankFile, DeeplyNestedTextIsRefusedBeforeTheParser) {
   // OpenCV 4.6's YAML parser recurses per level: 100 000 or 50 000 brackets
   // overflow its stack (SIGSEGV; 30 000 did not, on an 8 MiB stack). 20 000

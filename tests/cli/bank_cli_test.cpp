@@ -158,11 +158,13 @@ TEST_F(BankCli, BinaryAndYamlBanksGiveTheSameAnswers) {
   EXPECT_EQ(slurp(file("bank.iscbank")).substr(0, 12), "isc-bank-b3\n");
   EXPECT_EQ(slurp(file("forced.yml")), slurp(file("bank.iscbank")));
   EXPECT_EQ(slurp(file("forced.bank")).rfind("%YAML:1.0\n---\nformat: isc-bank-3\n", 0), 0u);
+  // A gzipped YAML bank is told by its content too, whatever its name.
+  write_bytes("zipped.yml", slurp(file("bank.yml.gz")));
   const std::string query = " sphere1.off torus0.off torus2.off --json" + cache();
   for (const std::string by : {"fused", "template --metric all", "matching"}) {
     const RunResult yaml = isc("classify --bank bank.yml.gz --by " + by + query);
     ASSERT_EQ(yaml.status, 0) << yaml.err;
-    for (const std::string bank : {"bank.iscbank", "forced.yml", "forced.bank"}) {
+    for (const std::string bank : {"bank.iscbank", "forced.yml", "forced.bank", "zipped.yml"}) {
       const RunResult r = isc("classify --bank " + bank + " --by " + by + query);
       EXPECT_EQ(r.status, 0) << r.err;
       EXPECT_EQ(r.out, yaml.out) << bank << " --by " << by;

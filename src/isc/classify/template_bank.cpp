@@ -1,5 +1,7 @@
 #include "isc/classify/template_bank.h"
 
+#include <zlib.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -7,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <set>
+#include <vector>
 
 #include "isc/classify/detail/bank_binary.h"
 #include "isc/core/atomic_file.h"
@@ -279,16 +282,63 @@ void write_yaml_bank(const std::string& path, const TemplateBank& bank) {
   });
 }
 
+/// Whether `path` ends in ".gz", the name by which OpenCV's FileStorage
+/// (and check_storage) inflate a file.
+bool gz_name(const std::string& path) { return path.size() >= 3 && path.compare(path.size() - 3, 3, ".gz") == 0; }
+
+/// The inflated text of a gzip file whose name does not end in ".gz" (which
+/// FileStorage would read as it is): counted in a first pass, refused past
+/// kMaxStorageBytes, then read into a string of that size.
+std::string inflate_gzip_file(const std::string& path) {
+  const auto pass = [&](std::string* into) {
+    gzFile in = gzopen(path.c_str(), "rb");
+    if (in == nullptr) throw IoError(path + ": cannot open bank file");
+    gzbuffer(in, 1 << 17);
+    std::vector<char> chunk(std::size_t{1} << 18);
+    std::uint64_t total = 0;
+    int n = 0;
+    while ((n = gzread(in, chunk.data(), static_cast<unsigned>(chunk.size()))) > 0) {
+      total += static_cast<std::uint64_t>(n);
+      if (total > kMaxStorageBytes) {
+        gzclose(in);
+        throw IoError(path + ": decompresses to more than the " + std::to_string(kMaxStorageBytes) +
+                      " bytes an isc file may hold");
+      }
+      if (into != nullptr) into->append(chunk.data(), static_cast<std::size_t>(n));
+    }
+    // A stream cut short reads as far as it goes, then as the end (status
+    // Z_BUF_ERROR, "unexpected end of file"), not as an error of gzread.
+    int status = Z_OK;
+    std::string why = gzerror(in, &status);
+    if (why.rfind(path + ": ", 0) == 0) why.erase(0, path.size() + 2);  // zlib names the file itself
+    gzclose(in);
+    if (n < 0 || status != Z_OK) throw IoError(path + ": damaged or truncated gzip stream (" + why + ")");
+    return total;
+  };
+  std::string text;
+  text.reserve(static_cast<std::size_t>(pass(nullptr)));
+  pass(&text);
+  return text;
+}
+
 /// Reads a YAML bank: its nodes, then its checksum once check_bank has
-/// passed. Returns the bank and the stored checksum.
-std::pair<TemplateBank, std::string> read_yaml_bank(const std::string& path) {
+/// passed. Returns the bank and the stored checksum. `text`: the inflated
+/// text of a gzip file named otherwise (inflate_gzip_file), or null to
+/// read the file as FileStorage does.
+std::pair<TemplateBank, std::string> read_yaml_bank(const std::string& path, const std::string* text) {
+  const auto check = [&](const std::string& prefix) {
+    if (text != nullptr)
+      check_storage_text(*text, path, prefix, "an isc template bank");
+    else
+      check_storage(path, prefix, "an isc template bank");
+  };
   try {
-    check_storage(path, "%YAML:1.0\n---\nformat: isc-bank-3\n", "an isc template bank");
+    check("%YAML:1.0\n---\nformat: isc-bank-3\n");
   } catch (const IoError&) {
     for (const char* format : kOlderYamlFormats) {
       bool older = true;
       try {
-        check_storage(path, std::string("%YAML:1.0\n---\nformat: ") + format + "\n", "an isc template bank");
+        check(std::string("%YAML:1.0\n---\nformat: ") + format + "\n");
       } catch (const IoError&) {
         older = false;
       }
@@ -299,7 +349,10 @@ std::pair<TemplateBank, std::string> read_yaml_bank(const std::string& path) {
   TemplateBank bank;
   std::string checksum;
   detail::with_storage_errors(path, "bank file", [&] {
-    cv::FileStorage fs(path, cv::FileStorage::READ);
+    cv::FileStorage fs =
+        text != nullptr
+            ? cv::FileStorage(*text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML)
+            : cv::FileStorage(path, cv::FileStorage::READ);
     if (!fs.isOpened()) throw IoError(path + ": cannot open bank file");
     const cv::FileNode format = fs["format"];
     if (!format.isString() || format.string() != "isc-bank-3") throw IoError(path + ": not an isc template bank");
@@ -427,7 +480,11 @@ TemplateBank read_bank_file(const std::string& path) {
       throw IoError(path + ": " + kOlderBank);
   if (in.gcount() != static_cast<std::streamsize>(sizeof magic) ||
       std::memcmp(magic, detail::kBinaryBankMagic, sizeof magic) != 0) {
-    auto [bank, checksum] = read_yaml_bank(path);
+    // Told by content too: a gzip stream (1f 8b) under a name without ".gz".
+    const bool gzip = in.gcount() >= 2 && static_cast<unsigned char>(magic[0]) == 0x1f &&
+                      static_cast<unsigned char>(magic[1]) == 0x8b && !gz_name(path);
+    const std::string text = gzip ? inflate_gzip_file(path) : std::string();
+    auto [bank, checksum] = read_yaml_bank(path, gzip ? &text : nullptr);
     check_bank(path, bank);
     if (checksum != bank_checksum(bank)) throw IoError(path + ": checksum mismatch (the file was modified or damaged)");
     return std::move(bank);

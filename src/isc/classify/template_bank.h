@@ -171,7 +171,8 @@ void write_bank(const std::string& path, const TemplateBank& bank, BankFormat fo
 void write_bank(const std::string& path, const TemplateBank& bank);
 
 /// Reads what write_bank wrote, in either format (told apart by the first
-/// bytes, not the name), and checks it (shapes, labels, parameters). Throws
+/// bytes, not the name; a gzip stream, 1f 8b, is inflated whatever the
+/// name), and checks it (shapes, labels, parameters). Throws
 /// IoError naming the path for a missing, truncated, tampered or otherwise
 /// malformed file, and for a bank of an older format, which must be rebuilt:
 /// isc-bank-1 and b1 (D2 histograms where shell harmonics are now),
