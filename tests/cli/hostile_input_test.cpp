@@ -595,6 +595,8 @@ TEST_F(Cli, HostileBanksAreRefusedWithOneLineWithinBounds) {
     const std::string bytes = slurp(gz);
     fs::remove(gz);
     banks.emplace_back("cut.yml.gz", bytes.substr(0, bytes.size() / 2));
+    // and under a name without .gz, which read_bank inflates itself
+    banks.emplace_back("cut_gzip.yml", bytes.substr(0, bytes.size() / 2));
   }
   {  // Forged banks: sound checksums (write_bank computes them), options out of
      // the command line's ranges or not matching the templates. Each once hung,
@@ -646,12 +648,10 @@ TEST_F(Cli, HostileBanksAreRefusedWithOneLineWithinBounds) {
 // stream was read (26 s and 1.06 GB resident under the 2 GiB bound), and
 // under a smaller bound the run said "isc: out of memory", naming no file.
 // Now a claim beyond what the stream can inflate to (1032:1) is refused at
-// once, and a stream that really inflates past the memory there is (a
-// quarter MiB that makes 256 MiB of zeros) runs out naming the bank and the
-// stage.
-TEST_F(Cli, BankSizesAreBoundedByTheFileAndRunningOutOfMemoryNamesTheBank) {
+// once, whatever the memory.
+TEST_F(Cli, BankSizesAreBoundedByWhatTheFileCanHold) {
   write_mesh(file("a.off").string(), test::icosphere(2));
-  const Bounds small{20, 256LL << 10};  // 256 MiB of address space: isc itself needs less than 128
+  const Bounds small{20, 256LL << 10};  // 256 MiB of address space
   const std::string tiny = slurp(std::string(ISC_TEST_SOURCE_DIR) + "/fuzz/corpus/fuzz_bank/tiny.iscbank");
   ASSERT_GT(tiny.size(), 32u);
   const auto with_size = [](std::string bytes, std::uint64_t size) {
@@ -668,6 +668,21 @@ TEST_F(Cli, BankSizesAreBoundedByTheFileAndRunningOutOfMemoryNamesTheBank) {
     EXPECT_NE(r.err.find("compressed bytes can hold"), std::string::npos) << r.err;
     EXPECT_LT(seconds, 5.0);
   }
+}
+
+// A stream that really inflates past the memory there is (a quarter MiB that
+// makes 256 MiB of zeros, under 256 MiB of address space) runs out naming
+// the bank and the stage, where it said "isc: out of memory".
+TEST_F(Cli, RunningOutOfMemoryReadingABankNamesTheBank) {
+  write_mesh(file("a.off").string(), test::icosphere(2));
+  const Bounds small{20, 256LL << 10};  // isc itself needs less than 128 MiB
+  const std::string tiny = slurp(std::string(ISC_TEST_SOURCE_DIR) + "/fuzz/corpus/fuzz_bank/tiny.iscbank");
+  ASSERT_GT(tiny.size(), 32u);
+#ifdef ISC_TEST_SANITIZED
+  // AddressSanitizer's operator new reports a failed allocation and ends the
+  // process, allocator_may_return_null or not (clang 14): no bad_alloc to name.
+  GTEST_SKIP() << "running out of memory is fatal under AddressSanitizer";
+#endif
   // 256 MiB of zeros, deflated: a sound stream whose size the header tells truly.
   const std::uint64_t size = std::uint64_t{256} << 20;
   std::string stream(std::size_t{1} << 20, '\0');
@@ -688,7 +703,9 @@ TEST_F(Cli, BankSizesAreBoundedByTheFileAndRunningOutOfMemoryNamesTheBank) {
     deflateEnd(&z);
   }
   ASSERT_LE(size, 1032 * stream.size());
-  write_bytes("zeros.iscbank", with_size(tiny.substr(0, 32), size) + stream);
+  std::string head = tiny.substr(0, 32);
+  std::memcpy(head.data() + 16, &size, 8);
+  write_bytes("zeros.iscbank", head + stream);
   const RunResult r = isc_bounded("classify a.off --no-cache --bank zeros.iscbank", small);
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_EQ(r.err, "isc: zeros.iscbank: out of memory reading the bank\n");
