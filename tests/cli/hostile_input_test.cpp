@@ -19,9 +19,11 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <zlib.h>
 
 #include <array>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -593,6 +595,8 @@ TEST_F(Cli, HostileBanksAreRefusedWithOneLineWithinBounds) {
     const std::string bytes = slurp(gz);
     fs::remove(gz);
     banks.emplace_back("cut.yml.gz", bytes.substr(0, bytes.size() / 2));
+    // and under a name without .gz, which read_bank inflates itself
+    banks.emplace_back("cut_gzip.yml", bytes.substr(0, bytes.size() / 2));
   }
   {  // Forged banks: sound checksums (write_bank computes them), options out of
      // the command line's ranges or not matching the templates. Each once hung,
@@ -637,6 +641,74 @@ TEST_F(Cli, HostileBanksAreRefusedWithOneLineWithinBounds) {
     fs::remove(file(name));
     EXPECT_EQ(outputs_besides({"a.off", "test.csv"}), std::vector<std::string>{}) << name;
   }
+}
+
+// A binary bank's header says how large its payload inflates. A few kB that
+// claimed 1 GiB were believed: 1 GiB was allocated and zeroed before the
+// stream was read (26 s and 1.06 GB resident under the 2 GiB bound), and
+// under a smaller bound the run said "isc: out of memory", naming no file.
+// Now a claim beyond what the stream can inflate to (1032:1) is refused at
+// once, whatever the memory.
+TEST_F(Cli, BankSizesAreBoundedByWhatTheFileCanHold) {
+  write_mesh(file("a.off").string(), test::icosphere(2));
+  const Bounds small{20, 256LL << 10};  // 256 MiB of address space
+  const std::string tiny = slurp(std::string(ISC_TEST_SOURCE_DIR) + "/fuzz/corpus/fuzz_bank/tiny.iscbank");
+  ASSERT_GT(tiny.size(), 32u);
+  const auto with_size = [](std::string bytes, std::uint64_t size) {
+    std::memcpy(bytes.data() + 16, &size, 8);  // the payload size (bank_binary.h)
+    return bytes;
+  };
+  for (const Bounds& bounds : {Bounds{}, small}) {
+    write_bytes("claim.iscbank", with_size(tiny, std::uint64_t{1} << 30));
+    const auto start = std::chrono::steady_clock::now();
+    const RunResult r = isc_bounded("classify a.off --no-cache --bank claim.iscbank", bounds);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.status, 1) << r.err;
+    expect_one_line_naming(r, "claim.iscbank", "classify");
+    EXPECT_NE(r.err.find("compressed bytes can hold"), std::string::npos) << r.err;
+    EXPECT_LT(seconds, 5.0);
+  }
+}
+
+// A stream that really inflates past the memory there is (a quarter MiB that
+// makes 256 MiB of zeros, under 256 MiB of address space) runs out naming
+// the bank and the stage, where it said "isc: out of memory".
+TEST_F(Cli, RunningOutOfMemoryReadingABankNamesTheBank) {
+  write_mesh(file("a.off").string(), test::icosphere(2));
+  const Bounds small{20, 256LL << 10};  // isc itself needs less than 128 MiB
+  const std::string tiny = slurp(std::string(ISC_TEST_SOURCE_DIR) + "/fuzz/corpus/fuzz_bank/tiny.iscbank");
+  ASSERT_GT(tiny.size(), 32u);
+#ifdef ISC_TEST_SANITIZED
+  // AddressSanitizer's operator new reports a failed allocation and ends the
+  // process, allocator_may_return_null or not (clang 14): no bad_alloc to name.
+  GTEST_SKIP() << "running out of memory is fatal under AddressSanitizer";
+#endif
+  // 256 MiB of zeros, deflated: a sound stream whose size the header tells truly.
+  const std::uint64_t size = std::uint64_t{256} << 20;
+  std::string stream(std::size_t{1} << 20, '\0');
+  {
+    z_stream z{};
+    ASSERT_EQ(deflateInit(&z, Z_BEST_COMPRESSION), Z_OK);
+    const std::string zeros(std::size_t{1} << 20, '\0');
+    z.next_out = reinterpret_cast<Bytef*>(stream.data());
+    z.avail_out = static_cast<uInt>(stream.size());
+    for (std::uint64_t done = 0; done < size; done += zeros.size()) {
+      z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(zeros.data()));
+      z.avail_in = static_cast<uInt>(zeros.size());
+      ASSERT_EQ(deflate(&z, done + zeros.size() < size ? Z_NO_FLUSH : Z_FINISH),
+                done + zeros.size() < size ? Z_OK : Z_STREAM_END);
+      ASSERT_EQ(z.avail_in, 0u);
+    }
+    stream.resize(z.total_out);
+    deflateEnd(&z);
+  }
+  ASSERT_LE(size, 1032 * stream.size());
+  std::string head = tiny.substr(0, 32);
+  std::memcpy(head.data() + 16, &size, 8);
+  write_bytes("zeros.iscbank", head + stream);
+  const RunResult r = isc_bounded("classify a.off --no-cache --bank zeros.iscbank", small);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.err, "isc: zeros.iscbank: out of memory reading the bank\n");
 }
 
 }  // namespace
