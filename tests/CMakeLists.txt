@@ -121,7 +121,8 @@ if(ISC_INSTALL)
   add_test(NAME Install.ConsumerBuildsAndInstalledToolRunsAnywhere
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/tmp/install ${PROJECT_VERSION} ${ISC_DATA_DIR}/cgal/man.off)
-  set_tests_properties(Install.ConsumerBuildsAndInstalledToolRunsAnywhere PROPERTIES LABELS install TIMEOUT 600 COST 6)
+  set_tests_properties(Install.ConsumerBuildsAndInstalledToolRunsAnywhere PROPERTIES LABELS install TIMEOUT 600 COST 6
+                                                                           SKIP_RETURN_CODE 77)
   if(TARGET _isc)  # the Python package too, imported from the moved prefix
     set_tests_properties(Install.ConsumerBuildsAndInstalledToolRunsAnywhere PROPERTIES
       ENVIRONMENT "ISC_PYTHON=${Python_EXECUTABLE};ISC_PYTHON_DIR=${ISC_PYTHON_INSTALL_DIR}")

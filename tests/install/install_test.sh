@@ -4,6 +4,9 @@
 # installed tool run from another folder, after the prefix was moved, with
 # no source or build tree to fall back on for its default bank.
 #   install_test.sh BUILD_DIR SCRATCH_DIR EXPECTED_VERSION [MAN.off]
+# Without MAN.off (libcgal-demo's, unpacked by configure) the classification
+# by the moved install cannot be checked: the rest runs, and then the script
+# exits 77, which ctest reports as skipped (SKIP_RETURN_CODE), never as passed.
 set -euo pipefail
 build=$1 scratch=$2 version=$3 man=${4:-}
 rm -rf "$scratch"
@@ -37,8 +40,6 @@ if [ -n "$man" ] && [ -f "$man" ]; then
   line=$("$scratch/moved/bin/isc" classify "$man" --no-cache)
   echo "installed: isc classify $(basename "$man"): $line"
   grep -q "human" <<<"$line" || { echo "install_test: expected human"; exit 1; }
-else
-  echo "install_test: no man.off (libcgal-demo); the default bank is checked for presence only"
 fi
 
 # The Python package (when built: ISC_PYTHON, ISC_PYTHON_DIR from ctest),
@@ -55,5 +56,9 @@ if [ -n "${ISC_PYTHON:-}" ]; then
     echo "installed: python isc.Bank().classify($(basename "$man")): $predicted"
     [ "$predicted" = "human" ] || { echo "install_test: expected human from Python"; exit 1; }
   fi
+fi
+if [ -z "$man" ] || [ ! -f "$man" ]; then
+  echo "install_test: skipped: no ${man:-man.off} (libcgal-demo), so the installed tool's classification went unchecked"
+  exit 77
 fi
 echo "install_test: ok"
