@@ -89,6 +89,7 @@ isc_test(test_descriptor SOURCES descriptor/descriptor_test.cpp DEPS isc_descrip
 isc_test(test_global_descriptor SOURCES descriptor/global_descriptor_test.cpp DEPS isc_descriptor)
 isc_test(test_plot SOURCES report/plot_test.cpp DEPS isc_report)
 isc_test(test_colormap SOURCES report/colormap_test.cpp DEPS isc_report)
+isc_test(test_curve_plot SOURCES report/curve_plot_test.cpp DEPS isc_report)
 isc_test(test_manifest SOURCES io/manifest_test.cpp DEPS isc_classify)
 isc_test(test_matching SOURCES classify/matching_test.cpp DEPS isc_classify)
 isc_test(test_template_bank SOURCES classify/template_bank_test.cpp DEPS isc_classify ZLIB::ZLIB)
