@@ -97,6 +97,7 @@ isc_test(test_bank_binary SOURCES classify/bank_binary_test.cpp DEPS isc_classif
 isc_test(test_template_products SOURCES classify/template_products_test.cpp DEPS isc_classify)
 isc_test(test_distance SOURCES classify/distance_test.cpp DEPS isc_classify)
 isc_test(test_retrieval SOURCES classify/retrieval_test.cpp DEPS isc_classify)
+isc_test(test_e_measure_depth SOURCES classify/e_measure_depth_test.cpp DEPS isc_classify)
 isc_test(test_fused_distance SOURCES classify/fused_distance_test.cpp DEPS isc_classify)
 isc_test(test_descriptor_cache SOURCES descriptor/descriptor_cache_test.cpp DEPS isc_classify)
 isc_test(test_describe_file SOURCES descriptor/describe_file_test.cpp DEPS isc_descriptor)
