@@ -157,8 +157,9 @@ void run_describe(const DescribeOptions& o) {
         const std::string base = (fs::path(o.output_dir) / stem_of(path)).string();
         // The pair appears together or not at all.
         AtomicFile yml(base + ".yml.gz"), png(base + ".png");
-        write_descriptor(yml.temp_path(), record);
-        write_descriptor_png(png.temp_path(), record.descriptor.matrix);
+        write_temporary_file(yml, [&](const std::string& temp) { write_descriptor(temp, record); });
+        write_temporary_file(png,
+                             [&](const std::string& temp) { write_descriptor_png(temp, record.descriptor.matrix); });
         commit_together({&png, &yml});
         line["output"] = base + ".yml.gz";
       }

@@ -144,6 +144,27 @@ void write_temporary(const AtomicFile& file, const std::function<void(std::ostre
   if (!out) throw IoError(path + ": cannot write file" + (errno ? std::string(" (") + std::strerror(errno) + ")" : ""));
 }
 
+void write_temporary_file(const AtomicFile& file, const std::function<void(const std::string&)>& write) {
+  const auto named = [&](const std::exception& e) {
+    std::string what = e.what();
+    const std::string& temp = file.temp_path();
+    for (std::size_t at = what.find(temp); at != std::string::npos; at = what.find(temp, at + file.path().size()))
+      what.replace(at, temp.size(), file.path());
+    return what;
+  };
+  try {
+    write(file.temp_path());
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(named(e));
+  } catch (const SolverError& e) {
+    throw SolverError(named(e));
+  } catch (const IoError& e) {
+    throw IoError(named(e));
+  } catch (const Error& e) {
+    throw Error(named(e));
+  }
+}
+
 void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary) {
   AtomicFile file(path);
   write_temporary(file, write, binary);

@@ -76,6 +76,14 @@ void commit_together(const std::vector<AtomicFile*>& files);
 /// together (commit_together). Throws IoError naming file.path().
 void write_temporary(const AtomicFile& file, const std::function<void(std::ostream&)>& write, bool binary = false);
 
+/// Lets `write` fill `file`'s temporary through a writer that takes a file
+/// name (write_png, write_mesh, cv::FileStorage), without committing. Such a
+/// writer's errors name the path it was given, which the user never named:
+/// an Error (of any of the kinds in exceptions.h) whose message holds the
+/// temporary's name is rethrown as the same kind with file.path() in its
+/// place ("out/a.png: cannot write file (No space left on device)").
+void write_temporary_file(const AtomicFile& file, const std::function<void(const std::string& temp_path)>& write);
+
 /// Opens a temporary file beside `path`, lets `write` fill the stream, checks
 /// the stream, and renames it into place. Throws IoError naming `path` if the
 /// file cannot be created or written; any exception from `write` is rethrown
