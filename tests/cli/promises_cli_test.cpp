@@ -50,8 +50,7 @@ std::vector<std::array<int, 3>> ply_colours(const std::string& bytes) {
     return {};
   }
   for (std::size_t v = 0; v < n; ++v)
-    for (std::size_t c = 0; c < 3; ++c)
-      colours[v][c] = static_cast<unsigned char>(bytes[first + v * stride + 24 + c]);
+    for (std::size_t c = 0; c < 3; ++c) colours[v][c] = static_cast<unsigned char>(bytes[first + v * stride + 24 + c]);
   return colours;
 }
 
@@ -85,7 +84,9 @@ std::vector<Pair> read_pairs(const std::string& csv) {
 
 /// What curve_plot.h states of the chart's geometry.
 constexpr int kChartCols = 608, kChartRows = 424;
-int chart_column(double x, double x0, double x1) { return 64 + static_cast<int>(std::lround((x - x0) / (x1 - x0) * 520)); }
+int chart_column(double x, double x0, double x1) {
+  return 64 + static_cast<int>(std::lround((x - x0) / (x1 - x0) * 520));
+}
 int chart_row(double y) { return 48 + static_cast<int>(std::lround((1.0 - y) * 320)); }
 const cv::Vec3b kFirstCurve(180, 119, 31), kSecondCurve(14, 127, 255);
 
@@ -98,7 +99,8 @@ TEST_F(Cli, EvaluateMatchesPlotsBothCurvesWhereItsJsonPutsThem) {
   write_mesh(file("a.off").string(), mesh);
   write_mesh(file("c.off").string(), test::rigid_motion(mesh, 5, 2.0));
   write_text("m.csv", "file,class\na.off,torus\nc.off,torus\n");
-  const RunResult r = isc("evaluate-matches m.csv --json --plot curve.png --vertices 0 --threads 2 --error-samples 200");
+  const RunResult r =
+      isc("evaluate-matches m.csv --json --plot curve.png --vertices 0 --threads 2 --error-samples 200");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   const std::vector<double> x = doubles(j["thresholds"]), curve = doubles(j["curve"]), chance = doubles(j["chance"]);
@@ -132,9 +134,9 @@ TEST_F(Cli, EvaluateRetrievalPlotsThePrecisionRecallCurveOfItsJson) {
     manifest += "sphere" + n + ".off,sphere\ntorus" + n + ".off,torus\n";
   }
   write_text("set.csv", manifest);
-  const RunResult r = isc(
-      "evaluate-retrieval set.csv --by template --json --plot pr.png --cache c --vertices 0 --samples 40 -k 30 "
-      "--times log:4 --quantiles 10");
+  const RunResult r =
+      isc("evaluate-retrieval set.csv --by template --json --plot pr.png --cache c --vertices 0 --samples 40 -k 30 "
+          "--times log:4 --quantiles 10");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   std::vector<double> recall = doubles(j["precision_recall"]["recall"]),
@@ -194,8 +196,8 @@ TEST_F(MatchPly, FmapColoursBByPositionAndAByItsImage) {
 }
 
 TEST_F(MatchPly, AssignmentPaintsEachPairInTheColourOfItsPointOfA) {
-  const RunResult r = isc(
-      "match a.off b.off -o m.csv --ply both.ply --vertices 0 --samples 60 -k 40 --threads 2 --method assignment");
+  const RunResult r =
+      isc("match a.off b.off -o m.csv --ply both.ply --vertices 0 --samples 60 -k 40 --threads 2 --method assignment");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::vector<Pair> pairs = read_pairs(slurp(file("m.csv")));
   ASSERT_EQ(pairs.size(), 60u);
@@ -217,8 +219,15 @@ TEST_F(MatchPly, AssignmentPaintsEachPairInTheColourOfItsPointOfA) {
 // --- files over 8 GiB --------------------------------------------------------
 
 TEST_F(Cli, FilesOver8GiBAreRefusedUnread) {
-  // Sparse: no disk used, nothing to read in the time allowed.
+  // Sparse: no disk used, nothing to read in the time allowed. Removed at
+  // the end, so that no copy of the build tree meets 32 GiB of them.
   const std::uint64_t size = (std::uint64_t{8} << 30) + 1;
+  struct Remove {
+    fs::path dir;
+    ~Remove() {
+      for (const char* name : {"big.off", "big.ply", "big.obj", "big.stl"}) fs::remove(dir / name);
+    }
+  } remove{dir_};
   for (const char* name : {"big.off", "big.ply", "big.obj", "big.stl"}) {
     const int fd = ::open(file(name).c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ASSERT_GE(fd, 0);
@@ -238,8 +247,8 @@ TEST_F(Cli, FilesOver8GiBAreRefusedUnread) {
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0) << name;
   }
   // Through the cache's hashing and the computing commands too.
-  for (const std::string command : {"describe big.off -o out --cache c", "describe big.off -o out",
-                                    "hks big.off -o h.ply", "spectrum big.off"}) {
+  for (const std::string command :
+       {"describe big.off -o out --cache c", "describe big.off -o out", "hks big.off -o h.ply", "spectrum big.off"}) {
     const RunResult r = isc_bounded(command, bounds);
     EXPECT_EQ(r.status, 1) << command << ": " << r.err;
     EXPECT_EQ(r.err, "isc: big.off" + why) << command;
@@ -337,7 +346,8 @@ TEST_F(Cli, DenseSolverAgreesWithSpectraAndWithTheIcosahedron) {
   const double s5 = std::sqrt(5.0);
   const std::vector<double> exact = {0, 5 - s5, 5 - s5, 5 - s5, 6, 6, 6, 6, 6, 5 + s5, 5 + s5};
   for (const char* solver : {"spectra", "dense"}) {
-    const RunResult r = isc(std::string("spectrum ico.off --vertices 0 --laplacian graph -k 11 --json --solver ") + solver);
+    const RunResult r =
+        isc(std::string("spectrum ico.off --vertices 0 --laplacian graph -k 11 --json --solver ") + solver);
     const std::vector<double> values = eigenvalues(r);
     ASSERT_EQ(values.size(), exact.size()) << solver;
     for (std::size_t i = 0; i < exact.size(); ++i) EXPECT_NEAR(values[i], exact[i], 1e-9) << solver << " " << i;
@@ -503,11 +513,12 @@ struct HelpPromise {
 TEST_F(Cli, EveryHelpNamesItsOptionsWithTheDefaultsReadmeStates) {
   // README's "Command line": each subcommand's options and the defaults it
   // states for them.
-  const std::vector<HelpPromise> mesh = {{"--vertices", "=2000"}, {"--strict", ""}, {"--max-input-vertices", "=10000000"}};
+  const std::vector<HelpPromise> mesh = {
+      {"--vertices", "=2000"}, {"--strict", ""}, {"--max-input-vertices", "=10000000"}};
   const std::vector<HelpPromise> descriptor = {
-      {"--samples", "=500"},   {"--geodesic", "=heat"}, {"--radii", "=[0.1,0.2,0.3]"}, {"--absolute-radii", ""},
+      {"--samples", "=500"},    {"--geodesic", "=heat"}, {"--radii", "=[0.1,0.2,0.3]"}, {"--absolute-radii", ""},
       {"--angular-bins", "=4"}, {"--signature", "=hks"}, {"--energies", "=100"},        {"--frequencies", "=6"},
-      {"--field", "=mean"},    {"--time-index", ""},    {"--laplacian", "=idt"},         {"-k", "=300"},
+      {"--field", "=mean"},     {"--time-index", ""},    {"--laplacian", "=idt"},       {"-k", "=300"},
       {"--times", "=log"}};
   const std::vector<HelpPromise> batch = {{"--cache", "~/.cache/isc"}, {"--no-cache", ""}, {"--threads", ""}};
   auto with = [](std::vector<HelpPromise> own, std::initializer_list<const std::vector<HelpPromise>*> shared) {
@@ -518,32 +529,62 @@ TEST_F(Cli, EveryHelpNamesItsOptionsWithTheDefaultsReadmeStates) {
   const std::map<std::string, std::vector<HelpPromise>> promises = {
       {"info", {{"--json", ""}}},
       {"simplify", {{"-n", "=2000"}, {"-o", "REQUIRED"}, {"--strict", ""}, {"--max-input-vertices", "=10000000"}}},
-      {"spectrum", with({{"--laplacian", "{graph,normalized,cotan,idt}=idt"}, {"-k", ""}, {"--solver", "{spectra,dense}"},
+      {"spectrum", with({{"--laplacian", "{graph,normalized,cotan,idt}=idt"},
+                         {"-k", ""},
+                         {"--solver", "{spectra,dense}"},
                          {"--json", ""}},
                         {&mesh})},
       {"hks", with({{"-o", "REQUIRED"}, {"--csv", ""}, {"--times", "=log"}, {"-k", "auto"}, {"--laplacian", "=idt"}},
                    {&mesh})},
-      {"describe", with({{"-o", ""}, {"--cache", ""}, {"--shard", ""}, {"--json", ""}, {"--chart-vertex", ""},
-                         {"--chart-ply", ""}},
-                        {&mesh, &descriptor, &order_sorted})},
-      {"build-bank", with({{"-o", "REQUIRED"}, {"--format", "binary,yaml"}, {"--mode", "=all"}, {"--points", "Default: 30"},
-                           {"--png", ""}, {"--skip-failed", ""}},
+      {"describe",
+       with({{"-o", ""}, {"--cache", ""}, {"--shard", ""}, {"--json", ""}, {"--chart-vertex", ""}, {"--chart-ply", ""}},
+            {&mesh, &descriptor, &order_sorted})},
+      {"build-bank", with({{"-o", "REQUIRED"},
+                           {"--format", "binary,yaml"},
+                           {"--mode", "=all"},
+                           {"--points", "Default: 30"},
+                           {"--png", ""},
+                           {"--skip-failed", ""}},
                           {&mesh, &descriptor, &order_sorted, &batch})},
       {"classify", with({{"--bank", ""}, {"--by", "Default: fused"}, {"--metric", "=ccoeff_normed"}, {"--json", ""}},
                         {&mesh, &descriptor, &order_sorted, &batch})},
-      {"compare-metrics", with({{"--loo", ""}, {"--bank", ""}, {"--test", ""}, {"--points", "Default: 30"},
-                                {"--markdown", ""}, {"--json", ""}, {"--plot", ""}, {"--predictions", ""}},
+      {"compare-metrics", with({{"--loo", ""},
+                                {"--bank", ""},
+                                {"--test", ""},
+                                {"--points", "Default: 30"},
+                                {"--markdown", ""},
+                                {"--json", ""},
+                                {"--plot", ""},
+                                {"--predictions", ""}},
                                {&mesh, &descriptor, &order_sorted, &batch})},
-      {"evaluate-retrieval", with({{"--bank", ""}, {"--by", "template,matching,fused"}, {"--metric", ""},
-                                   {"--points", ""}, {"--json", ""}, {"--distances", ""}, {"--plot", ""}},
+      {"evaluate-retrieval", with({{"--bank", ""},
+                                   {"--by", "template,matching,fused"},
+                                   {"--metric", ""},
+                                   {"--points", ""},
+                                   {"--json", ""},
+                                   {"--distances", ""},
+                                   {"--plot", ""}},
                                   {&mesh, &batch})},
-      {"match", with({{"-o", ""}, {"--ply", ""}, {"--top", ""}, {"--json", ""}, {"--method", "{fmap,assignment}=fmap"},
-                      {"--basis", "=[6,8,10,12,15,20,30]"}, {"--select-at", "=40"}, {"--zoomout-to", "=120"},
-                      {"--zoomout-step", "=5"}, {"--dense", ""}, {"--samples", "=500"}, {"--order", "=sampling"},
+      {"match", with({{"-o", ""},
+                      {"--ply", ""},
+                      {"--top", ""},
+                      {"--json", ""},
+                      {"--method", "{fmap,assignment}=fmap"},
+                      {"--basis", "=[6,8,10,12,15,20,30]"},
+                      {"--select-at", "=40"},
+                      {"--zoomout-to", "=120"},
+                      {"--zoomout-step", "=5"},
+                      {"--dense", ""},
+                      {"--samples", "=500"},
+                      {"--order", "=sampling"},
                       {"--threads", ""}},
                      {&mesh})},
-      {"evaluate-matches", with({{"--json", ""}, {"--plot", ""}, {"--seed", "=1"}, {"--threads", ""},
-                                 {"--method", "=fmap"}, {"--error-samples", "=0"}},
+      {"evaluate-matches", with({{"--json", ""},
+                                 {"--plot", ""},
+                                 {"--seed", "=1"},
+                                 {"--threads", ""},
+                                 {"--method", "=fmap"},
+                                 {"--error-samples", "=0"}},
                                 {&mesh})},
   };
   ASSERT_EQ(promises.size(), 11u);

@@ -26,7 +26,9 @@ constexpr int kLeft = 64, kTop = 48, kWidth = 520, kHeight = 320;
 const cv::Vec3b kColours[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44}, {40, 39, 214}};
 const cv::Vec3b kWhite(255, 255, 255);
 
-int column(double x, double x0, double x1) { return kLeft + static_cast<int>(std::lround((x - x0) / (x1 - x0) * kWidth)); }
+int column(double x, double x0, double x1) {
+  return kLeft + static_cast<int>(std::lround((x - x0) / (x1 - x0) * kWidth));
+}
 int row(double y) { return kTop + static_cast<int>(std::lround((1.0 - y) * kHeight)); }
 
 /// Rows of column `x` whose pixel is exactly `colour`.
@@ -129,16 +131,16 @@ TEST(LineChart, SameInputSameBytesAndThePngReadsBackAsDrawn) {
 TEST(LineChart, RefusesWhatItsHeaderLists) {
   const std::vector<double> x = {0.0, 1.0};
   const double nan = std::nan("");
-  EXPECT_THROW(line_chart({0.0}, {{"a", {0.5}}}, "", "", ""), InvalidInput);              // one x
-  EXPECT_THROW(line_chart({1.0, 0.0}, {{"a", {0.5, 0.5}}}, "", "", ""), InvalidInput);    // decreasing
-  EXPECT_THROW(line_chart({0.0, 0.0}, {{"a", {0.5, 0.5}}}, "", "", ""), InvalidInput);    // not increasing
-  EXPECT_THROW(line_chart({0.0, nan}, {{"a", {0.5, 0.5}}}, "", "", ""), InvalidInput);    // not finite
-  EXPECT_THROW(line_chart(x, {}, "", "", ""), InvalidInput);                              // no curves
-  EXPECT_THROW(line_chart(x, {{"a", {0.5}}}, "", "", ""), InvalidInput);                  // another length
-  EXPECT_THROW(line_chart(x, {{"a", {0.5, 1.01}}}, "", "", ""), InvalidInput);            // above 1
-  EXPECT_THROW(line_chart(x, {{"a", {-0.01, 0.5}}}, "", "", ""), InvalidInput);           // below 0
-  EXPECT_THROW(line_chart(x, {{"a", {0.5, nan}}}, "", "", ""), InvalidInput);             // NaN
-  EXPECT_NO_THROW(line_chart(x, {{"a", {0.0, 1.0}}}, "", "", ""));                        // the ends are in
+  EXPECT_THROW(line_chart({0.0}, {{"a", {0.5}}}, "", "", ""), InvalidInput);            // one x
+  EXPECT_THROW(line_chart({1.0, 0.0}, {{"a", {0.5, 0.5}}}, "", "", ""), InvalidInput);  // decreasing
+  EXPECT_THROW(line_chart({0.0, 0.0}, {{"a", {0.5, 0.5}}}, "", "", ""), InvalidInput);  // not increasing
+  EXPECT_THROW(line_chart({0.0, nan}, {{"a", {0.5, 0.5}}}, "", "", ""), InvalidInput);  // not finite
+  EXPECT_THROW(line_chart(x, {}, "", "", ""), InvalidInput);                            // no curves
+  EXPECT_THROW(line_chart(x, {{"a", {0.5}}}, "", "", ""), InvalidInput);                // another length
+  EXPECT_THROW(line_chart(x, {{"a", {0.5, 1.01}}}, "", "", ""), InvalidInput);          // above 1
+  EXPECT_THROW(line_chart(x, {{"a", {-0.01, 0.5}}}, "", "", ""), InvalidInput);         // below 0
+  EXPECT_THROW(line_chart(x, {{"a", {0.5, nan}}}, "", "", ""), InvalidInput);           // NaN
+  EXPECT_NO_THROW(line_chart(x, {{"a", {0.0, 1.0}}}, "", "", ""));                      // the ends are in
 }
 
 }  // namespace
