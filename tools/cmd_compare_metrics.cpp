@@ -150,7 +150,7 @@ void print_run_json(const Run& run) {
 void write_plots(const Run& run, const std::string& dir, std::vector<std::unique_ptr<AtomicFile>>& pending) {
   const auto stage = [&](const std::string& name, const cv::Mat& image) {
     pending.push_back(std::make_unique<AtomicFile>((fs::path(dir) / name).string()));
-    write_png(pending.back()->temp_path(), image);
+    write_temporary_file(*pending.back(), [&](const std::string& temp) { write_png(temp, image); });
   };
   const Evaluation& e = run.evaluation;
   std::vector<std::string> names;

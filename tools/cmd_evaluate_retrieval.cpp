@@ -214,10 +214,11 @@ void run_evaluate_retrieval(RetrievalOptions o) {
     std::vector<double> precision = {e.precision.front()};
     recall.insert(recall.end(), e.recall.begin(), e.recall.end());
     precision.insert(precision.end(), e.precision.begin(), e.precision.end());
-    write_png(plot->temp_path(), line_chart(recall, {{"isc: " + setup.description, precision}},
-                                            "Precision-recall, " + fs::path(o.manifest).filename().string() +
-                                                " (n = " + std::to_string(e.overall.n) + ")",
-                                            "recall", "precision (interpolated)"));
+    const cv::Mat chart = line_chart(
+        recall, {{"isc: " + setup.description, precision}},
+        "Precision-recall, " + fs::path(o.manifest).filename().string() + " (n = " + std::to_string(e.overall.n) + ")",
+        "recall", "precision (interpolated)");
+    write_temporary_file(*plot, [&](const std::string& temp) { write_png(temp, chart); });
   }
   std::optional<AtomicFile> distances;
   if (!o.distances_csv.empty()) {

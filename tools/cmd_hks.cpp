@@ -62,11 +62,11 @@ void run_hks(const HksCommandOptions& o) {
   const RgbColors colors = blue_green_yellow_red(hks_mean_normalized(h));
   // Both files appear together or not at all.
   AtomicFile ply(o.output);
-  write_mesh(ply.temp_path(), mesh, &colors);
+  write_temporary_file(ply, [&](const std::string& temp) { write_mesh(temp, mesh, &colors); });
   std::optional<AtomicFile> csv;
   if (!o.csv.empty()) {
     csv.emplace(o.csv);
-    write_csv(csv->temp_path(), times, h);
+    write_temporary_file(*csv, [&](const std::string& temp) { write_csv(temp, times, h); });
   }
   commit_together(csv ? std::vector<AtomicFile*>{&ply, &*csv} : std::vector<AtomicFile*>{&ply});
   std::ostringstream line;

@@ -196,10 +196,12 @@ void run_match(const MatchCliOptions& o) {
   }
   if (!o.ply.empty()) {
     ply = std::make_unique<AtomicFile>(o.ply);
-    if (dense)
-      write_dense_map(ply->temp_path(), result.input_a, result.input_b, result.dense_target);
-    else
-      write_sample_pairs(ply->temp_path(), result.input_a, result.input_b, pairs);
+    write_temporary_file(*ply, [&](const std::string& temp) {
+      if (dense)
+        write_dense_map(temp, result.input_a, result.input_b, result.dense_target);
+      else
+        write_sample_pairs(temp, result.input_a, result.input_b, pairs);
+    });
   }
   std::vector<AtomicFile*> outputs;
   for (const auto& f : {csv.get(), ply.get()})

@@ -642,5 +642,43 @@ TEST_F(Cli, DescribeOnAFullDiskFailsNamingItsOutputAndLeavesNothing) {
   EXPECT_TRUE(fs::exists(file("room/sphere.png")));
 }
 
+TEST_F(Cli, EveryOutputOnAFullDiskIsNamedAsTheUserGaveIt) {
+  // Outputs written through a file name (PLY, CSV, PNG) to a temporary
+  // once named the temporary (".h.tmp-123-0.ply") in the error.
+  const fs::path full = file("full");
+  const test::SmallTmpfs tmpfs(full);
+  if (!tmpfs.mounted()) GTEST_SKIP() << tmpfs.why_not();
+  write_text("full/filler", std::string(16384, 'x'));
+  write_mesh(file("sphere.off").string(), test::icosphere(2));
+  std::string manifest = "file,class\n";
+  for (int i = 0; i < 2; ++i) {
+    const std::string n = std::to_string(i);
+    write_mesh(file("s" + n + ".off").string(), test::rigid_motion(test::icosphere(2), 10u + i, 1.0 + i));
+    write_mesh(file("t" + n + ".off").string(), test::rigid_motion(test::torus(24, 12), 20u + i, 1.0 + i));
+    manifest += "s" + n + ".off,sphere\nt" + n + ".off,torus\n";
+  }
+  write_text("set.csv", manifest);
+  const std::string set = " --cache c --vertices 0 --samples 30 -k 20 --times log:4 --quantiles 10";
+  const struct {
+    std::string command, output;
+  } cases[] = {
+      {"hks sphere.off --vertices 0 -k 20 -o full/h.ply", "full/h.ply"},
+      {"hks sphere.off --vertices 0 -k 20 -o h.ply --csv full/h.csv", "full/h.csv"},
+      {"match sphere.off sphere.off --vertices 0 --method assignment --samples 30 -k 20 -o m.csv --ply full/m.ply",
+       "full/m.ply"},
+      {"evaluate-retrieval set.csv --by template --plot full/pr.png" + set, "full/pr.png"},
+      {"compare-metrics --loo set.csv --points 0 --plot full/plots" + set, "full/plots/error_rates.png"},
+  };
+  for (const auto& c : cases) {
+    const RunResult r = isc(c.command);
+    EXPECT_EQ(r.status, 1) << c.command << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << c.command << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("isc: " + c.output + ": cannot write", 0), 0u) << c.command << ": " << r.err;
+    for (const auto& e : fs::recursive_directory_iterator(full))
+      EXPECT_EQ(e.path().filename(), "filler") << c.command << " left " << e.path();
+  }
+  for (const char* kept : {"h.ply", "m.csv"}) EXPECT_FALSE(fs::exists(file(kept))) << kept << " without its pair";
+}
+
 }  // namespace
 }  // namespace isc
