@@ -92,6 +92,7 @@ isc_test(test_descriptor SOURCES descriptor/descriptor_test.cpp DEPS isc_descrip
 isc_test(test_global_descriptor SOURCES descriptor/global_descriptor_test.cpp DEPS isc_descriptor)
 isc_test(test_plot SOURCES report/plot_test.cpp DEPS isc_report)
 isc_test(test_colormap SOURCES report/colormap_test.cpp DEPS isc_report)
+isc_test(test_curve_plot SOURCES report/curve_plot_test.cpp DEPS isc_report)
 isc_test(test_manifest SOURCES io/manifest_test.cpp DEPS isc_classify)
 isc_test(test_matching SOURCES classify/matching_test.cpp DEPS isc_classify)
 isc_test(test_template_bank SOURCES classify/template_bank_test.cpp DEPS isc_classify ZLIB::ZLIB)
@@ -99,6 +100,7 @@ isc_test(test_bank_binary SOURCES classify/bank_binary_test.cpp DEPS isc_classif
 isc_test(test_template_products SOURCES classify/template_products_test.cpp DEPS isc_classify)
 isc_test(test_distance SOURCES classify/distance_test.cpp DEPS isc_classify)
 isc_test(test_retrieval SOURCES classify/retrieval_test.cpp DEPS isc_classify)
+isc_test(test_e_measure_depth SOURCES classify/e_measure_depth_test.cpp DEPS isc_classify)
 isc_test(test_fused_distance SOURCES classify/fused_distance_test.cpp DEPS isc_classify)
 isc_test(test_descriptor_cache SOURCES descriptor/descriptor_cache_test.cpp DEPS isc_classify)
 isc_test(test_describe_file SOURCES descriptor/describe_file_test.cpp DEPS isc_descriptor)
@@ -110,6 +112,8 @@ isc_test(test_match_cli SOURCES cli/match_cli_test.cpp DEPS isc_io nlohmann_json
 add_dependencies(test_match_cli isc)
 isc_test(test_output_safety SOURCES cli/output_safety_test.cpp DEPS isc_io LABEL hostile)
 add_dependencies(test_output_safety isc)
+isc_test(test_promises_cli SOURCES cli/promises_cli_test.cpp DEPS isc_io isc_report nlohmann_json::nlohmann_json LABEL cli)
+add_dependencies(test_promises_cli isc)
 
 # What scripts/sanitize.sh builds for CI's run: the tool and the unit and
 # hostile-input programs. Label numeric: the heaviest numerical kernels on
@@ -126,7 +130,8 @@ if(ISC_INSTALL)
   add_test(NAME Install.ConsumerBuildsAndInstalledToolRunsAnywhere
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/tmp/install ${PROJECT_VERSION} ${ISC_DATA_DIR}/cgal/man.off)
-  set_tests_properties(Install.ConsumerBuildsAndInstalledToolRunsAnywhere PROPERTIES LABELS install TIMEOUT 600 COST 6)
+  set_tests_properties(Install.ConsumerBuildsAndInstalledToolRunsAnywhere PROPERTIES LABELS install TIMEOUT 600 COST 6
+                                                                           SKIP_RETURN_CODE 77)
   if(TARGET _isc)  # the Python package too, imported from the moved prefix
     set_tests_properties(Install.ConsumerBuildsAndInstalledToolRunsAnywhere PROPERTIES
       ENVIRONMENT "ISC_PYTHON=${Python_EXECUTABLE};ISC_PYTHON_DIR=${ISC_PYTHON_INSTALL_DIR}")

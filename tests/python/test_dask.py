@@ -116,3 +116,17 @@ def test_progress_is_shown_on_a_terminal_only(client, collection, monkeypatch):
         monkeypatch.setattr(sys, "stderr", plain)
         isc.dask.describe_many(files, where, **OPTIONS)
         assert plain.getvalue() == ""
+
+
+def test_build_bank_never_writes_over_its_manifest_or_a_mesh_it_lists(collection, tmp_path):
+    # As build-bank -o: named directly, through a symbolic link or a hard link, before any work.
+    folder, paths, manifest = collection
+    member = paths["fat-1"]
+    before = open(member, "rb").read()
+    soft, hard = tmp_path / "soft.off", tmp_path / "hard.off"
+    os.symlink(member, soft)
+    os.link(member, hard)
+    for out in (member, str(soft), str(hard), manifest):
+        with pytest.raises(isc.UsageError, match="is an input of this call"):
+            isc.dask.build_bank(manifest, out, **OPTIONS)
+    assert open(member, "rb").read() == before
