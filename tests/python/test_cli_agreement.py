@@ -4,6 +4,7 @@ procedural torus."""
 
 import csv
 import os
+import shutil
 
 import numpy as np
 import pytest
@@ -24,6 +25,11 @@ def test_describe_writes_the_bytes_of_isc_describe(tmp_path, order):
     assert written.dtype == mine.dtype == np.float32
     assert written.shape == mine.shape == (100, 12)
     assert written.tobytes() == mine.tobytes()
+
+
+def entries_of(cache):
+    """The descriptor entries in a cache folder (not its secret), sorted."""
+    return sorted(e for e in os.listdir(cache) if e.endswith(".isc"))
 
 
 def test_the_cache_gives_the_same_bytes_and_is_the_command_lines(tmp_path):
@@ -52,11 +58,16 @@ def test_classify_returns_what_isc_classify_json_prints(tmp_path):
     # would the same description made again (test_the_cache_gives_...).
     cli_cache, module_cache = str(tmp_path / "cli"), str(tmp_path / "module")
     cli = run_tool_json("classify", mesh, "--json", "--cache", cli_cache)
+    # The module's cache gets the same secret, so that its entry, whose MAC
+    # the secret keys, can be compared byte for byte.
+    os.makedirs(module_cache)
+    shutil.copyfile(os.path.join(cli_cache, "secret"), os.path.join(module_cache, "secret"))
+    os.chmod(os.path.join(module_cache, "secret"), 0o600)
     assert bank.classify(mesh, cache=module_cache) == cli[0]
     assert cli[0]["predictions"]["fused"]["class"] == "human"
     # The two descriptions, stored under the same key, are the same bytes.
-    entries = os.listdir(cli_cache)
-    assert len(entries) == 1 and os.listdir(module_cache) == entries
+    entries = entries_of(cli_cache)
+    assert len(entries) == 1 and entries_of(module_cache) == entries
     with open(os.path.join(cli_cache, entries[0]), "rb") as a, open(os.path.join(module_cache, entries[0]), "rb") as b:
         assert a.read() == b.read()
     all_metrics = run_tool_json("classify", mesh, "--json", "--cache", cli_cache, "--metric", "all")
@@ -113,7 +124,7 @@ def test_a_bank_with_points_classifies_by_matching_as_the_command_line(tmp_path)
     for by in ("matching", "template", "fused"):
         cli = run_tool_json("classify", mesh, "--bank", bank_path, "--json", "--cache", cli_cache, "--by", by)
         assert bank.classify(mesh, by=by, cache=module_cache) == cli[0]
-    assert len(os.listdir(cli_cache)) == 2 and len(os.listdir(module_cache)) == 1
+    assert len(entries_of(cli_cache)) == 2 and len(entries_of(module_cache)) == 1
 
 
 def test_hks_of_the_simplified_mesh_is_isc_hks(tmp_path):
