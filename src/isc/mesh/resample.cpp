@@ -284,6 +284,36 @@ Soup subdivide(const Soup& soup) {
   return out;
 }
 
+/// Refuses, before any subdivision, a target that subdivide() would
+/// overshoot by more than kMaxUpsampleCollapses vertices: the collapse back
+/// to the target would take minutes. Each round adds a vertex per edge and
+/// makes E' = 2E + 3F edges and F' = 4F faces, so the counts follow from
+/// the mesh's edges alone.
+void check_upsampling(const Soup& soup, std::size_t target) {
+  std::vector<std::uint64_t> edges;
+  edges.reserve(3 * soup.faces.size());
+  for (const Face& t : soup.faces)
+    for (int c = 0; c < 3; ++c) {
+      const auto [lo, hi] = std::minmax(t[static_cast<std::size_t>(c)], t[static_cast<std::size_t>((c + 1) % 3)]);
+      edges.push_back(std::uint64_t(static_cast<std::uint32_t>(lo)) << 32 | static_cast<std::uint32_t>(hi));
+    }
+  std::sort(edges.begin(), edges.end());
+  std::uint64_t e = static_cast<std::uint64_t>(std::unique(edges.begin(), edges.end()) - edges.begin());
+  std::uint64_t v = soup.points.size(), f = soup.faces.size(), before = v;
+  while (v < target) {
+    before = v;
+    v += e;
+    e = 2 * e + 3 * f;
+    f *= 4;
+  }
+  if (v - target > kMaxUpsampleCollapses)
+    throw InvalidInput("resample: subdividing " + std::to_string(soup.points.size()) + " vertices towards " +
+                       std::to_string(target) + " makes " + std::to_string(v) + ", and collapsing " +
+                       std::to_string(v - target) + " edges back is more than the " +
+                       std::to_string(kMaxUpsampleCollapses) + " collapses allowed (minutes beyond): ask for at most " +
+                       std::to_string(before) + " vertices (-n, --vertices), the mesh subdivided once less");
+}
+
 }  // namespace
 
 TriMesh resample(const TriMesh& input, const ResampleOptions& options) {
@@ -330,6 +360,7 @@ TriMesh resample(const TriMesh& input, const ResampleOptions& options) {
   const Eigen::RowVector3d origin = working_origin(points);
   for (Vector& p : soup.points) p -= origin.transpose();
   // Small meshes: subdivide to more than the target, then simplify.
+  if (soup.points.size() < target) check_upsampling(soup, target);
   while (soup.points.size() < target) soup = subdivide(soup);
   Mesh mesh = to_cgal(soup);
   // Should the full guard leave too many edges that cannot go, loosen it

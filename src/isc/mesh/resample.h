@@ -18,6 +18,13 @@ constexpr std::size_t kMaxResampleValence = 256;
 /// Largest resampling target (why: beside the check in resample.cpp).
 constexpr std::size_t kMaxResampleVertices = 1'000'000;
 
+/// The most vertices subdivision may overshoot a target by, that is edges
+/// the collapse must take back: about a minute's work. Subdividing the
+/// 27,894 vertices of TOSCA cat0 towards 1,000,000 makes 1,783,088, and
+/// the 783,088 collapses take 73 s (BENCHMARKS.md, "Scale"); 2562 towards
+/// 1,000,000 would make 2,621,442, and collapse 1.6 million for minutes.
+constexpr std::size_t kMaxUpsampleCollapses = 1'000'000;
+
 struct ResampleOptions {
   /// Target vertex count: 0 keeps the mesh as it is, else 4..kMaxResampleVertices.
   std::size_t vertices = 2000;
@@ -43,6 +50,8 @@ struct ResampleOptions {
 /// whole is deterministic.
 ///
 /// Throws InvalidInput for a target below 4 or above kMaxResampleVertices,
+/// a target that subdivision would overshoot by more than
+/// kMaxUpsampleCollapses,
 /// a mesh require_pipeline_mesh() refuses with unused vertices allowed (no
 /// faces, an index out of range, non-finite coordinates; its messages, with
 /// "resample: "), one that is not an oriented manifold, or one with a vertex
