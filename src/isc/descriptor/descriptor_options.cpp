@@ -147,6 +147,12 @@ void DescriptorOptions::validate() const {
         "descriptor: time index " + std::to_string(time_index) + " out of range (" +
         std::to_string(signature_columns()) +
         (signature == std::vector<SignatureKind>{SignatureKind::Hks} ? " times)" : " signature columns)"));
+  if (const long long cells = samples * columns(); cells > kMaxDescriptorCells)
+    throw InvalidInput("descriptor: " + std::to_string(samples) + " samples x " + std::to_string(columns()) +
+                       " columns (rings x angular bins x " + std::to_string(field_count()) + " fields) are " +
+                       std::to_string(cells) + " cells, more than the " + std::to_string(kMaxDescriptorCells) +
+                       " a descriptor may have (minutes and gigabytes beyond): use --field mean or single, fewer "
+                       "times, rings, angular bins or samples");
   if (quantiles != 0 && order != RowOrder::ColumnSorted)
     throw InvalidInput("descriptor: quantiles go with the column-sorted row order");
   if (quantiles != 0 && (quantiles < 2 || quantiles > samples))

@@ -104,6 +104,14 @@ constexpr int kMaxAngularBins = 360;
 constexpr double kMaxRelativeRadius = 100.0;
 constexpr double kMaxAbsoluteRadius = 1e50;
 
+/// The most cells (samples × columns) a descriptor may have: each costs
+/// about 2 µs and 120 bytes from the charts to the written file (measured:
+/// 6,000,000 cells, --field all --times log:1000, took 10.6 s and 730 MB),
+/// so 60,000,000 (--field all --times log:10000) would take minutes and
+/// gigabytes. The default descriptor has 6000 cells, the shipped banks'
+/// 60,000.
+constexpr long long kMaxDescriptorCells = 2'000'000;
+
 struct DescriptorOptions {
   /// Laplace–Beltrami operator for the HKS (laplacian.h).
   LaplacianKind laplacian = LaplacianKind::IntrinsicCotan;
@@ -171,7 +179,8 @@ struct DescriptorOptions {
   /// index < signature_columns() for FieldMode::Single, samples 1..kMaxSamples, 1..kMaxRings radii positive,
   /// finite, increasing and at most kMaxRelativeRadius (kMaxAbsoluteRadius
   /// with absolute_radii), angular bins 1..kMaxAngularBins, quantiles 0 or
-  /// 2..samples with the sorted order). Files are held to the same ranges.
+  /// 2..samples with the sorted order, samples × columns() at most
+  /// kMaxDescriptorCells). Files are held to the same ranges.
   void validate() const;
 };
 
