@@ -116,6 +116,12 @@ void validate(const Laplacian& laplacian, const SpectrumOptions& options) {
     throw InvalidInput("spectrum: the dense solver takes at most " + std::to_string(kMaxDenseVertices) +
                        " vertices (O(n^3): this mesh of " + std::to_string(n) +
                        " would take minutes); use the spectra solver or resample to fewer vertices");
+  if (options.solver == EigenSolverKind::Spectra && static_cast<long long>(n) * k > kMaxSpectraWork)
+    throw InvalidInput(
+        "spectrum: " + std::to_string(n) + " vertices x " + std::to_string(k) + " eigenpairs is " +
+        std::to_string(static_cast<long long>(n) * k) + ", more than the " + std::to_string(kMaxSpectraWork) +
+        " the spectra solver takes (its memory grows as their product, its time faster; beyond it "
+        "minutes and gigabytes): resample to fewer vertices (--vertices) or ask for fewer eigenpairs (-k)");
   const Eigen::Index k_max = options.solver == EigenSolverKind::Spectra ? n - 1 : n;
   if (k < 1 || k > k_max)
     throw InvalidInput("spectrum: k = " + std::to_string(k) + " is out of range: a mesh of " + std::to_string(n) +
@@ -174,6 +180,35 @@ Spectra::CompInfo lanczos_pass(const Eigen::SparseMatrix<double>& A, int k, Eige
   return info;
 }
 
+/// How far the mean of A's diagonal may lie above its median before
+/// weyl_unit() takes the median: a few vertices of almost no area (the
+/// polar rings of a sliver sphere) then dominate the mean. On the SHREC 2007
+/// and TOSCA meshes, as given and resampled to 2000 vertices, the ratio is
+/// at most 6.5; on a sphere whose polar rings lie 1e-4 rad from the poles,
+/// 4·10⁵.
+constexpr double kMaxMeanToMedianDiagonal = 1000.0;
+
+/// The scale of λ_k, from Weyl's law (λ_k grows linearly in k on a
+/// surface): the mean diagonal of A, a λ_max-like scale, times k / n. It
+/// sets the shift and normalizes the operator; it need not be accurate, but
+/// one far too large leaves the wanted eigenvalues bunched together under
+/// the operator, and Lanczos restarting for minutes (a sliver sphere of
+/// 2102 vertices: over 1000 restarts instead of 1). Where the mean is more
+/// than kMaxMeanToMedianDiagonal times the median, the median stands in
+/// for it; elsewhere (every mesh measured) the mean is kept, so the
+/// eigenpairs stay the same bits.
+double weyl_unit(const Eigen::SparseMatrix<double>& A, int k) {
+  const Eigen::Index n = A.rows();
+  // The mean as an expression, as it always was: summed in the same order.
+  double scale = A.diagonal().cwiseAbs().mean();
+  const Eigen::VectorXd diagonal = A.diagonal().cwiseAbs();
+  std::vector<double> sorted(diagonal.data(), diagonal.data() + n);
+  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+  const double median = sorted[static_cast<std::size_t>(n / 2)];
+  if (median > 0.0 && scale > kMaxMeanToMedianDiagonal * median) scale = median;
+  return std::max(scale * static_cast<double>(k) / static_cast<double>(n), 1e-300);
+}
+
 /// The k smallest eigenpairs of A by shift-invert Lanczos, in Spectra's
 /// order (see sort_ascending). Throws InvalidInput for bad options,
 /// SolverError if the factorization or the iteration fails.
@@ -188,11 +223,7 @@ Spectrum shift_invert_eigenpairs(const Eigen::SparseMatrix<double>& A, const Spe
   Eigen::Index ncv = options.ncv > 0 ? options.ncv : std::max<Eigen::Index>(k + k / 2, k + 32);
   ncv = std::min(ncv, n);
   if (ncv <= k) throw InvalidInput("spectrum: ncv = " + std::to_string(ncv) + " must exceed k = " + std::to_string(k));
-  // The scale of λ_k, from Weyl's law (λ_k grows linearly in k on a
-  // surface): the mean diagonal of A, a λ_max-like scale, times k / n. It
-  // sets the shift and normalizes the operator; it need not be accurate.
-  const double scale = A.diagonal().cwiseAbs().mean();
-  double unit = std::max(scale * static_cast<double>(k) / static_cast<double>(n), 1e-300);
+  double unit = weyl_unit(A, k);
   Spectrum result;
   Spectra::CompInfo info = Spectra::CompInfo::NotComputed;
   // A second pass only if the estimate was far too small (see

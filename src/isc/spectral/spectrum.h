@@ -34,6 +34,13 @@ struct EnumTable<EigenSolverKind> {
 /// (6.5 s at 2000, BENCHMARKS.md), minutes beyond it.
 constexpr int kMaxDenseVertices = 3000;
 
+/// The most vertices × eigenpairs the spectra solver takes: its Lanczos
+/// basis holds 1.5 k vectors of #V doubles (12 bytes per unit: 180 MB at
+/// the limit, 50,000 vertices at the default 300 eigenpairs), and its
+/// orthogonalization grows as #V k² (a 655,362-vertex sphere at k = 300:
+/// over ten minutes and 2.4 GB).
+constexpr long long kMaxSpectraWork = 15'000'000;
+
 struct SpectrumOptions {
   /// Number of eigenpairs; must be between 1 and #V − 1 for Spectra and at
   /// most #V for dense (Kokkinos et al. use 300).
@@ -55,7 +62,8 @@ struct Spectrum {
 
 /// Solves for the k smallest eigenpairs. Deterministic (fixed start vector).
 /// Throws InvalidInput for k out of range, the dense solver on more than
-/// kMaxDenseVertices vertices, SolverError if the factorization
+/// kMaxDenseVertices vertices, the spectra solver on more than
+/// kMaxSpectraWork vertices × eigenpairs, SolverError if the factorization
 /// or the iteration fails, or if an eigenvalue is not finite or is clearly
 /// negative (the operator is not positive semi-definite: try "idt").
 Spectrum spectrum(const Laplacian& laplacian, const SpectrumOptions& options = {});
