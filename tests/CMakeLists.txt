@@ -105,6 +105,8 @@ isc_test(test_correspondence SOURCES correspondence/correspondence_test.cpp DEPS
 isc_test(test_evaluation SOURCES correspondence/evaluation_test.cpp DEPS isc_correspondence)
 isc_test(test_match_cli SOURCES cli/match_cli_test.cpp DEPS isc_io nlohmann_json::nlohmann_json LABEL cli)
 add_dependencies(test_match_cli isc)
+isc_test(test_cost_limits_cli SOURCES cli/cost_limits_test.cpp DEPS isc_io LABEL cli)
+add_dependencies(test_cost_limits_cli isc)
 
 # What scripts/sanitize.sh builds for CI's run: the tool and the unit and
 # hostile-input programs. Label numeric: the heaviest numerical kernels on

@@ -45,6 +45,8 @@ FileDescriptor describe_file(const std::string& path, const IntakeOptions& intak
   }
   if (!result.from_cache) {
     DescriptorRecord record;
+    // A resampling target too large to describe is refused before it is made.
+    if (intake.vertices != 0) with_file(path, [&] { check_describe_cost(intake.vertices, base); });
     const TriMesh mesh = intake_mesh(path, intake, [&](const std::string& note) {
       record.repairs.push_back(note);
       if (notes) notes(note);
@@ -70,6 +72,7 @@ FileDescriptor describe_file(const std::string& path, const IntakeOptions& intak
 FileDescriptor describe_mesh(const TriMesh& raw, const IntakeOptions& intake, const DescriptorOptions& options,
                              int threads, const RepairNotes& notes) {
   FileDescriptor result;
+  if (intake.vertices != 0) check_describe_cost(intake.vertices, sampling_form(options));
   result.descriptor = describe(intake_mesh(raw, intake, notes), sampling_form(options), threads);
   result.sampling_rows = result.descriptor.matrix;
   result.descriptor.matrix = from_sampling_form(result.sampling_rows, options);

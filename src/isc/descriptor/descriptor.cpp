@@ -103,8 +103,31 @@ Eigen::MatrixXd fields_from_spectrum(const Spectrum& s, const DescriptorOptions&
 
 }  // namespace
 
+void check_describe_cost(long long vertices, const DescriptorOptions& options) {
+  const long long eigenpairs = std::min<long long>(options.eigenpairs, std::max(vertices - 1, 1LL));
+  const long long work = vertices * (options.samples + eigenpairs);
+  if (work > kMaxDescribeWork) {
+    // The largest count these options may describe.
+    const long long most = kMaxDescribeWork / (options.samples + std::min<long long>(options.eigenpairs, vertices));
+    throw InvalidInput("descriptor: " + std::to_string(vertices) + " vertices are too many to describe with " +
+                       std::to_string(options.samples) + " samples and " + std::to_string(eigenpairs) +
+                       " eigenpairs (work vertices x (samples + eigenpairs) " + std::to_string(work) + ", limit " +
+                       std::to_string(kMaxDescribeWork) + ": about " + std::to_string(most) +
+                       " vertices; beyond it minutes and gigabytes): resample with --vertices " +
+                       std::to_string(std::min<long long>(most, 2000)) + " or fewer samples and eigenpairs");
+  }
+  const long long values = vertices * options.signature_columns();
+  if (values > kMaxSignatureValues)
+    throw InvalidInput("descriptor: " + std::to_string(vertices) + " vertices x " +
+                       std::to_string(options.signature_columns()) + " signature columns are " +
+                       std::to_string(values) + " per-vertex values, more than the " +
+                       std::to_string(kMaxSignatureValues) +
+                       " the fields may hold: resample to fewer vertices (--vertices) or ask for fewer times");
+}
+
 Eigen::MatrixXd descriptor_fields(const TriMesh& mesh, const DescriptorOptions& options) {
   options.validate();
+  check_describe_cost(mesh.V.rows(), options);
   return fields_from_spectrum(descriptor_spectrum(mesh, options), options);
 }
 
@@ -191,6 +214,7 @@ namespace {
 Descriptor describe_near_origin(const TriMesh& mesh, const DescriptorOptions& options, int threads) {
   options.validate();
   const auto n = static_cast<int>(mesh.V.rows());
+  check_describe_cost(n, options);
   if (n < options.samples)
     throw InvalidInput("descriptor: the mesh has " + std::to_string(n) + " vertices, fewer than the " +
                        std::to_string(options.samples) + " samples asked for");

@@ -26,10 +26,31 @@ struct Descriptor {
   GlobalDescriptor global;
 };
 
+/// The most work describe() takes on, in vertices × (samples + eigenpairs):
+/// the samples' distance fields (#V doubles each, one heat solve each) and
+/// the spectrum's Lanczos basis (1.5 #V doubles per eigenpair) both grow
+/// with it. The defaults (500 samples, 300 eigenpairs) allow 50,000
+/// vertices; measured with them on icospheres (one core), 10,242 vertices
+/// take 6.3 s and 190 MB, 40,962 41 s and 700 MB, 655,362 (refused) over
+/// ten minutes and gigabytes.
+constexpr long long kMaxDescribeWork = 40'000'000;
+
+/// The most per-vertex signature values (#V × signature_columns()) the
+/// fields are made from: the default 2000 vertices at the most HKS times
+/// (kMaxHksTimes), 160 MB of doubles.
+constexpr long long kMaxSignatureValues = 20'000'000;
+
+/// Throws InvalidInput, on one line that says what to ask for instead, when
+/// describing a mesh of `vertices` vertices with `options` would take more
+/// than kMaxDescribeWork or kMaxSignatureValues. describe() checks it
+/// before any work; describe_file() before resampling to a known count.
+void check_describe_cost(long long vertices, const DescriptorOptions& options);
+
 /// Describes a (resampled, repaired) mesh. Deterministic: same mesh and
 /// options give the same bytes, whatever `threads` (the charts are built on
 /// that many threads; 0: one per core). Throws InvalidInput for bad options,
-/// fewer vertices than samples, or radii larger than the shape; SolverError
+/// fewer vertices than samples, a cost check_describe_cost() refuses, or
+/// radii larger than the shape; SolverError
 /// when the spectrum fails.
 Descriptor describe(const TriMesh& mesh, const DescriptorOptions& options = {}, int threads = 1);
 
