@@ -56,7 +56,8 @@ void expect_refusal(const RunResult& r, int status, const std::string& prefix, s
   EXPECT_EQ(r.status, status) << what << ": " << r.err;
   EXPECT_EQ(lines(r.err), 1) << what << ": " << r.err;
   EXPECT_EQ(r.err.rfind("isc: " + prefix, 0), 0u) << what << ": " << r.err;
-  for (const char* part : parts) EXPECT_NE(r.err.find(part), std::string::npos) << what << ": '" << part << "' in " << r.err;
+  for (const char* part : parts)
+    EXPECT_NE(r.err.find(part), std::string::npos) << what << ": '" << part << "' in " << r.err;
 }
 
 // 131,072 vertices, described as they are, would take many minutes and

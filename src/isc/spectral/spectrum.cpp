@@ -182,10 +182,12 @@ Spectra::CompInfo lanczos_pass(const Eigen::SparseMatrix<double>& A, int k, Eige
 
 /// How far the mean of A's diagonal may lie above its median before
 /// weyl_unit() takes the median: a few vertices of almost no area (the
-/// polar rings of a sliver sphere) then dominate the mean. On the SHREC 2007
-/// and TOSCA meshes, as given and resampled to 2000 vertices, the ratio is
-/// at most 6.5; on a sphere whose polar rings lie 1e-4 rad from the poles,
-/// 4·10⁵.
+/// polar rings of a sliver sphere) then dominate the mean. On the 262 SHREC
+/// 2007 and TOSCA dev meshes (idt operator) the ratio is at most 177 as given
+/// and 315 resampled to 2000 vertices (both SHREC 353, a mech part, whose
+/// Lanczos then takes 26 restarts instead of the usual 1 or 2; the median of
+/// the ratios is 1.06 and 1.18); on a sphere whose polar rings lie 1e-4 rad from
+/// the poles, 4·10⁵.
 constexpr double kMaxMeanToMedianDiagonal = 1000.0;
 
 /// The scale of λ_k, from Weyl's law (λ_k grows linearly in k on a
