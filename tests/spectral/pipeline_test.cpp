@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/SparseCholesky>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -40,25 +42,47 @@ TriMesh prepared(const fs::path& path, std::size_t vertices = 2000) {
   if (!fs::exists(kShrec / "manifest.csv")) \
   GTEST_SKIP() << "SHREC 2007 set not found in " << kShrec << " (needs ../shared/data at configure time)"
 
-TEST(Pipeline, SpectraAgreesWithDenseOnAResampledShrecMesh) {
+// That Spectra finds the k lowest eigenpairs of a real mesh, without a
+// dense decomposition (Spectrum.SpectraAgreesWithDense compares with one on
+// small meshes; here a 2000 × 2000 one took most of this test's 50 s): in
+// the symmetric form A = M^-1/2 W M^-1/2 each ψ = M^1/2 φ is a unit vector
+// with ‖Aψ − λψ‖ ≤ 1e-8 λ_k, so within that of an eigenvalue, the ψ are
+// orthonormal, and A − σI for σ just above λ_k has exactly k negative
+// pivots in its LDLᵀ factorization (Sylvester's law of inertia): no lower
+// eigenvalue was missed.
+TEST(Pipeline, SpectraFindsTheLowestEigenpairsOfAResampledShrecMesh) {
   REQUIRE_SHREC();
   const auto humans = shrec_class("human");
   ASSERT_FALSE(humans.empty());
   const TriMesh mesh = prepared(humans.front());
   ASSERT_NEAR(static_cast<double>(mesh.V.rows()), 2000.0, 20.0);
   const TriMesh coarse = prepared(humans.front(), 1000);
-  // A dense 2000 × 2000 decomposition costs seconds: the default operator at
-  // the default size and k, the others on a 1000-vertex resampling.
+  // The default operator at the default size and k, the others on a
+  // 1000-vertex resampling.
   for (auto kind : {LaplacianKind::IntrinsicCotan, LaplacianKind::Graph, LaplacianKind::Cotan}) {
     const Laplacian L = laplacian(kind == LaplacianKind::IntrinsicCotan ? mesh : coarse, kind);
     SpectrumOptions options;
     options.k = kind == LaplacianKind::IntrinsicCotan ? 300 : 100;
-    const Spectrum sparse = spectrum(L, options);
-    options.solver = EigenSolverKind::Dense;
-    const Spectrum dense = spectrum(L, options);
-    const double scale = dense.values[options.k - 1];
-    for (int i = 0; i < options.k; ++i)
-      ASSERT_NEAR(sparse.values[i], dense.values[i], 1e-8 * scale) << to_string(kind) << " index " << i;
+    const Spectrum s = spectrum(L, options);
+    const Eigen::VectorXd m_sqrt = L.M.cwiseSqrt();
+    const Eigen::SparseMatrix<double> A = m_sqrt.cwiseInverse().asDiagonal() * L.W * m_sqrt.cwiseInverse().asDiagonal();
+    const Eigen::MatrixXd psi = m_sqrt.asDiagonal() * s.vectors;
+    const double top = s.values[options.k - 1];
+    const Eigen::MatrixXd gram = psi.transpose() * psi;
+    EXPECT_LT((gram - Eigen::MatrixXd::Identity(options.k, options.k)).cwiseAbs().maxCoeff(), 1e-8) << to_string(kind);
+    for (int i = 0; i < options.k; ++i) {
+      ASSERT_LE(Eigen::VectorXd(A * psi.col(i) - s.values[i] * psi.col(i)).norm(), 1e-8 * top)
+          << to_string(kind) << " index " << i;
+      if (i > 0) {
+        ASSERT_LE(s.values[i - 1], s.values[i]) << to_string(kind) << " index " << i;
+      }
+    }
+    Eigen::SparseMatrix<double> I(A.rows(), A.cols());
+    I.setIdentity();
+    const Eigen::SparseMatrix<double> shifted = A - (top + 1e-6 * std::abs(top)) * I;
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(shifted);
+    ASSERT_EQ(ldlt.info(), Eigen::Success) << to_string(kind);
+    EXPECT_EQ((ldlt.vectorD().array() < 0.0).count(), options.k) << to_string(kind);
   }
 }
 
