@@ -587,9 +587,12 @@ TEST_F(Cli, DescribeRefusesBadRequestsOnOneLine) {
 }
 
 // Exact geodesics on a cone (resampled to the default 2000 vertices) would
-// take minutes; they are refused within seconds, on one line that says
-// what to use instead, and leave nothing, in the cache neither.
-// (FarthestPointTest.ExactSamplingOfAConeIsRefusedEarly checks the limit.)
+// take minutes: its flat sides keep every window of CGAL's exact algorithm
+// alive. The default limit refuses them within seconds, projecting from
+// the first 17 samples, on one line that says what to use instead, and
+// leaves nothing, in the cache neither. (The only run of this cone: the
+// library's test of the limit, FarthestPointTest.ExactSamplingPastTheWork
+// LimitIsRefused, uses small limits on a small sphere.)
 TEST_F(Cli, DescribeRefusesExactGeodesicsThatWouldTakeMinutes) {
   write_mesh(file("cone.off").string(), test::closed_cone(25, 40));
   const RunResult r = isc("describe cone.off -o out --geodesic exact --cache cache");
@@ -598,6 +601,7 @@ TEST_F(Cli, DescribeRefusesExactGeodesicsThatWouldTakeMinutes) {
   EXPECT_NE(r.err.find("isc: cone.off: sampling: exact geodesics from 500 samples would unfold about "),
             std::string::npos)
       << r.err;
+  EXPECT_NE(r.err.find("for the first 17)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("use the heat method (--geodesic heat)"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(file("out")));
   int entries = 0;

@@ -147,24 +147,6 @@ TEST(FarthestPointTest, ExactSamplingPastTheWorkLimitIsRefused) {
   EXPECT_EQ(farthest_point_samples(heat, options).vertices.size(), 40u);
 }
 
-// A cone's flat side keeps every window of CGAL's exact algorithm alive:
-// 500 samples on 2000 vertices would take minutes. The default limit
-// refuses it after the first 17 samples (seconds), projecting from their
-// work.
-TEST(FarthestPointTest, ExactSamplingOfAConeIsRefusedEarly) {
-  const TriMesh cone = test::closed_cone(40, 50);  // 2002 vertices
-  const GeodesicSolver exact(cone, GeodesicMethod::Exact);
-  try {
-    farthest_point_samples(exact, {500, 0});
-    ADD_FAILURE() << "not refused";
-  } catch (const InvalidInput& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("for the first 17)"), std::string::npos) << what;
-    EXPECT_NE(what.find("--geodesic heat"), std::string::npos) << what;
-  }
-  EXPECT_LT(exact.work(), kMaxExactWork / 4);
-}
-
 TEST(FarthestPointTest, ColumnsAreTheSolversFields) {
   const TriMesh sphere = icosphere(2);
   const GeodesicSolver solver(sphere);
