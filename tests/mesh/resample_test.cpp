@@ -109,6 +109,26 @@ TEST(Resample, UnusedVerticesAreDropped) {
   EXPECT_EQ(a.F, b.F);
 }
 
+// Subdividing a torus of 1950 vertices (3 edges and 2 faces per vertex)
+// quadruples it each round, to 1,996,800 after five: for a target one below
+// 1,996,800 − kMaxUpsampleCollapses the collapse back would be one past the
+// limit, refused before any subdivision, naming the largest target one
+// round less reaches.
+TEST(Resample, RefusesATargetThatSubdivisionWouldOvershootTooFar) {
+  const TriMesh torus = test::torus(50, 39);
+  const std::size_t target = 1'996'800 - kMaxUpsampleCollapses - 1;
+  try {
+    resample(torus, {target});
+    ADD_FAILURE() << "not refused";
+  } catch (const InvalidInput& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("subdividing 1950 vertices towards 996799 makes 1996800, and collapsing 1000001 edges back"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("ask for at most 499200 vertices"), std::string::npos) << what;
+  }
+}
+
 /// An open cone: apex 0 above a ring of n vertices, n triangles at the apex.
 TriMesh cone(int n) {
   TriMesh m;
