@@ -413,10 +413,11 @@ TEST_F(Cli, AnInterruptedRunLeavesWholePairsAndNoTemporaries) {
 
 TEST_F(Cli, RunningOutOfMemoryNamesTheFile) {
   // Once "isc: out of memory", which does not say which input was too
-  // large. 2000 eigenvectors of 10 242 vertices (and Spectra's Lanczos
-  // basis, twice as wide) do not fit in 300 MB.
+  // large. The Lanczos basis for 1400 eigenpairs of 10 242 vertices (2100
+  // vectors, 172 MB in one allocation) does not fit in 150 MB; 1400 keeps
+  // within the solver's work limit (kMaxSpectraWork), which 2000 would pass.
   write_mesh(file("big.off").string(), test::icosphere(5));
-  const RunResult r = isc_bounded("spectrum big.off --vertices 0 -k 2000", {60, 300LL << 10});
+  const RunResult r = isc_bounded("spectrum big.off --vertices 0 -k 1400", {60, 150LL << 10});
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_EQ(r.err, "isc: big.off: out of memory\n");
   EXPECT_TRUE(r.out.empty());
