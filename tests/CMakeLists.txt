@@ -114,6 +114,8 @@ isc_test(test_output_safety SOURCES cli/output_safety_test.cpp DEPS isc_io LABEL
 add_dependencies(test_output_safety isc)
 isc_test(test_promises_cli SOURCES cli/promises_cli_test.cpp DEPS isc_io isc_report nlohmann_json::nlohmann_json LABEL cli)
 add_dependencies(test_promises_cli isc)
+isc_test(test_cost_limits_cli SOURCES cli/cost_limits_test.cpp DEPS isc_io LABEL cli)
+add_dependencies(test_cost_limits_cli isc)
 
 # What scripts/sanitize.sh builds for CI's run: the tool and the unit and
 # hostile-input programs. Label numeric: the heaviest numerical kernels on

@@ -414,10 +414,12 @@ TEST_F(Cli, AnInterruptedRunLeavesWholePairsAndNoTemporaries) {
 
 TEST_F(Cli, RunningOutOfMemoryNamesTheFile) {
   // Once "isc: out of memory", which does not say which input was too
-  // large, nor at which stage. 2000 eigenvectors of 10 242 vertices (and Spectra's Lanczos
-  // basis, twice as wide) do not fit in 300 MB.
+  // large, nor at which stage. The Lanczos basis for 1400 eigenpairs of
+  // 10 242 vertices (2100 vectors, 172 MB in one allocation) does not fit in
+  // 150 MB; 1400 keeps within the solver's work limit (kMaxSpectraWork),
+  // which 2000 would pass.
   write_mesh(file("big.off").string(), test::icosphere(5));
-  const RunResult r = isc_bounded("spectrum big.off --vertices 0 -k 2000", {60, 300LL << 10});
+  const RunResult r = isc_bounded("spectrum big.off --vertices 0 -k 1400", {60, 150LL << 10});
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_EQ(r.err, "isc: big.off: out of memory while computing its spectrum\n");
   EXPECT_TRUE(r.out.empty());
@@ -588,9 +590,12 @@ TEST_F(Cli, DescribeRefusesBadRequestsOnOneLine) {
 }
 
 // Exact geodesics on a cone (resampled to the default 2000 vertices) would
-// take minutes; they are refused within seconds, on one line that says
-// what to use instead, and leave nothing, in the cache neither.
-// (FarthestPointTest.ExactSamplingOfAConeIsRefusedEarly checks the limit.)
+// take minutes: its flat sides keep every window of CGAL's exact algorithm
+// alive. The default limit refuses them within seconds, projecting from
+// the first 17 samples, on one line that says what to use instead, and
+// leaves nothing, in the cache neither. (The only run of this cone: the
+// library's test of the limit, FarthestPointTest.ExactSamplingPastTheWork
+// LimitIsRefused, uses small limits on a small sphere.)
 TEST_F(Cli, DescribeRefusesExactGeodesicsThatWouldTakeMinutes) {
   write_mesh(file("cone.off").string(), test::closed_cone(25, 40));
   const RunResult r = isc("describe cone.off -o out --geodesic exact --cache cache");
@@ -599,6 +604,7 @@ TEST_F(Cli, DescribeRefusesExactGeodesicsThatWouldTakeMinutes) {
   EXPECT_NE(r.err.find("isc: cone.off: sampling: exact geodesics from 500 samples would unfold about "),
             std::string::npos)
       << r.err;
+  EXPECT_NE(r.err.find("for the first 17)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("use the heat method (--geodesic heat)"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(file("out")));
   int entries = 0;
