@@ -60,7 +60,9 @@ class Cli : public ::testing::Test {
   /// 1 or 2 (124 for the timeout, -1 for a signal).
   /// Under AddressSanitizer, which reserves terabytes of address space for
   /// its shadow memory, `ulimit -v` cannot be used: ASan's own allocation
-  /// limit stands in for it (a failed allocation throws bad_alloc as usual).
+  /// limit stands in for it. Beyond it clang 14's ASan reports and ends the
+  /// process even with allocator_may_return_null=1 (operator new does not
+  /// throw bad_alloc), so tests of the out-of-memory message skip there.
   RunResult isc_bounded(const std::string& args, Bounds bounds = {}) const {
     const std::string limit_mb = std::to_string(bounds.memory_kib / 1024);
 #ifdef ISC_TEST_SANITIZED
