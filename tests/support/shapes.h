@@ -160,9 +160,8 @@ inline TriMesh tetrahedron() {
 /// torus(nu, nv) with bumps of three and five waves, so that no two points
 /// look alike to the ISC-HKS descriptor. It keeps the mirror symmetry
 /// z → −z, and the bumps keep it exactly symmetric under the half turn
-/// (x, y, z) → (−x, y, −z) (258 of its vertices have their twin's
-/// descriptor to the bit at 30 × 20): match it to a renumbered copy of
-/// itself and either answer is as good.
+/// (x, y, z) → (−x, y, −z): match it to a renumbered copy of itself and
+/// either answer is as good.
 inline TriMesh bumpy_torus(int nu, int nv) {
   TriMesh mesh = torus(nu, nv);
   for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) {
