@@ -352,28 +352,59 @@ TEST_F(BankCli, DefaultBankClassifiesTheCgalManAndBear) {
 }
 
 // Issue 18, item 6: man.off moved by 1e7 or 1e9 came out as glasses, and
-// unknown. Moved and scaled copies keep its class.
-TEST_F(BankCli, DefaultBankGivesMovedAndScaledCopiesTheSameClass) {
+// unknown. Issue 30: a copy moved by 1000.25 scored 2.128 where the
+// original scored 2.116 (the collapse ran at another remainder of
+// working_origin's grid). Copies whose move is exact score the same within
+// round-off, at 1e3 and 1e-3 of the size too: their descriptors differ by
+// about 3e-8 of their entries (descriptor_test), a score by as little; 1e-6
+// of it is what the float descriptors can be asked, and a different
+// resampling moves it by percents. A move that rounds the coordinates
+// (man.off's seven decimals moved by 1e7 lose their last bits) makes
+// another mesh, 1e-9 of its size away, which edge collapse may resample
+// otherwise (2.156 against 2.065 at 1e7): such copies keep their class.
+// (A far copy scaled by 1e3 is such a move too: its coordinates round at
+// 1e-16 of the offset.) Six copies stand for the nine this test once
+// classified (three offsets times three scales), each offset and scale
+// among them.
+TEST_F(BankCli, DefaultBankScoresMovedAndScaledCopiesAlike) {
   if (!fs::exists(cgal_mesh("man.off"))) GTEST_SKIP() << "libcgal-demo's man.off not unpacked in " ISC_DATA_DIR;
   const TriMesh man = read_mesh(cgal_mesh("man.off"));
+  // On a grid of 2^-26 (man.off spans 1): moves by multiples of it up to
+  // 2^26 are exact, and write_mesh's 17 digits keep every bit.
+  TriMesh grid = man;
+  grid.V = man.V.unaryExpr([](double x) { return std::ldexp(std::round(std::ldexp(x, 26)), -26); });
+  struct Copy {
+    std::string name;
+    const TriMesh& mesh;
+    Eigen::RowVector3d offset;
+    double scale;
+    bool exact;  ///< moved without rounding
+  };
+  const Copy copies[] = {
+      {"grid.off", grid, {0.0, 0.0, 0.0}, 1.0, true},
+      {"grid_moved.off", grid, {1e7 + 0.375, -2.5e6, 1000.25}, 1.0, true},
+      {"grid_1e3.off", grid, {0.0, 0.0, 0.0}, 1e3, true},
+      {"grid_1e-3.off", grid, {0.0, 0.0, 0.0}, 1e-3, true},
+      {"man_9_12.off", man, {1e9, 1e9, 1e9}, 1e12, false},
+      {"man_7_-12.off", man, {1e7, 1e7, 1e7}, 1e-12, false},
+  };
   std::string files;
-  for (const double offset : {1e3, 1e7, 1e9})
-    for (const double scale : {1e-12, 1.0, 1e12}) {
-      TriMesh copy = man;
-      copy.V = ((man.V.array() + offset) * scale).matrix();
-      const std::string name = "man_" + std::to_string(static_cast<int>(std::log10(offset))) + "_" +
-                               std::to_string(static_cast<int>(std::log10(scale))) + ".off";
-      write_mesh(file(name).string(), copy);
-      files += " " + name;
-    }
+  for (const Copy& c : copies) {
+    TriMesh copy = c.mesh;
+    copy.V = (c.mesh.V.rowwise() + c.offset) * c.scale;
+    write_mesh(file(c.name).string(), copy);
+    files += " " + c.name;
+  }
   const RunResult r = isc("classify" + files + " --json" + cache());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j.size(), 9u);
-  for (const auto& item : j) {
-    const auto p = item["predictions"]["fused"];
-    EXPECT_EQ(p["class"], "human") << item;
-    EXPECT_EQ(p["unknown"], false) << item;
+  ASSERT_EQ(j.size(), std::size(copies));
+  const double reference = j[0]["predictions"]["fused"]["score"];
+  for (std::size_t i = 0; i < std::size(copies); ++i) {
+    const auto p = j[i]["predictions"]["fused"];
+    EXPECT_EQ(p["class"], "human") << j[i];
+    EXPECT_EQ(p["unknown"], false) << j[i];
+    if (copies[i].exact) EXPECT_NEAR(p["score"].get<double>(), reference, 1e-6 * reference) << j[i];
   }
 }
 

@@ -96,6 +96,49 @@ TEST(Descriptor, InvariantUnderRigidMotionScalingAndRenumbering) {
   EXPECT_GT(ccoeff_normed(describe(mesh, canonical).matrix, describe(moved, canonical).matrix), 0.95);
 }
 
+/// The largest difference between two float matrices or vectors of one
+/// size, relative to the largest magnitude in `a`.
+double relative_difference(const cv::Mat& a, const cv::Mat& b) {
+  return cv::norm(a, b, cv::NORM_INF) / cv::norm(a, cv::NORM_INF);
+}
+double relative_difference(const std::vector<float>& a, const std::vector<float>& b) {
+  return relative_difference(cv::Mat(a, false), cv::Mat(b, false));
+}
+
+// Issue 30: a mesh, resampled as the pipeline does, and its copies moved by
+// 1e7 or scaled by 1e3 and 1e-3 have the same descriptor within round-off.
+// Tolerance 1e-6 of the largest entry: the copies are resampled to the same
+// faces (resample_test), their vertices within 2e-9 of the extent (the
+// rounding of coordinates near 1e7) or 4e-12 (scaled); the spectrum,
+// geodesics and charts carry that into the float entries at about 1e-7
+// (their own rounding, measured), where a different resampling changes them
+// by tenths. Before the centred frame the moved copies came out otherwise.
+TEST(Descriptor, ResampledMovedOrScaledCopiesHaveTheSameDescriptor) {
+  const TriMesh in = test::dyadic_lumpy_torus(60, 30);  // 1800 vertices, extent about 3
+  const ResampleOptions resampling{1000};
+  DescriptorOptions options;
+  options.samples = 200;
+  options.eigenpairs = 100;
+  const Descriptor base = describe(resample(in, resampling), options);
+  auto expect_same = [&](const TriMesh& copy, const std::string& what) {
+    const Descriptor d = describe(resample(copy, resampling), options);
+    EXPECT_EQ(d.samples, base.samples) << what;
+    std::printf("%s: %g %g %g\n", what.c_str(), relative_difference(base.matrix, d.matrix),
+                relative_difference(base.global.shape_dna, d.global.shape_dna),
+                relative_difference(base.global.harmonics, d.global.harmonics));
+    EXPECT_LE(relative_difference(base.matrix, d.matrix), 1e-6) << what;
+    EXPECT_LE(relative_difference(base.global.shape_dna, d.global.shape_dna), 1e-6) << what;
+    EXPECT_LE(relative_difference(base.global.harmonics, d.global.harmonics), 1e-6) << what;
+  };
+  TriMesh copy = in;
+  copy.V.rowwise() += Eigen::RowVector3d(1e7 + 0.375, -2.5e6, 1000.25);  // exact (a dyadic mesh)
+  expect_same(copy, "moved by 1e7");
+  for (const double scale : {1e3, 1e-3}) {
+    copy.V = scale * in.V;
+    expect_same(copy, "scaled by " + std::to_string(scale));
+  }
+}
+
 TEST(Descriptor, RowOrders) {
   const TriMesh mesh = test::bumpy_torus(50, 40);
   DescriptorOptions options;

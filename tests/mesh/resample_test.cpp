@@ -228,6 +228,59 @@ TEST(Resample, AFarMovedCopyResamplesToTheSameSurfaceMoved) {
   }
 }
 
+/// Whether two matrices hold the same bits.
+template <typename M>
+bool same_bits(const M& a, const M& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), sizeof(typename M::Scalar) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+// Issue 30: where a mesh sits and its size must not change how it is
+// resampled. A move that is exact (a dyadic mesh, offsets that are
+// multiples of its grid) gives the same collapses, so the same faces and
+// the same vertices moved, each within the rounding of the addition that
+// puts it back (and the original's own: within an ulp of the offset, 1.9e-9
+// at 1e7); a power of two
+// gives the very same bits scaled. Before the centred frame, the collapse
+// ran at the mesh's own place (a mesh near the origin) or at whatever
+// remainder working_origin's grid left (a moved one): the same arithmetic
+// on other numbers, other roundings, and a different resampling.
+TEST(Resample, ExactlyMovedOrScaledCopiesResampleIdentically) {
+  const TriMesh in = test::dyadic_lumpy_torus(60, 30);  // 1800 vertices, extent about 3
+  const ResampleOptions options{1000};
+  const TriMesh base = resample(in, options);
+  for (const Eigen::RowVector3d& offset :
+       {Eigen::RowVector3d(1000.25, -7.5, 0.125), Eigen::RowVector3d(1e7 + 0.375, -2.5e6, 3e6 - 0.5),
+        Eigen::RowVector3d(-1e7, 1e7, 1e7 + 1.0)}) {
+    TriMesh moved = in;
+    moved.V.rowwise() += offset;
+    ASSERT_TRUE(same_bits(Vertices(moved.V.rowwise() - offset), in.V)) << "the move is not exact: " << offset;
+    TriMesh out = resample(moved, options);
+    ASSERT_EQ(out.F, base.F) << offset;
+    out.V.rowwise() -= offset;
+    const double ulp = std::ldexp(1.0, std::ilogb(offset.cwiseAbs().maxCoeff() + 4.0) - 52);
+    EXPECT_LE((out.V - base.V).cwiseAbs().maxCoeff(), ulp) << offset;
+  }
+  for (const int k : {-10, 10, 40}) {
+    TriMesh scaled = in;
+    scaled.V *= std::ldexp(1.0, k);
+    const TriMesh out = resample(scaled, options);
+    EXPECT_EQ(out.F, base.F) << k;
+    EXPECT_TRUE(same_bits(Vertices(std::ldexp(1.0, -k) * out.V), base.V)) << k;
+  }
+  // Scaling by 1e3 rounds the input by 1e-16 of itself; the placements
+  // (4x4 solves of near-singular quadrics) magnify that to about 4e-12 of the
+  // extent (measured): 1e-10 of it leaves room, and stays far below what a
+  // different collapse would move (a good fraction of an edge, 0.1).
+  for (const double s : {1e3, 1e-3}) {
+    TriMesh scaled = in;
+    scaled.V *= s;
+    const TriMesh out = resample(scaled, options);
+    EXPECT_EQ(out.F, base.F) << s;
+    EXPECT_LE((out.V / s - base.V).cwiseAbs().maxCoeff(), 1e-10 * 3.0) << s;
+  }
+}
+
 /// Loads, repairs (as the pipeline does) and resamples a data mesh to 2000,
 /// checking the result; false when the file is absent. (Speed is measured
 /// in bench/, BENCHMARKS.md.)

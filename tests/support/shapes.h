@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <random>
@@ -167,6 +168,21 @@ inline TriMesh bumpy_torus(int nu, int nv) {
   for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) {
     const double x = mesh.V(i, 0), y = mesh.V(i, 1);
     mesh.V.row(i) *= 1.0 + 0.08 * std::sin(3.0 * std::atan2(y, x)) + 0.03 * std::cos(5.0 * x);
+  }
+  return mesh;
+}
+
+/// bumpy_torus(nu, nv) with every coordinate moved by up to ±0.01 (a fixed
+/// pseudo-random sequence, so that no two edge collapses, samples or bins
+/// tie) and rounded to a multiple of 2^-20: a move by any multiple of 2^-20
+/// up to 2^30 is then exact, as is a scaling by a power of two.
+inline TriMesh dyadic_lumpy_torus(int nu, int nv) {
+  TriMesh mesh = bumpy_torus(nu, nv);
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;
+  for (Eigen::Index i = 0; i < mesh.V.size(); ++i) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;  // Knuth's MMIX LCG
+    const double unit = static_cast<double>(state >> 11) * 0x1p-53;   // [0, 1)
+    mesh.V.data()[i] = std::ldexp(std::round(std::ldexp(mesh.V.data()[i] + 0.02 * (unit - 0.5), 20)), -20);
   }
   return mesh;
 }

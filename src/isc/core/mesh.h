@@ -27,15 +27,16 @@ struct TriMesh {
 /// vertices.
 double surface_area(const TriMesh& mesh);
 
-/// Where the stages that work in absolute coordinates (resampling, the
-/// descriptor) put the mesh's origin: the middle of the bounding box of
+/// Where the descriptor, which works in absolute coordinates, puts the
+/// mesh's origin (resampling uses a frame of its own, centred and scaled:
+/// resample.cpp): the middle of the bounding box of
 /// `points` (finite), rounded to a multiple of g = 16 · 2^e, 2^e the power
 /// of two just above the box's largest extent. So a mesh within 8 extents
 /// of the origin, as scanned and normalized meshes are, is not moved at
 /// all (the vector is exactly 0, and results do not change by a bit),
 /// while one moved far away (by 1e9, say) is brought back within 8
 /// extents of it, by a subtraction that is exact, instead of drowning its
-/// quadric errors and edge vectors in round-off. Zero for no points or a
+/// edge vectors in round-off. Zero for no points or a
 /// single point.
 Eigen::RowVector3d working_origin(const Vertices& points);
 

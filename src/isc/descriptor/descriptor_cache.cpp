@@ -101,8 +101,9 @@ std::string DescriptorCache::key(const std::string& mesh_path, std::size_t verti
   // Bump when a change to the pipeline changes descriptors for the same
   // parameters, so old entries are not reused.
   // 2: far meshes resampled and described near the origin (working_origin);
-  // 3: shell harmonics instead of the D2 histogram.
-  h.add("isc-cache-3");
+  // 3: shell harmonics instead of the D2 histogram;
+  // 4: every mesh resampled in its centred frame (resample.cpp).
+  h.add("isc-cache-4");
   h.add(bytes.data(), bytes.size());
   h.add(std::to_string(vertices));
   h.add(to_string(options));

@@ -105,6 +105,44 @@ bool acceptable_move(const Vector& a, const Vector& b, const Vector& before, con
 }
 
 // ---------------------------------------------------------------------------
+// The frame the subdivision and the collapse work in.
+
+/// The mesh's own frame: its bounding box's centre at the origin, its
+/// largest extent divided by the power of two 2^e just above it (so in
+/// [0.5, 1)). The collapse compares quadric errors and places points in
+/// absolute coordinates: far from the origin they drown in round-off (a
+/// mesh moved by 1e9 came out another surface, one moved by 1e7 another
+/// score), and relative to where the mesh sits they differ in rounding
+/// from one position to the next. Here a moved copy is worked on at the
+/// same place as the original, differing only by the rounding of its
+/// input, and a copy scaled by a power of two gives the very same bits
+/// (the centre scales with it, and multiplying by 2^-e is exact). Every
+/// test of the collapse is a ratio or a sign (costs, quality, normals), so
+/// the scale changes nothing else.
+class CentredFrame {
+ public:
+  explicit CentredFrame(const std::vector<Vector>& points) {
+    if (points.empty()) return;
+    Vector lo = points.front(), hi = points.front();
+    for (const Vector& p : points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    // 0.5 lo + 0.5 hi: no overflow near the largest doubles, and exact
+    // halves, so the centre of a copy scaled by 2^k is the centre times 2^k.
+    centre_ = 0.5 * lo + 0.5 * hi;
+    const double extent = (hi - lo).maxCoeff();
+    if (extent > 0.0 && std::isfinite(extent)) std::frexp(extent, &exponent_);  // extent < 2^exponent_
+  }
+  Vector to_local(const Vector& p) const { return std::ldexp(1.0, -exponent_) * (p - centre_); }
+  Vector to_input(const Vector& q) const { return std::ldexp(1.0, exponent_) * q + centre_; }
+
+ private:
+  Vector centre_ = Vector::Zero();
+  int exponent_ = 0;
+};
+
+// ---------------------------------------------------------------------------
 // Garland–Heckbert plane quadrics.
 
 /// Throws InvalidInput for what a halfedge structure cannot hold (repair_mesh
@@ -322,13 +360,9 @@ TriMesh resample(const TriMesh& input, const ResampleOptions& options) {
                          std::to_string(*worst) + " triangles, more than the " + std::to_string(kMaxResampleValence) +
                          " that edge collapse handles in reasonable time (its cost grows as the cube of that number)");
   }
-  // The collapse compares quadric errors in absolute coordinates: far from
-  // the origin they drown in round-off (a mesh moved by 1e9 came out another
-  // surface), so it works near it and the result is put back.
-  Vertices points(static_cast<Index>(soup.points.size()), 3);
-  for (std::size_t i = 0; i < soup.points.size(); ++i) points.row(static_cast<Index>(i)) = soup.points[i].transpose();
-  const Eigen::RowVector3d origin = working_origin(points);
-  for (Vector& p : soup.points) p -= origin.transpose();
+  // The collapse works in a frame of the mesh's own: see CentredFrame.
+  const CentredFrame frame(soup.points);
+  for (Vector& p : soup.points) p = frame.to_local(p);
   // Small meshes: subdivide to more than the target, then simplify.
   while (soup.points.size() < target) soup = subdivide(soup);
   Mesh mesh = to_cgal(soup);
@@ -344,7 +378,7 @@ TriMesh resample(const TriMesh& input, const ResampleOptions& options) {
                       std::to_string(target) + " (from " + std::to_string(start) +
                       "): no edge left that can be collapsed without breaking the surface");
   TriMesh out = from_cgal(mesh);
-  out.V.rowwise() += origin;
+  for (Index v = 0; v < out.V.rows(); ++v) out.V.row(v) = frame.to_input(out.V.row(v).transpose()).transpose();
   return out;
 }
 

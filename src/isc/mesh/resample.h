@@ -38,7 +38,12 @@ struct ResampleOptions {
 /// than the target, then simplified. The result has the requested count
 /// (exactly, in practice; within 1% is accepted), stays one component of
 /// the same genus, is closed when the input is closed and keeps its
-/// orientation. Unused input vertices are dropped. Surviving vertices keep
+/// orientation. Both steps work in the mesh's own frame (its bounding box
+/// centred on the origin, its size divided by a power of two), the result
+/// put back in the input's: a copy moved exactly (its coordinates need no
+/// rounding) gives the same faces and its vertices moved, within the
+/// rounding of the move back; one scaled by a power of two the same bits
+/// scaled. Unused input vertices are dropped. Surviving vertices keep
 /// their input order, vertices made by subdivision come after them; the
 /// whole is deterministic.
 ///
