@@ -404,7 +404,9 @@ TEST_F(BankCli, DefaultBankScoresMovedAndScaledCopiesAlike) {
     const auto p = j[i]["predictions"]["fused"];
     EXPECT_EQ(p["class"], "human") << j[i];
     EXPECT_EQ(p["unknown"], false) << j[i];
-    if (copies[i].exact) EXPECT_NEAR(p["score"].get<double>(), reference, 1e-6 * reference) << j[i];
+    if (copies[i].exact) {
+      EXPECT_NEAR(p["score"].get<double>(), reference, 1e-6 * reference) << j[i];
+    }
   }
 }
 
