@@ -352,8 +352,8 @@ TEST_F(BankCli, DefaultBankClassifiesTheCgalManAndBear) {
 }
 
 // Issue 18, item 6: man.off moved by 1e7 or 1e9 came out as glasses, and
-// unknown. Issue 30: a copy moved by 1000.25 scored 2.128 where the
-// original scored 2.116 (the collapse ran at another remainder of
+// unknown. Issue 30: before the centred frame, grid_moved below scored
+// 2.059 where grid scored 2.116 (the collapse ran at another remainder of
 // working_origin's grid). Copies whose move is exact score the same within
 // round-off, at 1e3 and 1e-3 of the size too: their descriptors differ by
 // about 3e-8 of their entries (descriptor_test), a score by as little; 1e-6

@@ -110,9 +110,11 @@ double relative_difference(const std::vector<float>& a, const std::vector<float>
 // Tolerance 1e-6 of the largest entry: the copies are resampled to the same
 // faces (resample_test), their vertices within 2e-9 of the extent (the
 // rounding of coordinates near 1e7) or 4e-12 (scaled); the spectrum,
-// geodesics and charts carry that into the float entries at about 1e-7
-// (their own rounding, measured), where a different resampling changes them
-// by tenths. Before the centred frame the moved copies came out otherwise.
+// geodesics and charts carry that into the entries at 4e-9 of the largest
+// (measured; the scaled copies give the same bits), where a different
+// resampling changes them by tenths. This torus resampled alike in the old
+// frame too (its costs are far apart); man.off, whose copy did not, is
+// BankCli.DefaultBankScoresMovedAndScaledCopiesAlike.
 TEST(Descriptor, ResampledMovedOrScaledCopiesHaveTheSameDescriptor) {
   const TriMesh in = test::dyadic_lumpy_torus(60, 30);  // 1800 vertices, extent about 3
   const ResampleOptions resampling{1000};
