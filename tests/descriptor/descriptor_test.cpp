@@ -125,11 +125,9 @@ TEST(Descriptor, ResampledMovedOrScaledCopiesHaveTheSameDescriptor) {
   auto expect_same = [&](const TriMesh& copy, const std::string& what) {
     const Descriptor d = describe(resample(copy, resampling), options);
     EXPECT_EQ(d.samples, base.samples) << what;
-                relative_difference(base.global.shape_dna, d.global.shape_dna),
-                relative_difference(base.global.harmonics, d.global.harmonics));
-                EXPECT_LE(relative_difference(base.matrix, d.matrix), 1e-6) << what;
-                EXPECT_LE(relative_difference(base.global.shape_dna, d.global.shape_dna), 1e-6) << what;
-                EXPECT_LE(relative_difference(base.global.harmonics, d.global.harmonics), 1e-6) << what;
+    EXPECT_LE(relative_difference(base.matrix, d.matrix), 1e-6) << what;
+    EXPECT_LE(relative_difference(base.global.shape_dna, d.global.shape_dna), 1e-6) << what;
+    EXPECT_LE(relative_difference(base.global.harmonics, d.global.harmonics), 1e-6) << what;
   };
   TriMesh copy = in;
   copy.V.rowwise() += Eigen::RowVector3d(1e7 + 0.375, -2.5e6, 1000.25);  // exact (a dyadic mesh)
