@@ -166,8 +166,9 @@ std::string DescriptorCache::key(const std::string& mesh_path, std::size_t verti
   // parameters, so old entries are not reused.
   // 2: far meshes resampled and described near the origin (working_origin);
   // 3: shell harmonics instead of the D2 histogram;
-  // 4: SHA-256 instead of FNV-1a, whose collisions can be made at will.
-  h.add("isc-cache-4");
+  // 4: SHA-256 instead of FNV-1a, whose collisions can be made at will;
+  // 5: every mesh resampled in its centred frame (resample.cpp).
+  h.add("isc-cache-5");
   h.add(bytes.data(), bytes.size());
   h.add(std::to_string(vertices));
   h.add(to_string(options));
