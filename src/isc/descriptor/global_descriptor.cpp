@@ -28,39 +28,59 @@ std::vector<float> shape_dna(const Eigen::VectorXd& eigenvalues, int count) {
   return out;
 }
 
-std::vector<float> shell_harmonics(const TriMesh& mesh, int shells, int bands) {
-  if (shells < 1 || bands < 1) throw InvalidInput("shell harmonics: shells and bands must be at least 1");
+namespace {
+
+/// The surface's quadrature points (three per face, at (4a + b + c) / 6 and
+/// its turns), their weights (a third of their face's area), the total area,
+/// the area-weighted centre and the mean distance ρ of the surface from it.
+struct SurfaceSamples {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> weights;
+  double area = 0.0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double rho = 0.0;
+};
+
+SurfaceSamples surface_samples(const TriMesh& mesh) {
   const auto n = mesh.V.rows();
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
     for (int k = 0; k < 3; ++k)
       if (mesh.F(f, k) < 0 || mesh.F(f, k) >= n)
         throw InvalidInput("shell harmonics: face " + std::to_string(f) + " refers to vertex " +
                            std::to_string(mesh.F(f, k)) + " (" + std::to_string(n) + " vertices)");
-  // The quadrature points and their weights (a third of their face's area).
   const std::size_t count = 3 * static_cast<std::size_t>(mesh.F.rows());
-  std::vector<Eigen::Vector3d> points;
-  std::vector<double> weights;
-  points.reserve(count);
-  weights.reserve(count);
-  double area = 0.0;
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  SurfaceSamples s;
+  s.points.reserve(count);
+  s.weights.reserve(count);
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
     const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
     const double third = (b - a).cross(c - a).norm() / 6.0;
     const Eigen::Vector3d at[3] = {(4 * a + b + c) / 6, (a + 4 * b + c) / 6, (a + b + 4 * c) / 6};
     for (const Eigen::Vector3d& p : at) {
-      points.push_back(p);
-      weights.push_back(third);
-      centre += third * p;
+      s.points.push_back(p);
+      s.weights.push_back(third);
+      s.centre += third * p;
     }
-    area += 3 * third;
+    s.area += 3 * third;
   }
-  if (!(area > 0.0) || !std::isfinite(area)) throw InvalidInput("shell harmonics: the surface has no area");
-  centre /= area;
-  double rho = 0.0;
-  for (std::size_t i = 0; i < count; ++i) rho += weights[i] * (points[i] - centre).norm();
-  rho /= area;
-  if (!(rho > 0.0) || !std::isfinite(rho)) throw InvalidInput("shell harmonics: the surface's points all coincide");
+  if (!(s.area > 0.0) || !std::isfinite(s.area)) throw InvalidInput("shell harmonics: the surface has no area");
+  s.centre /= s.area;
+  for (std::size_t i = 0; i < count; ++i) s.rho += s.weights[i] * (s.points[i] - s.centre).norm();
+  s.rho /= s.area;
+  if (!(s.rho > 0.0) || !std::isfinite(s.rho)) throw InvalidInput("shell harmonics: the surface's points all coincide");
+  return s;
+}
+
+}  // namespace
+
+std::vector<float> shell_harmonics(const TriMesh& mesh, int shells, int bands) {
+  if (shells < 1 || bands < 1) throw InvalidInput("shell harmonics: shells and bands must be at least 1");
+  const SurfaceSamples surface = surface_samples(mesh);
+  const std::vector<Eigen::Vector3d>& points = surface.points;
+  const std::vector<double>& weights = surface.weights;
+  const double area = surface.area, rho = surface.rho;
+  const Eigen::Vector3d& centre = surface.centre;
+  const std::size_t count = points.size();
 
   // re + i·im at cell (s · bands + l) · bands + m: Σ_p w_ps y_lm(θ_p) e^{i m φ_p}
   // for m ≥ 0, y_lm(θ) = Y_lm(θ, 0); each m < 0 has the modulus of −m.
