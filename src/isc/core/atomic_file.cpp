@@ -149,16 +149,22 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 }
 }  // namespace
 
-void check_output_path(const std::string& path) {
-  // A rename cannot replace a folder, and a temporary cannot be made in a
-  // folder that does not exist.
+namespace {
+/// destination_of(path), once it is known that a file can be made there: a
+/// rename cannot replace a folder, and a temporary cannot be made in a
+/// folder that does not exist.
+Destination checked_destination(const std::string& path) {
   const Destination destination = destination_of(path);
-  if (destination.through) return;
+  if (destination.through) return destination;
   std::error_code ec;
   const std::filesystem::path parent = std::filesystem::path(destination.file).parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
     throw IoError(path + ": cannot create file (no folder " + parent.string() + ")");
+  return destination;
 }
+}  // namespace
+
+void check_output_path(const std::string& path) { checked_destination(path); }
 
 void check_output_folder(const std::string& dir) {
   namespace fs = std::filesystem;
@@ -210,8 +216,8 @@ OutputFolder::~OutputFolder() {
 }
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  check_output_path(path_);  // before anything is written: several files commit none then
-  const Destination destination = destination_of(path_);
+  // Checked before anything is written: several files commit none then.
+  const Destination destination = checked_destination(path_);
   destination_ = destination.file;
   through_ = destination.through;
   if (through_) {
@@ -228,14 +234,8 @@ void AtomicFile::fill(const std::function<void(const std::string& temp)>& write)
   const auto named = [&](const std::exception& e) { return replaced(e.what(), temp_, path_); };
   try {
     write(temp_);
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(named(e));
-  } catch (const SolverError& e) {
-    throw SolverError(named(e));
-  } catch (const IoError& e) {
-    throw IoError(named(e));
   } catch (const Error& e) {
-    throw Error(named(e));
+    throw_same_kind(e, named(e));
   } catch (const std::bad_alloc&) {
     throw Error(path_ + ": out of memory while writing it");
   } catch (const std::exception& e) {

@@ -36,6 +36,16 @@ class SolverError : public Error {
   using Error::Error;
 };
 
+/// Throws an error of `e`'s kind (InvalidInput, SolverError, IoError, or
+/// else Error) with the message `what`: an error reworded on its way up
+/// keeps its kind.
+[[noreturn]] inline void throw_same_kind(const Error& e, const std::string& what) {
+  if (dynamic_cast<const InvalidInput*>(&e)) throw InvalidInput(what);
+  if (dynamic_cast<const SolverError*>(&e)) throw SolverError(what);
+  if (dynamic_cast<const IoError*>(&e)) throw IoError(what);
+  throw Error(what);
+}
+
 /// Runs f() and returns what it returns; an Error whose message does not
 /// already begin with "<path>:" is rethrown as the same type with
 /// "<path>: " in front, so that every message names its file once. An
@@ -50,14 +60,8 @@ decltype(auto) with_file(const std::string& path, const char* stage, F&& f) {
   };
   try {
     return std::forward<F>(f)();
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(prefixed(e));
-  } catch (const SolverError& e) {
-    throw SolverError(prefixed(e));
-  } catch (const IoError& e) {
-    throw IoError(prefixed(e));
   } catch (const Error& e) {
-    throw Error(prefixed(e));
+    throw_same_kind(e, prefixed(e));
   } catch (const std::bad_alloc&) {
     // Named here, where the file is known: "isc: out of memory" alone does
     // not say which of a run's inputs was too large.
