@@ -18,6 +18,7 @@
 #include "isc/io/mesh_io.h"
 #include "isc/report/colormap.h"
 #include "support/cli_fixture.h"
+#include "support/ply_colors.h"
 #include "support/shapes.h"
 
 namespace isc {
@@ -451,28 +452,6 @@ TEST_F(Cli, WroteLinesAreOneLineWhateverTheName) {
   EXPECT_EQ(r.err.rfind("isc: wrote two\\nlines\\x1b[2J.ply (", 0), 0u) << r.err;
 }
 
-/// The vertex colours of a PLY that isc wrote (binary little endian, x y z
-/// as doubles, then red green blue as uchar), one row per vertex.
-std::vector<std::array<int, 3>> ply_colors(const std::string& bytes) {
-  const std::size_t end = bytes.find("end_header\n");
-  const std::string header = bytes.substr(0, end);
-  EXPECT_NE(header.find("property double z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"),
-            std::string::npos)
-      << header;
-  const std::size_t count_at = header.find("element vertex ") + 15;
-  const std::size_t n = std::stoul(header.substr(count_at, header.find('\n', count_at) - count_at));
-  std::vector<std::array<int, 3>> colors(n);
-  const std::size_t first = end + 11, stride = 3 * sizeof(double) + 3;
-  if (bytes.size() < first + n * stride) {
-    ADD_FAILURE() << "the PLY is shorter than its " << n << " vertices";
-    return {};
-  }
-  for (std::size_t v = 0; v < n; ++v)
-    for (int c = 0; c < 3; ++c)
-      colors[v][static_cast<std::size_t>(c)] = static_cast<unsigned char>(bytes[first + v * stride + 24 + c]);
-  return colors;
-}
-
 TEST_F(Cli, HksWritesAColouredPlyAndCsv) {
   write_mesh(file("torus.off").string(), test::torus(40, 16));
   const RunResult r = isc("hks torus.off --vertices 300 -k 50 -o hks.ply --csv hks.csv");
@@ -503,7 +482,7 @@ TEST_F(Cli, HksWritesAColouredPlyAndCsv) {
     h.col(t) = (h.col(t).array() - lo) / (hi - lo);
   }
   const RgbColors expected = blue_green_yellow_red(h.rowwise().mean());
-  const auto colors = ply_colors(ply);
+  const auto colors = test::ply_colors(ply);
   ASSERT_EQ(colors.size(), static_cast<std::size_t>(out.V.rows()));
   int off = 0;
   for (std::size_t v = 0; v < colors.size(); ++v)
@@ -675,7 +654,7 @@ TEST_F(Cli, DescribeDrawsAChart) {
   EXPECT_EQ(chart.V.rows(), 800);
   // The centre white, the landmarks black (at most rings x bins = 12 of
   // them), the vertices outside the chart grey, and some of each.
-  const auto colors = ply_colors(slurp(file("chart.ply")));
+  const auto colors = test::ply_colors(slurp(file("chart.ply")));
   ASSERT_EQ(colors.size(), 800u);
   std::size_t white = 0, black = 0, grey = 0;
   for (std::size_t v = 0; v < colors.size(); ++v) {

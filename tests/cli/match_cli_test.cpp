@@ -12,6 +12,7 @@
 
 #include "isc/io/mesh_io.h"
 #include "support/cli_fixture.h"
+#include "support/match_csv.h"
 #include "support/shapes.h"
 
 namespace isc {
@@ -21,28 +22,6 @@ namespace {
 const std::string kQuick = " --vertices 0 --samples 100 -k 60 --threads 2 --method assignment";
 // The default method on the meshes as they are.
 const std::string kDense = " --vertices 0 --threads 2";
-
-struct Row {
-  int a, b;
-  double cost;
-};
-
-std::vector<Row> read_csv(const std::string& text) {
-  std::istringstream in(text);
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line, "a,b,cost");
-  std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    Row r{};
-    char c1 = 0, c2 = 0;
-    std::istringstream l(line);
-    l >> r.a >> c1 >> r.b >> c2 >> r.cost;
-    EXPECT_TRUE(l && c1 == ',' && c2 == ',') << line;
-    rows.push_back(r);
-  }
-  return rows;
-}
 
 class MatchCli : public Cli {
  protected:
@@ -61,7 +40,7 @@ TEST_F(MatchCli, CsvPairsAreValidIdsCheapestFirstAndTrue) {
   const RunResult r = isc("match a.off b.off -o m.csv --ply both.ply --dense" + kQuick);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
-  const std::vector<Row> rows = read_csv(slurp(file("m.csv")));
+  const std::vector<test::MatchRow> rows = test::read_match_csv(slurp(file("m.csv")));
   ASSERT_EQ(rows.size(), 600u);
   std::set<int> as, bs;
   int truth = 0;
@@ -93,7 +72,7 @@ TEST_F(MatchCli, CsvPairsAreValidIdsCheapestFirstAndTrue) {
 TEST_F(MatchCli, TopAndJson) {
   const RunResult csv = isc("match a.off b.off --top 7" + kQuick);
   ASSERT_EQ(csv.status, 0) << csv.err;
-  const std::vector<Row> rows = read_csv(csv.out);
+  const std::vector<test::MatchRow> rows = test::read_match_csv(csv.out);
   ASSERT_EQ(rows.size(), 7u);
   const RunResult r = isc("match a.off b.off --top 7 --json" + kQuick);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -160,7 +139,7 @@ TEST_F(MatchCli, DenseMapHasARowPerInputVertexInOrderAndFindsTheRenumbering) {
   const RunResult r = isc("match a.off b.off -o m.csv --ply both.ply" + kDense);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
-  const std::vector<Row> rows = read_csv(slurp(file("m.csv")));
+  const std::vector<test::MatchRow> rows = test::read_match_csv(slurp(file("m.csv")));
   ASSERT_EQ(rows.size(), mesh_.num_vertices());
   std::size_t exact = 0, near = 0;
   const double spacing = std::sqrt(surface_area(mesh_) / static_cast<double>(mesh_.num_vertices()));

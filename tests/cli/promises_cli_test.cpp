@@ -24,6 +24,8 @@
 #include "isc/report/png.h"
 #include "support/cli_fixture.h"
 #include "support/files.h"
+#include "support/match_csv.h"
+#include "support/ply_colors.h"
 #include "support/shapes.h"
 
 extern char** environ;
@@ -33,27 +35,6 @@ namespace {
 
 // --- helpers -----------------------------------------------------------------
 
-/// The vertex colours of a PLY that isc wrote (binary little endian, x y z
-/// as doubles, then red green blue as uchar), one row per vertex.
-std::vector<std::array<int, 3>> ply_colours(const std::string& bytes) {
-  const std::size_t end = bytes.find("end_header\n");
-  const std::string header = bytes.substr(0, end);
-  EXPECT_NE(header.find("property double z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"),
-            std::string::npos)
-      << header;
-  const std::size_t count_at = header.find("element vertex ") + 15;
-  const std::size_t n = std::stoul(header.substr(count_at, header.find('\n', count_at) - count_at));
-  std::vector<std::array<int, 3>> colours(n);
-  const std::size_t first = end + 11, stride = 3 * sizeof(double) + 3;
-  if (bytes.size() < first + n * stride) {
-    ADD_FAILURE() << "the PLY is shorter than its " << n << " vertices";
-    return {};
-  }
-  for (std::size_t v = 0; v < n; ++v)
-    for (std::size_t c = 0; c < 3; ++c) colours[v][c] = static_cast<unsigned char>(bytes[first + v * stride + 24 + c]);
-  return colours;
-}
-
 /// match's colour of a point from its place in a box: x, y, z to red, green,
 /// blue, 40 at the box's low side, 255 at its high side (cmd_match.cpp).
 std::array<int, 3> box_colour(const Eigen::RowVector3d& p, const Eigen::RowVector3d& lo, const Eigen::RowVector3d& hi) {
@@ -61,25 +42,6 @@ std::array<int, 3> box_colour(const Eigen::RowVector3d& p, const Eigen::RowVecto
   for (int k = 0; k < 3; ++k)
     c[static_cast<std::size_t>(k)] = static_cast<int>(std::lround(40.0 + 215.0 * (p[k] - lo[k]) / (hi[k] - lo[k])));
   return c;
-}
-
-struct Pair {
-  int a, b;
-};
-
-std::vector<Pair> read_pairs(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line, "a,b,cost");
-  std::vector<Pair> pairs;
-  while (std::getline(in, line)) {
-    Pair p{};
-    char comma = 0;
-    std::istringstream(line) >> p.a >> comma >> p.b;
-    pairs.push_back(p);
-  }
-  return pairs;
 }
 
 /// What curve_plot.h states of the chart's geometry.
@@ -165,7 +127,7 @@ class MatchPly : public Cli {
   }
   /// The colours of both.ply, A's rows then B's.
   void read_colours(std::vector<std::array<int, 3>>& a, std::vector<std::array<int, 3>>& b) const {
-    const auto all = ply_colours(slurp(file("both.ply")));
+    const auto all = test::ply_colors(slurp(file("both.ply")));
     ASSERT_EQ(all.size(), static_cast<std::size_t>(a_.V.rows() + b_.V.rows()));
     a.assign(all.begin(), all.begin() + a_.V.rows());
     b.assign(all.begin() + a_.V.rows(), all.end());
@@ -176,7 +138,7 @@ class MatchPly : public Cli {
 TEST_F(MatchPly, FmapColoursBByPositionAndAByItsImage) {
   const RunResult r = isc("match a.off b.off -o m.csv --ply both.ply --vertices 0 --threads 2");
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::vector<Pair> pairs = read_pairs(slurp(file("m.csv")));
+  const std::vector<test::MatchRow> pairs = test::read_match_csv(slurp(file("m.csv")));
   ASSERT_EQ(pairs.size(), static_cast<std::size_t>(a_.V.rows()));
   std::vector<std::array<int, 3>> ca, cb;
   read_colours(ca, cb);
@@ -199,12 +161,12 @@ TEST_F(MatchPly, AssignmentPaintsEachPairInTheColourOfItsPointOfA) {
   const RunResult r =
       isc("match a.off b.off -o m.csv --ply both.ply --vertices 0 --samples 60 -k 40 --threads 2 --method assignment");
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::vector<Pair> pairs = read_pairs(slurp(file("m.csv")));
+  const std::vector<test::MatchRow> pairs = test::read_match_csv(slurp(file("m.csv")));
   ASSERT_EQ(pairs.size(), 60u);
   std::vector<std::array<int, 3>> ca, cb;
   read_colours(ca, cb);
   const Eigen::RowVector3d lo = a_.V.colwise().minCoeff(), hi = a_.V.colwise().maxCoeff();
-  for (const Pair& p : pairs) {
+  for (const test::MatchRow& p : pairs) {
     const std::array<int, 3> expected = box_colour(a_.V.row(p.a), lo, hi);
     EXPECT_EQ(ca[static_cast<std::size_t>(p.a)], expected) << "A point " << p.a;
     EXPECT_EQ(cb[static_cast<std::size_t>(p.b)], expected) << "B point " << p.b << " (matched to " << p.a << ")";
