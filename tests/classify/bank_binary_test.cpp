@@ -20,9 +20,12 @@
 #include "isc/core/exceptions.h"
 #include "isc/descriptor/descriptor_io.h"
 #include "support/refusals.h"
+#include "support/same_bytes.h"
 
 namespace isc {
-namespace {
+// Named, not anonymous: the stage's test files are compiled as one unity
+// source (tests/CMakeLists.txt), and other files define some of these names.
+namespace bank_binary_test {
 
 namespace fs = std::filesystem;
 
@@ -66,10 +69,7 @@ TemplateBank full_bank() {
   return build_bank({"cat", "horse"}, members, small_options(), 2000, settings);
 }
 
-bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
-  return a.size() == b.size() && a.type() == b.type() && a.isContinuous() && b.isContinuous() &&
-         std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
-}
+using test::same_bytes;
 
 void expect_same(const TemplateBank& a, const TemplateBank& b) {
   EXPECT_EQ(to_string(a.options), to_string(b.options));
@@ -391,5 +391,5 @@ TEST_F(BankBinary, EveryFieldEditedWithoutItsChecksumIsRefused) {
   }
 }
 
-}  // namespace
+}  // namespace bank_binary_test
 }  // namespace isc

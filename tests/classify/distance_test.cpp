@@ -11,7 +11,9 @@
 #include "isc/correspondence/correspondence.h"
 
 namespace isc {
-namespace {
+// Named, not anonymous: the stage's test files are compiled as one unity
+// source (tests/CMakeLists.txt), and other files define some of these names.
+namespace distance_test {
 
 constexpr int kRows = 20, kCols = 8;
 
@@ -144,5 +146,5 @@ TEST(Distance, RefusesNoItemsAndDifferentShapes) {
   }
 }
 
-}  // namespace
+}  // namespace distance_test
 }  // namespace isc

@@ -18,7 +18,9 @@
 #include "isc/correspondence/correspondence.h"
 
 namespace isc {
-namespace {
+// Named, not anonymous: the stage's test files are compiled as one unity
+// source (tests/CMakeLists.txt), and other files define some of these names.
+namespace fused_distance_test {
 
 namespace fs = std::filesystem;
 
@@ -381,5 +383,5 @@ TEST(FusedDistance, TamperedScalesAreRefused) {
   }
 }
 
-}  // namespace
+}  // namespace fused_distance_test
 }  // namespace isc

@@ -11,7 +11,9 @@
 #include "isc/core/exceptions.h"
 
 namespace isc {
-namespace {
+// Named, not anonymous: the stage's test files are compiled as one unity
+// source (tests/CMakeLists.txt), and other files define some of these names.
+namespace matching_test {
 
 cv::Mat random_matrix(int rows, int cols, std::uint64_t seed, float lo = 0.0f, float hi = 1.0f) {
   cv::Mat m(rows, cols, CV_32FC1);
@@ -313,5 +315,5 @@ TEST(Matching, ZScoreIsInvariantToIncreasingAffineMapsPerColumn) {
   EXPECT_GT(cv::norm(normalize_columns(flipped, ColumnNormalization::ZScore), z, cv::NORM_INF), 0.5);
 }
 
-}  // namespace
+}  // namespace matching_test
 }  // namespace isc

@@ -15,19 +15,18 @@
 #include "isc/descriptor/descriptor_io.h"
 #include "support/files.h"
 #include "support/refusals.h"
+#include "support/same_bytes.h"
 
 namespace isc {
-namespace {
+// Named, not anonymous: the stage's test files are compiled as one unity
+// source (tests/CMakeLists.txt), and other files define some of these names.
+namespace template_bank_test {
 
 namespace fs = std::filesystem;
 
 constexpr int kRows = 50, kCols = 12;
 
-bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
-  if (a.size() != b.size() || a.type() != b.type()) return false;
-  const cv::Mat ca = a.isContinuous() ? a : a.clone(), cb = b.isContinuous() ? b : b.clone();
-  return std::memcmp(ca.data, cb.data, ca.total() * ca.elemSize()) == 0;
-}
+using test::same_bytes;
 
 /// The class's base pattern: uniform in [0, 1], a seed per class, so any two
 /// classes are unrelated.
@@ -959,5 +958,5 @@ TEST(Evaluate, LeaveOneOutByMatchingIsASeventhRow) {
   EXPECT_THROW(evaluate(bank, missing), InvalidInput);
 }
 
-}  // namespace
+}  // namespace template_bank_test
 }  // namespace isc

@@ -15,7 +15,9 @@
 #include "isc/core/exceptions.h"
 
 namespace isc {
-namespace {
+// Named, not anonymous: the stage's test files are compiled as one unity
+// source (tests/CMakeLists.txt), and other files define some of these names.
+namespace template_products_test {
 
 constexpr int kRows = 50, kCols = 120;
 
@@ -196,5 +198,5 @@ TEST(TemplateProducts, RefusesMixedSizesAndEmptyLists) {
   EXPECT_THROW(TemplateProducts(images, {cv::Mat::zeros(kRows, kCols, CV_64FC1)}), InvalidInput);
 }
 
-}  // namespace
+}  // namespace template_products_test
 }  // namespace isc

@@ -15,7 +15,9 @@
 #include "support/shapes.h"
 
 namespace isc {
-namespace {
+// Named, not anonymous: the stage's test files are compiled as one unity
+// source (tests/CMakeLists.txt), and other files define some of these names.
+namespace bank_cli_test {
 
 /// Small, fast descriptor parameters for synthetic shapes.
 const std::string kFast = " --vertices 0 --samples 60 -k 40 --times log:4 --field all ";
@@ -425,5 +427,5 @@ TEST_F(BankCli, ShippedThreeClassBankClassifiesTheCgalManAndBearByMatching) {
   EXPECT_EQ(j[1]["predictions"]["matching"]["class"], "teddy") << r.out;
 }
 
-}  // namespace
+}  // namespace bank_cli_test
 }  // namespace isc

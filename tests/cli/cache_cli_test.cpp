@@ -17,7 +17,9 @@
 #include "support/shapes.h"
 
 namespace isc {
-namespace {
+// Named, not anonymous: the stage's test files are compiled as one unity
+// source (tests/CMakeLists.txt), and other files define some of these names.
+namespace cache_cli_test {
 
 const std::string kFast = " --vertices 0 --samples 30 -k 30";
 
@@ -150,5 +152,5 @@ TEST_F(Cli, DescribeWarnsOfRepairsOnACacheHitAsOnAMiss) {
   EXPECT_EQ(warm.err, cold.err);
 }
 
-}  // namespace
+}  // namespace cache_cli_test
 }  // namespace isc

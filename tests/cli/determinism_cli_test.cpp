@@ -9,7 +9,9 @@
 #include "support/shapes.h"
 
 namespace isc {
-namespace {
+// Named, not anonymous: the stage's test files are compiled as one unity
+// source (tests/CMakeLists.txt), and other files define some of these names.
+namespace determinism_cli_test {
 
 const std::string kFast = " --vertices 0 --samples 60 -k 40 --times log:4 --field all ";
 
@@ -92,5 +94,5 @@ TEST_F(Determinism, Match) {
   expect_same_everywhere("match sphere0.off torus1.off -o OUT/m.csv --ply OUT/m.ply --json --vertices 0", false);
 }
 
-}  // namespace
+}  // namespace determinism_cli_test
 }  // namespace isc

@@ -13,7 +13,9 @@
 #include "support/shapes.h"
 
 namespace isc {
-namespace {
+// Named, not anonymous: the stage's test files are compiled as one unity
+// source (tests/CMakeLists.txt), and other files define some of these names.
+namespace retrieval_cli_test {
 
 const std::string kFast = " --vertices 0 --samples 60 -k 40 --times log:4 --field all --quantiles 20 ";
 
@@ -166,5 +168,5 @@ TEST_F(RetrievalCli, AFailedMeshLeavesTheOthersMeasured) {
   EXPECT_EQ(lines(slurp(file("d.csv"))), 10);
 }
 
-}  // namespace
+}  // namespace retrieval_cli_test
 }  // namespace isc

@@ -16,7 +16,9 @@
 #include "support/shapes.h"
 
 namespace isc {
-namespace {
+// Named, not anonymous: the stage's test files are compiled as one unity
+// source (tests/CMakeLists.txt), and other files define some of these names.
+namespace evaluation_test {
 
 namespace fs = std::filesystem;
 
@@ -134,5 +136,5 @@ TEST(ScorePair, TwoToscaPosesMatchFarAboveChance) {
   EXPECT_GT(curve.mean_fraction, 3.0 * chance.mean_fraction);
 }
 
-}  // namespace
+}  // namespace evaluation_test
 }  // namespace isc

@@ -12,6 +12,7 @@
 
 #include "isc/core/exceptions.h"
 #include "isc/io/mesh_io.h"
+#include "support/same_bytes.h"
 #include "support/shapes.h"
 
 namespace isc {
@@ -19,10 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
-  return a.size == b.size && a.type() == b.type() && a.isContinuous() && b.isContinuous() &&
-         std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
-}
+using test::same_bytes;
 
 struct DescribeFile : ::testing::Test {
   void SetUp() override {

@@ -19,16 +19,14 @@
 #include "isc/core/exceptions.h"
 #include "isc/descriptor/descriptor_io.h"
 #include "isc/io/mesh_io.h"
+#include "support/same_bytes.h"
 
 namespace isc {
 namespace {
 
 namespace fs = std::filesystem;
 
-bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
-  return a.size() == b.size() && a.type() == b.type() && a.isContinuous() && b.isContinuous() &&
-         std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
-}
+using test::same_bytes;
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -13,6 +13,7 @@
 #include "isc/mesh/mesh_check.h"
 #include "isc/mesh/resample.h"
 #include "isc/report/png.h"
+#include "support/same_bytes.h"
 #include "support/shapes.h"
 
 namespace isc {
@@ -34,10 +35,7 @@ std::string slurp(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
-  return a.size == b.size && a.type() == b.type() && a.isContinuous() && b.isContinuous() &&
-         std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
-}
+using test::same_bytes;
 
 TEST(Descriptor, ColumnQuantilesInterpolateBetweenRanks) {
   // 5 sorted rows read at 3 evenly spaced ranks: 0, 2 and 4 exactly; at 5

@@ -15,6 +15,7 @@
 
 #include "isc/core/exceptions.h"
 #include "isc/io/mesh_io.h"
+#include "support/files.h"
 #include "support/shapes.h"
 
 namespace isc {
@@ -114,14 +115,8 @@ TriMesh cube_with_cap() {
   return with_face(m, {0, 1, 8});
 }
 
-/// Reads a data mesh with the library's reader; false if it is missing.
-bool load_off(const std::string& path, TriMesh& mesh) {
-  if (!std::ifstream(path)) return false;
-  mesh = read_mesh(path);
-  return true;
-}
-
-std::string data(const std::string& relative) { return std::string(ISC_DATA_DIR) + "/" + relative; }
+using test::data;
+using test::load_off;
 
 #define LOAD_OR_SKIP(mesh, relative) \
   TriMesh mesh;                      \

@@ -15,19 +15,14 @@
 #include "isc/core/exceptions.h"
 #include "isc/io/mesh_io.h"
 #include "isc/mesh/mesh_check.h"
+#include "support/files.h"
 #include "support/shapes.h"
 
 namespace isc {
 namespace {
 
-/// Reads a data mesh with the library's reader; false if it is missing.
-bool load_off(const std::string& path, TriMesh& mesh) {
-  if (!std::ifstream(path)) return false;
-  mesh = read_mesh(path);
-  return true;
-}
-
-std::string data(const std::string& relative) { return std::string(ISC_DATA_DIR) + "/" + relative; }
+using test::data;
+using test::load_off;
 
 /// Lowest triangle shape quality, 4·sqrt(3)·area / Σ edge², 1 = equilateral.
 double min_quality(const TriMesh& m) {

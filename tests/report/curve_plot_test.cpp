@@ -16,7 +16,9 @@
 #include "isc/report/png.h"
 
 namespace isc {
-namespace {
+// Named, not anonymous: the stage's test files are compiled as one unity
+// source (tests/CMakeLists.txt), and other files define some of these names.
+namespace curve_plot_test {
 
 namespace fs = std::filesystem;
 
@@ -143,5 +145,5 @@ TEST(LineChart, RefusesWhatItsHeaderLists) {
   EXPECT_NO_THROW(line_chart(x, {{"a", {0.0, 1.0}}}, "", "", ""));                      // the ends are in
 }
 
-}  // namespace
+}  // namespace curve_plot_test
 }  // namespace isc

@@ -1,5 +1,5 @@
 #pragma once
-// Files for tests: meshes written into the build tree's scratch folder, and
+// Files for tests: the data folder's meshes, meshes written into the build tree's scratch folder, and
 // a small tmpfs that stands in for a full disk.
 
 #include <sys/mount.h>
@@ -8,12 +8,24 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "isc/core/mesh.h"
 #include "isc/io/mesh_io.h"
 
 namespace isc::test {
+
+/// The path of a file in the build tree's data folder (ISC_DATA_DIR):
+/// data("cgal/man.off").
+inline std::string data(const std::string& relative) { return std::string(ISC_DATA_DIR) + "/" + relative; }
+
+/// Reads a data mesh with the library's reader; false if it is missing.
+inline bool load_off(const std::string& path, TriMesh& mesh) {
+  if (!std::ifstream(path)) return false;
+  mesh = read_mesh(path);
+  return true;
+}
 
 /// `mesh` written as ISC_TEST_TMP_DIR/<folder>/<name> (the folder made if
 /// missing); returns the file's path.
