@@ -1,11 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per concept, mirroring src/isc/. Data locations are fixed
-# at configure time; tests that need absent data skip with a message.
-# Labels (ctest -L): unit (a library concept), cli (the isc tool end to
-# end), hostile (malformed input through the tool), install. The sanitizer
-# run (scripts/sanitize.sh) takes unit and hostile.
+# One test program per stage, mirroring src/isc/ (test_<stage>, its sources
+# the stage folder's *_test.cpp), compiled as one unity source: the headers,
+# GoogleTest's and Eigen's templates and the inline code the files of a stage
+# share are parsed, instantiated and generated once, not once per file, and
+# a dozen programs link and list their tests instead of fifty. A file's
+# helpers stay in its own anonymous namespace; names two files of a stage
+# both define there must differ. Data locations are fixed at configure time;
+# tests that need absent data skip with a message.
+# Labels (ctest -L): unit (a library concept), numeric (the heaviest
+# numerical kernels on analytic shapes, a program of their own per stage),
+# cli (the isc tool end to end), hostile (malformed input and faults through
+# the tool), install, python. The sanitizer run (scripts/sanitize.sh) takes
+# unit and hostile.
 # What every test program compiles with. The test programs mostly call the
 # library, which keeps the build's optimization; their own code at -O1
 # compiles a quarter faster, and the test programs are half of every build's
@@ -13,7 +21,10 @@ include(GoogleTest)
 function(isc_test_flags name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE GTest::gtest isc_warnings)
-  target_compile_options(${name} PRIVATE -O1)
+  # -O1: see above. GCC's maybe-uninitialized analysis reports Eigen's own
+  # copies (DenseStorage) once several files' code inlines together in one
+  # unity source: a false alarm that the library's -O3 build does not give.
+  target_compile_options(${name} PRIVATE -O1 -Wno-maybe-uninitialized)
   target_compile_definitions(${name} PRIVATE
     ISC_DATA_DIR="${ISC_DATA_DIR}"
     ISC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
@@ -41,15 +52,23 @@ target_precompile_headers(isc_test_pch PRIVATE
   <algorithm> <cmath> <cstdint> <filesystem> <fstream> <limits> <map> <numeric> <random> <set> <sstream>
   <string> <vector>)
 
+# isc_test(NAME SOURCES ... [DEPS ...] [LABEL unit|numeric|cli|hostile] [TOOL]):
+# a test program of one unity source; TOOL: its tests run the isc tool, so
+# building it builds the tool first.
 function(isc_test name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "TOOL" "LABEL" "SOURCES;DEPS" ${ARGN})
   if(NOT ARG_LABEL)
     set(ARG_LABEL unit)
   endif()
   add_executable(${name} ${ARG_SOURCES})
+  set_property(GLOBAL APPEND PROPERTY ISC_TEST_SOURCES ${ARG_SOURCES})
   isc_test_flags(${name})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
   target_precompile_headers(${name} REUSE_FROM isc_test_pch)
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  if(ARG_TOOL)
+    add_dependencies(${name} isc)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${ARG_LABEL})
   if(ARG_LABEL MATCHES "^(unit|hostile)$")
     set_property(GLOBAL APPEND PROPERTY ISC_SANITIZE_SUITE ${name})
@@ -57,65 +76,42 @@ function(isc_test name)
 endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
-isc_test(test_atomic_file SOURCES core/atomic_file_test.cpp DEPS isc_core)
-isc_test(test_interrupt SOURCES core/interrupt_test.cpp DEPS isc_core)
-isc_test(test_parallel SOURCES core/parallel_test.cpp DEPS isc_core)
-isc_test(test_cancel SOURCES core/cancel_test.cpp DEPS isc_core)
-isc_test(test_mesh SOURCES core/mesh_test.cpp DEPS isc_core)
-isc_test(test_mesh_io SOURCES io/mesh_io_test.cpp DEPS isc_io)
-isc_test(test_mesh_check SOURCES mesh/mesh_check_test.cpp DEPS isc_mesh isc_io)
-isc_test(test_resample SOURCES mesh/resample_test.cpp DEPS isc_mesh isc_io)
-isc_test(test_intake SOURCES mesh/intake_test.cpp DEPS isc_mesh isc_io)
-isc_test(test_laplacian SOURCES spectral/laplacian_test.cpp DEPS isc_spectral isc_mesh isc_io LABEL numeric)
-isc_test(test_spectrum SOURCES spectral/spectrum_test.cpp DEPS isc_spectral isc_mesh isc_io)
-isc_test(test_hks SOURCES spectral/hks_test.cpp DEPS isc_spectral)
-isc_test(test_wks SOURCES spectral/wks_test.cpp DEPS isc_spectral LABEL numeric)
-isc_test(test_sihks SOURCES spectral/sihks_test.cpp DEPS isc_spectral LABEL numeric)
-isc_test(test_mesh_hks SOURCES spectral/mesh_hks_test.cpp DEPS isc_spectral)
-isc_test(test_cli SOURCES cli/cli_test.cpp DEPS isc_io isc_report nlohmann_json::nlohmann_json LABEL cli)
-add_dependencies(test_cli isc)
-isc_test(test_bank_cli SOURCES cli/bank_cli_test.cpp DEPS isc_io nlohmann_json::nlohmann_json LABEL cli)
-add_dependencies(test_bank_cli isc)
-isc_test(test_retrieval_cli SOURCES cli/retrieval_cli_test.cpp DEPS isc_io nlohmann_json::nlohmann_json LABEL cli)
-add_dependencies(test_retrieval_cli isc)
-isc_test(test_determinism_cli SOURCES cli/determinism_cli_test.cpp DEPS isc_io LABEL cli)
-add_dependencies(test_determinism_cli isc)
-isc_test(test_cache_cli SOURCES cli/cache_cli_test.cpp DEPS isc_io LABEL cli)
-add_dependencies(test_cache_cli isc)
-isc_test(test_hostile_input SOURCES cli/hostile_input_test.cpp DEPS isc_io isc_classify ZLIB::ZLIB LABEL hostile)
-add_dependencies(test_hostile_input isc)
-isc_test(test_pipeline SOURCES spectral/pipeline_test.cpp DEPS isc_spectral isc_mesh isc_io)
-isc_test(test_geodesic SOURCES geodesic/geodesic_test.cpp DEPS isc_geodesic isc_mesh isc_io)
-isc_test(test_sampling SOURCES geodesic/sampling_test.cpp DEPS isc_geodesic isc_mesh isc_io)
-isc_test(test_chart SOURCES descriptor/chart_test.cpp DEPS isc_descriptor)
-isc_test(test_descriptor SOURCES descriptor/descriptor_test.cpp DEPS isc_descriptor isc_mesh isc_io)
-isc_test(test_global_descriptor SOURCES descriptor/global_descriptor_test.cpp DEPS isc_descriptor)
-isc_test(test_plot SOURCES report/plot_test.cpp DEPS isc_report)
-isc_test(test_colormap SOURCES report/colormap_test.cpp DEPS isc_report)
-isc_test(test_curve_plot SOURCES report/curve_plot_test.cpp DEPS isc_report)
-isc_test(test_manifest SOURCES io/manifest_test.cpp DEPS isc_classify)
-isc_test(test_matching SOURCES classify/matching_test.cpp DEPS isc_classify)
-isc_test(test_template_bank SOURCES classify/template_bank_test.cpp DEPS isc_classify ZLIB::ZLIB)
-isc_test(test_bank_binary SOURCES classify/bank_binary_test.cpp DEPS isc_classify ZLIB::ZLIB)
-isc_test(test_template_products SOURCES classify/template_products_test.cpp DEPS isc_classify)
-isc_test(test_distance SOURCES classify/distance_test.cpp DEPS isc_classify)
-isc_test(test_retrieval SOURCES classify/retrieval_test.cpp DEPS isc_classify)
-isc_test(test_e_measure_depth SOURCES classify/e_measure_depth_test.cpp DEPS isc_classify)
-isc_test(test_fused_distance SOURCES classify/fused_distance_test.cpp DEPS isc_classify)
-isc_test(test_descriptor_cache SOURCES descriptor/descriptor_cache_test.cpp DEPS isc_classify)
-isc_test(test_describe_file SOURCES descriptor/describe_file_test.cpp DEPS isc_descriptor)
-isc_test(test_functional_map SOURCES fmap/functional_map_test.cpp DEPS isc_correspondence LABEL numeric)
-isc_test(test_assignment SOURCES correspondence/assignment_test.cpp DEPS isc_correspondence)
-isc_test(test_correspondence SOURCES correspondence/correspondence_test.cpp DEPS isc_correspondence isc_mesh isc_io)
-isc_test(test_evaluation SOURCES correspondence/evaluation_test.cpp DEPS isc_correspondence)
-isc_test(test_match_cli SOURCES cli/match_cli_test.cpp DEPS isc_io nlohmann_json::nlohmann_json LABEL cli)
-add_dependencies(test_match_cli isc)
-isc_test(test_output_safety SOURCES cli/output_safety_test.cpp DEPS isc_io LABEL hostile)
-add_dependencies(test_output_safety isc)
-isc_test(test_promises_cli SOURCES cli/promises_cli_test.cpp DEPS isc_io isc_report nlohmann_json::nlohmann_json LABEL cli)
-add_dependencies(test_promises_cli isc)
-isc_test(test_cost_limits_cli SOURCES cli/cost_limits_test.cpp DEPS isc_io LABEL cli)
-add_dependencies(test_cost_limits_cli isc)
+isc_test(test_core DEPS isc_core SOURCES
+  core/atomic_file_test.cpp core/cancel_test.cpp core/interrupt_test.cpp core/mesh_test.cpp core/parallel_test.cpp)
+isc_test(test_io DEPS isc_io isc_classify SOURCES io/manifest_test.cpp io/mesh_io_test.cpp)
+isc_test(test_mesh DEPS isc_mesh isc_io SOURCES mesh/intake_test.cpp mesh/mesh_check_test.cpp mesh/resample_test.cpp)
+isc_test(test_spectral DEPS isc_spectral isc_mesh isc_io SOURCES
+  spectral/hks_test.cpp spectral/mesh_hks_test.cpp spectral/pipeline_test.cpp spectral/spectrum_test.cpp)
+isc_test(test_spectral_numeric LABEL numeric DEPS isc_spectral isc_mesh isc_io SOURCES
+  spectral/laplacian_test.cpp spectral/sihks_test.cpp spectral/wks_test.cpp)
+isc_test(test_geodesic DEPS isc_geodesic isc_mesh isc_io SOURCES geodesic/geodesic_test.cpp geodesic/sampling_test.cpp)
+isc_test(test_descriptor DEPS isc_descriptor isc_classify isc_mesh isc_io SOURCES
+  descriptor/chart_test.cpp descriptor/describe_file_test.cpp descriptor/descriptor_cache_test.cpp
+  descriptor/descriptor_test.cpp descriptor/global_descriptor_test.cpp)
+isc_test(test_report DEPS isc_report SOURCES report/colormap_test.cpp report/curve_plot_test.cpp report/plot_test.cpp)
+isc_test(test_classify DEPS isc_classify ZLIB::ZLIB SOURCES
+  classify/bank_binary_test.cpp classify/distance_test.cpp classify/e_measure_depth_test.cpp
+  classify/fused_distance_test.cpp classify/matching_test.cpp classify/retrieval_test.cpp
+  classify/template_bank_test.cpp classify/template_products_test.cpp)
+isc_test(test_fmap_numeric LABEL numeric DEPS isc_correspondence SOURCES fmap/functional_map_test.cpp)
+isc_test(test_correspondence DEPS isc_correspondence isc_mesh isc_io SOURCES
+  correspondence/assignment_test.cpp correspondence/correspondence_test.cpp correspondence/evaluation_test.cpp)
+isc_test(test_cli LABEL cli TOOL DEPS isc_io isc_report nlohmann_json::nlohmann_json SOURCES
+  cli/bank_cli_test.cpp cli/cache_cli_test.cpp cli/cli_test.cpp cli/cost_limits_test.cpp
+  cli/determinism_cli_test.cpp cli/match_cli_test.cpp cli/promises_cli_test.cpp cli/retrieval_cli_test.cpp)
+isc_test(test_hostile LABEL hostile TOOL DEPS isc_io isc_classify ZLIB::ZLIB SOURCES
+  cli/hostile_input_test.cpp cli/output_safety_test.cpp)
+
+# Every *_test.cpp of the stage folders is in a program: a file left out
+# would pass by never running.
+get_property(_registered GLOBAL PROPERTY ISC_TEST_SOURCES)
+file(GLOB_RECURSE _test_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS *_test.cpp)
+list(FILTER _test_files EXCLUDE REGEX "^(fuzz|install)/")
+foreach(file IN LISTS _test_files)
+  if(NOT file IN_LIST _registered)
+    message(FATAL_ERROR "tests/${file} is in no test program: add it to its stage's isc_test() in tests/CMakeLists.txt")
+  endif()
+endforeach()
 
 # What scripts/sanitize.sh builds for CI's run: the tool and the unit and
 # hostile-input programs. Label numeric: the heaviest numerical kernels on
