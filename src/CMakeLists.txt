@@ -5,13 +5,36 @@
 # isc_library(STAGE SOURCES ... [DEPS ...]): the static library isc_STAGE
 # (alias isc::STAGE) of one folder isc/STAGE/. Every part includes headers
 # from src/ as "isc/<stage>/<name>.h", installed as <isc/<stage>/<name>.h>.
+# CGAL: the part's own sources use CGAL (linked privately, kept out of its
+# headers), so they compile with CGAL's flags.
 function(isc_library stage)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "CGAL" "" "SOURCES;DEPS" ${ARGN})
   add_library(isc_${stage} STATIC ${ARG_SOURCES})
   add_library(isc::${stage} ALIAS isc_${stage})
   target_include_directories(isc_${stage} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(isc_${stage} PUBLIC Eigen3::Eigen ${ARG_DEPS} PRIVATE isc_warnings)
+  if(ARG_CGAL)
+    target_link_libraries(isc_${stage} PRIVATE CGAL::CGAL)
+  elseif(TARGET isc_pch)
+    target_precompile_headers(isc_${stage} REUSE_FROM isc_pch)
+  endif()
 endfunction()
+
+# Eigen, OpenCV's core and the standard headers the parts include, parsed
+# once for all of them, in isc_pch: the parsing was two thirds of a typical
+# source's compile time, and that time falls by a third (core/mesh.cpp 1.7
+# to 1.1 s, classify/classify.cpp 3.5 to 2.5 s). The parts that use CGAL
+# compile with its flags and without: its own headers, precompiled, took
+# longer to load in each of their sources than they saved. Not in the
+# libFuzzer build, whose coverage flags differ from file to file.
+if(NOT ISC_FUZZ)
+  add_library(isc_pch OBJECT pch.cpp)
+  target_link_libraries(isc_pch PRIVATE Eigen3::Eigen opencv_core isc_warnings)
+  target_precompile_headers(isc_pch PRIVATE
+    <Eigen/Core> <Eigen/Geometry> <Eigen/SparseCore> <opencv2/core.hpp>
+    <algorithm> <array> <atomic> <cmath> <cstddef> <cstdint> <cstdio> <cstring> <filesystem> <fstream> <functional>
+    <limits> <map> <memory> <mutex> <numeric> <optional> <sstream> <string> <utility> <vector>)
+endif()
 
 # isc_fuzz_coverage(SOURCES...): with ISC_FUZZ, libFuzzer coverage for the
 # sources the fuzz targets (tests/fuzz) read through: the mesh readers and

@@ -1,7 +1,6 @@
 # Geodesic distances (CGAL's heat method and exact geodesics) and farthest-
 # point sampling.
-isc_library(geodesic SOURCES geodesic.cpp sampling.cpp DEPS isc_core)
-target_link_libraries(isc_geodesic PRIVATE CGAL::CGAL)
+isc_library(geodesic CGAL SOURCES geodesic.cpp sampling.cpp DEPS isc_core)
 if(ISC_SANITIZE MATCHES "undefined")
   # CGAL 5.5's Eigen_sparse_matrix() leaves m_is_symmetric uninitialized and
   # Heat_method_3 swaps such a member with a fresh matrix: UBSan's "load of a
