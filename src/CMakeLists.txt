@@ -26,7 +26,7 @@ endfunction()
 
 # Stages in the order they depend on each other: each folder's
 # CMakeLists.txt names the stages it builds on.
-set(ISC_STAGES core io report mesh spectral geodesic descriptor fmap correspondence classify)
+set(ISC_STAGES core io report mesh spectral geodesic descriptor fmap correspondence classify pipeline)
 foreach(stage IN LISTS ISC_STAGES)
   add_subdirectory(isc/${stage})
 endforeach()

@@ -117,6 +117,11 @@ add_dependencies(test_promises_cli isc)
 isc_test(test_cost_limits_cli SOURCES cli/cost_limits_test.cpp DEPS isc_io LABEL cli)
 add_dependencies(test_cost_limits_cli isc)
 
+# The pipeline stage (src/isc/pipeline): one program for the stage.
+isc_test(test_pipeline_stage SOURCES pipeline/describe_batch_test.cpp pipeline/bank_conformance_test.cpp
+         pipeline/scoring_test.cpp pipeline/output_check_test.cpp pipeline/bank_assembly_test.cpp
+         pipeline/match_evaluation_test.cpp DEPS isc_pipeline)
+
 # What scripts/sanitize.sh builds for CI's run: the tool and the unit and
 # hostile-input programs. Label numeric: the heaviest numerical kernels on
 # analytic shapes (Laplacians, WKS, SI-HKS, functional maps), whose test
