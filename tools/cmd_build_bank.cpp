@@ -11,6 +11,8 @@
 #include "isc/core/atomic_file.h"
 #include "isc/descriptor/descriptor_io.h"
 #include "isc/io/manifest.h"
+#include "isc/pipeline/bank_assembly.h"
+#include "isc/pipeline/output_check.h"
 #include "progress.h"
 
 namespace isc::cli {
@@ -74,6 +76,24 @@ std::string png_name(const TemplateBank& bank, std::size_t t) {
   return name + ".png";
 }
 
+/// The bank of the manifest's meshes, as build-bank's protocol has it
+/// (bank_assembly.h), its failures in the command line's terms.
+TemplateBank assembled_bank(const BuildBankOptions& o, const BankMembers& members, const DescriptorOptions& descriptor,
+                            const BankSettings& settings) {
+  try {
+    check_bank_members(o.manifest, members, o.skip_failed);
+  } catch (const EveryMeshFailed& e) {
+    if (e.single) throw AlreadyReported(e.what());
+    throw;
+  } catch (const SomeMeshesFailed& e) {
+    // The others' descriptors are in the cache, so a second run after a fix is quick.
+    throw Error(failure_summary(o.manifest, e.failed, e.listed, "meshes",
+                                "; no bank written (--skip-failed builds it from the others)"));
+  }
+  ProgressLine line;
+  return assemble_bank(members, descriptor, o.intake.vertices, settings, o.batch.threads, line.callbacks());
+}
+
 void run_build_bank(const BuildBankOptions& o) {
   const DescriptorOptions descriptor = checked_descriptor_options(o.descriptor);
   BankSettings settings;
@@ -84,31 +104,12 @@ void run_build_bank(const BuildBankOptions& o) {
   check_outputs({{"-o", o.output}}, inputs_with_members({}, {o.manifest}));
   if (!o.png_dir.empty()) check_output_folder(o.png_dir);
   const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
-  const std::vector<std::string> classes = manifest_classes(entries);
 
   std::vector<std::string> paths;
   for (const auto& e : entries) paths.push_back(e.file);
-  const BatchResult described = describe_meshes(paths, o.intake, descriptor, o.batch, settings.points);
-  std::vector<LabelledDescriptor> members;
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    if (!described.descriptors[i]) continue;
-    const int label = static_cast<int>(std::find(classes.begin(), classes.end(), entries[i].label) - classes.begin());
-    members.push_back({*described.descriptors[i], label, entries[i].file, described.points[i], described.globals[i]});
-  }
-  if (members.empty() && entries.size() == 1) throw AlreadyReported(described.errors.front());
-  if (members.empty()) throw Error(o.manifest + ": every mesh failed; no bank written");
-  // A bank short of some members is a different bank (a class may
-  // be missing altogether): only on request. The others' descriptors
-  // are in the cache, so a second run after a fix is quick.
-  if (described.failed > 0 && !o.skip_failed)
-    throw Error(failure_summary(o.manifest, described.failed, entries.size(), "meshes",
-                                "; no bank written (--skip-failed builds it from the others)"));
-  const TemplateBank bank = build_bank(classes, members, descriptor, o.intake.vertices, settings, o.batch.threads);
-  for (std::size_t c = 0; c < classes.size(); ++c) {
-    bool has = false;
-    for (const auto& t : bank.templates) has = has || t.label == static_cast<int>(c);
-    if (!has) warn("class '" + classes[c] + "' has no template: all its meshes failed");
-  }
+  const BankMembers members =
+      bank_members(entries, describe_meshes(paths, o.intake, descriptor, o.batch, settings.points));
+  const TemplateBank bank = assembled_bank(o, members, descriptor, settings);
   if (!o.png_dir.empty()) {  // pictures first: the bank is the result a failure must not leave
     make_output_folder(o.png_dir);
     for (std::size_t t = 0; t < bank.templates.size(); ++t)
@@ -116,11 +117,11 @@ void run_build_bank(const BuildBankOptions& o) {
   }
   write_bank(o.output, bank, o.format == "auto" ? bank_format_for(o.output) : from_string<BankFormat>(o.format));
   std::ostringstream line;
-  line << "wrote " << o.output << " (" << classes.size() << " classes, " << bank.templates.size() << " templates, mode "
-       << to_string(o.mode) << ", from " << members.size() << " meshes)";
+  line << "wrote " << o.output << " (" << members.classes.size() << " classes, " << bank.templates.size()
+       << " templates, mode " << to_string(o.mode) << ", from " << members.members.size() << " meshes)";
   report(line.str());
-  if (described.failed > 0)
-    throw Error(failure_summary(o.manifest, described.failed, entries.size(), "meshes",
+  if (!members.errors.empty())
+    throw Error(failure_summary(o.manifest, members.errors.size(), entries.size(), "meshes",
                                 "; the bank was built from the others"));
 }
 

@@ -6,12 +6,14 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "batch.h"
 #include "isc/classify/classify.h"
 #include "isc/classify/distance.h"
 #include "isc/classify/template_bank.h"
+#include "isc/pipeline/scoring.h"
 #include "progress.h"
 
 namespace isc::cli {
@@ -35,11 +37,20 @@ std::string format_score(double score) {
   return out.str();
 }
 
-/// The metrics asked for (none unless --by template).
-std::vector<MatchMetric> chosen_metrics(const ClassifyOptions& o, ScoringMethod by) {
-  if (by != ScoringMethod::Template) return {};
-  if (o.metric == "all") return all_metrics();
-  return {from_string<MatchMetric>(o.metric)};
+/// The scoring asked for (query_scoring) with the flags' wording of its errors.
+QueryScoring chosen_scoring(const ClassifyOptions& o, const std::string& bank_path, const TemplateBank& bank) {
+  std::optional<ScoringMethod> by;
+  if (!o.by.empty()) by = from_string<ScoringMethod>(o.by);
+  std::optional<std::vector<MatchMetric>> metrics;
+  if (o.batch.was_given("metric"))
+    metrics = o.metric == "all" ? all_metrics() : std::vector<MatchMetric>{from_string<MatchMetric>(o.metric)};
+  try {
+    return query_scoring(bank, by, metrics);
+  } catch (const ScoringConflict&) {
+    throw UsageError("--metric goes with --by template");
+  } catch (const ScoringUnavailable& e) {
+    throw UsageError(bank_path + ": " + e.what());
+  }
 }
 
 /// Prints each prediction of one mesh (unless --json) and returns them as
@@ -69,26 +80,16 @@ void run_classify(ClassifyOptions o) {
   // Descriptors are computed with the bank's parameters; an explicit
   // option that disagrees is refused rather than silently ignored.
   conform_to_bank(bank_path, bank, o.batch, o.descriptor, o.intake);
-  // --metric alone asks for template matching under that metric.
-  const ScoringMethod by = !o.by.empty()                 ? from_string<ScoringMethod>(o.by)
-                           : o.batch.was_given("metric") ? ScoringMethod::Template
-                                                         : default_scoring(bank);
-  const bool by_points = by == ScoringMethod::Matching || by == ScoringMethod::Fused;  // both match point sets
-  if (by != ScoringMethod::Template && o.batch.was_given("metric"))
-    throw UsageError("--metric goes with --by template");
-  if (const std::string why = scoring_unavailable(bank, by); !why.empty()) throw UsageError(bank_path + ": " + why);
-  const std::vector<MatchMetric> metrics = chosen_metrics(o, by);
-
-  const BatchResult described =
-      describe_meshes(o.meshes, o.intake, bank.options, o.batch, by_points ? bank.settings.points : 0);
+  const QueryScoring scoring = chosen_scoring(o, bank_path, bank);
+  const BatchResult described = describe_meshes(o.meshes, o.intake, bank.options, o.batch, scoring.points);
   nlohmann::json report = nlohmann::json::array();
   for (std::size_t i = 0; i < o.meshes.size(); ++i) {
     if (!described.descriptors[i]) {
       report.push_back({{"file", o.meshes[i]}, {"error", described.errors[i]}});
       continue;
     }
-    const auto results = classify_query(bank, by, metrics, *described.descriptors[i], described.points[i],
-                                        described.globals[i], o.batch.threads);
+    const auto results = classify_query(bank, scoring.by, scoring.metrics, *described.descriptors[i],
+                                        described.points[i], described.globals[i], o.batch.threads);
     report.push_back({{"file", o.meshes[i]}, {"predictions", show_predictions(o, bank, o.meshes[i], results)}});
   }
   if (o.json) print_json(report);

@@ -16,6 +16,7 @@
 #include "isc/classify/classify.h"
 #include "isc/classify/template_bank.h"
 #include "isc/core/atomic_file.h"
+#include "isc/pipeline/output_check.h"
 #include "isc/report/plot.h"
 #include "progress.h"
 

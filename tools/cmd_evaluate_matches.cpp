@@ -8,15 +8,12 @@
 
 #include <cstdio>
 #include <iostream>
-#include <map>
-#include <mutex>
 #include <nlohmann/json.hpp>
-#include <optional>
 
 #include "common.h"
-#include "isc/core/parallel.h"
 #include "isc/correspondence/correspondence.h"
-#include "isc/io/manifest.h"
+#include "isc/pipeline/match_evaluation.h"
+#include "isc/pipeline/output_check.h"
 #include "isc/report/curve_plot.h"
 #include "isc/report/plot.h"
 #include "match_common.h"
@@ -37,103 +34,13 @@ struct EvaluateOptions {
   MatchOptions match;
 };
 
-struct PairResult {
-  std::size_t a = 0, b = 0;  ///< manifest rows
-  PairScore score;
-  std::string error;  ///< non-empty when the pair failed
-};
-
 std::string fixed(double v, int decimals) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
   return buffer;
 }
 
-/// The meshes of `entries` that some pair uses, prepared by
-/// describe(file, threads per mesh) on `threads` threads (left-over
-/// threads go to each mesh); empty where one failed (reported as it
-/// happens).
-template <typename Shape, typename Describe>
-std::vector<std::optional<Shape>> describe_used(const std::vector<ManifestEntry>& entries,
-                                                const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
-                                                int threads, const Describe& describe) {
-  std::vector<std::size_t> used;
-  for (std::size_t i = 0; i < entries.size(); ++i)
-    for (const auto& p : pairs)
-      if (p.first == i || p.second == i) {
-        used.push_back(i);
-        break;
-      }
-  std::vector<std::optional<Shape>> shapes(entries.size());
-  const int chart_threads = threads_per_item(threads, used.size());
-  Progress progress("described", used.size());
-  parallel_for(used.size(), threads, [&](std::size_t k) {
-    const std::size_t i = used[k];
-    std::string error;
-    try {
-      shapes[i] = describe(entries[i].file, chart_threads);
-    } catch (const Error& e) {
-      error = e.what();
-    } catch (const std::bad_alloc&) {
-      error = entries[i].file + ": out of memory while preparing it for matching";
-    }
-    progress.finish(error);
-  });
-  return shapes;
-}
-
-/// Every pair scored by score(A, B, seed + k) for pair k; a pair whose
-/// mesh failed is "skipped", one that fails itself is reported as it
-/// happens.
-template <typename Shape, typename Score>
-std::vector<PairResult> score_pairs(const EvaluateOptions& o, const std::vector<ManifestEntry>& entries,
-                                    const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
-                                    const std::vector<std::optional<Shape>>& shapes, int threads, const Score& score) {
-  std::vector<PairResult> results(pairs.size());
-  Progress progress("matched pairs:", pairs.size());
-  parallel_for(pairs.size(), threads, [&](std::size_t k) {
-    const auto [i, j] = pairs[k];
-    PairResult& r = results[k];
-    r.a = i;
-    r.b = j;
-    if (shapes[i] && shapes[j]) {
-      try {
-        r.score = score(*shapes[i], *shapes[j], o.seed + k);
-      } catch (const Error& e) {
-        r.error = e.what();
-      }
-    } else {
-      r.error = "skipped: " + (shapes[i] ? entries[j].file : entries[i].file) + " failed";
-    }
-    progress.finish(r.error.rfind("skipped", 0) == 0 ? std::string() : r.error);
-  });
-  return results;
-}
-
-/// The curves over every match of the pairs that worked.
-struct Pooled {
-  ErrorCurve curve, chance;
-  std::size_t failed_pairs = 0;
-};
-
-Pooled pool(const std::vector<PairResult>& results, const std::string& manifest) {
-  std::vector<double> all, all_chance;
-  Pooled pooled;
-  for (const auto& r : results) {
-    if (!r.error.empty()) {
-      ++pooled.failed_pairs;
-      continue;
-    }
-    all.insert(all.end(), r.score.errors.begin(), r.score.errors.end());
-    all_chance.insert(all_chance.end(), r.score.chance.begin(), r.score.chance.end());
-  }
-  if (all.empty()) throw Error(manifest + ": every pair failed");
-  pooled.curve = error_curve(all);
-  pooled.chance = error_curve(all_chance);
-  return pooled;
-}
-
-void write_plot(const std::string& path, const Pooled& p, std::size_t pairs) {
+void write_plot(const std::string& path, const MatchEvaluation& p, std::size_t pairs) {
   const cv::Mat image =
       line_chart(p.curve.thresholds,
                  {{"isc match (mean " + fixed(p.curve.mean_fraction, 3) + ")", p.curve.fraction},
@@ -144,8 +51,9 @@ void write_plot(const std::string& path, const Pooled& p, std::size_t pairs) {
   write_png(path, image);
 }
 
-void print_json_report(const EvaluateOptions& o, const std::vector<ManifestEntry>& entries,
-                       const std::vector<PairResult>& results, const Pooled& p) {
+void print_json_report(const EvaluateOptions& o, const MatchEvaluation& p) {
+  const std::vector<ManifestEntry>& entries = p.entries;
+  const std::vector<PairResult>& results = p.pairs;
   nlohmann::json per_pair = nlohmann::json::array();
   for (const auto& r : results) {
     nlohmann::json item = {{"a", entries[r.a].file}, {"b", entries[r.b].file}, {"class", entries[r.a].label}};
@@ -179,8 +87,9 @@ void print_json_report(const EvaluateOptions& o, const std::vector<ManifestEntry
   print_json(report);
 }
 
-void print_text_report(const EvaluateOptions& o, const std::vector<ManifestEntry>& entries,
-                       const std::vector<PairResult>& results, const Pooled& p) {
+void print_text_report(const EvaluateOptions& o, const MatchEvaluation& p) {
+  const std::vector<ManifestEntry>& entries = p.entries;
+  const std::vector<PairResult>& results = p.pairs;
   const ErrorCurve &curve = p.curve, &chance = p.chance;
   std::cout << "# " << results.size() - p.failed_pairs << " unordered same-class pairs (A the earlier manifest row), "
             << curve.count << " matches; error = geodesic distance on resampled B / sqrt(area B)\n";
@@ -207,37 +116,23 @@ void print_text_report(const EvaluateOptions& o, const std::vector<ManifestEntry
 void run_evaluate_matches(const EvaluateOptions& o) {
   const DescriptorOptions descriptor = checked_match_options(o.match);
   check_outputs({{"--plot", o.plot}}, inputs_with_members({}, {o.manifest}));
-  const std::vector<ManifestEntry> entries = read_manifest(o.manifest);
-  std::vector<std::string> labels;
-  for (const auto& entry : entries) labels.push_back(entry.label);
-  const std::vector<std::pair<std::size_t, std::size_t>> pairs = same_class_pairs(labels);
-  if (pairs.empty()) throw InvalidInput(o.manifest + ": no two meshes share a class, so nothing to match");
-
-  const int threads = resolve_threads(o.threads);
-  std::vector<PairResult> results;
-  if (o.match.method == MatchMethod::FunctionalMap) {
-    const auto shapes = describe_used<DenseShape>(entries, pairs, threads, [&](const std::string& file, int) {
-      return read_dense_shape(file, o.intake, o.match.dense, repair_warnings(file));
-    });
-    const int pair_threads = threads_per_item(threads, pairs.size());
-    results = score_pairs(
-        o, entries, pairs, shapes, threads, [&](const DenseShape& a, const DenseShape& b, unsigned long long seed) {
-          return score_dense_map(a, b, dense_match(a, b, o.match.dense, pair_threads), o.samples, seed);
-        });
-  } else {
-    const auto shapes = describe_used<PointShape>(entries, pairs, threads, [&](const std::string& file, int chart) {
-      return describe_points(file, o.intake, descriptor, o.match.dense_rows, chart, repair_warnings(file));
-    });
-    results = score_pairs(o, entries, pairs, shapes, threads, score_pair);
-  }
-  const Pooled pooled = pool(results, o.manifest);
-  if (!o.plot.empty()) write_plot(o.plot, pooled, pairs.size());
+  MatchEvaluationOptions run;
+  run.seed = o.seed;
+  run.threads = o.threads;
+  run.error_samples = o.samples;
+  ProgressLine line;
+  const MatchEvaluation evaluation =
+      o.match.method == MatchMethod::FunctionalMap
+          ? evaluate_dense_matches(o.manifest, o.intake, o.match.dense, run, line.callbacks())
+          : evaluate_point_matches(o.manifest, o.intake, descriptor, o.match.dense_rows, run, line.callbacks());
+  if (!o.plot.empty()) write_plot(o.plot, evaluation, evaluation.pairs.size());
   if (o.json)
-    print_json_report(o, entries, results, pooled);
+    print_json_report(o, evaluation);
   else
-    print_text_report(o, entries, results, pooled);
+    print_text_report(o, evaluation);
   // A failed mesh fails (skips) its pairs.
-  if (pooled.failed_pairs > 0) throw Error(failure_summary(o.manifest, pooled.failed_pairs, pairs.size(), "pairs"));
+  if (evaluation.failed_pairs > 0)
+    throw Error(failure_summary(o.manifest, evaluation.failed_pairs, evaluation.pairs.size(), "pairs"));
 }
 
 }  // namespace

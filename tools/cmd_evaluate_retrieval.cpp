@@ -18,6 +18,8 @@
 #include "isc/classify/distance.h"
 #include "isc/classify/retrieval.h"
 #include "isc/core/atomic_file.h"
+#include "isc/pipeline/output_check.h"
+#include "isc/pipeline/scoring.h"
 #include "isc/report/curve_plot.h"
 #include "isc/report/plot.h"
 #include "progress.h"
@@ -55,32 +57,26 @@ RetrievalSetup set_up_retrieval(RetrievalOptions& o) {
   RetrievalSetup s;
   s.bank_path = o.bank.empty() ? default_bank_path() : o.bank;
   const TemplateBank bank = read_bank(s.bank_path);
-  s.descriptor = bank.options;
-  for_each_parameter([&](const auto& p) {
-    if (o.batch.was_given(p.name)) s.descriptor.*p.member = o.descriptor.*p.member;
-  });
-  // Another row order than the bank's sorted one keeps a row per sample
-  // unless --quantiles says otherwise.
-  if (o.batch.was_given("order") && !o.batch.was_given("quantiles") && s.descriptor.order != RowOrder::ColumnSorted)
-    s.descriptor.quantiles = 0;
-  s.descriptor = checked_descriptor_options(s.descriptor);
-  if (!o.batch.was_given("vertices")) o.intake.vertices = bank.vertices;
-  s.scoring = o.scoring;
-  if (!o.batch.was_given("normalization")) s.scoring.normalization = bank.settings.normalization;
-  // --metric alone asks for template matching under that metric.
-  if (!o.batch.was_given("by"))
-    s.scoring.by = o.batch.was_given("metric") ? ScoringMethod::Template : default_scoring(bank);
-  const bool matching = s.scoring.by == ScoringMethod::Matching;
-  const bool by_points = matching || s.scoring.by == ScoringMethod::Fused;  // both match point sets
-  if (by_points && (o.batch.was_given("metric") || o.batch.was_given("normalization")))
-    throw UsageError("--metric and --normalization go with --by template");
-  if (!by_points && o.batch.was_given("points")) throw UsageError("--points goes with --by matching or fused");
-  if (by_points)
-    s.points = o.batch.was_given("points") ? o.points
-               : bank.settings.points > 0  ? bank.settings.points
-                                           : default_bank_points(s.descriptor);
-  if (by_points && s.points < 1) throw UsageError("--points must be at least 1 with --by matching or fused");
-  s.description = matching ? "matching on " + std::to_string(s.points) + " points"
+  PairScoring scoring;
+  try {
+    scoring = pair_scoring(bank, o.batch.given, o.descriptor, o.scoring, o.points, o.intake);
+  } catch (const ScoringConflict& e) {
+    switch (e.kind) {
+      case ScoringConflict::Kind::TemplateOnly:
+        throw UsageError("--metric and --normalization go with --by template");
+      case ScoringConflict::Kind::PointsOnly:
+        throw UsageError("--points goes with --by matching or fused");
+      case ScoringConflict::Kind::NoPoints:
+        throw UsageError("--points must be at least 1 with --by matching or fused");
+    }
+    throw;
+  } catch (const ParameterError& e) {
+    throw UsageError(e.what());
+  }
+  s.descriptor = scoring.descriptor;
+  s.scoring = scoring.scoring;
+  s.points = scoring.points;
+  s.description = s.scoring.by == ScoringMethod::Matching ? "matching on " + std::to_string(s.points) + " points"
                   : s.scoring.by == ScoringMethod::Fused
                       ? "fused (matching on " + std::to_string(s.points) + " points, Shape-DNA, shell harmonics)"
                       : to_string(s.scoring.metric) + ", " + to_string(s.scoring.normalization) + " columns";
@@ -197,7 +193,8 @@ void run_evaluate_retrieval(RetrievalOptions o) {
   RetrievalRun run;
   const std::vector<LabelledDescriptor> items = describe_retrieval_items(o, setup, run);
   {
-    Progress progress("ranked", items.size());
+    ProgressLine line;
+    StageProgress progress(line.callbacks(), "ranked", items.size());
     run.distances = pairwise_distances(items, setup.scoring, o.batch.threads,
                                        [&progress](std::size_t, std::size_t) { progress.finish(); });
   }

@@ -1,6 +1,5 @@
 #include "common.h"
 
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,16 +7,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <type_traits>
 
 #include "isc/core/atomic_file.h"
-#include "isc/io/manifest.h"
 #include "isc/io/mesh_io.h"
 #include "isc/mesh/mesh_check.h"
 #include "isc/mesh/resample.h"
+#include "isc/pipeline/output_check.h"
 #include "progress.h"
 
 namespace isc::cli {
@@ -138,56 +136,13 @@ void warn(const std::string& message) { report("warning: " + message); }
 
 void check_outputs(const std::vector<std::pair<std::string, std::string>>& outputs,
                    const std::vector<std::string>& inputs) {
-  namespace fs = std::filesystem;
-  const auto where = [](const std::string& path) {
-    std::error_code ec;
-    fs::path same = fs::weakly_canonical(fs::absolute(path, ec), ec);
-    return ec ? fs::path(path).lexically_normal() : same;
-  };
-  // Each input once, by where its links lead and by its inode (hard links).
-  struct Input {
-    fs::path at;
-    bool exists = false;
-    dev_t device = 0;
-    ino_t inode = 0;
-  };
-  const auto identify = [&](const std::string& path) {
-    Input id{where(path)};
-    struct stat s;
-    if (::stat(path.c_str(), &s) == 0) id = {id.at, true, s.st_dev, s.st_ino};
-    return id;
-  };
-  std::vector<Input> read;
-  if (std::any_of(outputs.begin(), outputs.end(), [](const auto& o) { return !o.second.empty(); }))
-    for (const std::string& input : inputs)
-      if (!input.empty()) read.push_back(identify(input));
-  std::vector<std::pair<std::string, fs::path>> seen;
-  for (const auto& [option, path] : outputs) {
-    if (path.empty()) continue;
-    const Input out = identify(path);
-    for (const Input& in : read)
-      if (in.at == out.at || (in.exists && out.exists && in.device == out.device && in.inode == out.inode))
-        throw UsageError(option + " " + path + " is an input of this command: it would be overwritten");
-    check_output_path(path);
-    const fs::path here = where(path);
-    for (const auto& [other, at] : seen)
-      if (at == here) throw UsageError(other + " and " + option + " name the same file " + path);
-    seen.emplace_back(option, here);
+  try {
+    isc::check_outputs(outputs, inputs);
+  } catch (const OutputConflict& e) {
+    if (e.kind == OutputConflict::Kind::IsInput)
+      throw UsageError(e.name + " " + e.path + " is an input of this command: it would be overwritten");
+    throw UsageError(e.other + " and " + e.name + " name the same file " + e.path);
   }
-}
-
-std::vector<std::string> inputs_with_members(std::vector<std::string> inputs,
-                                             const std::vector<std::string>& manifests) {
-  for (const std::string& manifest : manifests) {
-    if (manifest.empty()) continue;
-    inputs.push_back(manifest);
-    try {
-      for (const ManifestEntry& entry : read_manifest(manifest)) inputs.push_back(entry.file);
-    } catch (const Error&) {
-      // The command reports it when it reads the manifest, before any output.
-    }
-  }
-  return inputs;
 }
 
 void add_mesh_options(CLI::App& app, MeshOptions& options) {
@@ -209,11 +164,6 @@ RepairNotes repair_warnings(const std::string& path) {
 
 TriMesh prepare_mesh(const std::string& path, const MeshOptions& options) {
   return intake_mesh(path, options, repair_warnings(path));
-}
-
-int threads_per_item(int threads, std::size_t items) {
-  const std::size_t busy = std::min(std::max<std::size_t>(items, 1), static_cast<std::size_t>(std::max(threads, 1)));
-  return std::max(1, threads / static_cast<int>(busy));
 }
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }

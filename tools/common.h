@@ -111,11 +111,6 @@ CLI::Option* add_enum_text_option(CLI::App& app, const std::string& flag, std::s
   return app.add_option(flag, value, help)->check(CLI::IsMember(names))->capture_default_str();
 }
 
-/// The threads each of `items` jobs may use when `threads` run them at
-/// once: the threads left over when there are fewer jobs than threads go to
-/// each job (the charts of one mesh); at least 1.
-int threads_per_item(int threads, std::size_t items);
-
 /// True when stderr is a terminal (progress is shown only then).
 bool stderr_is_terminal();
 
@@ -170,18 +165,11 @@ void print_json(const nlohmann::json& j);
 /// Prints "isc: warning: <message>" on stderr, on one line.
 void warn(const std::string& message);
 
-/// Checks a command's output files before it computes: each non-empty path
-/// must be writable (check_output_path: IoError), no two options may name
-/// one file, and no output may be one of the `inputs` (the same path, or the
-/// same file through a link: UsageError). `outputs`: {option name, path}.
+/// isc::check_outputs (isc/pipeline/output_check.h: each non-empty path
+/// writable, IoError; none an input, none named twice) with its conflicts
+/// a UsageError. `outputs`: {option name, path}; `inputs` as
+/// inputs_with_members gives them for commands that read manifests.
 void check_outputs(const std::vector<std::pair<std::string, std::string>>& outputs,
                    const std::vector<std::string>& inputs = {});
-
-/// `inputs`, the `manifests` and every mesh each of them lists: what a
-/// command that reads those manifests reads, for check_outputs. A manifest
-/// that cannot be read lists nothing here (the command reports it when it
-/// reads it, before writing anything).
-std::vector<std::string> inputs_with_members(std::vector<std::string> inputs,
-                                             const std::vector<std::string>& manifests);
 
 }  // namespace isc::cli

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "common.h"
+#include "isc/pipeline/describe_batch.h"
 
 namespace isc::cli {
 
@@ -48,6 +49,21 @@ void Progress::print(const std::string& line) {
   if (redraw) std::cerr << "\r\033[K";
   std::cerr << line << '\n';
   if (redraw) live->draw();
+}
+
+ProgressLine::ProgressLine() {
+  callbacks_.on_stage = [this](const std::string& stage, std::size_t total) {
+    line_.reset();
+    line_.emplace(stage, total);
+  };
+  callbacks_.on_progress = [this](std::size_t done, std::size_t total, const std::string& error) {
+    if (!line_) return;
+    line_->finish(error);
+    if (done == total) line_.reset();
+  };
+  callbacks_.on_warning = [](const std::string& text) {
+    warn(text == kNoCacheWarning ? text + " (give --cache DIR)" : text);
+  };
 }
 
 std::string failure_summary(const std::string& where, std::size_t failed, std::size_t total, const std::string& things,

@@ -5,7 +5,10 @@
 
 #include <cstddef>
 #include <mutex>
+#include <optional>
 #include <string>
+
+#include "isc/pipeline/progress.h"
 
 namespace isc::cli {
 
@@ -37,6 +40,22 @@ class Progress {
   std::size_t total_;
   bool shown_;
   std::size_t done_ = 0, failed_ = 0;
+};
+
+/// The pipeline's ProgressCallbacks (isc/pipeline/progress.h) as the
+/// command line shows them: a Progress line per stage, each failure
+/// reported as it happens, warnings as warn() prints them. One at a time,
+/// like Progress.
+class ProgressLine {
+ public:
+  ProgressLine();
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+  const ProgressCallbacks& callbacks() const { return callbacks_; }
+
+ private:
+  std::optional<Progress> line_;  ///< the current stage's, until its last item ends
+  ProgressCallbacks callbacks_;
 };
 
 /// "<where>: <failed> of <total> <things> failed<tail>" (no "<where>: "
