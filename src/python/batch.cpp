@@ -12,6 +12,8 @@
 #include "describing.h"
 #include "isc/classify/template_bank.h"
 #include "isc/io/manifest.h"
+#include "isc/pipeline/bank_assembly.h"
+#include "isc/pipeline/output_check.h"
 
 namespace isc::python {
 
@@ -78,23 +80,8 @@ int default_bank_points_py(const py::kwargs& kwargs) {
   return default_bank_points(checked(a.descriptor));
 }
 
-/// build_bank of the gathered members [(source, label, described)] and
-/// write_bank, as build-bank does; returns (classes, templates).
-py::tuple write_bank_py(const py::object& out, const std::vector<std::string>& classes, const py::list& members,
-                        const std::string& mode, const std::string& normalization, int points,
-                        const std::string& format, const py::kwargs& kwargs) {
-  const std::string path = path_argument(out, "out");
-  DescribeArguments a;
-  Keywords keywords("build_bank");
-  add_describe_keywords(keywords, a);
-  keywords.apply(kwargs);
-  a.descriptor = checked(a.descriptor);
-  BankSettings settings;
-  settings.mode = enum_named<BankMode>(mode, "mode");
-  settings.normalization = enum_named<ColumnNormalization>(normalization, "normalization");
-  settings.points = points;
-  const BankFormat bank_format =
-      format == "auto" ? bank_format_for(path) : enum_named<BankFormat>(format, "format", " (or auto)");
+/// The gathered members [(source, label, described)] as the pipeline's.
+std::vector<LabelledDescriptor> members_of(const py::list& members) {
   std::vector<LabelledDescriptor> items;
   for (const py::handle member : members) {
     const auto t = member.cast<py::tuple>();
@@ -108,12 +95,80 @@ py::tuple write_bank_py(const py::object& out, const std::vector<std::string>& c
     item.global.harmonics = floats_of(described[3]);
     items.push_back(std::move(item));
   }
+  return items;
+}
+
+/// check_bank_members, its refusals worded for build_bank's keywords.
+void check_members(const std::string& manifest, const BankMembers& members, bool skip_failed) {
+  try {
+    check_bank_members(manifest, members, skip_failed);
+  } catch (const EveryMeshFailed& e) {
+    if (e.single) throw;
+    throw InvalidInput(std::string(e.what()) + " (first: " + e.first_error + ")");
+  } catch (const SomeMeshesFailed& e) {
+    throw InvalidInput(std::string(e.what()) + " (skip_failed=True builds it from the others; first: " + e.first_error +
+                       ")");
+  }
+}
+
+/// build-bank's protocol (bank_assembly.h) on the gathered members of
+/// `manifest` [(source, label, described)] and the failures (`errors`, of
+/// `listed` rows): refused as build-bank refuses it, else each failure a
+/// UserWarning "<error> (left out of the bank)" and the bank built and
+/// written as build-bank writes it; returns (classes, templates).
+py::tuple write_bank_py(const py::object& out, const py::object& manifest_path, const std::vector<std::string>& classes,
+                        const py::list& members, const std::vector<std::string>& errors, std::size_t listed,
+                        const std::string& mode, const std::string& normalization, int points,
+                        const std::string& format, bool skip_failed, const py::kwargs& kwargs) {
+  const std::string path = path_argument(out, "out"), manifest = path_argument(manifest_path, "manifest");
+  DescribeArguments a;
+  Keywords keywords("build_bank");
+  add_describe_keywords(keywords, a);
+  keywords.apply(kwargs);
+  a.descriptor = checked(a.descriptor);
+  BankSettings settings;
+  settings.mode = enum_named<BankMode>(mode, "mode");
+  settings.normalization = enum_named<ColumnNormalization>(normalization, "normalization");
+  settings.points = points;
+  const BankFormat bank_format =
+      format == "auto" ? bank_format_for(path) : enum_named<BankFormat>(format, "format", " (or auto)");
+  BankMembers gathered;
+  gathered.classes = classes;
+  gathered.members = members_of(members);
+  gathered.errors = errors;
+  gathered.listed = listed;
+  check_members(manifest, gathered, skip_failed);
+  for (const std::string& error : errors)  // stack level 2: build_bank's caller
+    if (PyErr_WarnEx(PyExc_UserWarning, (error + " (left out of the bank)").c_str(), 2) != 0)
+      throw py::error_already_set();
   const TemplateBank bank = without_gil(path, [&](const RepairNotes&) {
-    TemplateBank built = build_bank(classes, items, a.descriptor, a.intake.vertices, settings, a.threads);
+    TemplateBank built = assemble_bank(gathered, a.descriptor, a.intake.vertices, settings, a.threads);
     write_bank(path, built, bank_format);
     return built;
   });
   return py::make_tuple(bank.classes.size(), bank.templates.size());
+}
+
+/// check_outputs: the outputs [(name, path)] can be written and none is
+/// one of `inputs`, by any path or link; a conflict is a UsageError.
+void check_outputs_py(const py::list& outputs, const py::list& inputs) {
+  std::vector<std::pair<std::string, std::string>> named;
+  for (const py::handle output : outputs) {
+    const auto t = output.cast<py::tuple>();
+    named.emplace_back(t[0].cast<std::string>(), path_argument(t[1], t[0].cast<std::string>()));
+  }
+  std::vector<std::string> read;
+  for (const py::handle input : inputs) read.push_back(path_argument(input, "input"));
+  without_gil(named.empty() ? std::string() : named.front().second, [&](const RepairNotes&) {
+    try {
+      check_outputs(named, read);
+    } catch (const OutputConflict& e) {
+      if (e.kind == OutputConflict::Kind::IsInput)
+        throw UsageError(e.name + " " + e.path + " is an input of this call: it would be overwritten");
+      throw UsageError(e.other + " and " + e.name + " name the same file " + e.path);
+    }
+    return 0;
+  });
 }
 
 }  // namespace
@@ -122,8 +177,9 @@ void add_batch_functions(py::module_& m) {
   m.def("_read_manifest", &read_manifest_py, "manifest"_a);
   m.def("_describe_member", &describe_member_py, "mesh"_a, "points"_a = 0);
   m.def("_default_bank_points", &default_bank_points_py);
-  m.def("_write_bank", &write_bank_py, "out"_a, "classes"_a, "members"_a, "mode"_a, "normalization"_a, "points"_a,
-        "format"_a);
+  m.def("_write_bank", &write_bank_py, "out"_a, "manifest"_a, "classes"_a, "members"_a, "errors"_a, "listed"_a,
+        "mode"_a, "normalization"_a, "points"_a, "format"_a, "skip_failed"_a);
+  m.def("_check_outputs", &check_outputs_py, "outputs"_a, "inputs"_a);
 }
 
 }  // namespace isc::python

@@ -28,6 +28,8 @@
 #include "isc/descriptor/descriptor_io.h"
 #include "isc/io/mesh_io.h"
 #include "isc/mesh/intake.h"
+#include "isc/pipeline/bank_conformance.h"
+#include "isc/pipeline/scoring.h"
 #include "isc/spectral/laplacian.h"
 #include "isc/spectral/mesh_hks.h"
 
@@ -179,25 +181,12 @@ class Bank {
     add_cache(keywords, a.cache);
     keywords.apply(kwargs);
     // Queries are prepared and described like the templates, as
-    // `isc classify` has them (conform_to_bank).
-    if (a.intake.vertices != bank_.vertices)
-      throw UsageError(path_ + ": the bank's meshes were resampled to " + std::to_string(bank_.vertices) +
-                       " vertices, not " + std::to_string(a.intake.vertices));
+    // `isc classify` has them.
     a.descriptor = bank_.options;
-
-    const bool metric_given = !metric.is_none();
-    const ScoringMethod method = !by.is_none()  ? enum_named<ScoringMethod>(string_argument(by, "by"), "by")
-                                 : metric_given ? ScoringMethod::Template
-                                                : default_scoring(bank_);
-    if (method != ScoringMethod::Template && metric_given) throw UsageError("metric goes with by='template'");
-    if (const std::string why = scoring_unavailable(bank_, method); !why.empty()) throw UsageError(path_ + ": " + why);
-    std::vector<MatchMetric> metrics;
-    if (method == ScoringMethod::Template) {
-      const std::string name = metric_given ? string_argument(metric, "metric") : "ccoeff_normed";
-      metrics = name == "all" ? all_metrics()
-                              : std::vector<MatchMetric>{enum_named<MatchMetric>(name, "metric", " (or all)")};
-    }
-    const int points = method != ScoringMethod::Template ? bank_.settings.points : 0;  // fused matches points too
+    const QueryScoring scoring = conformed_scoring(a.intake, kwargs.contains("vertices"), metric, by);
+    const int points = scoring.points;
+    const ScoringMethod method = scoring.by;
+    const std::vector<MatchMetric>& metrics = scoring.metrics;
     if (const std::string why = point_rows_unavailable(bank_.options, points); !why.empty())
       throw UsageError(path_ + ": " + why);
 
@@ -224,6 +213,37 @@ class Bank {
   }
 
  private:
+  /// The pipeline's conform_to_bank and query_scoring for a query of
+  /// `intake`, their errors in Python's terms.
+  QueryScoring conformed_scoring(IntakeOptions& intake, bool vertices_given, const py::object& metric,
+                                 const py::object& by) const {
+    try {
+      conform_to_bank(bank_, vertices_given ? std::vector<std::string>{"vertices"} : std::vector<std::string>{},
+                      bank_.options, intake);
+    } catch (const BankConformanceError& e) {
+      throw UsageError(path_ + ": " + e.what());
+    }
+    std::optional<ScoringMethod> method;
+    if (!by.is_none()) method = enum_named<ScoringMethod>(string_argument(by, "by"), "by");
+    // The metric's name is read once it is known to go with the method.
+    std::optional<std::vector<MatchMetric>> metrics;
+    if (!metric.is_none()) metrics.emplace();
+    QueryScoring scoring;
+    try {
+      scoring = query_scoring(bank_, method, metrics);
+    } catch (const ScoringConflict&) {
+      throw UsageError("metric goes with by='template'");
+    } catch (const ScoringUnavailable& e) {
+      throw UsageError(path_ + ": " + e.what());
+    }
+    if (!metric.is_none()) {
+      const std::string name = string_argument(metric, "metric");
+      scoring.metrics = name == "all" ? all_metrics()
+                                      : std::vector<MatchMetric>{enum_named<MatchMetric>(name, "metric", " (or all)")};
+    }
+    return scoring;
+  }
+
   std::string path_;
   TemplateBank bank_;
 };

@@ -130,3 +130,16 @@ def test_build_bank_never_writes_over_its_manifest_or_a_mesh_it_lists(collection
         with pytest.raises(isc.UsageError, match="is an input of this call"):
             isc.dask.build_bank(manifest, out, **OPTIONS)
     assert open(member, "rb").read() == before
+
+
+def test_build_bank_checks_out_before_any_mesh_is_described(collection, tmp_path):
+    # As build-bank -o, by the same library check: a destination that cannot be written fails
+    # at once, not after the meshes (here one that fails too) were described.
+    folder, paths, _ = collection
+    broken = folder / "broken-early.off"
+    broken.write_text("OFF\n3 1 0\n0 0 0\n")
+    manifest = tmp_path / "early.csv"
+    manifest.write_text("file,class\n%s,thin\n%s,fat\n" % (paths["thin-1"], broken))
+    for out in (tmp_path / "no" / "such" / "b.iscbank", tmp_path):
+        with pytest.raises(isc.InvalidInput, match="^" + str(out) + ": "):
+            isc.dask.build_bank(str(manifest), str(out), **OPTIONS)

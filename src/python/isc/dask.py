@@ -16,9 +16,7 @@ described once, by any worker or by the command line, is not described
 again. Needs Debian's python3-distributed for a client.
 """
 
-import os
 import sys
-import warnings
 
 from . import _isc
 
@@ -88,17 +86,6 @@ def describe_many(paths, client=None, **options):
     return dict(zip(paths, _map(_describe, paths, client, options=options)))
 
 
-def _same_file(a, b):
-    """Whether the paths a and b name one file: the same path once links are
-    resolved, or the same inode (hard links)."""
-    try:
-        if os.path.realpath(a) == os.path.realpath(b):
-            return True
-        return os.path.exists(a) and os.path.exists(b) and os.path.samefile(a, b)
-    except (OSError, TypeError, ValueError):
-        return False
-
-
 def build_bank(manifest, out, client=None, mode="all", normalization="zscore", points=None, format="auto",
                skip_failed=False, **options):
     """Writes the template bank of a labelled manifest (CSV with header
@@ -111,28 +98,19 @@ def build_bank(manifest, out, client=None, mode="all", normalization="zscore", p
     written (isc.InvalidInput naming the manifest and the first failure)
     unless skip_failed, which builds it from the others and warns of each
     failure. Returns the bank written, as an isc.Bank."""
-    from . import Bank, InvalidInput, UsageError
+    from . import Bank
 
     if points is None:
         points = _isc._default_bank_points(**options)
     entries, classes = _isc._read_manifest(manifest)
     files = [file for file, _, _ in entries]
     # As build-bank -o: no bank replaces the manifest or a mesh it lists, by any path or link.
-    for source in [manifest] + files:
-        if _same_file(out, source):
-            raise UsageError("out %s is an input of this call: it would be overwritten" % os.fsdecode(out))
+    _isc._check_outputs([("out", out)], [manifest] + files)
     results = _map(_member, files, client, points=points, options=options)
-    failed = [error for error, _ in results if error is not None]
+    errors = [error for error, _ in results if error is not None]
     members = [(file, classes.index(label), described)
                for (file, label, _), (error, described) in zip(entries, results) if error is None]
-    if not members and len(entries) == 1:
-        raise InvalidInput(failed[0])
-    if not members:
-        raise InvalidInput("%s: every mesh failed; no bank written (first: %s)" % (manifest, failed[0]))
-    if failed and not skip_failed:
-        raise InvalidInput("%s: %d of %d meshes failed; no bank written (skip_failed=True builds it from the "
-                           "others; first: %s)" % (manifest, len(failed), len(entries), failed[0]))
-    for error in failed:
-        warnings.warn("%s (left out of the bank)" % error, stacklevel=2)
-    _isc._write_bank(out, classes, members, mode, normalization, points, format, **options)
+    # Refused, warned of and built as build-bank does (the library's protocol).
+    _isc._write_bank(out, manifest, classes, members, errors, len(entries), mode, normalization, points, format,
+                     skip_failed, **options)
     return Bank(out)
