@@ -44,8 +44,8 @@ class Progress {
 
 /// The pipeline's ProgressCallbacks (isc/pipeline/progress.h) as the
 /// command line shows them: a Progress line per stage, each failure
-/// reported as it happens, warnings as warn() prints them. One at a time,
-/// like Progress.
+/// reported as it happens, warnings as warn() prints them (kNoCacheWarning
+/// with the flag that gives a cache). One at a time, like Progress.
 class ProgressLine {
  public:
   ProgressLine();
