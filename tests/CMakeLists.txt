@@ -96,6 +96,9 @@ isc_test(test_classify DEPS isc_classify ZLIB::ZLIB SOURCES
 isc_test(test_fmap_numeric LABEL numeric DEPS isc_correspondence SOURCES fmap/functional_map_test.cpp)
 isc_test(test_correspondence DEPS isc_correspondence isc_mesh isc_io SOURCES
   correspondence/assignment_test.cpp correspondence/correspondence_test.cpp correspondence/evaluation_test.cpp)
+isc_test(test_pipeline DEPS isc_pipeline SOURCES
+  pipeline/bank_assembly_test.cpp pipeline/bank_conformance_test.cpp pipeline/describe_batch_test.cpp
+  pipeline/match_evaluation_test.cpp pipeline/output_check_test.cpp pipeline/scoring_test.cpp)
 isc_test(test_cli LABEL cli TOOL DEPS isc_io isc_report nlohmann_json::nlohmann_json SOURCES
   cli/bank_cli_test.cpp cli/cache_cli_test.cpp cli/cli_test.cpp cli/cost_limits_test.cpp
   cli/determinism_cli_test.cpp cli/match_cli_test.cpp cli/promises_cli_test.cpp cli/retrieval_cli_test.cpp)
