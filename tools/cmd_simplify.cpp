@@ -32,13 +32,10 @@ Command make_simplify_command(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "simplify", "Repair and resample a mesh to a fixed vertex count (CGAL quadric edge collapse)");
   app->add_option("mesh", options->mesh, "Mesh file (.off, .ply, .obj, .stl)")->required();
-  app->add_option("-n,--vertices", options->intake.vertices, "Target vertex count (0 keeps the mesh)")
-      ->capture_default_str();
   app->add_option("-o,--output", options->output, "Output mesh (.ply, .off or .obj)")->required();
-  app->add_flag("--strict", options->intake.strict, "Refuse a mesh with problems instead of repairing it");
-  app->add_option("--max-input-vertices", options->intake.max_input_vertices,
-                  "Refuse an input mesh with more vertices than this (0: no limit)")
-      ->capture_default_str();
+  Binding binding;
+  binding.aliases = {{"vertices", "n"}};
+  add_mesh_options(*app, options->intake, binding);
   return {app, [options] { run_simplify(*options); }};
 }
 

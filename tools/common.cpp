@@ -190,17 +190,8 @@ std::vector<std::string> inputs_with_members(std::vector<std::string> inputs,
   return inputs;
 }
 
-void add_mesh_options(CLI::App& app, MeshOptions& options) {
-  for_each_intake_parameter([&](const auto& p) {
-    auto& value = options.*p.member;
-    if constexpr (std::is_same_v<std::decay_t<decltype(value)>, bool>) {
-      app.add_flag("--" + std::string(p.name), value, p.help);
-    } else {
-      CLI::Option* option = app.add_option("--" + std::string(p.name), value, p.help);
-      if (p.max != 0) option->check(CLI::Range(std::size_t{0}, p.max));
-      option->capture_default_str();
-    }
-  });
+void add_mesh_options(CLI::App& app, MeshOptions& options, const Binding& binding) {
+  add_parameter_options(app, options, binding);
 }
 
 RepairNotes repair_warnings(const std::string& path) {
@@ -218,75 +209,7 @@ int threads_per_item(int threads, std::size_t items) {
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
-namespace {
-
-/// Adds the command-line option of one descriptor parameter.
-class ParameterOption {
- public:
-  ParameterOption(CLI::App& app, DescriptorOptions& options) : app_(app), options_(options) {}
-
-  void operator()(const DescriptorParameter<int>& p) {
-    CLI::Option* option = app_.add_option(flags(p), options_.*p.member, p.help)->capture_default_str();
-    if (p.min <= p.max) option->check(CLI::Range(static_cast<int>(p.min), static_cast<int>(p.max)));
-  }
-  void operator()(const DescriptorParameter<bool>& p) { app_.add_flag(flags(p), options_.*p.member, p.help); }
-  void operator()(const DescriptorParameter<std::vector<double>>& p) {
-    app_.add_option(flags(p), options_.*p.member, p.help)->delimiter(',')->capture_default_str();
-  }
-  void operator()(const DescriptorParameter<HksOptions>& p) {
-    HksOptions& hks = options_.*p.member;
-    const CLI::Validator parses(
-        [](std::string& text) {
-          try {
-            hks_options_from_string(text);
-            return std::string();
-          } catch (const InvalidInput& e) {
-            return std::string(e.what());
-          }
-        },
-        "");
-    app_.add_option_function<std::string>(
-            flags(p), [&hks](const std::string& text) { hks = hks_options_from_string(text); }, p.help)
-        ->check(parses)
-        ->default_str(parameter_text(hks));
-  }
-  void operator()(const DescriptorParameter<std::vector<SignatureKind>>& p) {
-    std::vector<SignatureKind>& kinds = options_.*p.member;
-    const CLI::Validator parses(
-        [](std::string& text) {
-          try {
-            signatures_from_string(text);
-            return std::string();
-          } catch (const InvalidInput& e) {
-            return std::string(e.what());
-          }
-        },
-        "");
-    app_.add_option_function<std::string>(
-            flags(p), [&kinds](const std::string& text) { kinds = signatures_from_string(text); },
-            std::string(p.help) + ": " + enum_help<SignatureKind>())
-        ->check(parses)
-        ->default_str(parameter_text(kinds));
-  }
-  template <typename E>
-  void operator()(const DescriptorParameter<E>& p) {
-    add_enum_option(app_, flags(p), options_.*p.member, p.help);
-  }
-
- private:
-  template <typename T>
-  static std::string flags(const DescriptorParameter<T>& p) {
-    return (p.alias != nullptr ? "-" + std::string(p.alias) + "," : std::string()) + "--" + p.name;
-  }
-  CLI::App& app_;
-  DescriptorOptions& options_;
-};
-
-}  // namespace
-
-void add_descriptor_options(CLI::App& app, DescriptorOptions& options) {
-  for_each_parameter(ParameterOption(app, options));
-}
+void add_descriptor_options(CLI::App& app, DescriptorOptions& options) { add_parameter_options(app, options); }
 
 void add_chart_threads_option(CLI::App& app, int& threads) {
   app.add_option("--threads", threads, "Threads for the charts (0: one per core); the output is the same for any")

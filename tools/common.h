@@ -21,6 +21,7 @@
 #include "isc/spectral/laplacian.h"
 #include "isc/spectral/mesh_hks.h"
 #include "isc/spectral/spectrum.h"
+#include "parameter_options.h"
 
 namespace isc::cli {
 
@@ -44,7 +45,8 @@ Command make_evaluate_retrieval_command(CLI::App& parent);
 
 /// The intake options (isc/mesh/intake.h) as the commands that compute name them.
 using MeshOptions = IntakeOptions;
-void add_mesh_options(CLI::App& app, MeshOptions& options);
+/// An option per intake parameter (for_each_intake_parameter).
+void add_mesh_options(CLI::App& app, MeshOptions& options, const Binding& binding = {});
 
 /// Shows each repair made to `path` as a warning on stderr ("isc: warning:
 /// <path>: <note>").
@@ -83,6 +85,19 @@ MeshSpectrumOptions mesh_spectrum_options(const SpectralOptions& options);
 /// setting its member of `options` as it is parsed; the defaults shown are
 /// `options`' values.
 void add_descriptor_options(CLI::App& app, DescriptorOptions& options);
+/// options.validate(), its InvalidInput a UsageError whose message names
+/// each parameter of the table as its flag ("--select-at 50 is beyond
+/// --zoomout-to 40").
+template <typename Options>
+const Options& checked_options(const Options& options) {
+  try {
+    options.validate();
+  } catch (const InvalidInput& e) {
+    throw UsageError(flags_named<Options>(e.what()));
+  }
+  return options;
+}
+
 /// --threads for the charts of one mesh (0: one per core).
 void add_chart_threads_option(CLI::App& app, int& threads);
 /// `options` once validated; a bad combination is a UsageError.

@@ -20,6 +20,7 @@
 #include "isc/core/interrupt.h"
 #include "isc/core/mesh.h"
 #include "isc/core/parallel.h"
+#include "isc/core/parameter.h"
 #include "isc/core/version.h"
 #include "isc/correspondence/assignment.h"
 #include "isc/correspondence/correspondence.h"

@@ -67,22 +67,6 @@ Faces faces_of(const py::handle& value, Eigen::Index vertices) {
   return F;
 }
 
-std::string underscored(std::string name) {
-  for (char& c : name)
-    if (c == '-') c = '_';
-  return name;
-}
-
-/// A library refusal of a value (InvalidInput) as the caller's mistake.
-template <typename F>
-auto as_usage(const std::string& name, F&& f) {
-  try {
-    return f();
-  } catch (const InvalidInput& e) {
-    throw UsageError(name + ": " + e.what());
-  }
-}
-
 /// x, unless it is NaN or infinite: no option of isc's takes those, and a
 /// range check (x < lo) lets NaN through.
 double finite_argument(double x, const std::string& name) {
@@ -101,10 +85,6 @@ double real_argument(const py::handle& value, const std::string& name) {
   return finite_argument(x, name);
 }
 
-namespace {
-
-/// A list or tuple of numbers, or text in the command line's spelling
-/// ("0.1,0.2"), as doubles.
 std::vector<double> reals_argument(const py::handle& value, const std::string& name) {
   std::vector<double> values;
   if (py::isinstance<py::str>(value)) {
@@ -133,7 +113,12 @@ std::vector<double> reals_argument(const py::handle& value, const std::string& n
   return values;
 }
 
-/// Names joined by '+' ("hks+wks") from text as it is or a list of names.
+std::string underscored(std::string name) {
+  for (char& c : name)
+    if (c == '-') c = '_';
+  return name;
+}
+
 std::string joined_names(const py::handle& value, const std::string& name) {
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
   if (!py::isinstance<py::sequence>(value) || py::isinstance<py::bytes>(value))
@@ -143,54 +128,6 @@ std::string joined_names(const py::handle& value, const std::string& name) {
     text += (text.empty() ? "" : "+") + string_argument(item, name);
   return text;
 }
-
-/// Sets one descriptor parameter from a Python value.
-class ParameterSetter {
- public:
-  ParameterSetter(Keywords& keywords, DescriptorOptions& options) : keywords_(keywords), options_(options) {}
-
-  void operator()(const DescriptorParameter<int>& p) {
-    const long long lo = p.min <= p.max ? p.min : 0, hi = p.min <= p.max ? p.max : INT_MAX;
-    add(p, [lo, hi](int& member, const py::handle& v, const std::string& name) {
-      member = static_cast<int>(int_argument(v, name, lo, hi));
-    });
-  }
-  void operator()(const DescriptorParameter<bool>& p) {
-    add(p, [](bool& member, const py::handle& v, const std::string& name) { member = bool_argument(v, name); });
-  }
-  void operator()(const DescriptorParameter<std::vector<double>>& p) {
-    add(p, [](std::vector<double>& member, const py::handle& v, const std::string& name) {
-      member = reals_argument(v, name);
-    });
-  }
-  void operator()(const DescriptorParameter<HksOptions>& p) {
-    add(p, [](HksOptions& member, const py::handle& v, const std::string& name) { member = times_argument(v, name); });
-  }
-  void operator()(const DescriptorParameter<std::vector<SignatureKind>>& p) {
-    add(p, [](std::vector<SignatureKind>& member, const py::handle& v, const std::string& name) {
-      const std::string text = joined_names(v, name);
-      member = as_usage(name, [&] { return signatures_from_string(text); });
-    });
-  }
-  template <typename E>
-  void operator()(const DescriptorParameter<E>& p) {
-    add(p, [](E& member, const py::handle& v, const std::string& name) {
-      member = enum_named<E>(string_argument(v, name), name);
-    });
-  }
-
- private:
-  template <typename T, typename Set>
-  void add(const DescriptorParameter<T>& p, Set set) {
-    const std::string name = underscored(p.name);
-    T& member = options_.*p.member;
-    keywords_.add(name, [&member, set, name](const py::handle& v) { set(member, v, name); });
-  }
-  Keywords& keywords_;
-  DescriptorOptions& options_;
-};
-
-}  // namespace
 
 HksOptions times_argument(const py::handle& value, const std::string& name) {
   // A list of times is the command line's list: one parser for both.
@@ -265,26 +202,19 @@ std::string string_argument(const py::handle& value, const std::string& name) {
   return value.cast<std::string>();
 }
 
-void Keywords::add_descriptor(DescriptorOptions& options) { for_each_parameter(ParameterSetter(*this, options)); }
+void Keywords::add_descriptor(DescriptorOptions& options) { add_parameters(options); }
 
-void Keywords::add_intake(IntakeOptions& options) {
-  for_each_intake_parameter([&](const auto& p) {
-    auto& member = options.*p.member;
-    const std::string name = underscored(p.name);
-    if constexpr (std::is_same_v<std::decay_t<decltype(member)>, bool>) {
-      add(name, [&member, name](const py::handle& v) { member = bool_argument(v, name); });
-    } else {
-      const long long hi = p.max != 0 ? static_cast<long long>(p.max) : LLONG_MAX;
-      add(name, [&member, name, hi](const py::handle& v) {
-        member = static_cast<std::size_t>(int_argument(v, name, 0, hi));
-      });
-    }
-  });
-}
+void Keywords::add_intake(IntakeOptions& options) { add_parameters(options); }
 
 void Keywords::add_threads(int& threads) {
   add("threads",
       [&threads](const py::handle& v) { threads = static_cast<int>(int_argument(v, "threads", 0, kMaxThreads)); });
+}
+
+std::vector<std::string> Keywords::names() const {
+  std::vector<std::string> out;
+  for (const auto& [name, set] : setters_) out.push_back(name);
+  return out;
 }
 
 void Keywords::apply(const py::kwargs& kwargs) const {

@@ -7,19 +7,23 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <climits>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <map>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "interrupts.h"
 #include "isc/core/enum_table.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/mesh.h"
+#include "isc/core/parameter.h"
 #include "isc/descriptor/descriptor_options.h"
 #include "isc/mesh/intake.h"
 #include "isc/spectral/hks.h"
@@ -72,6 +76,13 @@ class Keywords {
   void add_descriptor(DescriptorOptions& options);
   /// vertices, strict and max_input_vertices (for_each_intake_parameter).
   void add_intake(IntakeOptions& options);
+  /// A keyword per parameter of Options' table (parameter.h), its name
+  /// underscored ("zoomout_to"), its range the table's; `automatic`: counts
+  /// with an automatic choice also take "auto".
+  template <typename Options>
+  void add_parameters(Options& options, bool automatic = false);
+  /// The names it takes, sorted.
+  std::vector<std::string> names() const;
   /// threads: 0 (one per core) to the command line's limit.
   void add_threads(int& threads);
 
@@ -103,9 +114,123 @@ E enum_named(const std::string& text, const std::string& name, const std::string
   }
 }
 
+/// The command line's name in Python's spelling: '_' for '-'.
+std::string underscored(std::string name);
+
+/// A list or tuple of numbers, or text in the command line's spelling
+/// ("0.1,0.2"), as doubles.
+std::vector<double> reals_argument(const py::handle& value, const std::string& name);
+
+/// Names joined by '+' ("hks+wks") from text as it is or a list of names.
+std::string joined_names(const py::handle& value, const std::string& name);
+
+/// A library refusal of a value (InvalidInput) as the caller's mistake.
+template <typename F>
+auto as_usage(const std::string& name, F&& f) {
+  try {
+    return f();
+  } catch (const InvalidInput& e) {
+    throw UsageError(name + ": " + e.what());
+  }
+}
+
 /// HKS times: the command line's text ("log", "seed", "log:N", "t1,t2")
 /// or a list of times.
 HksOptions times_argument(const py::handle& value, const std::string& name);
+
+/// Sets one parameter of a table from a Python value: counts as ints in
+/// the table's range (no range: 0 to the type's largest), reals finite and
+/// in range, flags as bools, enums by name, lists as lists (or, for reals,
+/// the command line's "0.1,0.2"; for counts, one int), times and
+/// signatures as the command line's text or a list.
+template <typename Options>
+class ParameterSetter {
+ public:
+  ParameterSetter(Keywords& keywords, Options& options, bool automatic)
+      : keywords_(keywords), options_(options), automatic_(automatic) {}
+
+  template <typename T>
+  void operator()(const Parameter<Options, T>& p) {
+    const std::string name = underscored(p.name);
+    T& member = value_of(options_, p);
+    bool* automatic = p.automatic != nullptr && automatic_ ? &(options_.*p.automatic) : nullptr;
+    const long long lo = p.has_range() ? p.min : 0;
+    const long long hi = p.has_range() ? p.max : largest<T>();
+    keywords_.add(name, [&member, automatic, name, lo, hi](const py::handle& v) {
+      if constexpr (std::is_same_v<T, bool>) {
+        member = bool_argument(v, name);
+      } else if constexpr (std::is_enum_v<T>) {
+        member = enum_named<T>(string_argument(v, name), name);
+      } else if constexpr (std::is_same_v<T, HksOptions>) {
+        member = times_argument(v, name);
+      } else if constexpr (std::is_same_v<T, std::vector<SignatureKind>>) {
+        const std::string text = joined_names(v, name);
+        member = as_usage(name, [&] { return signatures_from_string(text); });
+      } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+        member = reals_argument(v, name);
+      } else if constexpr (std::is_floating_point_v<T>) {
+        const T x = real_argument(v, name);
+        if (x < lo || x > hi)
+          throw UsageError(name + ": " + py::str(v).cast<std::string>() + " is not in [" + std::to_string(lo) + ", " +
+                           std::to_string(hi) + "]");
+        member = x;
+      } else if constexpr (std::is_integral_v<T>) {
+        if (automatic != nullptr && py::isinstance<py::str>(v) && v.cast<std::string>() == "auto") {
+          *automatic = true;
+          return;
+        }
+        member = static_cast<T>(int_argument(v, name, lo, hi));
+      } else {  // a list of counts, or one
+        T items;
+        if (PyIndex_Check(v.ptr()) && !py::isinstance<py::bool_>(v)) {
+          items.push_back(static_cast<typename T::value_type>(int_argument(v, name, lo, hi)));
+        } else {
+          if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v))
+            throw UsageError(name + ": expected an integer or a list of integers");
+          for (const py::handle k : py::reinterpret_borrow<py::sequence>(v))
+            items.push_back(static_cast<typename T::value_type>(int_argument(k, name, lo, hi)));
+        }
+        if (items.empty()) throw UsageError(name + ": no value given");
+        member = items;
+      }
+    });
+  }
+
+ private:
+  template <typename T>
+  static long long largest() {
+    if constexpr (std::is_integral_v<T>)
+      return static_cast<long long>(std::min<unsigned long long>(std::numeric_limits<T>::max(), LLONG_MAX));
+    else
+      return LLONG_MAX;
+  }
+  Keywords& keywords_;
+  Options& options_;
+  bool automatic_;
+};
+
+template <typename Options>
+void Keywords::add_parameters(Options& options, bool automatic) {
+  visit_parameters<Options>(ParameterSetter<Options>(*this, options, automatic));
+}
+
+/// options.validate(), its InvalidInput a UsageError whose message spells
+/// the table's names as keywords ("select_at 50 is beyond zoomout_to 40").
+template <typename Options>
+const Options& checked_options(const Options& options) {
+  try {
+    options.validate();
+  } catch (const InvalidInput& e) {
+    std::string message = e.what();
+    visit_parameters<Options>([&message](const auto& p) {
+      const std::string name = p.name, keyword = underscored(name);
+      for (std::size_t at = message.find(name); at != std::string::npos; at = message.find(name, at + 1))
+        message.replace(at, name.size(), keyword);
+    });
+    throw UsageError(message);
+  }
+  return options;
+}
 
 /// f() with errors prefixed by the mesh's file (with_file), or as they are
 /// for arrays.

@@ -242,40 +242,9 @@ py::tuple match_py(const py::object& a_object, const py::object& b_object, const
   Keywords keywords("match");
   keywords.add_intake(intake);
   keywords.add_threads(threads);
-  keywords.add("basis", [&options](const py::handle& v) {
-    std::vector<int> bases;
-    if (PyIndex_Check(v.ptr()) && !py::isinstance<py::bool_>(v)) {
-      bases.push_back(static_cast<int>(int_argument(v, "basis", 2, 1000)));
-    } else {
-      if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v))
-        throw UsageError("basis: expected an integer or a list of integers");
-      for (const py::handle k : py::reinterpret_borrow<py::sequence>(v))
-        bases.push_back(static_cast<int>(int_argument(k, "basis", 2, 1000)));
-    }
-    if (bases.empty()) throw UsageError("basis: no basis size given");
-    options.bases = bases;
-  });
-  keywords.add("select_at", [&options](const py::handle& v) {
-    options.select_at = static_cast<int>(int_argument(v, "select_at", 2, 1000));
-  });
-  keywords.add("zoomout_to", [&options](const py::handle& v) {
-    options.zoomout.to = static_cast<int>(int_argument(v, "zoomout_to", 2, 1000));
-  });
-  keywords.add("zoomout_step", [&options](const py::handle& v) {
-    options.zoomout.step = static_cast<int>(int_argument(v, "zoomout_step", 1, 1000));
-  });
-  keywords.add("orientation_weight", [&options](const py::handle& v) {
-    const double w = real_argument(v, "orientation_weight");
-    if (!(w >= 0.0 && w <= 1e6)) throw UsageError("orientation_weight: " + std::to_string(w) + " is not in [0, 1e6]");
-    options.fmap.orientation_weight = w;
-  });
+  keywords.add_parameters(options);
   keywords.apply(kwargs);
-  if (options.select_at > options.zoomout.to)
-    throw UsageError("select_at " + std::to_string(options.select_at) + " is beyond zoomout_to " +
-                     std::to_string(options.zoomout.to));
-  for (const int k : options.bases)
-    if (k > options.select_at)
-      throw UsageError("basis " + std::to_string(k) + " is beyond select_at " + std::to_string(options.select_at));
+  checked_options(options);
   const MeshArgument a = mesh_argument(a_object), b = mesh_argument(b_object);
   // Each mesh's repairs are named for it.
   std::vector<std::string> notes_b;

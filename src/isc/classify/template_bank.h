@@ -13,6 +13,7 @@
 #include "isc/classify/matching.h"
 #include "isc/core/enum_table.h"
 #include "isc/descriptor/descriptor.h"
+#include "isc/mesh/intake.h"
 
 namespace isc {
 
@@ -89,8 +90,8 @@ struct Template {
 };
 
 struct TemplateBank {
-  DescriptorOptions options;    ///< how every template (and every query) is described
-  std::size_t vertices = 2000;  ///< resampling target of the meshes (0: kept as is)
+  DescriptorOptions options;                        ///< how every template (and every query) is described
+  std::size_t vertices = IntakeOptions{}.vertices;  ///< resampling target of the meshes (0: kept as is)
   BankSettings settings;
   std::vector<std::string> classes;  ///< class names; Template::label indexes this
   std::vector<Template> templates;   ///< grouped by class, classes in order

@@ -1,6 +1,9 @@
 #include "isc/correspondence/dense_map.h"
 
 #include <algorithm>
+#include <sstream>
+#include <string>
+#include <type_traits>
 
 #include "isc/core/cancel.h"
 #include "isc/core/exceptions.h"
@@ -10,6 +13,60 @@
 #include "isc/io/mesh_io.h"
 
 namespace isc {
+
+namespace {
+
+/// A number as reports show it (an ostream's default: "1", "0.5").
+template <typename T>
+std::string number_text(T value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+void check_range(const char* name, double value, long long lo, long long hi) {
+  if (value < static_cast<double>(lo) || value > static_cast<double>(hi) || value != value)
+    throw InvalidInput(std::string(name) + " " + number_text(value) + " is not in [" + std::to_string(lo) + ", " +
+                       std::to_string(hi) + "]");
+}
+
+}  // namespace
+
+void DenseMatchOptions::validate() const {
+  for_each_dense_match_parameter([this](const auto& p) {
+    const auto& value = value_of(*this, p);
+    if constexpr (std::is_arithmetic_v<std::decay_t<decltype(value)>>) {
+      check_range(p.name, value, p.min, p.max);
+    } else {
+      if (value.empty()) throw InvalidInput(std::string(p.name) + ": no basis size given");
+      for (const int k : value) check_range(p.name, k, p.min, p.max);
+    }
+  });
+  if (select_at > zoomout.to)
+    throw InvalidInput("select-at " + std::to_string(select_at) + " is beyond zoomout-to " +
+                       std::to_string(zoomout.to));
+  for (const int k : bases)
+    if (k > select_at)
+      throw InvalidInput("basis " + std::to_string(k) + " is beyond select-at " + std::to_string(select_at) +
+                         " (every candidate is refined to that size before they are compared)");
+}
+
+std::string to_string(const DenseMatchOptions& options) {
+  std::string out;
+  for_each_dense_match_parameter([&](const auto& p) {
+    const auto& value = value_of(options, p);
+    out += (out.empty() ? "" : " ") + std::string(p.key) + "=";
+    if constexpr (std::is_arithmetic_v<std::decay_t<decltype(value)>>) {
+      out += number_text(value);
+    } else {
+      for (std::size_t i = 0; i < value.size(); ++i) out += (i ? "," : "") + std::to_string(value[i]);
+    }
+    if (std::string(p.name) == "select-at")
+      out += " probes=wks:" + std::to_string(options.fmap.probes.energies) + "/" +
+             std::to_string(options.fmap.probes.stride);
+  });
+  return out;
+}
 
 DenseShape dense_shape(TriMesh input, TriMesh mesh, const DenseMatchOptions& options) {
   DenseShape shape;
@@ -59,14 +116,7 @@ double laplacian_defect(const Eigen::MatrixXd& C, const SpectralShape& a, const 
 DenseMap dense_match(const DenseShape& a, const DenseShape& b, const DenseMatchOptions& options, int threads) {
   DenseMap out;
   with_file(a.path, "matching it", [&] {
-    if (options.bases.empty()) throw InvalidInput("dense match: no initial basis sizes to try");
-    for (const int k : options.bases)
-      if (k < 2 || k > options.select_at)
-        throw InvalidInput("dense match: initial basis size " + std::to_string(k) + " is not between 2 and " +
-                           std::to_string(options.select_at) + " (the size candidates are compared at)");
-    if (options.select_at > options.zoomout.to)
-      throw InvalidInput("dense match: candidates compared at basis size " + std::to_string(options.select_at) +
-                         ", beyond the last size " + std::to_string(options.zoomout.to));
+    options.validate();
     // Sizes beyond a small mesh's basis shrink to what it has.
     const int available = static_cast<int>(std::min(a.spectral.basis.cols(), b.spectral.basis.cols()));
     ZoomOutOptions last_options = options.zoomout, to_selection = options.zoomout;

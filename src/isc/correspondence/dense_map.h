@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "isc/core/mesh.h"
+#include "isc/core/parameter.h"
 #include "isc/correspondence/evaluation.h"
 #include "isc/fmap/functional_map.h"
 #include "isc/fmap/spectral_shape.h"
@@ -36,7 +37,63 @@ struct DenseMatchOptions {
   /// The size every candidate is refined to before they are compared.
   int select_at = 40;
   ZoomOutOptions zoomout;  ///< the kept candidate's refinement: to 120 in steps of 5
+
+  /// Throws InvalidInput naming the first bad parameter: each out of its
+  /// table's range (below), no basis sizes, select-at beyond zoomout-to, a
+  /// basis size beyond select-at.
+  void validate() const;
 };
+
+/// The largest basis size any step takes: far beyond the authors' 100–200
+/// (every size costs a nearest-neighbour search in that many dimensions).
+constexpr int kMaxDenseBasis = 1000;
+/// The largest orientation weight (the authors' is 1).
+constexpr int kMaxOrientationWeight = 1'000'000;
+
+/// One parameter of DenseMatchOptions (parameter.h): T is int, double or
+/// std::vector<int> (the basis sizes, each in the range). Its key is its
+/// name in to_string().
+template <typename T>
+using DenseMatchParameter = Parameter<DenseMatchOptions, T>;
+
+/// Calls visit(parameter) for each parameter of DenseMatchOptions, in the
+/// command line's order.
+template <typename Visit>
+void for_each_dense_match_parameter(Visit&& visit) {
+  using O = DenseMatchOptions;
+  visit(DenseMatchParameter<std::vector<int>>{
+      "basis", "basis",
+      "basis sizes of the initial functional maps tried (comma-separated); each is refined to --select-at and the one "
+      "that best commutes with the Laplacians is kept",
+      &O::bases, 2, kMaxDenseBasis});
+  visit(DenseMatchParameter<int>{"select-at", "select-at",
+                                 "basis size at which the candidate maps are compared (at least every --basis)",
+                                 &O::select_at, 2, kMaxDenseBasis});
+  visit(DenseMatchParameter<int>{
+      "zoomout-to", "zoomout-to", "basis size ZoomOut refines the map up to (at most the shapes' eigenpairs)", nullptr,
+      2, kMaxDenseBasis, nullptr, nullptr, false, [](O& o) -> int& { return o.zoomout.to; }});
+  visit(DenseMatchParameter<int>{"zoomout-step", "zoomout-step", "eigenfunctions ZoomOut adds per step", nullptr, 1,
+                                 kMaxDenseBasis, nullptr, nullptr, false, [](O& o) -> int& { return o.zoomout.step; }});
+  visit(DenseMatchParameter<double>{
+      "orientation-weight", "orientation-weight",
+      "weight of the orientation-preserving term, relative to the probes' commutativity (0: off; left and right of a "
+      "symmetric shape are then told apart by chance)",
+      nullptr, 0, kMaxOrientationWeight, nullptr, nullptr, false,
+      [](O& o) -> double& { return o.fmap.orientation_weight; }});
+}
+
+template <>
+struct ParameterTable<DenseMatchOptions> {
+  template <typename Visit>
+  static void for_each(Visit&& visit) {
+    for_each_dense_match_parameter(visit);
+  }
+};
+
+/// The parameters on one line, "basis=6,8,... select-at=40 probes=wks:20/1
+/// zoomout-to=120 zoomout-step=5 orientation-weight=1" (the probes, fixed,
+/// after select-at): what reports show.
+std::string to_string(const DenseMatchOptions& options);
 
 /// One shape ready for dense matching.
 struct DenseShape {

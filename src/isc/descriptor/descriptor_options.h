@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "isc/core/enum_table.h"
+#include "isc/core/parameter.h"
 #include "isc/geodesic/geodesic.h"
 #include "isc/spectral/hks.h"
 #include "isc/spectral/laplacian.h"
@@ -184,35 +185,16 @@ struct DescriptorOptions {
   void validate() const;
 };
 
-/// One parameter of DescriptorOptions, as for_each_parameter declares it:
-/// the one place that names it. T is the member's type: int, bool, an enum
-/// with an EnumTable, std::vector<double> (the radii), HksOptions or
-/// std::vector<SignatureKind>.
+/// One parameter of DescriptorOptions, as for_each_parameter declares it
+/// (parameter.h). T is the member's type: int, bool, an enum with an
+/// EnumTable, std::vector<double> (the radii), HksOptions or
+/// std::vector<SignatureKind>. Its key is the node that holds it in
+/// descriptor and bank files ("angular_bins"; HksOptions take three nodes,
+/// key + "_preset", "_count", "_times"); one that does not apply
+/// (time-index without FieldMode::Single, quantiles 0, the default
+/// signature hks, energies without wks) is left out of option_items().
 template <typename T>
-struct DescriptorParameter {
-  /// The command line's --name, and the name in option_items(), the cache
-  /// key and messages ("angular-bins").
-  const char* name;
-  /// The node that holds it in descriptor and bank files ("angular_bins");
-  /// HksOptions take three nodes, key + "_preset", "_count", "_times".
-  const char* key;
-  const char* help;  ///< the command line's help (an enum's values are explained after it)
-  T DescriptorOptions::*member;
-  /// Whole numbers: the range validate() and the command line enforce;
-  /// none when min > max (time-index and quantiles are checked against
-  /// other parameters instead).
-  long long min = 1, max = 0;
-  /// Whether it applies: a parameter that does not (time-index without
-  /// FieldMode::Single, quantiles 0, the default signature hks, energies
-  /// without wks) is left out of option_items(). Null: always.
-  bool (*applies)(const DescriptorOptions&) = nullptr;
-  const char* alias = nullptr;  ///< a one-letter flag of the command line ("k" for -k)
-  /// Files hold the node only where the parameter applies, and one without
-  /// it reads the default: parameters added after files were shipped, so
-  /// that those files, and every file of the default options, stay as they
-  /// were.
-  bool optional_node = false;
-};
+using DescriptorParameter = Parameter<DescriptorOptions, T>;
 
 /// Calls visit(parameter) for each parameter of DescriptorOptions in order,
 /// with a DescriptorParameter<T> of the member's type. The order is that of
@@ -259,6 +241,14 @@ void for_each_parameter(Visit&& visit) {
       "sample)",
       &O::quantiles, 1, 0, [](const O& o) { return o.quantiles != 0; }});
 }
+
+template <>
+struct ParameterTable<DescriptorOptions> {
+  template <typename Visit>
+  static void for_each(Visit&& visit) {
+    for_each_parameter(visit);
+  }
+};
 
 /// A parameter's value as option_items() spells it, without spaces: the
 /// number, "yes"/"no", the enum's name, radii as "0.1,0.2,0.3" (shortest

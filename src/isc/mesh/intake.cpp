@@ -11,7 +11,8 @@ namespace isc {
 std::string intake_key_text(const IntakeOptions& intake) {
   std::string text;
   for_each_intake_parameter([&](const auto& p) {
-    if (p.keyed) text += (text.empty() ? "" : " ") + std::string(p.name) + "=" + std::to_string(intake.*p.member);
+    if (p.key != nullptr)
+      text += (text.empty() ? "" : " ") + std::string(p.key) + "=" + std::to_string(intake.*p.member);
   });
   return text;
 }

@@ -7,13 +7,15 @@
 #include <string>
 
 #include "isc/core/mesh.h"
+#include "isc/core/parameter.h"
 #include "isc/mesh/resample.h"
 
 namespace isc {
 
 struct IntakeOptions {
-  /// Resampling target (resample.h); 0 keeps the repaired mesh as it is.
-  std::size_t vertices = 2000;
+  /// Resampling target; 0 keeps the repaired mesh as it is. The default is
+  /// resample()'s, the report's 2000 (resample.h).
+  std::size_t vertices = ResampleOptions{}.vertices;
   /// Refuse a mesh with problems (mesh_check.h) instead of repairing it.
   bool strict = false;
   /// Inputs with more vertices are refused before any computation: the
@@ -23,37 +25,38 @@ struct IntakeOptions {
   std::size_t max_input_vertices = 10'000'000;
 };
 
-/// One parameter of IntakeOptions, as for_each_intake_parameter declares it:
-/// its name (the command line's --name, the name in intake_key_text), its
-/// help, and for counts the largest value accepted (0: no limit). T is
-/// std::size_t or bool.
+/// One parameter of IntakeOptions, as for_each_intake_parameter declares it
+/// (parameter.h): T is std::size_t or bool. Its key, when not null, puts
+/// it in intake_key_text: it decides whether a mesh is taken at all (the
+/// resampling target is keyed on its own).
 template <typename T>
-struct IntakeParameter {
-  const char* name;
-  const char* help;
-  T IntakeOptions::*member;
-  std::size_t max = 0;
-  /// Part of intake_key_text: it decides whether a mesh is taken at all
-  /// (the resampling target is keyed on its own).
-  bool keyed = true;
-};
+using IntakeParameter = Parameter<IntakeOptions, T>;
 
 /// Calls visit(parameter) for each parameter of IntakeOptions, in the
 /// command line's order.
 template <typename Visit>
 void for_each_intake_parameter(Visit&& visit) {
+  using O = IntakeOptions;
   visit(IntakeParameter<std::size_t>{
-      "vertices", "Resample to this many vertices with CGAL's quadric edge collapse (0 keeps the mesh)",
-      &IntakeOptions::vertices, kMaxResampleVertices, false});
-  visit(IntakeParameter<bool>{"strict",
+      "vertices", nullptr, "Resample to this many vertices with CGAL's quadric edge collapse (0 keeps the mesh)",
+      &O::vertices, 0, static_cast<long long>(kMaxResampleVertices)});
+  visit(IntakeParameter<bool>{"strict", "strict",
                               "Refuse a mesh with problems (several components, non-manifold, degenerate faces, ...) "
                               "instead of repairing it",
-                              &IntakeOptions::strict});
-  visit(IntakeParameter<std::size_t>{"max-input-vertices",
+                              &O::strict});
+  visit(IntakeParameter<std::size_t>{"max-input-vertices", "max-input-vertices",
                                      "Refuse an input mesh with more vertices than this (peak memory is about 0.5 KB "
                                      "per input vertex; 0: no limit)",
-                                     &IntakeOptions::max_input_vertices});
+                                     &O::max_input_vertices});
 }
+
+template <>
+struct ParameterTable<IntakeOptions> {
+  template <typename Visit>
+  static void for_each(Visit&& visit) {
+    for_each_intake_parameter(visit);
+  }
+};
 
 /// The keyed parameters as "name=value" separated by spaces, values as
 /// decimal numbers (a flag is 0 or 1): "strict=0 max-input-vertices=10000000",
