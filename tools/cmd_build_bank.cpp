@@ -22,9 +22,7 @@ namespace fs = std::filesystem;
 struct BuildBankOptions {
   std::string manifest;
   std::string output;
-  BankMode mode = BankSettings{}.mode;
-  ColumnNormalization normalization = BankSettings{}.normalization;
-  int points = BankSettings{}.points;
+  BankSettings settings;  ///< as given: the points, when not, resolved for the descriptor
   std::string format = "auto";
   bool skip_failed = false;
   std::string png_dir;
@@ -76,10 +74,7 @@ std::string png_name(const TemplateBank& bank, std::size_t t) {
 
 void run_build_bank(const BuildBankOptions& o) {
   const DescriptorOptions descriptor = checked_descriptor_options(o.descriptor);
-  BankSettings settings;
-  settings.mode = o.mode;
-  settings.normalization = o.normalization;
-  settings.points = o.batch.was_given("points") ? o.points : default_bank_points(descriptor);
+  const BankSettings settings = with_default_points(o.settings, o.batch.was_given("points"), descriptor);
   // A bad destination fails before any work, and no output replaces a mesh it reads.
   check_outputs({{"-o", o.output}}, inputs_with_members({}, {o.manifest}));
   if (!o.png_dir.empty()) check_output_folder(o.png_dir);
@@ -117,7 +112,7 @@ void run_build_bank(const BuildBankOptions& o) {
   write_bank(o.output, bank, o.format == "auto" ? bank_format_for(o.output) : from_string<BankFormat>(o.format));
   std::ostringstream line;
   line << "wrote " << o.output << " (" << classes.size() << " classes, " << bank.templates.size() << " templates, mode "
-       << to_string(o.mode) << ", from " << members.size() << " meshes)";
+       << to_string(o.settings.mode) << ", from " << members.size() << " meshes)";
   report(line.str());
   if (described.failed > 0)
     throw Error(failure_summary(o.manifest, described.failed, entries.size(), "meshes",
@@ -137,12 +132,7 @@ Command make_build_bank_command(CLI::App& parent) {
                                    "File format; auto, the default, is yaml for a name ending .yml, .yml.gz, .yaml or "
                                    ".yaml.gz, else binary",
                                    {"auto"});
-  add_enum_option(*app, "--mode", options->mode, "Templates per class");
-  add_enum_option(*app, "--normalization", options->normalization, "Per-column normalization before matching");
-  app->add_option("--points", options->points,
-                  "Keep this many farthest-point samples' descriptor rows per member, for classify --by fused (the "
-                  "default) and --by matching (0: none; the bank then classifies by template only). Default: 30, or "
-                  "every sample when --samples is fewer");
+  add_parameter_options(*app, options->settings);
   app->add_option("--png", options->png_dir, "Also write each template as a picture into this folder");
   app->add_flag("--skip-failed", options->skip_failed,
                 "When some meshes fail, build the bank from the others (still exit status 1); without it, no bank "

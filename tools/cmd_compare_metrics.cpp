@@ -29,9 +29,7 @@ struct CompareOptions {
   std::string bank;
   std::string test;
   std::string loo;
-  BankMode mode = BankSettings{}.mode;
-  ColumnNormalization normalization = BankSettings{}.normalization;
-  int points = BankSettings{}.points;
+  BankSettings settings;  ///< with --loo; the points, when not given, resolved for the descriptor
   bool markdown = false;
   bool json = false;
   std::string plot_dir;
@@ -180,9 +178,7 @@ Setup set_up(CompareOptions& o) {
   Setup setup;
   if (!o.loo.empty()) {
     setup.descriptor = checked_descriptor_options(o.descriptor);
-    setup.settings.mode = o.mode;
-    setup.settings.normalization = o.normalization;
-    setup.settings.points = o.batch.was_given("points") ? o.points : default_bank_points(setup.descriptor);
+    setup.settings = with_default_points(o.settings, o.batch.was_given("points"), setup.descriptor);
     return setup;
   }
   if (o.batch.was_given("mode") || o.batch.was_given("normalization") || o.batch.was_given("points"))
@@ -219,7 +215,8 @@ void run_compare_metrics(CompareOptions o) {
     if (items.size() < 2) throw Error(manifest + ": leave-one-out needs at least two meshes that work");
     run.evaluation = evaluate_leave_one_out(run.classes, items, setup.descriptor, o.intake.vertices, setup.settings,
                                             o.batch.threads);
-    run.description = "leave-one-out, bank mode " + to_string(o.mode) + ", " + to_string(o.normalization);
+    run.description =
+        "leave-one-out, bank mode " + to_string(o.settings.mode) + ", " + to_string(o.settings.normalization);
   } else {
     run.evaluation = evaluate(setup.bank, items, o.batch.threads);
     run.description = "bank " + fs::path(o.bank).filename().string() + " (" + to_string(setup.bank.settings.mode) + ")";
@@ -266,12 +263,9 @@ Command make_compare_metrics_command(CLI::App& parent) {
   bank->needs(test);
   test->needs(bank);
   loo->excludes(bank)->excludes(test);
-  add_enum_option(*app, "--mode", options->mode, "With --loo: bank mode");
-  add_enum_option(*app, "--normalization", options->normalization, "With --loo: column normalization");
-  app->add_option("--points", options->points,
-                  "With --loo: also classify by matching cost and by the fused distance (rows \"matching\" and "
-                  "\"fused\") on this many farthest-point samples per mesh (0: off; about 0.12 ms per pair of meshes "
-                  "at 30, 1.7 ms at 100). Default: 30, or every sample when --samples is fewer");
+  Binding with_loo;
+  with_loo.help_prefix = "With --loo: ";
+  add_parameter_options(*app, options->settings, with_loo);
   CLI::Option* markdown = app->add_flag("--markdown", options->markdown, "Print Markdown tables");
   CLI::Option* json = app->add_flag("--json", options->json,
                                     "Print {\"n\", \"metrics\": {\"<metric>\": {\"error_rate\", \"confusion\"}}, ...}");

@@ -21,7 +21,7 @@ struct HksCommandOptions {
   std::string csv;
   std::string times = "log";
   MeshOptions intake;
-  SpectralOptions spectral;
+  MeshSpectrumOptions spectral;
 };
 
 void write_csv(const std::string& path, const std::vector<double>& times, const Eigen::MatrixXd& h) {
@@ -50,13 +50,12 @@ void run_hks(const HksCommandOptions& o) {
     throw InvalidInput(o.output + ": the coloured mesh must be a .ply file");
   check_outputs({{"-o", o.output}, {"--csv", o.csv}}, {o.mesh});
   const HksOptions hks_options = hks_options_from_string(o.times);
-  const bool auto_k = o.spectral.k == "auto";
+  const bool auto_k = o.spectral.auto_eigenpairs;
   if (auto_k && hks_options.preset == HksPreset::Log)
     throw UsageError("-k auto needs times that do not depend on the spectrum (seed or a list), not log");
   const TriMesh mesh = prepare_mesh(o.mesh, o.intake);
-  const MeshHks signature = with_file(o.mesh, "computing its heat kernel signature", [&] {
-    return mesh_hks(mesh, mesh_spectrum_options(o.spectral), hks_options, auto_k);
-  });
+  const MeshHks signature = with_file(o.mesh, "computing its heat kernel signature",
+                                      [&] { return mesh_hks(mesh, checked_options(o.spectral), hks_options); });
   if (auto_k) std::cerr << "isc: -k auto chose k = " << signature.spectrum.values.size() << '\n';
   const std::vector<double>& times = signature.times;
   const Eigen::MatrixXd& h = signature.signature;
@@ -91,7 +90,7 @@ Command make_hks_command(CLI::App& parent) {
                   "Laplacian and scale), or a list t1,t2,...")
       ->capture_default_str();
   add_mesh_options(*app, options->intake);
-  add_spectral_options(*app, options->spectral, /*allow_auto=*/true);
+  add_spectral_options(*app, options->spectral, /*automatic=*/true);
   return {app, [options] { run_hks(*options); }};
 }
 

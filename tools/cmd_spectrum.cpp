@@ -12,20 +12,20 @@ namespace {
 struct SpectrumCommandOptions {
   std::string mesh;
   MeshOptions intake;
-  SpectralOptions spectral;
+  MeshSpectrumOptions spectral;
   bool json = false;
 };
 
 void run_spectrum(const SpectrumCommandOptions& o) {
   const TriMesh mesh = prepare_mesh(o.mesh, o.intake);
-  const Spectrum s = with_file(o.mesh, "computing its spectrum",
-                               [&] { return mesh_spectrum(mesh, mesh_spectrum_options(o.spectral)); });
+  const Spectrum s =
+      with_file(o.mesh, "computing its spectrum", [&] { return mesh_spectrum(mesh, checked_options(o.spectral)); });
   if (o.json) {
     nlohmann::json j;
     j["file"] = o.mesh;
     j["vertices"] = mesh.V.rows();
     j["laplacian"] = to_string(o.spectral.laplacian);
-    j["solver"] = to_string(o.spectral.solver);
+    j["solver"] = to_string(o.spectral.spectrum.solver);
     j["eigenvalues"] = std::vector<double>(s.values.data(), s.values.data() + s.values.size());
     print_json(j);
   } else {

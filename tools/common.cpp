@@ -227,32 +227,10 @@ DescriptorOptions checked_descriptor_options(const DescriptorOptions& options) {
   return options;
 }
 
-void add_spectral_options(CLI::App& app, SpectralOptions& options, bool allow_auto) {
-  add_enum_option(app, "--laplacian", options.laplacian, "Laplace-Beltrami operator");
-  auto* k = app.add_option("-k,--eigenpairs", options.k,
-                           allow_auto ? "Number of eigenpairs, or auto: the smallest k whose truncation error "
-                                        "exp(-lambda_k t_min) at the shortest time is below 1e-6"
-                                      : "Number of eigenpairs");
-  k->capture_default_str();
-  const CLI::Validator positive_int(
-      [](std::string& value) {
-        int parsed = 0;
-        return CLI::detail::lexical_cast(value, parsed) && parsed > 0 ? std::string() : "must be a positive integer";
-      },
-      "INT");
-  if (allow_auto)
-    k->check(positive_int | CLI::IsMember({"auto"}));
-  else
-    k->check(positive_int);
-  add_enum_option(app, "--solver", options.solver, "Eigensolver");
-}
-
-MeshSpectrumOptions mesh_spectrum_options(const SpectralOptions& options) {
-  MeshSpectrumOptions o;
-  o.laplacian = options.laplacian;
-  o.spectrum.solver = options.solver;
-  if (options.k != "auto") o.spectrum.k = std::stoi(options.k);
-  return o;
+void add_spectral_options(CLI::App& app, MeshSpectrumOptions& options, bool automatic) {
+  Binding binding;
+  binding.automatic = automatic;
+  add_parameter_options(app, options, binding);
 }
 
 }  // namespace isc::cli

@@ -67,18 +67,10 @@ struct AlreadyReported : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct SpectralOptions {
-  LaplacianKind laplacian = LaplacianKind::IntrinsicCotan;
-  EigenSolverKind solver = EigenSolverKind::Spectra;
-  std::string k = "300";  ///< a positive count, or "auto" where allow_auto
-};
-/// allow_auto: -k also takes "auto" (the smallest k whose HKS truncation
+/// --laplacian, -k/--eigenpairs and --solver (for_each_spectral_parameter);
+/// `automatic`: -k also takes "auto" (the smallest k whose HKS truncation
 /// error at the shortest time is below 1e-6).
-void add_spectral_options(CLI::App& app, SpectralOptions& options, bool allow_auto = false);
-
-/// The library's options for `options` (k = "auto" leaves the count to
-/// mesh_hks).
-MeshSpectrumOptions mesh_spectrum_options(const SpectralOptions& options);
+void add_spectral_options(CLI::App& app, MeshSpectrumOptions& options, bool automatic = false);
 
 /// An option per descriptor parameter (for_each_parameter in
 /// isc/descriptor/descriptor_options.h: its flag, help and range), each

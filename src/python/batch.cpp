@@ -68,31 +68,38 @@ py::tuple describe_member_py(const py::object& mesh_object, int points, const py
                         floats_array(d.descriptor.global.harmonics));
 }
 
-/// The points build-bank keeps by default with these descriptor options
-/// (default_bank_points: 30, or every sample when there are fewer).
-int default_bank_points_py(const py::kwargs& kwargs) {
+/// The bank settings given in `given` (for_each_bank_parameter's keywords),
+/// the points, when not given, resolved for the descriptor options `a`.
+BankSettings bank_settings(const py::dict& given, const DescribeArguments& a) {
+  BankSettings settings;
+  Keywords keywords("build_bank");
+  keywords.add_parameters(settings);
+  keywords.apply(py::reinterpret_borrow<py::kwargs>(given));
+  return with_default_points(settings, given.contains("points"), checked(a.descriptor));
+}
+
+/// The points build-bank keeps with these settings and descriptor options
+/// (default_bank_points when not given: 30, or every sample when there are
+/// fewer); refuses bad settings before any mesh is described.
+int bank_points_py(const py::dict& settings, const py::kwargs& kwargs) {
   DescribeArguments a;
   Keywords keywords("build_bank");
   add_describe_keywords(keywords, a);
   keywords.apply(kwargs);
-  return default_bank_points(checked(a.descriptor));
+  return bank_settings(settings, a).points;
 }
 
 /// build_bank of the gathered members [(source, label, described)] and
 /// write_bank, as build-bank does; returns (classes, templates).
 py::tuple write_bank_py(const py::object& out, const std::vector<std::string>& classes, const py::list& members,
-                        const std::string& mode, const std::string& normalization, int points,
-                        const std::string& format, const py::kwargs& kwargs) {
+                        const py::dict& given, const std::string& format, const py::kwargs& kwargs) {
   const std::string path = path_argument(out, "out");
   DescribeArguments a;
   Keywords keywords("build_bank");
   add_describe_keywords(keywords, a);
   keywords.apply(kwargs);
   a.descriptor = checked(a.descriptor);
-  BankSettings settings;
-  settings.mode = enum_named<BankMode>(mode, "mode");
-  settings.normalization = enum_named<ColumnNormalization>(normalization, "normalization");
-  settings.points = points;
+  const BankSettings settings = bank_settings(given, a);
   const BankFormat bank_format =
       format == "auto" ? bank_format_for(path) : enum_named<BankFormat>(format, "format", " (or auto)");
   std::vector<LabelledDescriptor> items;
@@ -121,9 +128,13 @@ py::tuple write_bank_py(const py::object& out, const std::vector<std::string>& c
 void add_batch_functions(py::module_& m) {
   m.def("_read_manifest", &read_manifest_py, "manifest"_a);
   m.def("_describe_member", &describe_member_py, "mesh"_a, "points"_a = 0);
-  m.def("_default_bank_points", &default_bank_points_py);
-  m.def("_write_bank", &write_bank_py, "out"_a, "classes"_a, "members"_a, "mode"_a, "normalization"_a, "points"_a,
-        "format"_a);
+  m.def("_bank_points", &bank_points_py, "settings"_a);
+  m.def("_write_bank", &write_bank_py, "out"_a, "classes"_a, "members"_a, "settings"_a, "format"_a);
+  // The keywords of the bank settings, which build_bank takes beside the describe options.
+  BankSettings settings;
+  Keywords keywords("build_bank");
+  keywords.add_parameters(settings);
+  m.attr("_bank_keywords") = keywords.names();
 }
 
 }  // namespace isc::python

@@ -81,54 +81,32 @@ py::tuple laplacian_py(const py::object& mesh_object, const std::string& kind_na
   return py::make_tuple(data, indices, indptr, n, py::cast(std::move(L.M)));
 }
 
-/// The spectral options of the spectrum and hks commands.
-struct SpectralArguments {
-  MeshSpectrumOptions options;
-  bool auto_k = false;
-};
-
-void add_spectral(Keywords& keywords, SpectralArguments& s, bool allow_auto) {
-  keywords.add("laplacian", [&s](const py::handle& v) {
-    s.options.laplacian = enum_named<LaplacianKind>(string_argument(v, "laplacian"), "laplacian");
-  });
-  keywords.add("solver", [&s](const py::handle& v) {
-    s.options.spectrum.solver = enum_named<EigenSolverKind>(string_argument(v, "solver"), "solver");
-  });
-  keywords.add("eigenpairs", [&s, allow_auto](const py::handle& v) {
-    if (allow_auto && py::isinstance<py::str>(v) && v.cast<std::string>() == "auto") {
-      s.auto_k = true;
-      return;
-    }
-    s.options.spectrum.k = static_cast<int>(int_argument(v, "eigenpairs", 1, kMaxEigenpairs));
-  });
-}
-
 py::tuple spectrum_py(const py::object& mesh_object, const py::kwargs& kwargs) {
-  SpectralArguments s;
+  MeshSpectrumOptions options;
   Keywords keywords("spectrum");
-  add_spectral(keywords, s, false);
+  keywords.add_parameters(options);
   keywords.apply(kwargs);
   const MeshArgument mesh = mesh_argument(mesh_object);
   Spectrum spectrum = without_gil(mesh.name(), [&](const RepairNotes&) {
     const TriMesh raw = raw_mesh(mesh);
-    return named(mesh, [&] { return mesh_spectrum(raw, s.options); });
+    return named(mesh, [&] { return mesh_spectrum(raw, options); });
   });
   return py::make_tuple(py::cast(std::move(spectrum.values)), py::cast(std::move(spectrum.vectors)));
 }
 
 py::tuple hks_py(const py::object& mesh_object, const py::kwargs& kwargs) {
-  SpectralArguments s;
+  MeshSpectrumOptions options;
   HksOptions times;
   Keywords keywords("hks");
-  add_spectral(keywords, s, true);
+  keywords.add_parameters(options, /*automatic=*/true);
   keywords.add("times", [&times](const py::handle& v) { times = times_argument(v, "times"); });
   keywords.apply(kwargs);
-  if (s.auto_k && times.preset == HksPreset::Log)
+  if (options.auto_eigenpairs && times.preset == HksPreset::Log)
     throw UsageError("eigenpairs='auto' needs times that do not depend on the spectrum (seed or a list), not log");
   const MeshArgument mesh = mesh_argument(mesh_object);
   MeshHks h = without_gil(mesh.name(), [&](const RepairNotes&) {
     const TriMesh raw = raw_mesh(mesh);
-    return named(mesh, [&] { return mesh_hks(raw, s.options, times, s.auto_k); });
+    return named(mesh, [&] { return mesh_hks(raw, options, times); });
   });
   py::array_t<double> t(static_cast<py::ssize_t>(h.times.size()));
   std::copy(h.times.begin(), h.times.end(), t.mutable_data());

@@ -29,14 +29,15 @@ TEST(MeshHks, AutomaticKCutsAtTheTruncationBoundAndNeedsFixedTimes) {
   const TriMesh mesh = test::icosphere(3);
   MeshSpectrumOptions options;
   options.laplacian = LaplacianKind::Graph;
+  options.auto_eigenpairs = true;
   const HksOptions seed = hks_options_from_string("seed");  // t = 100 .. 1000
-  const MeshHks result = mesh_hks(mesh, options, seed, /*auto_k=*/true);
+  const MeshHks result = mesh_hks(mesh, options, seed);
   const Eigen::VectorXd& lambda = result.spectrum.values;
   ASSERT_GE(lambda.size(), 2);
   // The last eigenpair kept is the first whose term is negligible at t = 100.
   EXPECT_LT(std::exp(-lambda[lambda.size() - 1] * 100.0), 1e-6);
   EXPECT_GE(std::exp(-lambda[lambda.size() - 2] * 100.0), 1e-6);
-  EXPECT_THROW(mesh_hks(mesh, options, hks_options_from_string("log"), true), InvalidInput);
+  EXPECT_THROW(mesh_hks(mesh, options, hks_options_from_string("log")), InvalidInput);
 }
 
 }  // namespace

@@ -111,6 +111,11 @@ int default_bank_points(const DescriptorOptions& options) {
   return std::max(0, std::min(BankSettings{}.points, options.samples));
 }
 
+BankSettings with_default_points(BankSettings settings, bool points_given, const DescriptorOptions& options) {
+  if (!points_given) settings.points = default_bank_points(options);
+  return settings;
+}
+
 // BankSettings' defaults (mode all, z-scored columns) come from
 // leave-one-out runs on the shared SHREC 2007 set (docs/RESULTS.md): every
 // exemplar and z-scored columns gave the lowest error; with z-scored columns

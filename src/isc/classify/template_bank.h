@@ -63,8 +63,42 @@ struct BankSettings {
 };
 
 /// The points a bank keeps by default for descriptors of `options`:
-/// BankSettings' 30, or every sample when options.samples is fewer.
+/// BankSettings' 30, or every sample when options.samples is fewer. The one
+/// place the default of the points parameter is resolved: a front end
+/// that was not given it asks here.
 int default_bank_points(const DescriptorOptions& options);
+
+/// `settings`, its points, unless `points_given`, default_bank_points(options).
+BankSettings with_default_points(BankSettings settings, bool points_given, const DescriptorOptions& options);
+
+/// One parameter of BankSettings (parameter.h): an enum or int. Its key is
+/// its node in bank files.
+template <typename T>
+using BankParameter = Parameter<BankSettings, T>;
+
+/// Calls visit(parameter) for each parameter of BankSettings, in the
+/// command line's order.
+template <typename Visit>
+void for_each_bank_parameter(Visit&& visit) {
+  using O = BankSettings;
+  visit(BankParameter<BankMode>{"mode", "mode", "Templates per class", &O::mode});
+  visit(BankParameter<ColumnNormalization>{"normalization", "normalization", "Per-column normalization before matching",
+                                           &O::normalization});
+  visit(BankParameter<int>{
+      "points", "points",
+      "Keep this many farthest-point samples' descriptor rows per member, for classify --by fused (the default) and "
+      "--by matching (0: none; the bank then classifies by template only). Default: 30, or every sample when "
+      "--samples is fewer",
+      &O::points, 0, kMaxSamples, [](const O& o) { return o.points > 0; }});
+}
+
+template <>
+struct ParameterTable<BankSettings> {
+  template <typename Visit>
+  static void for_each(Visit&& visit) {
+    for_each_bank_parameter(visit);
+  }
+};
 
 /// One labelled descriptor: a bank member or a test item.
 struct LabelledDescriptor {

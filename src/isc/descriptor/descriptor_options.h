@@ -89,8 +89,8 @@ struct EnumTable<FieldMode> {
 /// Ranges DescriptorOptions::validate() enforces, far beyond any useful
 /// setting (the report: 500 samples, 3 rings, 4 bins, 300 eigenpairs, 100
 /// times), so that a bank or descriptor file cannot ask for a computation
-/// that would never end or an allocation that cannot succeed.
-constexpr int kMaxEigenpairs = 100000;
+/// that would never end or an allocation that cannot succeed (eigenpairs:
+/// kMaxEigenpairs, spectrum.h).
 constexpr int kMaxHksTimes = 10000;  ///< log:N and explicit lists (hks_options_from_string)
 constexpr int kMaxWksEnergies = 10000;
 /// (n − 1) / 2 + 1 for the n = 385 τ samples of the paper's grid (sihks.h):

@@ -1,18 +1,25 @@
 #include "isc/spectral/mesh_hks.h"
 
 #include <algorithm>
+#include <string>
 
 #include "isc/core/exceptions.h"
 
 namespace isc {
 
+void MeshSpectrumOptions::validate() const {
+  if (!auto_eigenpairs && (spectrum.k < 1 || spectrum.k > kMaxEigenpairs))
+    throw InvalidInput("eigenpairs " + std::to_string(spectrum.k) + " is not in [1, " + std::to_string(kMaxEigenpairs) +
+                       "]");
+}
+
 Spectrum mesh_spectrum(const TriMesh& mesh, const MeshSpectrumOptions& options) {
   return spectrum(laplacian(mesh, options.laplacian), options.spectrum);
 }
 
-MeshHks mesh_hks(const TriMesh& mesh, const MeshSpectrumOptions& options, const HksOptions& hks, bool auto_k) {
+MeshHks mesh_hks(const TriMesh& mesh, const MeshSpectrumOptions& options, const HksOptions& hks) {
   MeshHks result;
-  if (auto_k) {
+  if (options.auto_eigenpairs) {
     if (hks.preset == HksPreset::Log)
       throw InvalidInput(
           "hks: an automatic k needs times that do not depend on the spectrum (seed or a list), not log");

@@ -41,6 +41,11 @@ constexpr int kMaxDenseVertices = 3000;
 /// over ten minutes and 2.4 GB).
 constexpr long long kMaxSpectraWork = 15'000'000;
 
+/// The most eigenpairs any option may ask for, far beyond any useful
+/// setting (Kokkinos et al. use 300), so that no option or file asks for a
+/// computation that would never end.
+constexpr int kMaxEigenpairs = 100000;
+
 struct SpectrumOptions {
   /// Number of eigenpairs; must be between 1 and #V − 1 for Spectra and at
   /// most #V for dense (Kokkinos et al. use 300).

@@ -99,22 +99,23 @@ def _same_file(a, b):
         return False
 
 
-def build_bank(manifest, out, client=None, mode="all", normalization="zscore", points=None, format="auto",
-               skip_failed=False, **options):
+def build_bank(manifest, out, client=None, format="auto", skip_failed=False, **options):
     """Writes the template bank of a labelled manifest (CSV with header
     file,class, paths relative to it) to `out`, as `isc build-bank MANIFEST
     -o OUT` does with the same options, byte for byte; the members are
     described on the cluster of `client` (here when it is None). mode,
     normalization, points and format are build-bank's --mode,
-    --normalization, --points and --format (points=None: build-bank's
-    default, 30 or every sample when there are fewer). When meshes fail no bank is
+    --normalization, --points and --format, with its defaults (points left
+    out or None: 30, or every sample when there are fewer). When meshes fail no bank is
     written (isc.InvalidInput naming the manifest and the first failure)
     unless skip_failed, which builds it from the others and warns of each
     failure. Returns the bank written, as an isc.Bank."""
     from . import Bank, InvalidInput, UsageError
 
-    if points is None:
-        points = _isc._default_bank_points(**options)
+    # The bank's settings (mode, normalization, points: the module's table) apart from the describe options.
+    settings = {name: options.pop(name) for name in _isc._bank_keywords if name in options}
+    settings = {name: value for name, value in settings.items() if value is not None}
+    points = _isc._bank_points(settings, **options)
     entries, classes = _isc._read_manifest(manifest)
     files = [file for file, _, _ in entries]
     # As build-bank -o: no bank replaces the manifest or a mesh it lists, by any path or link.
@@ -134,5 +135,5 @@ def build_bank(manifest, out, client=None, mode="all", normalization="zscore", p
                            "others; first: %s)" % (manifest, len(failed), len(entries), failed[0]))
     for error in failed:
         warnings.warn("%s (left out of the bank)" % error, stacklevel=2)
-    _isc._write_bank(out, classes, members, mode, normalization, points, format, **options)
+    _isc._write_bank(out, classes, members, settings, format, **options)
     return Bank(out)
