@@ -143,7 +143,8 @@ TEST_F(Cli, NumbersAndCacheOptionsAreTakenAsWritten) {
     std::string args, says;
   } cases[] = {
       {"spectrum a.off --vertices 0x100", "'0x100' is not a whole number in decimal digits"},  // was 256
-      {"simplify a.off -n 1e3 -o out.ply", "'1e3' is not a whole number"},
+      // simplify's --vertices is the intake table's, with its range, as every command's
+      {"simplify a.off -n 1e3 -o out.ply", "--vertices: Value 1e3 not in range 0 to 1000000"},
       {"classify a.off --threads -1" + bank, "--threads"},                            // was a 310-digit bound
       {"classify a.off --no-cache --cache x" + bank, "--cache excludes --no-cache"},  // was accepted
   };
