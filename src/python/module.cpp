@@ -245,7 +245,27 @@ py::tuple match_py(const py::object& a_object, const py::object& b_object, const
   return py::make_tuple(pairs, costs);
 }
 
+/// Options' table as Python sees it: per parameter (keyword, min, max),
+/// min > max where it has no range of its own.
+template <typename Options>
+py::list parameter_table() {
+  py::list out;
+  visit_parameters<Options>([&out](const auto& p) { out.append(py::make_tuple(underscored(p.name), p.min, p.max)); });
+  return out;
+}
+
 }  // namespace
+
+/// The tables of the option families the functions take (isc._isc._parameters).
+py::dict parameter_tables() {
+  py::dict out;
+  out["intake"] = parameter_table<IntakeOptions>();
+  out["descriptor"] = parameter_table<DescriptorOptions>();
+  out["spectral"] = parameter_table<MeshSpectrumOptions>();
+  out["dense_match"] = parameter_table<DenseMatchOptions>();
+  out["bank"] = parameter_table<BankSettings>();
+  return out;
+}
 
 }  // namespace isc::python
 
@@ -302,6 +322,7 @@ PYBIND11_MODULE(_isc, m) {
         "zoomout_step, orientation_weight, vertices, strict, max_input_vertices, threads.");
 
   add_batch_functions(m);
+  m.attr("_parameters") = parameter_tables();
 
   py::class_<Bank>(m, "_Bank")
       .def(py::init<const py::object&>(), "path"_a)
