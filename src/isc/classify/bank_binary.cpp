@@ -98,7 +98,7 @@ std::string header_text(const TemplateBank& bank) {
   fs << "format"
      << "isc-bank-b3";
   write_bank_header(fs, bank);
-  if (bank.settings.points > 0) fs << "points" << bank.settings.points;
+  write_bank_settings(fs, bank.settings);
   return fs.releaseAndGetString();
 }
 
@@ -108,10 +108,7 @@ void read_header(const std::string& text, const std::string& path, TemplateBank&
     cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
     if (!fs.isOpened()) throw IoError(path + ": the bank's header does not parse");
     read_bank_header(fs.root(), path, bank);
-    if (const cv::FileNode points = fs["points"]; !points.empty()) {
-      if (!points.isInt() || static_cast<int>(points) <= 0) throw IoError(path + ": bad 'points'");
-      bank.settings.points = static_cast<int>(points);
-    }
+    read_bank_settings(fs.root(), path, bank.settings);
   });
 }
 

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <set>
+#include <type_traits>
 #include <vector>
 
 #include "isc/classify/detail/bank_binary.h"
@@ -219,9 +220,28 @@ namespace detail {
 void write_bank_header(cv::FileStorage& fs, const TemplateBank& bank) {
   fs << "vertices" << static_cast<int>(bank.vertices);
   write_descriptor_options(fs, bank.options);
-  fs << "mode" << to_string(bank.settings.mode);
-  fs << "normalization" << to_string(bank.settings.normalization);
+  for_each_bank_parameter([&](const auto& p) {
+    if (p.applies == nullptr) fs << p.key << parameter_text(value_of(bank.settings, p));
+  });
   fs << "classes" << bank.classes;
+}
+
+void write_bank_settings(cv::FileStorage& fs, const BankSettings& settings) {
+  for_each_bank_parameter([&](const auto& p) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(value_of(settings, p))>, int>)
+      if (p.applies != nullptr && p.applies(settings)) fs << p.key << value_of(settings, p);
+  });
+}
+
+void read_bank_settings(const cv::FileNode& root, const std::string& path, BankSettings& settings) {
+  for_each_bank_parameter([&](const auto& p) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(value_of(settings, p))>, int>) {
+      const cv::FileNode node = root[p.key];
+      if (p.applies == nullptr || node.empty()) return;
+      if (!node.isInt() || static_cast<int>(node) <= 0) throw IoError(path + ": bad '" + p.key + "'");
+      value_of(settings, p) = static_cast<int>(node);
+    }
+  });
 }
 
 void read_bank_header(const cv::FileNode& root, const std::string& path, TemplateBank& bank) {
@@ -233,7 +253,7 @@ void read_bank_header(const cv::FileNode& root, const std::string& path, Templat
   if (!mode.isString() || !normalization.isString()) throw IoError(path + ": missing 'mode' or 'normalization'");
   bank.settings.mode = from_string<BankMode>(mode.string());
   bank.settings.normalization = from_string<ColumnNormalization>(normalization.string());
-  bank.settings.points = 0;  // unless the file says otherwise
+  bank.settings.points = 0;  // unless the file says otherwise (read_bank_settings)
   const cv::FileNode classes = root["classes"];
   if (!classes.isSeq() || classes.size() == 0) throw IoError(path + ": the bank lists no classes");
   for (const auto& c : classes) {
@@ -272,7 +292,7 @@ void write_yaml_bank(const std::string& path, const TemplateBank& bank) {
     };
     write_list("templates", bank.templates);
     if (bank.settings.points > 0) {
-      fs << "points" << bank.settings.points;
+      detail::write_bank_settings(fs, bank.settings);
       write_list("point_sets", bank.point_sets);
     }
     if (bank.has_global()) {
@@ -377,9 +397,8 @@ std::pair<TemplateBank, std::string> read_yaml_bank(const std::string& path, con
     const cv::FileNode templates = fs["templates"];
     if (!templates.isSeq() || templates.size() == 0) throw IoError(path + ": the bank holds no templates");
     read_list(templates, bank.templates);
-    if (const cv::FileNode points = fs["points"]; !points.empty()) {
-      if (!points.isInt() || static_cast<int>(points) <= 0) throw IoError(path + ": bad 'points'");
-      bank.settings.points = static_cast<int>(points);
+    detail::read_bank_settings(fs.root(), path, bank.settings);
+    if (bank.settings.points > 0) {
       const cv::FileNode sets = fs["point_sets"];
       if (!sets.isSeq() || sets.size() == 0) throw IoError(path + ": 'points' without 'point_sets'");
       read_list(sets, bank.point_sets);

@@ -53,6 +53,15 @@ constexpr const char* kOldBinaryBankMagics[] = {"isc-bank-b1\n", "isc-bank-b2\n"
 void write_bank_header(cv::FileStorage& fs, const TemplateBank& bank);
 void read_bank_header(const cv::FileNode& root, const std::string& path, TemplateBank& bank);
 
+/// The bank settings a file holds only where they apply (the table's
+/// parameters with an `applies`: points > 0), each as its key's node;
+/// where both formats put them (YAML after the templates, binary in the
+/// header). read_bank_settings leaves a setting without its node as
+/// read_bank_header set it (0) and throws IoError "<path>: bad '<key>'" for
+/// a node that is not a positive int.
+void write_bank_settings(cv::FileStorage& fs, const BankSettings& settings);
+void read_bank_settings(const cv::FileNode& root, const std::string& path, BankSettings& settings);
+
 /// The whole file's bytes for `bank`.
 std::string encode_binary_bank(const TemplateBank& bank);
 
