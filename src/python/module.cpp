@@ -300,16 +300,27 @@ PYBIND11_MODULE(_isc, m) {
 
   m.def("read_mesh", &read_mesh_py, "path"_a,
         "(V, F) of a mesh file (.off, .ply, .obj, .stl) as read, before any repair: V float64 (n, 3), F int32 (m, 3).");
+  // Defaults in the docstrings are the option structs' (their tables' members).
+  const isc::MeshSpectrumOptions spectral;
+  const std::string spectral_defaults = "eigenpairs (" + std::to_string(spectral.spectrum.k) + "), laplacian ('" +
+                                        isc::to_string(spectral.laplacian) + "'), solver ('" +
+                                        isc::to_string(spectral.spectrum.solver) + "')";
   m.def("simplify", &simplify_py, "mesh"_a,
-        "The command line's intake: read, check and repair, resample to `vertices` (default 2000; 0 keeps the "
-        "mesh). Options: vertices, strict, max_input_vertices. Returns (V, F).");
+        ("The command line's intake: read, check and repair, resample to `vertices` (default " +
+         std::to_string(isc::IntakeOptions{}.vertices) +
+         "; 0 keeps the mesh). Options: vertices, strict, max_input_vertices. Returns (V, F).")
+            .c_str());
   m.def("_laplacian", &laplacian_py, "mesh"_a, "kind"_a = "idt");
   m.def("spectrum", &spectrum_py, "mesh"_a,
-        "The k lowest eigenpairs of W phi = lambda M phi on the mesh as given: (values (k,), vectors (n, k), "
-        "M-orthonormal). Options: eigenpairs (300), laplacian ('idt'), solver ('spectra').");
+        ("The k lowest eigenpairs of W phi = lambda M phi on the mesh as given: (values (k,), vectors (n, k), "
+         "M-orthonormal). Options: " +
+         spectral_defaults + ".")
+            .c_str());
   m.def("hks", &hks_py, "mesh"_a,
-        "The heat kernel signature on the mesh as given: (signature (n, T), times (T,)). Options: times ('log', "
-        "'seed', 'log:N' or a list), eigenpairs (300 or 'auto'), laplacian ('idt'), solver ('spectra').");
+        ("The heat kernel signature on the mesh as given: (signature (n, T), times (T,)). Options: times ('log', "
+         "'seed', 'log:N' or a list), " +
+         spectral_defaults + " (eigenpairs also 'auto').")
+            .c_str());
   m.def("describe", &describe_py, "mesh"_a,
         "The ISC-HKS descriptor, float32 (rows, cols): the bytes `isc describe` writes. Options: those of `isc "
         "describe`, underscored (samples, radii, angular_bins, order, ...), vertices, strict, max_input_vertices, "
