@@ -76,8 +76,9 @@ function(isc_test name)
 endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
-isc_test(test_core DEPS isc_core SOURCES
-  core/atomic_file_test.cpp core/cancel_test.cpp core/interrupt_test.cpp core/mesh_test.cpp core/parallel_test.cpp)
+isc_test(test_core DEPS isc_core isc_classify SOURCES
+  core/atomic_file_test.cpp core/cancel_test.cpp core/interrupt_test.cpp core/mesh_test.cpp core/parallel_test.cpp
+  core/parameter_test.cpp)
 isc_test(test_io DEPS isc_io isc_classify SOURCES io/manifest_test.cpp io/mesh_io_test.cpp)
 isc_test(test_mesh DEPS isc_mesh isc_io SOURCES mesh/intake_test.cpp mesh/mesh_check_test.cpp mesh/resample_test.cpp)
 isc_test(test_spectral DEPS isc_spectral isc_mesh isc_io SOURCES
@@ -99,9 +100,10 @@ isc_test(test_correspondence DEPS isc_correspondence isc_mesh isc_io SOURCES
 isc_test(test_pipeline DEPS isc_pipeline SOURCES
   pipeline/bank_assembly_test.cpp pipeline/bank_conformance_test.cpp pipeline/describe_batch_test.cpp
   pipeline/match_evaluation_test.cpp pipeline/output_check_test.cpp pipeline/scoring_test.cpp)
-isc_test(test_cli LABEL cli TOOL DEPS isc_io isc_report nlohmann_json::nlohmann_json SOURCES
+isc_test(test_cli LABEL cli TOOL DEPS isc_io isc_report isc_classify nlohmann_json::nlohmann_json SOURCES
   cli/bank_cli_test.cpp cli/cache_cli_test.cpp cli/cli_test.cpp cli/cost_limits_test.cpp
-  cli/determinism_cli_test.cpp cli/match_cli_test.cpp cli/promises_cli_test.cpp cli/retrieval_cli_test.cpp)
+  cli/determinism_cli_test.cpp cli/match_cli_test.cpp cli/parameters_cli_test.cpp cli/promises_cli_test.cpp
+  cli/retrieval_cli_test.cpp)
 isc_test(test_hostile LABEL hostile TOOL DEPS isc_io isc_classify ZLIB::ZLIB SOURCES
   cli/hostile_input_test.cpp cli/output_safety_test.cpp)
 

@@ -83,54 +83,32 @@ py::tuple laplacian_py(const py::object& mesh_object, const std::string& kind_na
   return py::make_tuple(data, indices, indptr, n, py::cast(std::move(L.M)));
 }
 
-/// The spectral options of the spectrum and hks commands.
-struct SpectralArguments {
-  MeshSpectrumOptions options;
-  bool auto_k = false;
-};
-
-void add_spectral(Keywords& keywords, SpectralArguments& s, bool allow_auto) {
-  keywords.add("laplacian", [&s](const py::handle& v) {
-    s.options.laplacian = enum_named<LaplacianKind>(string_argument(v, "laplacian"), "laplacian");
-  });
-  keywords.add("solver", [&s](const py::handle& v) {
-    s.options.spectrum.solver = enum_named<EigenSolverKind>(string_argument(v, "solver"), "solver");
-  });
-  keywords.add("eigenpairs", [&s, allow_auto](const py::handle& v) {
-    if (allow_auto && py::isinstance<py::str>(v) && v.cast<std::string>() == "auto") {
-      s.auto_k = true;
-      return;
-    }
-    s.options.spectrum.k = static_cast<int>(int_argument(v, "eigenpairs", 1, kMaxEigenpairs));
-  });
-}
-
 py::tuple spectrum_py(const py::object& mesh_object, const py::kwargs& kwargs) {
-  SpectralArguments s;
+  MeshSpectrumOptions options;
   Keywords keywords("spectrum");
-  add_spectral(keywords, s, false);
+  keywords.add_parameters(options);
   keywords.apply(kwargs);
   const MeshArgument mesh = mesh_argument(mesh_object);
   Spectrum spectrum = without_gil(mesh.name(), [&](const RepairNotes&) {
     const TriMesh raw = raw_mesh(mesh);
-    return named(mesh, [&] { return mesh_spectrum(raw, s.options); });
+    return named(mesh, [&] { return mesh_spectrum(raw, options); });
   });
   return py::make_tuple(py::cast(std::move(spectrum.values)), py::cast(std::move(spectrum.vectors)));
 }
 
 py::tuple hks_py(const py::object& mesh_object, const py::kwargs& kwargs) {
-  SpectralArguments s;
+  MeshSpectrumOptions options;
   HksOptions times;
   Keywords keywords("hks");
-  add_spectral(keywords, s, true);
+  keywords.add_parameters(options, /*automatic=*/true);
   keywords.add("times", [&times](const py::handle& v) { times = times_argument(v, "times"); });
   keywords.apply(kwargs);
-  if (s.auto_k && times.preset == HksPreset::Log)
+  if (options.auto_eigenpairs && times.preset == HksPreset::Log)
     throw UsageError("eigenpairs='auto' needs times that do not depend on the spectrum (seed or a list), not log");
   const MeshArgument mesh = mesh_argument(mesh_object);
   MeshHks h = without_gil(mesh.name(), [&](const RepairNotes&) {
     const TriMesh raw = raw_mesh(mesh);
-    return named(mesh, [&] { return mesh_hks(raw, s.options, times, s.auto_k); });
+    return named(mesh, [&] { return mesh_hks(raw, options, times); });
   });
   py::array_t<double> t(static_cast<py::ssize_t>(h.times.size()));
   std::copy(h.times.begin(), h.times.end(), t.mutable_data());
@@ -262,40 +240,9 @@ py::tuple match_py(const py::object& a_object, const py::object& b_object, const
   Keywords keywords("match");
   keywords.add_intake(intake);
   keywords.add_threads(threads);
-  keywords.add("basis", [&options](const py::handle& v) {
-    std::vector<int> bases;
-    if (PyIndex_Check(v.ptr()) && !py::isinstance<py::bool_>(v)) {
-      bases.push_back(static_cast<int>(int_argument(v, "basis", 2, 1000)));
-    } else {
-      if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v))
-        throw UsageError("basis: expected an integer or a list of integers");
-      for (const py::handle k : py::reinterpret_borrow<py::sequence>(v))
-        bases.push_back(static_cast<int>(int_argument(k, "basis", 2, 1000)));
-    }
-    if (bases.empty()) throw UsageError("basis: no basis size given");
-    options.bases = bases;
-  });
-  keywords.add("select_at", [&options](const py::handle& v) {
-    options.select_at = static_cast<int>(int_argument(v, "select_at", 2, 1000));
-  });
-  keywords.add("zoomout_to", [&options](const py::handle& v) {
-    options.zoomout.to = static_cast<int>(int_argument(v, "zoomout_to", 2, 1000));
-  });
-  keywords.add("zoomout_step", [&options](const py::handle& v) {
-    options.zoomout.step = static_cast<int>(int_argument(v, "zoomout_step", 1, 1000));
-  });
-  keywords.add("orientation_weight", [&options](const py::handle& v) {
-    const double w = real_argument(v, "orientation_weight");
-    if (!(w >= 0.0 && w <= 1e6)) throw UsageError("orientation_weight: " + std::to_string(w) + " is not in [0, 1e6]");
-    options.fmap.orientation_weight = w;
-  });
+  keywords.add_parameters(options);
   keywords.apply(kwargs);
-  if (options.select_at > options.zoomout.to)
-    throw UsageError("select_at " + std::to_string(options.select_at) + " is beyond zoomout_to " +
-                     std::to_string(options.zoomout.to));
-  for (const int k : options.bases)
-    if (k > options.select_at)
-      throw UsageError("basis " + std::to_string(k) + " is beyond select_at " + std::to_string(options.select_at));
+  checked_options(options);
   const MeshArgument a = mesh_argument(a_object), b = mesh_argument(b_object);
   // Each mesh's repairs are named for it.
   std::vector<std::string> notes_b;
@@ -318,7 +265,27 @@ py::tuple match_py(const py::object& a_object, const py::object& b_object, const
   return py::make_tuple(pairs, costs);
 }
 
+/// Options' table as Python sees it: per parameter (keyword, min, max),
+/// min > max where it has no range of its own.
+template <typename Options>
+py::list parameter_table() {
+  py::list out;
+  visit_parameters<Options>([&out](const auto& p) { out.append(py::make_tuple(underscored(p.name), p.min, p.max)); });
+  return out;
+}
+
 }  // namespace
+
+/// The tables of the option families the functions take (isc._isc._parameters).
+py::dict parameter_tables() {
+  py::dict out;
+  out["intake"] = parameter_table<IntakeOptions>();
+  out["descriptor"] = parameter_table<DescriptorOptions>();
+  out["spectral"] = parameter_table<MeshSpectrumOptions>();
+  out["dense_match"] = parameter_table<DenseMatchOptions>();
+  out["bank"] = parameter_table<BankSettings>();
+  return out;
+}
 
 }  // namespace isc::python
 
@@ -353,16 +320,27 @@ PYBIND11_MODULE(_isc, m) {
 
   m.def("read_mesh", &read_mesh_py, "path"_a,
         "(V, F) of a mesh file (.off, .ply, .obj, .stl) as read, before any repair: V float64 (n, 3), F int32 (m, 3).");
+  // Defaults in the docstrings are the option structs' (their tables' members).
+  const isc::MeshSpectrumOptions spectral;
+  const std::string spectral_defaults = "eigenpairs (" + std::to_string(spectral.spectrum.k) + "), laplacian ('" +
+                                        isc::to_string(spectral.laplacian) + "'), solver ('" +
+                                        isc::to_string(spectral.spectrum.solver) + "')";
   m.def("simplify", &simplify_py, "mesh"_a,
-        "The command line's intake: read, check and repair, resample to `vertices` (default 2000; 0 keeps the "
-        "mesh). Options: vertices, strict, max_input_vertices. Returns (V, F).");
+        ("The command line's intake: read, check and repair, resample to `vertices` (default " +
+         std::to_string(isc::IntakeOptions{}.vertices) +
+         "; 0 keeps the mesh). Options: vertices, strict, max_input_vertices. Returns (V, F).")
+            .c_str());
   m.def("_laplacian", &laplacian_py, "mesh"_a, "kind"_a = "idt");
   m.def("spectrum", &spectrum_py, "mesh"_a,
-        "The k lowest eigenpairs of W phi = lambda M phi on the mesh as given: (values (k,), vectors (n, k), "
-        "M-orthonormal). Options: eigenpairs (300), laplacian ('idt'), solver ('spectra').");
+        ("The k lowest eigenpairs of W phi = lambda M phi on the mesh as given: (values (k,), vectors (n, k), "
+         "M-orthonormal). Options: " +
+         spectral_defaults + ".")
+            .c_str());
   m.def("hks", &hks_py, "mesh"_a,
-        "The heat kernel signature on the mesh as given: (signature (n, T), times (T,)). Options: times ('log', "
-        "'seed', 'log:N' or a list), eigenpairs (300 or 'auto'), laplacian ('idt'), solver ('spectra').");
+        ("The heat kernel signature on the mesh as given: (signature (n, T), times (T,)). Options: times ('log', "
+         "'seed', 'log:N' or a list), " +
+         spectral_defaults + " (eigenpairs also 'auto').")
+            .c_str());
   m.def("describe", &describe_py, "mesh"_a,
         "The ISC-HKS descriptor, float32 (rows, cols): the bytes `isc describe` writes. Options: those of `isc "
         "describe`, underscored (samples, radii, angular_bins, order, ...), vertices, strict, max_input_vertices, "
@@ -375,6 +353,7 @@ PYBIND11_MODULE(_isc, m) {
         "zoomout_step, orientation_weight, vertices, strict, max_input_vertices, threads.");
 
   add_batch_functions(m);
+  m.attr("_parameters") = parameter_tables();
 
   py::class_<Bank>(m, "_Bank")
       .def(py::init<const py::object&>(), "path"_a)
