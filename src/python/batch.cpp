@@ -130,8 +130,7 @@ void check_members(const std::string& manifest, const BankMembers& members, bool
 /// written as build-bank writes it; returns (classes, templates).
 py::tuple write_bank_py(const py::object& out, const py::object& manifest_path, const std::vector<std::string>& classes,
                         const py::list& members, const std::vector<std::string>& errors, std::size_t listed,
-                        const py::dict& given, const std::string& format, bool skip_failed,
-                        const py::kwargs& kwargs) {
+                        const py::dict& given, const std::string& format, bool skip_failed, const py::kwargs& kwargs) {
   const std::string path = path_argument(out, "out"), manifest = path_argument(manifest_path, "manifest");
   DescribeArguments a;
   Keywords keywords("build_bank");
