@@ -88,7 +88,7 @@ isc_test(test_pipeline SOURCES spectral/pipeline_test.cpp DEPS isc_spectral isc_
 isc_test(test_geodesic SOURCES geodesic/geodesic_test.cpp DEPS isc_geodesic isc_mesh isc_io)
 isc_test(test_sampling SOURCES geodesic/sampling_test.cpp DEPS isc_geodesic isc_mesh isc_io)
 isc_test(test_chart SOURCES descriptor/chart_test.cpp DEPS isc_descriptor)
-isc_test(test_descriptor SOURCES descriptor/descriptor_test.cpp DEPS isc_descriptor isc_mesh isc_io)
+isc_test(test_descriptor SOURCES descriptor/descriptor_test.cpp DEPS isc_descriptor isc_report isc_mesh isc_io)
 isc_test(test_global_descriptor SOURCES descriptor/global_descriptor_test.cpp DEPS isc_descriptor)
 isc_test(test_plot SOURCES report/plot_test.cpp DEPS isc_report)
 isc_test(test_colormap SOURCES report/colormap_test.cpp DEPS isc_report)

@@ -11,6 +11,7 @@
 #include "isc/core/atomic_file.h"
 #include "isc/descriptor/descriptor_io.h"
 #include "isc/io/manifest.h"
+#include "isc/report/descriptor_png.h"
 #include "progress.h"
 
 namespace isc::cli {

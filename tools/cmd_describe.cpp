@@ -20,6 +20,7 @@
 #include "isc/descriptor/descriptor_io.h"
 #include "isc/io/mesh_io.h"
 #include "isc/report/colormap.h"
+#include "isc/report/descriptor_png.h"
 #include "progress.h"
 
 namespace isc::cli {

@@ -45,6 +45,7 @@
 #include "isc/mesh/resample.h"
 #include "isc/report/colormap.h"
 #include "isc/report/curve_plot.h"
+#include "isc/report/descriptor_png.h"
 #include "isc/report/plot.h"
 #include "isc/report/png.h"
 #include "isc/spectral/hks.h"

@@ -12,6 +12,7 @@
 #include "isc/io/mesh_io.h"
 #include "isc/mesh/mesh_check.h"
 #include "isc/mesh/resample.h"
+#include "isc/report/descriptor_png.h"
 #include "isc/report/png.h"
 #include "support/shapes.h"
 

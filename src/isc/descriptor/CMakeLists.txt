@@ -1,8 +1,8 @@
-# Polar charts, the ISC-HKS descriptor, its files, the descriptor cache and
-# the pipeline from a mesh file to its descriptor.
+# Polar charts, the ISC-HKS descriptor, its files (its picture: report/),
+# the descriptor cache and the pipeline from a mesh file to its descriptor.
 isc_library(descriptor SOURCES chart.cpp descriptor.cpp descriptor_options.cpp descriptor_io.cpp descriptor_cache.cpp
             describe_file.cpp global_descriptor.cpp detail/cache_secret.cpp
-            DEPS isc_core isc_io isc_report isc_mesh isc_spectral isc_geodesic opencv_core opencv_imgproc)
+            DEPS isc_core isc_io isc_mesh isc_spectral isc_geodesic opencv_core opencv_imgproc)
 # Nettle: the cache entries' HMAC-SHA-256 and the cache key's SHA-256.
 target_link_libraries(isc_descriptor PRIVATE ZLIB::ZLIB PkgConfig::NETTLE)
 isc_fuzz_coverage(descriptor_io.cpp)

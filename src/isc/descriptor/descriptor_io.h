@@ -1,6 +1,6 @@
 #pragma once
 // Descriptor files: OpenCV FileStorage (.yml.gz) with the matrix and every
-// parameter that produced it, and a colour-mapped PNG picture of it.
+// parameter that produced it (the picture of one: report/descriptor_png.h).
 
 #include <cstdint>
 #include <functional>
@@ -101,11 +101,5 @@ void write_descriptor_options(cv::FileStorage& fs, const DescriptorOptions& opti
 /// that is missing reads as the default (no signature node: hks). Throws
 /// IoError naming `path` for a missing or invalid entry.
 DescriptorOptions read_descriptor_options(const cv::FileNode& root, const std::string& path);
-
-/// The matrix as a picture: each column scaled to [0, 255] on its own (so the
-/// small harmonics stay visible beside the mean columns), colour-mapped
-/// blue → red (OpenCV's JET), each entry drawn as a
-/// cell_width × cell_height block. Atomic; throws IoError naming the path.
-void write_descriptor_png(const std::string& path, const cv::Mat& matrix, int cell_width = 16, int cell_height = 2);
 
 }  // namespace isc

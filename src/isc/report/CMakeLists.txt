@@ -1,3 +1,4 @@
-# Pictures: colour maps, PNG files, bar charts, heat maps and line charts.
-isc_library(report SOURCES colormap.cpp png.cpp plot.cpp curve_plot.cpp DEPS isc_core opencv_core opencv_imgproc)
+# Pictures: colour maps, PNG files, descriptor pictures, bar charts, heat maps
+# and line charts.
+isc_library(report SOURCES colormap.cpp png.cpp descriptor_png.cpp plot.cpp curve_plot.cpp DEPS isc_core opencv_core opencv_imgproc)
 target_link_libraries(isc_report PRIVATE PNG::PNG)
