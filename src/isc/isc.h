@@ -40,6 +40,7 @@
 #include "isc/geodesic/sampling.h"
 #include "isc/io/manifest.h"
 #include "isc/io/mesh_io.h"
+#include "isc/io/storage.h"
 #include "isc/mesh/intake.h"
 #include "isc/mesh/mesh_check.h"
 #include "isc/mesh/resample.h"

@@ -19,6 +19,7 @@
 #include "isc/core/detail/hash.h"
 #include "isc/core/exceptions.h"
 #include "isc/descriptor/descriptor_io.h"
+#include "isc/io/storage.h"
 #include "support/refusals.h"
 
 namespace isc {

@@ -13,6 +13,7 @@
 #include "isc/classify/classify.h"
 #include "isc/core/exceptions.h"
 #include "isc/descriptor/descriptor_io.h"
+#include "isc/io/storage.h"
 #include "support/files.h"
 #include "support/refusals.h"
 

@@ -12,7 +12,7 @@
 #include "isc/core/detail/hash.h"
 #include "isc/core/detail/opencv_error.h"
 #include "isc/core/exceptions.h"
-#include "isc/descriptor/descriptor_io.h"
+#include "isc/io/storage.h"
 
 namespace isc::detail {
 

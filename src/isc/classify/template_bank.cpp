@@ -17,6 +17,7 @@
 #include "isc/core/detail/opencv_error.h"
 #include "isc/core/exceptions.h"
 #include "isc/descriptor/descriptor_io.h"
+#include "isc/io/storage.h"
 
 namespace isc {
 

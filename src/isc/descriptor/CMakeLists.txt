@@ -4,5 +4,5 @@ isc_library(descriptor SOURCES chart.cpp descriptor.cpp descriptor_options.cpp d
             describe_file.cpp global_descriptor.cpp detail/cache_secret.cpp
             DEPS isc_core isc_io isc_mesh isc_spectral isc_geodesic opencv_core opencv_imgproc)
 # Nettle: the cache entries' HMAC-SHA-256 and the cache key's SHA-256.
-target_link_libraries(isc_descriptor PRIVATE ZLIB::ZLIB PkgConfig::NETTLE)
+target_link_libraries(isc_descriptor PRIVATE PkgConfig::NETTLE)
 isc_fuzz_coverage(descriptor_io.cpp)

@@ -1,3 +1,5 @@
-# Reading and writing meshes (OFF, PLY, OBJ, STL) and labelled manifests.
-isc_library(io SOURCES mesh_io.cpp mesh_io_detail.cpp mesh_io_readers.cpp manifest.cpp DEPS isc_core)
-isc_fuzz_coverage(mesh_io.cpp mesh_io_detail.cpp mesh_io_readers.cpp manifest.cpp)
+# Reading and writing meshes (OFF, PLY, OBJ, STL), labelled manifests and the
+# FileStorage documents descriptor files and banks are kept in.
+isc_library(io SOURCES mesh_io.cpp mesh_io_detail.cpp mesh_io_readers.cpp manifest.cpp storage.cpp DEPS isc_core)
+target_link_libraries(isc_io PRIVATE ZLIB::ZLIB)
+isc_fuzz_coverage(mesh_io.cpp mesh_io_detail.cpp mesh_io_readers.cpp manifest.cpp storage.cpp)
