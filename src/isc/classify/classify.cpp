@@ -12,7 +12,7 @@
 #include "isc/core/cancel.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/parallel.h"
-#include "isc/correspondence/correspondence.h"
+#include "isc/descriptor/point_cost.h"
 
 namespace isc {
 

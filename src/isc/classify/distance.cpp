@@ -9,7 +9,7 @@
 #include "isc/classify/fused_distance.h"
 #include "isc/core/exceptions.h"
 #include "isc/core/parallel.h"
-#include "isc/correspondence/correspondence.h"
+#include "isc/descriptor/point_cost.h"
 
 namespace isc {
 

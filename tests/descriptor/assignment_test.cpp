@@ -1,4 +1,4 @@
-#include "isc/correspondence/assignment.h"
+#include "isc/descriptor/assignment.h"
 
 #include <gtest/gtest.h>
 
