@@ -1,7 +1,5 @@
 #include "isc/classify/template_bank.h"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -281,45 +279,6 @@ void write_yaml_bank(const std::string& path, const TemplateBank& bank) {
     }
     fs << "checksum" << bank_checksum(bank);
   });
-}
-
-/// Whether `path` ends in ".gz", the name by which OpenCV's FileStorage
-/// (and check_storage) inflate a file.
-bool gz_name(const std::string& path) { return path.size() >= 3 && path.compare(path.size() - 3, 3, ".gz") == 0; }
-
-/// The inflated text of a gzip file whose name does not end in ".gz" (which
-/// FileStorage would read as it is): counted in a first pass, refused past
-/// kMaxStorageBytes, then read into a string of that size.
-std::string inflate_gzip_file(const std::string& path) {
-  const auto pass = [&](std::string* into) {
-    gzFile in = gzopen(path.c_str(), "rb");
-    if (in == nullptr) throw IoError(path + ": cannot open bank file");
-    gzbuffer(in, 1 << 17);
-    std::vector<char> chunk(std::size_t{1} << 18);
-    std::uint64_t total = 0;
-    int n = 0;
-    while ((n = gzread(in, chunk.data(), static_cast<unsigned>(chunk.size()))) > 0) {
-      total += static_cast<std::uint64_t>(n);
-      if (total > kMaxStorageBytes) {
-        gzclose(in);
-        throw IoError(path + ": decompresses to more than the " + std::to_string(kMaxStorageBytes) +
-                      " bytes an isc file may hold");
-      }
-      if (into != nullptr) into->append(chunk.data(), static_cast<std::size_t>(n));
-    }
-    // A stream cut short reads as far as it goes, then as the end (status
-    // Z_BUF_ERROR, "unexpected end of file"), not as an error of gzread.
-    int status = Z_OK;
-    std::string why = gzerror(in, &status);
-    if (why.rfind(path + ": ", 0) == 0) why.erase(0, path.size() + 2);  // zlib names the file itself
-    gzclose(in);
-    if (n < 0 || status != Z_OK) throw IoError(path + ": damaged or truncated gzip stream (" + why + ")");
-    return total;
-  };
-  std::string text;
-  text.reserve(static_cast<std::size_t>(pass(nullptr)));
-  pass(&text);
-  return text;
 }
 
 /// Reads a YAML bank: its nodes, then its checksum once check_bank has

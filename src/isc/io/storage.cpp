@@ -231,4 +231,38 @@ void check_storage_text(const std::string& text, const std::string& path, const 
   if (!scan.feed(text.data(), text.size())) throw IoError(path + ": not " + what + " (" + scan.problem() + ")");
 }
 
+bool gz_name(const std::string& path) { return path.size() >= 3 && path.compare(path.size() - 3, 3, ".gz") == 0; }
+
+std::string inflate_gzip_file(const std::string& path) {
+  const auto pass = [&](std::string* into) {
+    gzFile in = gzopen(path.c_str(), "rb");
+    if (in == nullptr) throw IoError(path + ": cannot open bank file");
+    gzbuffer(in, 1 << 17);
+    std::vector<char> chunk(std::size_t{1} << 18);
+    std::uint64_t total = 0;
+    int n = 0;
+    while ((n = gzread(in, chunk.data(), static_cast<unsigned>(chunk.size()))) > 0) {
+      total += static_cast<std::uint64_t>(n);
+      if (total > kMaxStorageBytes) {
+        gzclose(in);
+        throw IoError(path + ": decompresses to more than the " + std::to_string(kMaxStorageBytes) +
+                      " bytes an isc file may hold");
+      }
+      if (into != nullptr) into->append(chunk.data(), static_cast<std::size_t>(n));
+    }
+    // A stream cut short reads as far as it goes, then as the end (status
+    // Z_BUF_ERROR, "unexpected end of file"), not as an error of gzread.
+    int status = Z_OK;
+    std::string why = gzerror(in, &status);
+    if (why.rfind(path + ": ", 0) == 0) why.erase(0, path.size() + 2);  // zlib names the file itself
+    gzclose(in);
+    if (n < 0 || status != Z_OK) throw IoError(path + ": damaged or truncated gzip stream (" + why + ")");
+    return total;
+  };
+  std::string text;
+  text.reserve(static_cast<std::size_t>(pass(nullptr)));
+  pass(&text);
+  return text;
+}
+
 }  // namespace isc

@@ -63,4 +63,15 @@ void check_storage_text(const std::string& text, const std::string& path, const 
 /// behind and nothing logged by OpenCV.
 void write_storage(const std::string& path, const std::string& what, const std::function<void(cv::FileStorage&)>& fill);
 
+/// Whether `path` ends in ".gz", the name by which OpenCV's FileStorage
+/// (and check_storage) inflate a file.
+bool gz_name(const std::string& path);
+
+/// The inflated text of a gzip file whose name does not end in ".gz" (which
+/// FileStorage would read as it is): counted in a first pass, refused past
+/// kMaxStorageBytes, then read into a string of that size. Throws IoError
+/// "<path>: cannot open bank file", "<path>: decompresses to more than ..."
+/// or "<path>: damaged or truncated gzip stream (<zlib's reason>)".
+std::string inflate_gzip_file(const std::string& path);
+
 }  // namespace isc
