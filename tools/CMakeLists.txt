@@ -5,6 +5,7 @@ add_executable(isc
   main.cpp
   common.cpp
   progress.cpp
+  flag_names.cpp
   cmd_info.cpp
   cmd_simplify.cpp
   cmd_spectrum.cpp

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "batch.h"
+#include "flag_names.h"
 #include "isc/classify/classify.h"
 #include "isc/classify/distance.h"
 #include "isc/classify/template_bank.h"
@@ -84,7 +85,7 @@ void run_classify(ClassifyOptions o) {
   nlohmann::json report = nlohmann::json::array();
   for (std::size_t i = 0; i < o.meshes.size(); ++i) {
     if (!described.descriptors[i]) {
-      report.push_back({{"file", o.meshes[i]}, {"error", described.errors[i]}});
+      report.push_back({{"file", o.meshes[i]}, {"error", with_flags(described.errors[i])}});
       continue;
     }
     const auto results = classify_query(bank, by, metrics, *described.descriptors[i], described.points[i],

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "common.h"
+#include "flag_names.h"
 
 namespace isc::cli {
 
@@ -46,7 +47,7 @@ void Progress::print(const std::string& line) {
   std::lock_guard<std::mutex> guard(stderr_lock);
   const bool redraw = live != nullptr && live->shown_;
   if (redraw) std::cerr << "\r\033[K";
-  std::cerr << line << '\n';
+  std::cerr << with_flags(line) << '\n';  // the library's parameter names as flags
   if (redraw) live->draw();
 }
 

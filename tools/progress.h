@@ -27,7 +27,8 @@ class Progress {
   std::size_t failed() const;
 
   /// Writes `line` and a newline to stderr above the progress line of the
-  /// live Progress, if any (what report() and warn() use).
+  /// live Progress, if any (what report() and warn() use), with the
+  /// parameters the library names in it spelt as flags (flag_names.h).
   static void print(const std::string& line);
 
  private:

@@ -347,9 +347,9 @@ TEST(FusedDistance, ABankWithoutGlobalsOrPointsScoresByTemplate) {
   EXPECT_TRUE(plain.point_sets.empty());
   EXPECT_EQ(default_scoring(plain), ScoringMethod::Template);
   EXPECT_EQ(scoring_unavailable(plain, ScoringMethod::Fused),
-            "the bank holds no per-point descriptors for --by fused (build it with --points N)");
+            "the bank holds no per-point descriptors for by='fused' (build it with points=N)");
   EXPECT_EQ(scoring_unavailable(bank, ScoringMethod::Fused),
-            "the bank holds no global descriptors for --by fused (rebuild it)");
+            "the bank holds no global descriptors for by='fused' (rebuild it)");
 }
 
 TEST(FusedDistance, ClassifyRefusesAQueryThatDoesNotFit) {

@@ -641,14 +641,14 @@ TEST(ClassifyQuery, GivesWhatEachMethodGivesUnderItsName) {
 
   // The members have no global descriptors: no fused scoring, and it says why.
   EXPECT_EQ(scoring_unavailable(bank, ScoringMethod::Fused),
-            "the bank holds no global descriptors for --by fused (rebuild it)");
+            "the bank holds no global descriptors for by='fused' (rebuild it)");
   EXPECT_EQ(scoring_unavailable(bank, ScoringMethod::Matching), "");
   EXPECT_THROW(classify_query(bank, ScoringMethod::Fused, {}, query, points, {}), InvalidInput);
   EXPECT_THROW(classify_query(bank, ScoringMethod::Template, {}, query, points, {}), InvalidInput);
   const TemplateBank without = build_bank(kClasses, items, options_for_50_rows(), 2000,
                                           BankSettings{BankMode::All, ColumnNormalization::ZScore, 0});
   EXPECT_EQ(scoring_unavailable(without, ScoringMethod::Matching),
-            "the bank holds no per-point descriptors for --by matching (build it with --points N)");
+            "the bank holds no per-point descriptors for by='matching' (build it with points=N)");
 }
 
 TEST_F(BankFile, FilesThatInflateBeyondTheLimitAreRefusedBeforeParsing) {

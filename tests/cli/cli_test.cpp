@@ -226,6 +226,25 @@ TEST_F(Cli, NonFiniteCoordinatesAreRefused) {
   EXPECT_NE(r.err.find("NaN"), std::string::npos) << r.err;
 }
 
+// The library names parameters as it does ("by='matching'", "points=N",
+// core/exceptions.h); the command line shows its flags in their place.
+TEST_F(Cli, LibraryMessagesNameTheCommandLinesFlags) {
+  write_mesh(file("sphere.off").string(), test::icosphere(2));
+  fs::copy_file(fs::path(ISC_SOURCE_DIR) / "tests/fuzz/corpus/fuzz_bank/tiny.yml", file("tiny.yml"));
+  const RunResult r = isc("classify sphere.off --bank tiny.yml --by matching");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "isc: tiny.yml: the bank holds no per-point descriptors for --by matching (build it with --points N) "
+            "(see isc --help)\n");
+  // Two tetrahedra apart: two components, refused with --strict.
+  std::ofstream(file("two.off")) << "OFF\n8 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 0 0\n6 0 0\n5 1 0\n5 0 1\n"
+                                    "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 4 6 5\n3 4 5 7\n3 4 7 6\n3 5 6 7\n";
+  const RunResult strict = isc("describe two.off -o d --strict");
+  EXPECT_EQ(strict.status, 1);
+  EXPECT_EQ(strict.err.rfind("isc: two.off: mesh has problems (--strict): 2 connected components", 0), 0u)
+      << strict.err;
+}
+
 TEST_F(Cli, InputsAboveTheMaximumSizeAreRefusedBeforeComputing) {
   write_mesh(file("sphere.off").string(), test::icosphere(2));  // 162 vertices
   for (const std::string command :

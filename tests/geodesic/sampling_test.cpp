@@ -141,7 +141,7 @@ TEST(FarthestPointTest, ExactSamplingPastTheWorkLimitIsRefused) {
   } catch (const InvalidInput& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("past the limit"), std::string::npos) << what;
-    EXPECT_NE(what.find("--geodesic heat"), std::string::npos) << what;
+    EXPECT_NE(what.find("(geodesic='heat')"), std::string::npos) << what;
   }
   options.max_exact_work = 1;
   EXPECT_EQ(farthest_point_samples(heat, options).vertices.size(), 40u);

@@ -49,7 +49,7 @@ TEST(Intake, OfAMeshInMemoryIsThatOfItsFile) {
     intake_mesh(read_mesh(path), options);
     FAIL() << "expected InvalidInput";
   } catch (const InvalidInput& e) {
-    EXPECT_EQ(std::string(e.what()), "204 vertices, more than the maximum of 10 (--max-input-vertices)");
+    EXPECT_EQ(std::string(e.what()), "204 vertices, more than the maximum of 10 (max_input_vertices)");
   }
 }
 
@@ -73,7 +73,7 @@ TEST(Intake, RefusesLargeInputsAndStrictRefusesProblemsNamingTheFile) {
     intake_mesh(path, small);
     FAIL() << "expected InvalidInput";
   } catch (const InvalidInput& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": 204 vertices, more than the maximum of 203 (--max-input-vertices)");
+    EXPECT_EQ(std::string(e.what()), path + ": 204 vertices, more than the maximum of 203 (max_input_vertices)");
   }
   small.max_input_vertices = 204;
   small.vertices = 0;

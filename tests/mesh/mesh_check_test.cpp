@@ -704,7 +704,7 @@ TEST(RepairMesh, Refusals) {
     repair_mesh(messy, {true});
     ADD_FAILURE() << "no exception";
   } catch (const InvalidInput& e) {
-    EXPECT_STREQ(e.what(), "mesh has problems (--strict): 2 connected components; 1 degenerate face");
+    EXPECT_STREQ(e.what(), "mesh has problems (strict): 2 connected components; 1 degenerate face");
   }
   EXPECT_NO_THROW(repair_mesh(messy, {false}));
 }

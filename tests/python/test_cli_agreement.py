@@ -87,9 +87,9 @@ def test_classify_refuses_what_the_command_line_refuses(tmp_path):
     # A bank without point sets (the fuzzers' seed, built with --points 0).
     plain = isc.Bank(os.path.join(os.path.dirname(__file__), "..", "fuzz", "corpus", "fuzz_bank", "tiny.yml"))
     assert plain.points == 0 and not plain.has_global
-    with pytest.raises(isc.UsageError, match=r": the bank holds no per-point descriptors for --by matching"):
+    with pytest.raises(isc.UsageError, match=r": the bank holds no per-point descriptors for by='matching'"):
         plain.classify(mesh, by="matching")
-    with pytest.raises(isc.UsageError, match=r": the bank holds no per-point descriptors for --by fused"):
+    with pytest.raises(isc.UsageError, match=r": the bank holds no per-point descriptors for by='fused'"):
         plain.classify(mesh, by="fused")
     with pytest.raises(isc.UsageError, match="^by: unknown scoring 'nearest'"):
         bank.classify(mesh, by="nearest")

@@ -107,7 +107,7 @@ std::vector<cv::Mat> point_set_histograms(const TemplateBank& bank) {
 std::vector<double> matching_costs(const TemplateBank& bank, const std::vector<cv::Mat>& members, const cv::Mat& points,
                                    int threads, const std::string& what = "classify by matching") {
   if (bank.point_sets.empty())
-    throw InvalidInput(what + ": the bank holds no per-point descriptors (build it with --points)");
+    throw InvalidInput(what + ": the bank holds no per-point descriptors (build it with points=N)");
   const cv::Mat& first = bank.point_sets.front().matrix;
   if (points.type() != CV_32FC1 || points.rows < 1 || points.cols != first.cols)
     throw InvalidInput(what + ": the query has " + std::to_string(points.cols) + " columns per point, the bank's " +
@@ -267,11 +267,11 @@ Prediction classify_fused(const TemplateBank& bank, const cv::Mat& points, const
 
 std::string scoring_unavailable(const TemplateBank& bank, ScoringMethod by) {
   if (by == ScoringMethod::Matching && bank.point_sets.empty())
-    return "the bank holds no per-point descriptors for --by matching (build it with --points N)";
+    return "the bank holds no per-point descriptors for by='matching' (build it with points=N)";
   if (by == ScoringMethod::Fused && bank.point_sets.empty())
-    return "the bank holds no per-point descriptors for --by fused (build it with --points N)";
+    return "the bank holds no per-point descriptors for by='fused' (build it with points=N)";
   if (by == ScoringMethod::Fused && !bank.has_global())
-    return "the bank holds no global descriptors for --by fused (rebuild it)";
+    return "the bank holds no global descriptors for by='fused' (rebuild it)";
   return "";
 }
 

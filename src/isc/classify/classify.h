@@ -64,10 +64,11 @@ Prediction classify_by_matching(const TemplateBank& bank, const cv::Mat& points,
 Prediction classify_fused(const TemplateBank& bank, const cv::Mat& points, const GlobalDescriptor& global,
                           int threads = 1);
 
-/// Why `bank` cannot be scored `by`, as one line: "the bank holds no
-/// per-point descriptors for --by matching (build it with --points N)",
-/// the same for --by fused, or "the bank holds no global descriptors for
-/// --by fused (rebuild it)"; empty when it can.
+/// Why `bank` cannot be scored `by`, as one line naming the parameters as
+/// exceptions.h says: "the bank holds no per-point descriptors for
+/// by='matching' (build it with points=N)", the same for by='fused', or "the
+/// bank holds no global descriptors for by='fused' (rebuild it)"; empty when
+/// it can.
 std::string scoring_unavailable(const TemplateBank& bank, ScoringMethod by);
 
 /// One described query classified `by` a method, as `isc classify` does

@@ -2,6 +2,13 @@
 // Typed exceptions of the isc library. Every message is one line that names
 // what was wrong and, where there is one, the file it came from. The command
 // line front end prints `isc: <what()>` and exits with status 1.
+//
+// A message that points at a parameter names it as the library (and Python)
+// does, underscored, in one of two forms: "(name)" alone, or "name=value"
+// ("name='text'" for a word), e.g. "(max_input_vertices)",
+// "by='matching'", "points=N". Front ends spell them their own way: the
+// command line rewrites just these forms, for the parameters it knows, into
+// its flags ("(--max-input-vertices)", "--by matching"; tools/flag_names.h).
 
 #include <new>
 #include <stdexcept>

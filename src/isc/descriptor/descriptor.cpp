@@ -114,7 +114,7 @@ void check_describe_cost(long long vertices, const DescriptorOptions& options) {
                        std::to_string(options.samples) + " samples and " + std::to_string(eigenpairs) +
                        " eigenpairs (work vertices x (samples + eigenpairs) " + std::to_string(work) + ", limit " +
                        std::to_string(kMaxDescribeWork) + ": about " + std::to_string(most) +
-                       " vertices; beyond it minutes and gigabytes): resample with --vertices " +
+                       " vertices; beyond it minutes and gigabytes): resample with vertices=" +
                        std::to_string(std::min<long long>(most, 2000)) + " or fewer samples and eigenpairs");
   }
   const long long values = vertices * options.signature_columns();
@@ -123,7 +123,7 @@ void check_describe_cost(long long vertices, const DescriptorOptions& options) {
                        std::to_string(options.signature_columns()) + " signature columns are " +
                        std::to_string(values) + " per-vertex values, more than the " +
                        std::to_string(kMaxSignatureValues) +
-                       " the fields may hold: resample to fewer vertices (--vertices) or ask for fewer times");
+                       " the fields may hold: resample to fewer vertices (vertices) or ask for fewer times");
 }
 
 Eigen::MatrixXd descriptor_fields(const TriMesh& mesh, const DescriptorOptions& options) {

@@ -62,7 +62,7 @@ FarthestPointSamples farthest_point_samples(const GeodesicSolver& geodesics, con
                       options.count, std::max(projected, done) / 1e6, done / 1e6, finished,
                       options.max_exact_work / 1e6);
         throw InvalidInput(std::string("sampling: exact geodesics from ") + text +
-                           ": use the heat method (--geodesic heat), or fewer samples");
+                           ": use the heat method (geodesic='heat'), or fewer samples");
       }
     }
     if (j == 0)

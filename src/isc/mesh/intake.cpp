@@ -20,7 +20,7 @@ TriMesh intake_mesh(const TriMesh& raw, const IntakeOptions& options, const Repa
   const auto n = static_cast<std::size_t>(raw.V.rows());
   if (options.max_input_vertices != 0 && n > options.max_input_vertices)
     throw InvalidInput(std::to_string(n) + " vertices, more than the maximum of " +
-                       std::to_string(options.max_input_vertices) + " (--max-input-vertices)");
+                       std::to_string(options.max_input_vertices) + " (max_input_vertices)");
   RepairOptions repair_options;
   repair_options.strict = options.strict;
   RepairResult repaired = repair_mesh(raw, repair_options);

@@ -730,7 +730,7 @@ std::vector<std::string> problems_to_repair(const TriMesh& mesh, const RepairOpt
                        " with NaN or infinite coordinates");
   if (!report.size_in_range()) throw InvalidInput("mesh has " + report.size_problem());
   std::vector<std::string> problems = report.problems();
-  if (!problems.empty() && options.strict) throw InvalidInput("mesh has problems (--strict): " + join(problems, "; "));
+  if (!problems.empty() && options.strict) throw InvalidInput("mesh has problems (strict): " + join(problems, "; "));
   return problems;
 }
 

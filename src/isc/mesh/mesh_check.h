@@ -101,7 +101,7 @@ struct RepairResult {
 /// Repairs a mesh for the pipeline. Always throws InvalidInput for a mesh
 /// with no faces, with non-finite coordinates or with a size out of range
 /// (MeshReport::size_in_range); with options.strict, throws
-/// InvalidInput "mesh has problems (--strict): <problems joined by '; '>" for
+/// InvalidInput "mesh has problems (strict): <problems joined by '; '>" for
 /// any problem. Otherwise, in this order, each step adding a note when it
 /// changes something:
 /// 1. merges duplicate vertices onto the lowest index (see MeshReport for

@@ -351,7 +351,7 @@ void check_upsampling(const Soup& soup, std::size_t target) {
                        std::to_string(target) + " makes " + std::to_string(v) + ", and collapsing " +
                        std::to_string(v - target) + " edges back is more than the " +
                        std::to_string(kMaxUpsampleCollapses) + " collapses allowed (minutes beyond): ask for at most " +
-                       std::to_string(before) + " vertices (-n, --vertices), the mesh subdivided once less");
+                       std::to_string(before) + " vertices (vertices), the mesh subdivided once less");
 }
 
 }  // namespace

@@ -156,7 +156,7 @@ Spectrum spectrum_for_hks(const Laplacian& laplacian, double t_min, SpectrumOpti
       std::ostringstream msg;
       msg << "hks: automatic k: even all " << k
           << " eigenpairs leave a truncation error exp(-lambda_k t) = " << std::exp(-last * t_min)
-          << " at t = " << t_min << " (above " << tol << "); use longer times or an explicit -k";
+          << " at t = " << t_min << " (above " << tol << "); use longer times or set eigenpairs=N";
       throw InvalidInput(msg.str());
     }
     k = std::min(2 * k, n - 1);

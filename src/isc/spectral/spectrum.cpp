@@ -123,7 +123,7 @@ void validate(const Laplacian& laplacian, const SpectrumOptions& options) {
         "spectrum: " + std::to_string(n) + " vertices x " + std::to_string(k) + " eigenpairs is " +
         std::to_string(static_cast<long long>(n) * k) + ", more than the " + std::to_string(kMaxSpectraWork) +
         " the spectra solver takes (its memory grows as their product, its time faster; beyond it "
-        "minutes and gigabytes): resample to fewer vertices (--vertices) or ask for fewer eigenpairs (-k)");
+        "minutes and gigabytes): resample to fewer vertices (vertices) or ask for fewer eigenpairs (eigenpairs)");
   const Eigen::Index k_max = options.solver == EigenSolverKind::Spectra ? n - 1 : n;
   if (k < 1 || k > k_max)
     throw InvalidInput("spectrum: k = " + std::to_string(k) + " is out of range: a mesh of " + std::to_string(n) +

@@ -1,0 +1,62 @@
+#include "flag_names.h"
+
+#include <cstring>
+#include <utility>
+
+namespace isc::cli {
+
+namespace {
+
+/// The parameters the library's messages point at, by their library name,
+/// and how the command line spells each.
+constexpr std::pair<const char*, const char*> kFlagNames[] = {
+    {"max_input_vertices", "--max-input-vertices"},
+    {"strict", "--strict"},
+    {"vertices", "--vertices"},
+    {"points", "--points"},
+    {"by", "--by"},
+    {"geodesic", "--geodesic"},
+    {"eigenpairs", "-k"},
+};
+
+/// The flag spelling of the parameter named at `at` in `text`, and where
+/// the form ends; {nullptr, at} when none begins there.
+std::pair<std::string, std::size_t> flag_at(const std::string& text, std::size_t at) {
+  const char before = at == 0 ? ' ' : text[at - 1];
+  if (before != ' ' && before != '(') return {std::string(), at};
+  for (const auto& [name, flag] : kFlagNames) {
+    const std::size_t end = at + std::strlen(name);
+    if (text.compare(at, end - at, name) != 0 || end >= text.size()) continue;
+    if (text[end] == ')' && before == '(') return {flag, end};
+    if (text[end] != '=') continue;
+    std::size_t first = end + 1, last = first;
+    if (first < text.size() && text[first] == '\'') {
+      last = text.find('\'', first + 1);
+      if (last == std::string::npos || last == first + 1) continue;
+      return {std::string(flag) + " " + text.substr(first + 1, last - first - 1), last + 1};
+    }
+    while (last < text.size() && std::strchr(" ,;)", text[last]) == nullptr) ++last;
+    if (last == first) continue;
+    return {std::string(flag) + " " + text.substr(first, last - first), last};
+  }
+  return {std::string(), at};
+}
+
+}  // namespace
+
+std::string with_flags(const std::string& message) {
+  std::string out;
+  out.reserve(message.size());
+  for (std::size_t i = 0; i < message.size();) {
+    const auto [flag, end] = flag_at(message, i);
+    if (end == i) {
+      out += message[i++];
+      continue;
+    }
+    out += flag;
+    i = end;
+  }
+  return out;
+}
+
+}  // namespace isc::cli
