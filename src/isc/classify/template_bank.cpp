@@ -309,58 +309,55 @@ std::pair<TemplateBank, std::string> read_yaml_bank(const std::string& path, con
   TemplateBank bank;
   std::string checksum;
   detail::with_storage_errors(path, "bank file", [&] {
-    cv::FileStorage fs =
-        text != nullptr
-            ? cv::FileStorage(*text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML)
-            : cv::FileStorage(path, cv::FileStorage::READ);
-    if (!fs.isOpened()) throw IoError(path + ": cannot open bank file");
-    const cv::FileNode format = fs["format"];
-    if (!format.isString() || format.string() != "isc-bank-3") throw IoError(path + ": not an isc template bank");
-    detail::read_bank_header(fs.root(), path, bank);
-    auto read_list = [&](const cv::FileNode& list, std::vector<Template>& into) {
-      for (const auto& node : list) {
-        Template t;
-        const cv::FileNode label = node["class"], source = node["source"];
-        if (!label.isInt() || !source.isString()) throw IoError(path + ": a template lacks 'class' or 'source'");
-        t.label = static_cast<int>(label);
-        t.source = source.string();
-        t.matrix = read_matrix(node["matrix"], path, "a template's matrix");
-        t.global = read_global(node, path);
-        into.push_back(std::move(t));
-      }
-    };
-    const cv::FileNode templates = fs["templates"];
-    if (!templates.isSeq() || templates.size() == 0) throw IoError(path + ": the bank holds no templates");
-    read_list(templates, bank.templates);
-    if (const cv::FileNode points = fs["points"]; !points.empty()) {
-      if (!points.isInt() || static_cast<int>(points) <= 0) throw IoError(path + ": bad 'points'");
-      bank.settings.points = static_cast<int>(points);
-      const cv::FileNode sets = fs["point_sets"];
-      if (!sets.isSeq() || sets.size() == 0) throw IoError(path + ": 'points' without 'point_sets'");
-      read_list(sets, bank.point_sets);
-    }
-    if (const cv::FileNode scales = fs["scales"]; !scales.empty()) {
-      const cv::Mat m = read_matrix(scales, path, "'scales'");
-      if (m.type() != CV_64FC1 || m.cols != kFusedChannels || m.rows != static_cast<int>(bank.point_sets.size()))
-        throw IoError(path + ": 'scales' is not a " + std::to_string(bank.point_sets.size()) + " x " +
-                      std::to_string(kFusedChannels) + " matrix of doubles");
-      for (int t = 0; t < m.rows; ++t) {
-        ChannelDistances row{};
-        for (int c = 0; c < kFusedChannels; ++c) {
-          row[static_cast<std::size_t>(c)] = m.at<double>(t, c);
-          if (!std::isfinite(row[static_cast<std::size_t>(c)]) || row[static_cast<std::size_t>(c)] < 0)
-            throw IoError(path + ": 'scales' holds a negative or non-finite value");
+    read_storage(path, "bank file", text, [&](cv::FileStorage& fs) {
+      const cv::FileNode format = fs["format"];
+      if (!format.isString() || format.string() != "isc-bank-3") throw IoError(path + ": not an isc template bank");
+      detail::read_bank_header(fs.root(), path, bank);
+      auto read_list = [&](const cv::FileNode& list, std::vector<Template>& into) {
+        for (const auto& node : list) {
+          Template t;
+          const cv::FileNode label = node["class"], source = node["source"];
+          if (!label.isInt() || !source.isString()) throw IoError(path + ": a template lacks 'class' or 'source'");
+          t.label = static_cast<int>(label);
+          t.source = source.string();
+          t.matrix = read_matrix(node["matrix"], path, "a template's matrix");
+          t.global = read_global(node, path);
+          into.push_back(std::move(t));
         }
-        bank.scales.push_back(row);
+      };
+      const cv::FileNode templates = fs["templates"];
+      if (!templates.isSeq() || templates.size() == 0) throw IoError(path + ": the bank holds no templates");
+      read_list(templates, bank.templates);
+      if (const cv::FileNode points = fs["points"]; !points.empty()) {
+        if (!points.isInt() || static_cast<int>(points) <= 0) throw IoError(path + ": bad 'points'");
+        bank.settings.points = static_cast<int>(points);
+        const cv::FileNode sets = fs["point_sets"];
+        if (!sets.isSeq() || sets.size() == 0) throw IoError(path + ": 'points' without 'point_sets'");
+        read_list(sets, bank.point_sets);
       }
-      const cv::FileNode above = fs["unknown_above"];
-      if (!above.isReal() || !(static_cast<double>(above) >= 0.0))
-        throw IoError(path + ": 'scales' without a non-negative 'unknown_above'");
-      bank.unknown_above = static_cast<double>(above);
-    }
-    const cv::FileNode sum = fs["checksum"];
-    if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated?)");
-    checksum = sum.string();
+      if (const cv::FileNode scales = fs["scales"]; !scales.empty()) {
+        const cv::Mat m = read_matrix(scales, path, "'scales'");
+        if (m.type() != CV_64FC1 || m.cols != kFusedChannels || m.rows != static_cast<int>(bank.point_sets.size()))
+          throw IoError(path + ": 'scales' is not a " + std::to_string(bank.point_sets.size()) + " x " +
+                        std::to_string(kFusedChannels) + " matrix of doubles");
+        for (int t = 0; t < m.rows; ++t) {
+          ChannelDistances row{};
+          for (int c = 0; c < kFusedChannels; ++c) {
+            row[static_cast<std::size_t>(c)] = m.at<double>(t, c);
+            if (!std::isfinite(row[static_cast<std::size_t>(c)]) || row[static_cast<std::size_t>(c)] < 0)
+              throw IoError(path + ": 'scales' holds a negative or non-finite value");
+          }
+          bank.scales.push_back(row);
+        }
+        const cv::FileNode above = fs["unknown_above"];
+        if (!above.isReal() || !(static_cast<double>(above) >= 0.0))
+          throw IoError(path + ": 'scales' without a non-negative 'unknown_above'");
+        bank.unknown_above = static_cast<double>(above);
+      }
+      const cv::FileNode sum = fs["checksum"];
+      if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated?)");
+      checksum = sum.string();
+    });
   });
   return {std::move(bank), checksum};
 }

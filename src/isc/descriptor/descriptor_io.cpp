@@ -1,6 +1,5 @@
 #include "isc/descriptor/descriptor_io.h"
 
-#include <fstream>
 #include <type_traits>
 #include <vector>
 
@@ -144,22 +143,21 @@ void write_descriptor(const std::string& path, const DescriptorRecord& record) {
 DescriptorRecord read_descriptor(const std::string& path) {
   DescriptorRecord r;
   std::string checksum;
-  // Checked first: OpenCV logs its own line on stderr for a file it cannot open.
-  if (!std::ifstream(path)) throw IoError(path + ": cannot open descriptor file");
+  check_readable(path, "descriptor file");  // first: OpenCV logs its own line for a file it cannot open
   check_storage(path, "%YAML:1.0\n---\nformat: isc-descriptor-1\n", "an isc descriptor file");
   detail::with_storage_errors(path, "descriptor file", [&] {
-    cv::FileStorage fs(path, cv::FileStorage::READ);
-    if (!fs.isOpened()) throw IoError(path + ": cannot open descriptor file");
-    if (read_node<std::string>(fs["format"], path, "format") != "isc-descriptor-1")
-      throw IoError(path + ": not an isc descriptor file");
-    r.source = read_node<std::string>(fs["source"], path, "source");
-    r.vertices = static_cast<std::size_t>(read_node<int>(fs["vertices"], path, "vertices"));
-    r.options = read_descriptor_options(fs.root(), path);
-    fs["samples"] >> r.descriptor.samples;
-    r.descriptor.matrix = read_matrix(fs["descriptor"], path, "descriptor matrix");
-    const cv::FileNode sum = fs["checksum"];
-    if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated or an old format)");
-    checksum = sum.string();
+    read_storage(path, "descriptor file", nullptr, [&](cv::FileStorage& fs) {
+      if (read_node<std::string>(fs["format"], path, "format") != "isc-descriptor-1")
+        throw IoError(path + ": not an isc descriptor file");
+      r.source = read_node<std::string>(fs["source"], path, "source");
+      r.vertices = static_cast<std::size_t>(read_node<int>(fs["vertices"], path, "vertices"));
+      r.options = read_descriptor_options(fs.root(), path);
+      fs["samples"] >> r.descriptor.samples;
+      r.descriptor.matrix = read_matrix(fs["descriptor"], path, "descriptor matrix");
+      const cv::FileNode sum = fs["checksum"];
+      if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated or an old format)");
+      checksum = sum.string();
+    });
   });
   check_vertices(path, r.vertices, r.options);
   const cv::Mat& m = r.descriptor.matrix;

@@ -231,6 +231,20 @@ void check_storage_text(const std::string& text, const std::string& path, const 
   if (!scan.feed(text.data(), text.size())) throw IoError(path + ": not " + what + " (" + scan.problem() + ")");
 }
 
+void check_readable(const std::string& path, const std::string& what) {
+  if (!std::ifstream(path)) throw IoError(path + ": cannot open " + what);
+}
+
+void read_storage(const std::string& path, const std::string& what, const std::string* text,
+                  const std::function<void(cv::FileStorage&)>& read) {
+  cv::FileStorage fs =
+      text != nullptr
+          ? cv::FileStorage(*text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML)
+          : cv::FileStorage(path, cv::FileStorage::READ);
+  if (!fs.isOpened()) throw IoError(path + ": cannot open " + what);
+  read(fs);
+}
+
 bool gz_name(const std::string& path) { return path.size() >= 3 && path.compare(path.size() - 3, 3, ".gz") == 0; }
 
 std::string inflate_gzip_file(const std::string& path) {

@@ -63,6 +63,19 @@ void check_storage_text(const std::string& text, const std::string& path, const 
 /// behind and nothing logged by OpenCV.
 void write_storage(const std::string& path, const std::string& what, const std::function<void(cv::FileStorage&)>& fill);
 
+/// Throws IoError "<path>: cannot open <what>" unless `path` opens for
+/// reading: asked before OpenCV is, which logs a line of its own on stderr
+/// for a file it cannot open.
+void check_readable(const std::string& path, const std::string& what);
+
+/// Opens the FileStorage document at `path` for reading (given `text`: that
+/// text, in memory, e.g. from inflate_gzip_file) and runs `read` on it, the
+/// reading side of write_storage. Throws IoError "<path>: cannot open <what>"
+/// when OpenCV cannot open it, and what `read` and OpenCV throw (the caller
+/// words them, detail::with_storage_errors).
+void read_storage(const std::string& path, const std::string& what, const std::string* text,
+                  const std::function<void(cv::FileStorage&)>& read);
+
 /// Whether `path` ends in ".gz", the name by which OpenCV's FileStorage
 /// (and check_storage) inflate a file.
 bool gz_name(const std::string& path);
