@@ -1,5 +1,6 @@
 #include "flag_names.h"
 
+#include <CLI/CLI.hpp>
 #include <cstring>
 #include <utility>
 
@@ -8,7 +9,7 @@ namespace isc::cli {
 namespace {
 
 /// The parameters the library's messages point at, by their library name,
-/// and how the command line spells each.
+/// and the command line's long flag of each.
 constexpr std::pair<const char*, const char*> kFlagNames[] = {
     {"max_input_vertices", "--max-input-vertices"},
     {"strict", "--strict"},
@@ -16,8 +17,21 @@ constexpr std::pair<const char*, const char*> kFlagNames[] = {
     {"points", "--points"},
     {"by", "--by"},
     {"geodesic", "--geodesic"},
-    {"eigenpairs", "-k"},
+    {"eigenpairs", "--eigenpairs"},
 };
+
+const CLI::App* running = nullptr;  // name_flags_as
+
+/// Every name the running command gives the flag `flag` ("-n, --vertices"),
+/// or `flag` alone when it has no such option.
+std::string all_names(const char* flag) {
+  const CLI::Option* option = running != nullptr ? running->get_option_no_throw(flag) : nullptr;
+  if (option == nullptr) return flag;
+  std::string names;
+  for (const std::string& s : option->get_snames()) names += (names.empty() ? "-" : ", -") + s;
+  for (const std::string& l : option->get_lnames()) names += (names.empty() ? "--" : ", --") + l;
+  return names;
+}
 
 /// The flag spelling of the parameter named at `at` in `text`, and where
 /// the form ends; {nullptr, at} when none begins there.
@@ -27,7 +41,7 @@ std::pair<std::string, std::size_t> flag_at(const std::string& text, std::size_t
   for (const auto& [name, flag] : kFlagNames) {
     const std::size_t end = at + std::strlen(name);
     if (text.compare(at, end - at, name) != 0 || end >= text.size()) continue;
-    if (text[end] == ')' && before == '(') return {flag, end};
+    if (text[end] == ')' && before == '(') return {all_names(flag), end};
     if (text[end] != '=') continue;
     std::size_t first = end + 1, last = first;
     if (first < text.size() && text[first] == '\'') {
@@ -43,6 +57,8 @@ std::pair<std::string, std::size_t> flag_at(const std::string& text, std::size_t
 }
 
 }  // namespace
+
+void name_flags_as(const CLI::App* command) { running = command; }
 
 std::string with_flags(const std::string& message) {
   std::string out;

@@ -20,6 +20,7 @@
 
 #include "build_commit.h"
 #include "common.h"
+#include "flag_names.h"
 #include "isc/core/interrupt.h"
 #include "isc/core/version.h"
 
@@ -60,7 +61,10 @@ int run(int argc, char** argv) {
   }
   try {
     for (const auto& command : commands)
-      if (app.got_subcommand(command.app)) command.run();
+      if (app.got_subcommand(command.app)) {
+        isc::cli::name_flags_as(command.app);
+        command.run();
+      }
   } catch (const isc::cli::UsageError& e) {
     isc::cli::report(std::string(e.what()) + " (see isc --help)");
     return 2;
