@@ -76,7 +76,7 @@ function(isc_test name)
 endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
-isc_test(test_core DEPS isc_core isc_classify SOURCES
+isc_test(test_core DEPS isc_core isc_classify isc_correspondence SOURCES
   core/atomic_file_test.cpp core/cancel_test.cpp core/interrupt_test.cpp core/mesh_test.cpp core/parallel_test.cpp
   core/parameter_test.cpp)
 isc_test(test_io DEPS isc_io isc_classify SOURCES io/manifest_test.cpp io/mesh_io_test.cpp)
@@ -86,9 +86,10 @@ isc_test(test_spectral DEPS isc_spectral isc_mesh isc_io SOURCES
 isc_test(test_spectral_numeric LABEL numeric DEPS isc_spectral isc_mesh isc_io SOURCES
   spectral/laplacian_test.cpp spectral/sihks_test.cpp spectral/wks_test.cpp)
 isc_test(test_geodesic DEPS isc_geodesic isc_mesh isc_io SOURCES geodesic/geodesic_test.cpp geodesic/sampling_test.cpp)
-isc_test(test_descriptor DEPS isc_descriptor isc_classify isc_mesh isc_io SOURCES
-  descriptor/chart_test.cpp descriptor/describe_file_test.cpp descriptor/descriptor_cache_test.cpp
-  descriptor/descriptor_test.cpp descriptor/global_descriptor_test.cpp)
+isc_test(test_descriptor DEPS isc_descriptor isc_classify isc_report isc_mesh isc_io SOURCES
+  descriptor/assignment_test.cpp descriptor/chart_test.cpp descriptor/describe_file_test.cpp
+  descriptor/descriptor_cache_test.cpp descriptor/descriptor_test.cpp descriptor/global_descriptor_test.cpp
+  descriptor/point_cost_test.cpp)
 isc_test(test_report DEPS isc_report SOURCES report/colormap_test.cpp report/curve_plot_test.cpp report/plot_test.cpp)
 isc_test(test_classify DEPS isc_classify ZLIB::ZLIB SOURCES
   classify/bank_binary_test.cpp classify/distance_test.cpp classify/e_measure_depth_test.cpp
@@ -96,7 +97,7 @@ isc_test(test_classify DEPS isc_classify ZLIB::ZLIB SOURCES
   classify/template_bank_test.cpp classify/template_products_test.cpp)
 isc_test(test_fmap_numeric LABEL numeric DEPS isc_correspondence SOURCES fmap/functional_map_test.cpp)
 isc_test(test_correspondence DEPS isc_correspondence isc_mesh isc_io SOURCES
-  correspondence/assignment_test.cpp correspondence/correspondence_test.cpp correspondence/evaluation_test.cpp)
+  correspondence/correspondence_test.cpp correspondence/evaluation_test.cpp)
 isc_test(test_pipeline DEPS isc_pipeline SOURCES
   pipeline/bank_assembly_test.cpp pipeline/bank_conformance_test.cpp pipeline/describe_batch_test.cpp
   pipeline/match_evaluation_test.cpp pipeline/output_check_test.cpp pipeline/scoring_test.cpp)

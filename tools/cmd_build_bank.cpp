@@ -13,6 +13,7 @@
 #include "isc/io/manifest.h"
 #include "isc/pipeline/bank_assembly.h"
 #include "isc/pipeline/output_check.h"
+#include "isc/report/descriptor_png.h"
 #include "progress.h"
 
 namespace isc::cli {

@@ -1,7 +1,5 @@
 #include "isc/classify/template_bank.h"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -18,6 +16,7 @@
 #include "isc/core/detail/opencv_error.h"
 #include "isc/core/exceptions.h"
 #include "isc/descriptor/descriptor_io.h"
+#include "isc/io/storage.h"
 
 namespace isc {
 
@@ -307,45 +306,6 @@ void write_yaml_bank(const std::string& path, const TemplateBank& bank) {
   });
 }
 
-/// Whether `path` ends in ".gz", the name by which OpenCV's FileStorage
-/// (and check_storage) inflate a file.
-bool gz_name(const std::string& path) { return path.size() >= 3 && path.compare(path.size() - 3, 3, ".gz") == 0; }
-
-/// The inflated text of a gzip file whose name does not end in ".gz" (which
-/// FileStorage would read as it is): counted in a first pass, refused past
-/// kMaxStorageBytes, then read into a string of that size.
-std::string inflate_gzip_file(const std::string& path) {
-  const auto pass = [&](std::string* into) {
-    gzFile in = gzopen(path.c_str(), "rb");
-    if (in == nullptr) throw IoError(path + ": cannot open bank file");
-    gzbuffer(in, 1 << 17);
-    std::vector<char> chunk(std::size_t{1} << 18);
-    std::uint64_t total = 0;
-    int n = 0;
-    while ((n = gzread(in, chunk.data(), static_cast<unsigned>(chunk.size()))) > 0) {
-      total += static_cast<std::uint64_t>(n);
-      if (total > kMaxStorageBytes) {
-        gzclose(in);
-        throw IoError(path + ": decompresses to more than the " + std::to_string(kMaxStorageBytes) +
-                      " bytes an isc file may hold");
-      }
-      if (into != nullptr) into->append(chunk.data(), static_cast<std::size_t>(n));
-    }
-    // A stream cut short reads as far as it goes, then as the end (status
-    // Z_BUF_ERROR, "unexpected end of file"), not as an error of gzread.
-    int status = Z_OK;
-    std::string why = gzerror(in, &status);
-    if (why.rfind(path + ": ", 0) == 0) why.erase(0, path.size() + 2);  // zlib names the file itself
-    gzclose(in);
-    if (n < 0 || status != Z_OK) throw IoError(path + ": damaged or truncated gzip stream (" + why + ")");
-    return total;
-  };
-  std::string text;
-  text.reserve(static_cast<std::size_t>(pass(nullptr)));
-  pass(&text);
-  return text;
-}
-
 /// Reads a YAML bank: its nodes, then its checksum once check_bank has
 /// passed. Returns the bank and the stored checksum. `text`: the inflated
 /// text of a gzip file named otherwise (inflate_gzip_file), or null to
@@ -374,57 +334,54 @@ std::pair<TemplateBank, std::string> read_yaml_bank(const std::string& path, con
   TemplateBank bank;
   std::string checksum;
   detail::with_storage_errors(path, "bank file", [&] {
-    cv::FileStorage fs =
-        text != nullptr
-            ? cv::FileStorage(*text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML)
-            : cv::FileStorage(path, cv::FileStorage::READ);
-    if (!fs.isOpened()) throw IoError(path + ": cannot open bank file");
-    const cv::FileNode format = fs["format"];
-    if (!format.isString() || format.string() != "isc-bank-3") throw IoError(path + ": not an isc template bank");
-    detail::read_bank_header(fs.root(), path, bank);
-    auto read_list = [&](const cv::FileNode& list, std::vector<Template>& into) {
-      for (const auto& node : list) {
-        Template t;
-        const cv::FileNode label = node["class"], source = node["source"];
-        if (!label.isInt() || !source.isString()) throw IoError(path + ": a template lacks 'class' or 'source'");
-        t.label = static_cast<int>(label);
-        t.source = source.string();
-        t.matrix = read_matrix(node["matrix"], path, "a template's matrix");
-        t.global = read_global(node, path);
-        into.push_back(std::move(t));
-      }
-    };
-    const cv::FileNode templates = fs["templates"];
-    if (!templates.isSeq() || templates.size() == 0) throw IoError(path + ": the bank holds no templates");
-    read_list(templates, bank.templates);
-    detail::read_bank_settings(fs.root(), path, bank.settings);
-    if (bank.settings.points > 0) {
-      const cv::FileNode sets = fs["point_sets"];
-      if (!sets.isSeq() || sets.size() == 0) throw IoError(path + ": 'points' without 'point_sets'");
-      read_list(sets, bank.point_sets);
-    }
-    if (const cv::FileNode scales = fs["scales"]; !scales.empty()) {
-      const cv::Mat m = read_matrix(scales, path, "'scales'");
-      if (m.type() != CV_64FC1 || m.cols != kFusedChannels || m.rows != static_cast<int>(bank.point_sets.size()))
-        throw IoError(path + ": 'scales' is not a " + std::to_string(bank.point_sets.size()) + " x " +
-                      std::to_string(kFusedChannels) + " matrix of doubles");
-      for (int t = 0; t < m.rows; ++t) {
-        ChannelDistances row{};
-        for (int c = 0; c < kFusedChannels; ++c) {
-          row[static_cast<std::size_t>(c)] = m.at<double>(t, c);
-          if (!std::isfinite(row[static_cast<std::size_t>(c)]) || row[static_cast<std::size_t>(c)] < 0)
-            throw IoError(path + ": 'scales' holds a negative or non-finite value");
+    read_storage(path, "bank file", text, [&](cv::FileStorage& fs) {
+      const cv::FileNode format = fs["format"];
+      if (!format.isString() || format.string() != "isc-bank-3") throw IoError(path + ": not an isc template bank");
+      detail::read_bank_header(fs.root(), path, bank);
+      auto read_list = [&](const cv::FileNode& list, std::vector<Template>& into) {
+        for (const auto& node : list) {
+          Template t;
+          const cv::FileNode label = node["class"], source = node["source"];
+          if (!label.isInt() || !source.isString()) throw IoError(path + ": a template lacks 'class' or 'source'");
+          t.label = static_cast<int>(label);
+          t.source = source.string();
+          t.matrix = read_matrix(node["matrix"], path, "a template's matrix");
+          t.global = read_global(node, path);
+          into.push_back(std::move(t));
         }
-        bank.scales.push_back(row);
+      };
+      const cv::FileNode templates = fs["templates"];
+      if (!templates.isSeq() || templates.size() == 0) throw IoError(path + ": the bank holds no templates");
+      read_list(templates, bank.templates);
+      detail::read_bank_settings(fs.root(), path, bank.settings);
+      if (bank.settings.points > 0) {
+        const cv::FileNode sets = fs["point_sets"];
+        if (!sets.isSeq() || sets.size() == 0) throw IoError(path + ": 'points' without 'point_sets'");
+        read_list(sets, bank.point_sets);
       }
-      const cv::FileNode above = fs["unknown_above"];
-      if (!above.isReal() || !(static_cast<double>(above) >= 0.0))
-        throw IoError(path + ": 'scales' without a non-negative 'unknown_above'");
-      bank.unknown_above = static_cast<double>(above);
-    }
-    const cv::FileNode sum = fs["checksum"];
-    if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated?)");
-    checksum = sum.string();
+      if (const cv::FileNode scales = fs["scales"]; !scales.empty()) {
+        const cv::Mat m = read_matrix(scales, path, "'scales'");
+        if (m.type() != CV_64FC1 || m.cols != kFusedChannels || m.rows != static_cast<int>(bank.point_sets.size()))
+          throw IoError(path + ": 'scales' is not a " + std::to_string(bank.point_sets.size()) + " x " +
+                        std::to_string(kFusedChannels) + " matrix of doubles");
+        for (int t = 0; t < m.rows; ++t) {
+          ChannelDistances row{};
+          for (int c = 0; c < kFusedChannels; ++c) {
+            row[static_cast<std::size_t>(c)] = m.at<double>(t, c);
+            if (!std::isfinite(row[static_cast<std::size_t>(c)]) || row[static_cast<std::size_t>(c)] < 0)
+              throw IoError(path + ": 'scales' holds a negative or non-finite value");
+          }
+          bank.scales.push_back(row);
+        }
+        const cv::FileNode above = fs["unknown_above"];
+        if (!above.isReal() || !(static_cast<double>(above) >= 0.0))
+          throw IoError(path + ": 'scales' without a non-negative 'unknown_above'");
+        bank.unknown_above = static_cast<double>(above);
+      }
+      const cv::FileNode sum = fs["checksum"];
+      if (!sum.isString()) throw IoError(path + ": missing 'checksum' (truncated?)");
+      checksum = sum.string();
+    });
   });
   return {std::move(bank), checksum};
 }
