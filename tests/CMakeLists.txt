@@ -15,16 +15,18 @@ include(GoogleTest)
 # the tool), install, python. The sanitizer run (scripts/sanitize.sh) takes
 # unit and hostile.
 # What every test program compiles with. The test programs mostly call the
-# library, which keeps the build's optimization; their own code at -O1
-# compiles a quarter faster, and the test programs are half of every build's
-# compile time.
+# library, which keeps the build's optimization; their own code at -Og
+# (optimized, but without the costly passes) compiles in 0.6 to 0.85 of the
+# CPU time of -O1 (test_classify 10.8 s to 7.6 s, test_descriptor 12.2 s to
+# 10.3 s), a third of -O3's, and the test programs are half of every
+# build's compile time.
 function(isc_test_flags name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE GTest::gtest isc_warnings)
-  # -O1: see above. GCC's maybe-uninitialized analysis reports Eigen's own
+  # -Og: see above. GCC's maybe-uninitialized analysis reports Eigen's own
   # copies (DenseStorage) once several files' code inlines together in one
   # unity source: a false alarm that the library's -O3 build does not give.
-  target_compile_options(${name} PRIVATE -O1 -Wno-maybe-uninitialized)
+  target_compile_options(${name} PRIVATE -Og -Wno-maybe-uninitialized)
   target_compile_definitions(${name} PRIVATE
     ISC_DATA_DIR="${ISC_DATA_DIR}"
     ISC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"

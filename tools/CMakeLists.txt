@@ -22,9 +22,10 @@ add_executable(isc
   build_commit.cpp)
 target_link_libraries(isc PRIVATE isc::isc CLI11::CLI11 nlohmann_json::nlohmann_json isc_warnings)
 # Parsing CLI11, nlohmann-json, OpenCV and Eigen is most of each subcommand's
-# compile time: compile the front end as two unity sources (one per core of
-# the 2-core machines it is built on) instead of fourteen.
-set_target_properties(isc PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+# compile time: compile the front end as one unity source instead of
+# eighteen. It compiles beside the library's sources, which keep the other
+# core busy.
+set_target_properties(isc PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 set_target_properties(isc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # `isc --version` names the commit it was built from: a header rewritten at

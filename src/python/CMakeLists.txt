@@ -6,6 +6,9 @@
 
 pybind11_add_module(_isc MODULE NO_EXTRAS module.cpp arguments.cpp describing.cpp batch.cpp interrupts.cpp)
 target_link_libraries(_isc PRIVATE isc::isc isc_warnings)
+# One unity source: each file parses pybind11, NumPy's and the library's headers,
+# most of its compile time.
+set_target_properties(_isc PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 set(ISC_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/isc)
 set_target_properties(_isc PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ISC_PYTHON_PACKAGE_DIR})
 
