@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
 # Installs what building, running and testing isc need from Debian's
-# packages, then configures and builds isc (Release) into ./build. Safe to
-# run twice: installed packages are skipped and the build is incremental.
+# packages, then configures isc (Release) in ./build and builds the tool
+# (the target isc: the library and the command line), which is what
+# README's first command runs. The tests and the Python package are built
+# by README's test command (`cmake --build build`, every target), when they
+# are needed. Safe to run twice: installed packages are skipped and the
+# build is incremental.
 # The hardening scripts (sanitize.sh, fuzz.sh) install clang themselves.
 #   ISC_BUILD_DIR  build folder (default: build)
 #   ISC_CMAKE_ARGS extra arguments for cmake's configure step
+#   ISC_TARGETS    what to build (default: isc; "all" for every target)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -25,5 +30,6 @@ bash scripts/apt-install.sh \
 build_dir="${ISC_BUILD_DIR:-build}"
 # shellcheck disable=SC2086
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release ${ISC_CMAKE_ARGS:-}
-cmake --build "$build_dir" -j "$(nproc)"
-echo "setup: built $build_dir/isc"
+# shellcheck disable=SC2086
+cmake --build "$build_dir" -j "$(nproc)" --target ${ISC_TARGETS:-isc}
+echo "setup: built $build_dir/isc (the tests and the Python package: cmake --build $build_dir)"
