@@ -17,6 +17,7 @@ function(isc_library stage)
     target_link_libraries(isc_${stage} PRIVATE CGAL::CGAL)
   elseif(TARGET isc_pch)
     target_precompile_headers(isc_${stage} REUSE_FROM isc_pch)
+    set_target_properties(isc_${stage} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   endif()
 endfunction()
 

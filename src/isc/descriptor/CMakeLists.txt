@@ -8,3 +8,6 @@ isc_library(descriptor SOURCES chart.cpp descriptor.cpp descriptor_options.cpp d
 # Nettle: the cache entries' HMAC-SHA-256 and the cache key's SHA-256.
 target_link_libraries(isc_descriptor PRIVATE PkgConfig::NETTLE)
 isc_fuzz_coverage(descriptor_io.cpp)
+# Out of the stage's unity source (src/CMakeLists.txt): its chart builder's
+# state holds a type of the file's own anonymous namespace.
+set_source_files_properties(chart.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
