@@ -15,6 +15,7 @@
 #include "isc/classify/distance.h"
 #include "isc/classify/template_bank.h"
 #include "isc/pipeline/scoring.h"
+#include "parameter_options.h"
 #include "progress.h"
 
 namespace isc::cli {
@@ -24,8 +25,7 @@ namespace {
 struct ClassifyOptions {
   std::vector<std::string> meshes;
   std::string bank;
-  std::string metric = "ccoeff_normed";
-  std::string by;  ///< empty: the bank's default (default_scoring)
+  ScoringOptions scoring;  ///< by and metric, as given (by: the bank's default unless given)
   bool json = false;
   MeshOptions intake;
   DescriptorOptions descriptor;
@@ -41,10 +41,9 @@ std::string format_score(double score) {
 /// The scoring asked for (query_scoring) with the flags' wording of its errors.
 QueryScoring chosen_scoring(const ClassifyOptions& o, const std::string& bank_path, const TemplateBank& bank) {
   std::optional<ScoringMethod> by;
-  if (!o.by.empty()) by = from_string<ScoringMethod>(o.by);
+  if (o.batch.was_given("by")) by = o.scoring.by;
   std::optional<std::vector<MatchMetric>> metrics;
-  if (o.batch.was_given("metric"))
-    metrics = o.metric == "all" ? all_metrics() : std::vector<MatchMetric>{from_string<MatchMetric>(o.metric)};
+  if (o.batch.was_given("metric")) metrics = o.scoring.metrics();
   try {
     return query_scoring(bank, by, metrics);
   } catch (const ScoringConflict&) {
@@ -106,12 +105,14 @@ Command make_classify_command(CLI::App& parent) {
       "classify", "Classify meshes against a template bank (fused distance, matching cost or template matching)");
   app->add_option("meshes", options->meshes, "Mesh files (.off, .ply, .obj, .stl)")->required();
   app->add_option("--bank", options->bank, "Template bank (default: the shipped 20-class SHREC 2007 bank)");
-  add_enum_text_option<MatchMetric>(*app, "--metric", options->metric, "cv::matchTemplate metric", {"all"});
-  app->add_option("--by", options->by,
-                  "How the mesh is compared with the templates: " + enum_help<ScoringMethod>() +
-                      " (fused and matching need a bank built with --points). Default: fused when the bank has "
-                      "global descriptors, else template; --metric alone means template")
-      ->check(CLI::IsMember(enum_names<ScoringMethod>()));
+  Binding scoring;
+  scoring.only = {"metric", "by"};
+  scoring.automatic = true;  // --metric all
+  scoring.helps = {{"metric", "cv::matchTemplate metric", ""},
+                   {"by", "How the mesh is compared with the templates",
+                    " (fused and matching need a bank built with --points). Default: fused when the bank has global "
+                    "descriptors, else template; --metric alone means template"}};
+  add_parameter_options(*app, options->scoring, scoring);
   app->add_flag("--json", options->json,
                 "Print [{\"file\", \"predictions\": {\"<metric>\": {\"class\", \"score\"}}}] as JSON; with --by "
                 "fused also \"unknown\": true when the mesh is farther from every member than 95% of the bank's "

@@ -22,6 +22,7 @@
 #include "isc/pipeline/scoring.h"
 #include "isc/report/curve_plot.h"
 #include "isc/report/plot.h"
+#include "parameter_options.h"
 #include "progress.h"
 
 namespace isc::cli {
@@ -33,8 +34,7 @@ namespace fs = std::filesystem;
 struct RetrievalOptions {
   std::string manifest;
   std::string bank;
-  ScoringOptions scoring;
-  int points = 0;
+  ScoringOptions scoring;  ///< as given (by, normalization and points: the bank's unless given)
   bool json = false;
   std::string distances_csv;
   std::string plot;
@@ -59,7 +59,7 @@ RetrievalSetup set_up_retrieval(RetrievalOptions& o) {
   const TemplateBank bank = read_bank(s.bank_path);
   PairScoring scoring;
   try {
-    scoring = pair_scoring(bank, o.batch.given, o.descriptor, o.scoring, o.points, o.intake);
+    scoring = pair_scoring(bank, o.batch.given, o.descriptor, o.scoring, o.intake);
   } catch (const ScoringConflict& e) {
     switch (e.kind) {
       case ScoringConflict::Kind::TemplateOnly:
@@ -244,16 +244,9 @@ Command make_evaluate_retrieval_command(CLI::App& parent) {
   app->add_option("--bank", options->bank,
                   "Take the descriptor parameters, vertices and column normalization from this bank (default: the "
                   "shipped 20-class bank); the options below override them one by one");
-  add_enum_option(*app, "--by", options->scoring.by,
-                  "How two meshes are compared (default: the bank's, as classify; --metric alone means template)")
-      ->default_str("");
-  add_enum_option(*app, "--metric", options->scoring.metric, "With --by template: cv::matchTemplate metric");
-  add_enum_option(*app, "--normalization", options->scoring.normalization,
-                  "With --by template: column normalization (default: the bank's)")
-      ->default_str("");
-  app->add_option("--points", options->points,
-                  "With --by matching or fused: farthest-point samples per mesh (default: the bank's, else 30 or "
-                  "every sample when --samples is fewer)");
+  Binding scoring;
+  scoring.only = {"by", "metric", "normalization", "points"};
+  add_parameter_options(*app, options->scoring, scoring);
   app->add_flag("--json", options->json,
                 "Print {\"nn\", \"first_tier\", \"second_tier\", \"e_measure\", \"dcg\", \"n\", \"classes\": "
                 "[{\"class\", ...}], \"precision_recall\", ...} as JSON");

@@ -23,8 +23,17 @@ struct Binding {
   std::string help_prefix;
   /// Extra one-letter flags: {parameter name, letter} ("vertices", "n").
   std::vector<std::pair<std::string, std::string>> aliases;
-  /// Counts with an automatic choice also take "auto" (hks's -k auto).
+  /// Counts with an automatic choice also take "auto" (hks's -k auto), and
+  /// enums theirs ("all" for classify's --metric).
   bool automatic = false;
+  /// The parameters bound, in this order; empty: every one, in the table's.
+  std::vector<std::string> only;
+  /// A command's own wording of a parameter's help: `text` instead of the
+  /// table's, then (an enum's values and) `tail`.
+  struct Help {
+    std::string name, text, tail;
+  };
+  std::vector<Help> helps;
 };
 
 /// A CLI11 check that `parse(text)` accepts the text: its InvalidInput's
@@ -52,36 +61,40 @@ class ParameterOptions {
 
   template <typename T>
   void operator()(const Parameter<Options, T>& p) {
+    if (!binding_.only.empty() && binding_.only[next_] != p.name) return;
     T& value = value_of(options_, p);
-    const std::string help = binding_.help_prefix + p.help;
+    std::string help = binding_.help_prefix + p.help, tail;
+    for (const Binding::Help& h : binding_.helps)
+      if (h.name == p.name) help = h.text, tail = h.tail;
+    CLI::Option* option = nullptr;
     if constexpr (std::is_same_v<T, bool>) {
-      app_.add_flag(flags(p), value, help);
+      option = app_.add_flag(flags(p), value, help + tail);
     } else if constexpr (std::is_enum_v<T>) {
-      app_.add_option_function<std::string>(
-              flags(p), [&value](const std::string& name) { value = from_string<T>(name); },
-              help + ": " + enum_help<T>())
-          ->check(CLI::IsMember(enum_names<T>()))
-          ->default_str(to_string(value));
+      option = add_enum(p, value, help, tail);
     } else if constexpr (std::is_same_v<T, HksOptions>) {
-      app_.add_option_function<std::string>(
-              flags(p), [&value](const std::string& text) { value = hks_options_from_string(text); }, help)
-          ->check(parses_as([](const std::string& text) { hks_options_from_string(text); }))
-          ->default_str(parameter_text(value));
+      option = app_.add_option_function<std::string>(
+                       flags(p), [&value](const std::string& text) { value = hks_options_from_string(text); }, help)
+                   ->check(parses_as([](const std::string& text) { hks_options_from_string(text); }))
+                   ->default_str(parameter_text(value));
     } else if constexpr (std::is_same_v<T, std::vector<SignatureKind>>) {
-      app_.add_option_function<std::string>(
-              flags(p), [&value](const std::string& text) { value = signatures_from_string(text); },
-              help + ": " + enum_help<SignatureKind>())
-          ->check(parses_as([](const std::string& text) { signatures_from_string(text); }))
-          ->default_str(parameter_text(value));
+      option = app_.add_option_function<std::string>(
+                       flags(p), [&value](const std::string& text) { value = signatures_from_string(text); },
+                       help + ": " + enum_help<SignatureKind>())
+                   ->check(parses_as([](const std::string& text) { signatures_from_string(text); }))
+                   ->default_str(parameter_text(value));
     } else if constexpr (std::is_arithmetic_v<T>) {
       if (p.automatic != nullptr && binding_.automatic)
-        add_automatic(p, value, help);
+        option = add_automatic(p, value, help + tail);
       else
-        ranged(p, app_.add_option(flags(p), value, help)->capture_default_str());
+        option = ranged(p, app_.add_option(flags(p), value, help + tail)->capture_default_str());
     } else {  // a list: of doubles (radii) or counts (basis sizes), each in the range
-      ranged(p, app_.add_option(flags(p), value, help)->delimiter(',')->capture_default_str());
+      option = ranged(p, app_.add_option(flags(p), value, help + tail)->delimiter(',')->capture_default_str());
     }
+    if (p.default_text != nullptr) option->default_str(p.default_text);
   }
+
+  /// With `only`: binds the next of its names (visit the table once per name).
+  void bind_next(std::size_t at) { next_ = at; }
 
  private:
   template <typename T>
@@ -93,16 +106,41 @@ class ParameterOptions {
     return out + "--" + p.name;
   }
   template <typename T>
-  static void ranged(const Parameter<Options, T>& p, CLI::Option* option) {
-    if (!p.has_range()) return;
+  static CLI::Option* ranged(const Parameter<Options, T>& p, CLI::Option* option) {
+    if (!p.has_range()) return option;
     if constexpr (std::is_arithmetic_v<T>)
-      option->check(CLI::Range(static_cast<T>(p.min), static_cast<T>(p.max)));
+      return option->check(CLI::Range(static_cast<T>(p.min), static_cast<T>(p.max)));
     else
-      option->check(CLI::Range(static_cast<typename T::value_type>(p.min), static_cast<typename T::value_type>(p.max)));
+      return option->check(
+          CLI::Range(static_cast<typename T::value_type>(p.min), static_cast<typename T::value_type>(p.max)));
+  }
+  /// One of the enum's names, or (automatic) the parameter's word, which
+  /// sets its flag.
+  template <typename T>
+  CLI::Option* add_enum(const Parameter<Options, T>& p, T& value, const std::string& help, const std::string& tail) {
+    std::vector<std::string> names = enum_names<T>();
+    std::string text = help + ": " + enum_help<T>();
+    bool* every = nullptr;
+    if (p.automatic != nullptr && binding_.automatic) {
+      every = &(options_.*p.automatic);
+      names.emplace_back(p.automatic_word);
+      text += std::string(", ") + p.automatic_word;
+    }
+    const std::string word = p.automatic_word;
+    return app_
+        .add_option_function<std::string>(
+            flags(p),
+            [&value, every, word](const std::string& name) {
+              if (every != nullptr) *every = name == word;
+              if (every == nullptr || !*every) value = from_string<T>(name);
+            },
+            text + tail)
+        ->check(CLI::IsMember(names))
+        ->default_str(to_string(value));
   }
   /// A count in its range or "auto", which sets the parameter's flag.
   template <typename T>
-  void add_automatic(const Parameter<Options, T>& p, T& value, const std::string& help) {
+  CLI::Option* add_automatic(const Parameter<Options, T>& p, T& value, const std::string& help) {
     bool& automatic = options_.*p.automatic;
     const long long lo = p.min, hi = p.max;
     const CLI::Validator count(
@@ -114,7 +152,8 @@ class ParameterOptions {
           return std::string();
         },
         "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]");
-    app_.add_option_function<std::string>(
+    return app_
+        .add_option_function<std::string>(
             flags(p),
             [&value, &automatic](const std::string& text) {
               automatic = text == "auto";
@@ -128,6 +167,7 @@ class ParameterOptions {
   CLI::App& app_;
   Options& options_;
   Binding binding_;
+  std::size_t next_ = 0;
 };
 
 /// An option per parameter of Options' table, in its order; the defaults
@@ -135,7 +175,12 @@ class ParameterOptions {
 template <typename Options>
 std::vector<CLI::Option*> add_parameter_options(CLI::App& app, Options& options, const Binding& binding = {}) {
   const std::size_t before = app.get_options().size();
-  visit_parameters<Options>(ParameterOptions<Options>(app, options, binding));
+  ParameterOptions<Options> bind(app, options, binding);
+  if (binding.only.empty()) visit_parameters<Options>(bind);
+  for (std::size_t at = 0; at < binding.only.size(); ++at) {
+    bind.bind_next(at);
+    visit_parameters<Options>(bind);
+  }
   const std::vector<CLI::Option*> all = app.get_options();
   return {all.begin() + static_cast<std::ptrdiff_t>(before), all.end()};
 }

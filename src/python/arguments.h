@@ -78,7 +78,8 @@ class Keywords {
   void add_intake(IntakeOptions& options);
   /// A keyword per parameter of Options' table (parameter.h), its name
   /// underscored ("zoomout_to"), its range the table's; `automatic`: counts
-  /// with an automatic choice also take "auto".
+  /// with an automatic choice also take "auto", and enums their word
+  /// (Parameter::automatic_word: metric's "all").
   template <typename Options>
   void add_parameters(Options& options, bool automatic = false);
   /// The names it takes, sorted.
@@ -140,7 +141,8 @@ HksOptions times_argument(const py::handle& value, const std::string& name);
 
 /// Sets one parameter of a table from a Python value: counts as ints in
 /// the table's range (no range: 0 to the type's largest), reals finite and
-/// in range, flags as bools, enums by name, lists as lists (or, for reals,
+/// in range, flags as bools, enums by name (or, automatic, their word),
+/// lists as lists (or, for reals,
 /// the command line's "0.1,0.2"; for counts, one int), times and
 /// signatures as the command line's text or a list.
 template <typename Options>
@@ -156,11 +158,15 @@ class ParameterSetter {
     bool* automatic = p.automatic != nullptr && automatic_ ? &(options_.*p.automatic) : nullptr;
     const long long lo = p.has_range() ? p.min : 0;
     const long long hi = p.has_range() ? p.max : largest<T>();
-    keywords_.add(name, [&member, automatic, name, lo, hi](const py::handle& v) {
+    const std::string word = p.automatic_word;
+    keywords_.add(name, [&member, automatic, name, lo, hi, word](const py::handle& v) {
       if constexpr (std::is_same_v<T, bool>) {
         member = bool_argument(v, name);
       } else if constexpr (std::is_enum_v<T>) {
-        member = enum_named<T>(string_argument(v, name), name);
+        const std::string text = string_argument(v, name);
+        if (automatic != nullptr) *automatic = text == word;
+        if (automatic == nullptr || !*automatic)
+          member = enum_named<T>(text, name, automatic != nullptr ? " (or " + word + ")" : "");
       } else if constexpr (std::is_same_v<T, HksOptions>) {
         member = times_argument(v, name);
       } else if constexpr (std::is_same_v<T, std::vector<SignatureKind>>) {
@@ -175,7 +181,7 @@ class ParameterSetter {
                            std::to_string(hi) + "]");
         member = x;
       } else if constexpr (std::is_integral_v<T>) {
-        if (automatic != nullptr && py::isinstance<py::str>(v) && v.cast<std::string>() == "auto") {
+        if (automatic != nullptr && py::isinstance<py::str>(v) && v.cast<std::string>() == word) {
           *automatic = true;
           return;
         }

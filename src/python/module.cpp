@@ -201,8 +201,20 @@ class Bank {
     } catch (const BankConformanceError& e) {
       throw UsageError(path_ + ": " + e.what());
     }
+    // by and metric as the scoring table has them (metric also "all").
+    ScoringOptions asked;
+    Keywords keywords("Bank.classify");
+    keywords.add_parameters(asked, /*automatic=*/true);
+    const auto apply = [&keywords](const char* name, const py::object& value) {
+      py::kwargs one;
+      one[name] = value;
+      keywords.apply(one);
+    };
     std::optional<ScoringMethod> method;
-    if (!by.is_none()) method = enum_named<ScoringMethod>(string_argument(by, "by"), "by");
+    if (!by.is_none()) {
+      apply("by", by);
+      method = asked.by;
+    }
     // The metric's name is read once it is known to go with the method.
     std::optional<std::vector<MatchMetric>> metrics;
     if (!metric.is_none()) metrics.emplace();
@@ -215,9 +227,8 @@ class Bank {
       throw UsageError(path_ + ": " + e.what());
     }
     if (!metric.is_none()) {
-      const std::string name = string_argument(metric, "metric");
-      scoring.metrics = name == "all" ? all_metrics()
-                                      : std::vector<MatchMetric>{enum_named<MatchMetric>(name, "metric", " (or all)")};
+      apply("metric", metric);
+      scoring.metrics = asked.metrics();
     }
     return scoring;
   }
@@ -284,6 +295,7 @@ py::dict parameter_tables() {
   out["spectral"] = parameter_table<MeshSpectrumOptions>();
   out["dense_match"] = parameter_table<DenseMatchOptions>();
   out["bank"] = parameter_table<BankSettings>();
+  out["scoring"] = parameter_table<ScoringOptions>();
   return out;
 }
 

@@ -6,11 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "isc/classify/distance.h"
 #include "isc/classify/template_bank.h"
 #include "isc/correspondence/dense_map.h"
 #include "isc/descriptor/descriptor_options.h"
@@ -46,9 +48,12 @@ std::string number_text(T value) {
 }
 
 /// Checks every parameter of Options' table in `help`, the defaults those of `defaults`.
+/// `only`: those parameters alone (a command that binds part of a table).
 template <typename Options>
-void expect_table_in_help(const std::string& command, const std::string& help, const Options& defaults = {}) {
+void expect_table_in_help(const std::string& command, const std::string& help, const Options& defaults = {},
+                          const std::vector<std::string>& only = {}) {
   visit_parameters<Options>([&](const auto& p) {
+    if (!only.empty() && std::find(only.begin(), only.end(), p.name) == only.end()) return;
     const std::string header = header_of(help, std::string("--") + p.name);
     ASSERT_FALSE(header.empty()) << command << ": no --" << p.name << " in\n" << help;
     if (p.alias != nullptr) {
@@ -75,6 +80,11 @@ void expect_table_in_help(const std::string& command, const std::string& help, c
       fallback = "[" + parameter_text(value) + "]";
     } else {
       fallback = parameter_text(value);
+    }
+    if (p.default_text != nullptr) fallback = p.default_text;  // shown instead of the member's
+    if (p.default_text != nullptr && fallback.empty()) {
+      EXPECT_EQ(header.find('='), std::string::npos)
+          << command << ": a default from elsewhere is not shown: " << header;
     }
     if (p.has_range() && !range.empty()) {
       EXPECT_NE(header.find("in [" + range + "]"), std::string::npos)
@@ -128,6 +138,17 @@ TEST_F(Parameters, MatchCommandsStateTheDenseMatchTable) {
 TEST_F(Parameters, BankCommandsStateTheBankSettingsTable) {
   for (const char* command : {"build-bank", "compare-metrics"})
     expect_table_in_help<BankSettings>(command, help(command));
+}
+
+TEST_F(Parameters, TheScoringCommandsStateTheScoringTable) {
+  const std::string retrieval = help("evaluate-retrieval"), classify = help("classify");
+  expect_table_in_help<ScoringOptions>("evaluate-retrieval", retrieval);
+  expect_table_in_help<ScoringOptions>("classify", classify, {}, {"by", "metric"});
+  // classify's --metric also takes all (every metric), evaluate-retrieval's not.
+  EXPECT_NE(header_of(classify, "--metric").find(",all}"), std::string::npos) << header_of(classify, "--metric");
+  EXPECT_EQ(header_of(retrieval, "--metric").find("all"), std::string::npos) << header_of(retrieval, "--metric");
+  EXPECT_EQ(header_of(classify, "--points"), "") << "classify takes the bank's points";
+  EXPECT_EQ(header_of(classify, "--normalization"), "") << "classify takes the bank's normalization";
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <string>
 #include <type_traits>
 
+#include "isc/classify/distance.h"
 #include "isc/classify/template_bank.h"
 #include "isc/core/exceptions.h"
 #include "isc/correspondence/dense_map.h"
@@ -69,12 +70,17 @@ TEST(Parameter, TheTablesNameEachParameterOnceAndHoldTheirDefaults) {
   EXPECT_EQ(spectral, (std::vector<std::string>{"laplacian", "eigenpairs", "solver"}));
   EXPECT_EQ(dense,
             (std::vector<std::string>{"basis", "select-at", "zoomout-to", "zoomout-step", "orientation-weight"}));
+  const std::vector<std::string> scoring = names_of<ScoringOptions>();
   EXPECT_EQ(bank, (std::vector<std::string>{"mode", "normalization", "points"}));
+  EXPECT_EQ(scoring, (std::vector<std::string>{"by", "metric", "normalization", "points"}));
   EXPECT_EQ(descriptor.size(), 15u);
   // Tables one command binds together (match: intake, dense match and
-  // descriptor; build-bank: intake, bank settings and descriptor) share no name.
+  // descriptor; build-bank: intake, bank settings and descriptor;
+  // classify and evaluate-retrieval: intake, descriptor and scoring) share
+  // no name.
   for (const auto& together : {std::vector<std::vector<std::string>>{intake, dense, descriptor},
                                std::vector<std::vector<std::string>>{intake, bank, descriptor},
+                               std::vector<std::vector<std::string>>{intake, descriptor, scoring},
                                std::vector<std::vector<std::string>>{intake, spectral}}) {
     std::set<std::string> seen;
     for (const auto& table : together)
@@ -130,6 +136,39 @@ TEST(Parameter, SpectralValidateChecksTheEigenpairsUnlessAutomatic) {
   o = {};
   o.spectrum.k = kMaxEigenpairs + 1;
   EXPECT_THROW(o.validate(), InvalidInput);
+}
+
+TEST(Parameter, ScoringValidateChecksThePointsRange) {
+  ScoringOptions o;
+  EXPECT_NO_THROW(o.validate());
+  o.points = kMaxSamples;
+  EXPECT_NO_THROW(o.validate());
+  o.points = kMaxSamples + 1;
+  try {
+    o.validate();
+    ADD_FAILURE() << "accepted points beyond kMaxSamples";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()), "points 1000001 is not in [0, 1000000]");
+  }
+  o.points = -1;
+  EXPECT_THROW(o.validate(), InvalidInput);
+}
+
+TEST(Parameter, TheScoringMetricTakesAllForEveryMetric) {
+  ScoringOptions o;
+  EXPECT_EQ(o.metrics(), std::vector<MatchMetric>{MatchMetric::CCoeffNormed});
+  o.metric = MatchMetric::SqDiff;
+  EXPECT_EQ(o.metrics(), std::vector<MatchMetric>{MatchMetric::SqDiff});
+  o.every_metric = true;
+  EXPECT_EQ(o.metrics(), all_metrics());
+  int words = 0;
+  for_each_scoring_parameter([&](const auto& p) {
+    if (p.automatic == nullptr) return;
+    ++words;
+    EXPECT_STREQ(p.name, "metric");
+    EXPECT_STREQ(p.automatic_word, "all");
+  });
+  EXPECT_EQ(words, 1);
 }
 
 TEST(Parameter, TheBankPointsDefaultIsResolvedFromTheDescriptorOptions) {

@@ -68,13 +68,20 @@ TEST(QueryScoring, ABankThatCannotScoreSoIsRefusedWithItsReason) {
   }
 }
 
+ScoringOptions with_points(ScoringMethod by, int points) {
+  ScoringOptions o;
+  o.by = by;
+  o.points = points;
+  return o;
+}
+
 TEST(PairScoring, TakesTheBanksParametersForWhatIsNotGiven) {
   const TemplateBank bank = bank_of(true, true);
   DescriptorOptions asked;
   asked.samples = 10;  // not given
   IntakeOptions intake;
   intake.vertices = 300;  // not given
-  const PairScoring s = pair_scoring(bank, {}, asked, ScoringOptions{}, 7, intake);
+  const PairScoring s = pair_scoring(bank, {}, asked, with_points(ScoringMethod::Template, 7), intake);
   EXPECT_EQ(s.descriptor.samples, 60);
   EXPECT_EQ(intake.vertices, 1500u);
   EXPECT_EQ(s.scoring.by, ScoringMethod::Fused);
@@ -82,16 +89,17 @@ TEST(PairScoring, TakesTheBanksParametersForWhatIsNotGiven) {
   EXPECT_EQ(s.points, 25) << "the bank's";
 
   intake.vertices = 300;
-  const PairScoring given = pair_scoring(bank, {"samples", "vertices", "points"}, asked, ScoringOptions{}, 7, intake);
+  const PairScoring given =
+      pair_scoring(bank, {"samples", "vertices", "points"}, asked, with_points(ScoringMethod::Template, 7), intake);
   EXPECT_EQ(given.descriptor.samples, 10);
   EXPECT_EQ(intake.vertices, 300u);
   EXPECT_EQ(given.points, 7);
 
-  const PairScoring templates = pair_scoring(bank_of(false, false), {}, asked, ScoringOptions{}, 0, intake);
+  const PairScoring templates = pair_scoring(bank_of(false, false), {}, asked, ScoringOptions{}, intake);
   EXPECT_EQ(templates.scoring.by, ScoringMethod::Template);
   EXPECT_EQ(templates.points, 0);
   const PairScoring bank_points =
-      pair_scoring(bank_of(false, false), {"by"}, asked, ScoringOptions{ScoringMethod::Matching}, 0, intake);
+      pair_scoring(bank_of(false, false), {"by"}, asked, ScoringOptions{ScoringMethod::Matching}, intake);
   EXPECT_EQ(bank_points.points, default_bank_points(bank_points.descriptor)) << "no points in the bank: the default";
 }
 
@@ -101,8 +109,8 @@ TEST(PairScoring, AnotherRowOrderWithoutQuantilesKeepsARowPerSample) {
   DescriptorOptions asked = bank.options;
   asked.order = RowOrder::Sampling;
   IntakeOptions intake;
-  EXPECT_EQ(pair_scoring(bank, {"order"}, asked, {}, 0, intake).descriptor.quantiles, 0);
-  EXPECT_EQ(pair_scoring(bank, {}, asked, {}, 0, intake).descriptor.quantiles, 20);
+  EXPECT_EQ(pair_scoring(bank, {"order"}, asked, {}, intake).descriptor.quantiles, 0);
+  EXPECT_EQ(pair_scoring(bank, {}, asked, {}, intake).descriptor.quantiles, 20);
 }
 
 TEST(PairScoring, RefusesWhatDoesNotGoWithTheMethod) {
@@ -110,7 +118,7 @@ TEST(PairScoring, RefusesWhatDoesNotGoWithTheMethod) {
   IntakeOptions intake;
   const auto kind_of = [&](const std::vector<std::string>& given, ScoringMethod by, int points) {
     try {
-      pair_scoring(bank, given, bank.options, ScoringOptions{by}, points, intake);
+      pair_scoring(bank, given, bank.options, with_points(by, points), intake);
     } catch (const ScoringConflict& e) {
       return static_cast<int>(e.kind);
     }
@@ -129,7 +137,11 @@ TEST(PairScoring, AnInvalidCombinationIsAParameterError) {
   DescriptorOptions asked = bank.options;
   asked.angular_bins = 0;
   IntakeOptions intake;
-  EXPECT_THROW(pair_scoring(bank, {"angular-bins"}, asked, {}, 0, intake), ParameterError);
+  EXPECT_THROW(pair_scoring(bank, {"angular-bins"}, asked, {}, intake), ParameterError);
+  EXPECT_THROW(
+      pair_scoring(bank, {"by", "points"}, asked, with_points(ScoringMethod::Matching, kMaxSamples + 1), intake),
+      ParameterError)
+      << "points beyond the scoring table's range";
 }
 
 }  // namespace

@@ -74,3 +74,25 @@ def test_the_dense_cross_checks_are_the_librarys_in_keyword_spelling():
 
 def test_the_bank_keywords_are_the_bank_table():
     assert sorted(_isc._bank_keywords) == sorted(name for name, _, _ in TABLES["bank"])
+
+
+def test_the_scoring_table_is_the_command_lines():
+    # evaluate-retrieval binds the whole scoring table, with its ranges.
+    assert [name for name, _, _ in TABLES["scoring"]] == ["by", "metric", "normalization", "points"]
+    help_text = run_tool("evaluate-retrieval", "--help")
+    for name, lo, hi in TABLES["scoring"]:
+        line = next(l for l in help_text.splitlines() if l.strip().startswith("--%s " % name))
+        if lo <= hi:
+            assert ("in [%d - %d]" % (lo, hi)) in line, line
+
+
+def test_bank_classify_reads_metric_and_by_as_the_scoring_table():
+    bank = isc.Bank()
+    mesh = torus()
+    with pytest.raises(isc.UsageError, match=r"^metric: unknown metric 'nearest' \(expected .*ccoeff_normed\) \(or all\)$"):
+        bank.classify(mesh, metric="nearest", by="template")
+    with pytest.raises(isc.UsageError, match=r"^by: expected"):
+        bank.classify(mesh, by=3)
+    # The metric's name is read once it is known to go with the method.
+    with pytest.raises(isc.UsageError, match="^metric goes with by='template'$"):
+        bank.classify(mesh, metric="nearest", by="fused")

@@ -5,6 +5,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include "isc/classify/fused_distance.h"
 #include "isc/core/exceptions.h"
@@ -12,6 +13,20 @@
 #include "isc/descriptor/point_cost.h"
 
 namespace isc {
+
+void ScoringOptions::validate() const {
+  for_each_scoring_parameter([this](const auto& p) {
+    const auto& value = value_of(*this, p);
+    if constexpr (std::is_arithmetic_v<std::decay_t<decltype(value)>>)
+      if (p.has_range() && (value < p.min || value > p.max))
+        throw InvalidInput(std::string(p.name) + " " + std::to_string(value) + " is not in [" + std::to_string(p.min) +
+                           ", " + std::to_string(p.max) + "]");
+  });
+}
+
+std::vector<MatchMetric> ScoringOptions::metrics() const {
+  return every_metric ? all_metrics() : std::vector<MatchMetric>{metric};
+}
 
 namespace {
 

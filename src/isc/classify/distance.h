@@ -14,6 +14,7 @@
 #include "isc/classify/template_bank.h"
 #include "isc/classify/template_products.h"
 #include "isc/core/enum_table.h"
+#include "isc/core/parameter.h"
 
 namespace isc {
 
@@ -45,6 +46,65 @@ struct ScoringOptions {
   /// Template: applied to each descriptor before matching (a bank's own
   /// is BankSettings::normalization).
   ColumnNormalization normalization = ColumnNormalization::ZScore;
+  /// Matching and Fused over a labelled set (evaluate-retrieval): the
+  /// farthest-point samples per mesh whose rows are matched (0: the bank's;
+  /// pair_scoring resolves it). pairwise_distances matches the rows the
+  /// items hold.
+  int points = 0;
+  /// Template, for a query (classify): under every metric (all_metrics()
+  /// order) instead of `metric`; the word "all" where a front end takes it.
+  bool every_metric = false;
+
+  /// Each parameter in its table's range (scoring_parameters); throws
+  /// InvalidInput "<name> <value> is not in [lo, hi]" otherwise.
+  void validate() const;
+  /// Template: the metrics a query is scored under (every_metric or
+  /// `metric`).
+  std::vector<MatchMetric> metrics() const;
+};
+
+template <typename T>
+using ScoringParameter = Parameter<ScoringOptions, T>;
+
+/// Calls visit(parameter) for each parameter of ScoringOptions, in the
+/// command line's order. None is saved or keyed (key null). A front end
+/// binds those it has: the defaults of by (default_scoring) and
+/// normalization and points (the bank's) come from the bank, not the
+/// struct; metric takes "all" (every_metric) where a query is classified.
+template <typename Visit>
+void for_each_scoring_parameter(Visit&& visit) {
+  using O = ScoringOptions;
+  ScoringParameter<ScoringMethod> by{
+      "by", nullptr, "How two meshes are compared (default: the bank's, as classify; --metric alone means template)",
+      &O::by};
+  by.default_text = "";  // default_scoring(bank)
+  visit(by);
+  ScoringParameter<MatchMetric> metric{"metric", nullptr, "With --by template: cv::matchTemplate metric", &O::metric};
+  metric.automatic = &O::every_metric;
+  metric.automatic_help = "every metric";
+  metric.automatic_word = "all";
+  visit(metric);
+  ScoringParameter<ColumnNormalization> normalization{
+      "normalization", nullptr, "With --by template: column normalization (default: the bank's)", &O::normalization};
+  normalization.default_text = "";  // the bank's
+  visit(normalization);
+  ScoringParameter<int> points{"points",
+                               nullptr,
+                               "With --by matching or fused: farthest-point samples per mesh (default: the bank's, "
+                               "else 30 or every sample when --samples is fewer)",
+                               &O::points,
+                               0,
+                               kMaxSamples};
+  points.default_text = "";  // the bank's, else default_bank_points
+  visit(points);
+}
+
+template <>
+struct ParameterTable<ScoringOptions> {
+  template <typename Visit>
+  static void for_each(Visit&& visit) {
+    for_each_scoring_parameter(visit);
+  }
 };
 
 /// How `isc classify` and `isc evaluate-retrieval` compare with a bank by

@@ -2,7 +2,7 @@
 // One parameter of an options struct, as its table declares it: the one
 // place that names it, states its range and help and says how files and
 // cache keys hold it. Every options struct of the library that a front end
-// sets (intake, descriptor, spectral, dense match, bank settings) has such
+// sets (intake, descriptor, spectral, dense match, bank settings, scoring) has such
 // a table, a function visiting each Parameter in order, and its struct
 // member initializers are the defaults; the command line's binder
 // (tools/parameter_options.h) and the Python one (src/python/arguments.h)
@@ -38,10 +38,17 @@ struct Parameter {
   bool optional_node = false;
   /// For a member of a nested struct (member null): the value inside `o`.
   T& (*field)(Options& o) = nullptr;
-  /// A count that also takes the word "auto", which sets this flag instead
-  /// (where the front end allows it); its meaning follows the help.
+  /// A count (or an enum) that also takes the word "auto" (automatic_word),
+  /// which sets this flag instead (where the front end allows it); its
+  /// meaning follows the help.
   bool Options::*automatic = nullptr;
   const char* automatic_help = nullptr;
+  /// The word that sets `automatic` ("all" for an enum that also takes
+  /// every value at once).
+  const char* automatic_word = "auto";
+  /// The default the front ends show instead of the member's: "" shows
+  /// none (one that comes from elsewhere, as the help says: a bank's).
+  const char* default_text = nullptr;
 
   bool has_range() const { return min <= max; }
 };

@@ -39,8 +39,7 @@ QueryScoring query_scoring(const TemplateBank& bank, std::optional<ScoringMethod
 }
 
 PairScoring pair_scoring(const TemplateBank& bank, const std::vector<std::string>& given,
-                         const DescriptorOptions& descriptor, const ScoringOptions& scoring, int points,
-                         IntakeOptions& intake) {
+                         const DescriptorOptions& descriptor, const ScoringOptions& scoring, IntakeOptions& intake) {
   PairScoring s;
   s.descriptor = bank.options;
   for_each_parameter([&](const auto& p) {
@@ -56,6 +55,11 @@ PairScoring pair_scoring(const TemplateBank& bank, const std::vector<std::string
     throw ParameterError(e.what());
   }
   if (!is_given(given, "vertices")) intake.vertices = bank.vertices;
+  try {
+    scoring.validate();
+  } catch (const InvalidInput& e) {
+    throw ParameterError(e.what());
+  }
   s.scoring = scoring;
   if (!is_given(given, "normalization")) s.scoring.normalization = bank.settings.normalization;
   // A metric alone asks for template matching under that metric.
@@ -66,7 +70,7 @@ PairScoring pair_scoring(const TemplateBank& bank, const std::vector<std::string
     throw ScoringConflict(ScoringConflict::Kind::TemplateOnly);
   if (!matches_points && is_given(given, "points")) throw ScoringConflict(ScoringConflict::Kind::PointsOnly);
   if (matches_points)
-    s.points = is_given(given, "points")  ? points
+    s.points = is_given(given, "points")  ? scoring.points
                : bank.settings.points > 0 ? bank.settings.points
                                           : default_bank_points(s.descriptor);
   if (matches_points && s.points < 1) throw ScoringConflict(ScoringConflict::Kind::NoPoints);

@@ -66,12 +66,12 @@ struct PairScoring {
 /// validate()'s message); intake.vertices the bank's unless "vertices" is
 /// given; `scoring` with the bank's normalization unless "normalization" is
 /// given and the method of query_scoring unless "by" is given (a "metric"
-/// alone: Template); for Matching and Fused `points` if "points" is given,
-/// else the bank's, else default_bank_points. Throws ScoringConflict for
+/// alone: Template); for Matching and Fused scoring.points if "points" is
+/// given, else the bank's, else default_bank_points. Throws ParameterError
+/// for `scoring` out of its table's ranges (validate()), ScoringConflict for
 /// metric or normalization given with Matching or Fused (TemplateOnly),
 /// points given with Template (PointsOnly), fewer than 1 point (NoPoints).
 PairScoring pair_scoring(const TemplateBank& bank, const std::vector<std::string>& given,
-                         const DescriptorOptions& descriptor, const ScoringOptions& scoring, int points,
-                         IntakeOptions& intake);
+                         const DescriptorOptions& descriptor, const ScoringOptions& scoring, IntakeOptions& intake);
 
 }  // namespace isc
