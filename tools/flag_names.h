@@ -17,7 +17,8 @@ namespace isc::cli {
 void name_flags_as(const CLI::App* command);
 
 /// `message` with each parameter of the command line that the library names
-/// in it spelt as its flag: "(name)" as "(--flag)" (every name of it the
+/// in it (any parameter of the tables, isc/core/parameter.h, by its name or
+/// alias) spelt as its flag: "(name)" as "(--flag)" (every name of it the
 /// running command declares, name_flags_as), "name=value" and "name='value'"
 /// as "--flag value", a name counting only after a space, a '(' or at the
 /// start. Everything else is left as it is.
