@@ -153,8 +153,7 @@ class Bank {
                     const py::kwargs& kwargs) const {
     DescribeArguments a;
     Keywords keywords("Bank.classify");
-    a.intake.vertices = bank_.vertices;
-    keywords.add_intake(a.intake);
+    keywords.add_intake(a.intake);  // vertices: the bank's (conform_to_bank)
     keywords.add_threads(a.threads);
     add_cache(keywords, a.cache);
     keywords.apply(kwargs);

@@ -68,6 +68,16 @@ TEST(BankConformance, RefusesAnotherVertexCountOnlyWhenGiven) {
   EXPECT_EQ(intake.vertices, 1500u);
 }
 
+TEST(BankConformance, TheBanksVerticesUnlessGiven) {
+  const TemplateBank bank = bank_of(60, 1500);
+  IntakeOptions intake;
+  intake.vertices = 1000;
+  take_bank_vertices(bank, {"vertices"}, intake);
+  EXPECT_EQ(intake.vertices, 1000u) << "given: kept (evaluate-retrieval's choice)";
+  take_bank_vertices(bank, {"samples"}, intake);
+  EXPECT_EQ(intake.vertices, 1500u);
+}
+
 TEST(BankConformance, AParameterLeftOutOfTheBanksItemsHasItsDefaultThere) {
   // The default signature (hks) is not among option_items: asking for it
   // explicitly conforms, asking for another does not.

@@ -48,7 +48,11 @@ void conform_to_bank(const TemplateBank& bank, const std::vector<std::string>& g
   if (!differences.empty()) throw BankConformanceError(std::move(differences));
   if (is_given(given, "vertices") && intake.vertices != bank.vertices)
     throw BankConformanceError(intake.vertices, bank.vertices);
-  intake.vertices = bank.vertices;
+  take_bank_vertices(bank, given, intake);
+}
+
+void take_bank_vertices(const TemplateBank& bank, const std::vector<std::string>& given, IntakeOptions& intake) {
+  if (!is_given(given, "vertices")) intake.vertices = bank.vertices;
 }
 
 }  // namespace isc

@@ -45,6 +45,12 @@ class BankConformanceError : public ParameterError {
 void conform_to_bank(const TemplateBank& bank, const std::vector<std::string>& given,
                      const DescriptorOptions& descriptor, IntakeOptions& intake);
 
+/// intake.vertices the bank's unless "vertices" is among `given`: the one
+/// rule of a bank's resampling target, which conform_to_bank applies after
+/// refusing another count, and pair_scoring (a set measured with the
+/// bank's parameters, where another count is a choice) as it is.
+void take_bank_vertices(const TemplateBank& bank, const std::vector<std::string>& given, IntakeOptions& intake);
+
 /// Whether `name` is among `given`.
 bool is_given(const std::vector<std::string>& given, const std::string& name);
 

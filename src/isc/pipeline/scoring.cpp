@@ -54,7 +54,7 @@ PairScoring pair_scoring(const TemplateBank& bank, const std::vector<std::string
   } catch (const InvalidInput& e) {
     throw ParameterError(e.what());
   }
-  if (!is_given(given, "vertices")) intake.vertices = bank.vertices;
+  take_bank_vertices(bank, given, intake);
   try {
     scoring.validate();
   } catch (const InvalidInput& e) {
