@@ -152,6 +152,17 @@ TEST(Parameter, ScoringValidateChecksThePointsRange) {
   }
   o.points = -1;
   EXPECT_THROW(o.validate(), InvalidInput);
+  // The range is the bank's points', declared there once.
+  long long bank_min = 1, bank_max = 0, min = 1, max = 0;
+  for_each_bank_parameter([&](const auto& p) {
+    if (std::string(p.name) == "points") bank_min = p.min, bank_max = p.max;
+  });
+  for_each_scoring_parameter([&](const auto& p) {
+    if (std::string(p.name) == "points") min = p.min, max = p.max;
+  });
+  EXPECT_EQ(min, bank_min);
+  EXPECT_EQ(max, bank_max);
+  EXPECT_LE(bank_min, bank_max);
 }
 
 TEST(Parameter, TheScoringMetricTakesAllForEveryMetric) {

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "isc/classify/matching.h"
@@ -88,13 +89,14 @@ void for_each_scoring_parameter(Visit&& visit) {
       "normalization", nullptr, "With --by template: column normalization (default: the bank's)", &O::normalization};
   normalization.default_text = "";  // the bank's
   visit(normalization);
-  ScoringParameter<int> points{"points",
-                               nullptr,
+  ScoringParameter<int> points{"points", nullptr,
                                "With --by matching or fused: farthest-point samples per mesh (default: the bank's, "
                                "else 30 or every sample when --samples is fewer)",
-                               &O::points,
-                               0,
-                               kMaxSamples};
+                               &O::points};
+  // The range of a bank's points (BankSettings' table), which they default to.
+  for_each_bank_parameter([&points](const auto& p) {
+    if (std::string(p.name) == points.name) points.min = p.min, points.max = p.max;
+  });
   points.default_text = "";  // the bank's, else default_bank_points
   visit(points);
 }
