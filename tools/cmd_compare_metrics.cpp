@@ -266,6 +266,15 @@ Command make_compare_metrics_command(CLI::App& parent) {
   loo->excludes(bank)->excludes(test);
   Binding with_loo;
   with_loo.help_prefix = "With --loo: ";
+  // What the settings mean here: the leave-one-out runs' banks, and the table's rows.
+  with_loo.helps = {
+      {"mode", "With --loo: bank mode", ""},
+      {"normalization", "With --loo: column normalization", ""},
+      {"points",
+       "With --loo: also classify by matching cost and by the fused distance (rows \"matching\" and \"fused\") on "
+       "this many farthest-point samples per mesh (0: off; about 0.12 ms per pair of meshes at 30, 1.7 ms "
+       "at 100). Default: 30, or every sample when --samples is fewer",
+       ""}};
   add_parameter_options(*app, options->settings, with_loo);
   CLI::Option* markdown = app->add_flag("--markdown", options->markdown, "Print Markdown tables");
   CLI::Option* json = app->add_flag("--json", options->json,
