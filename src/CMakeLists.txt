@@ -6,7 +6,10 @@
 # (alias isc::STAGE) of one folder isc/STAGE/. Every part includes headers
 # from src/ as "isc/<stage>/<name>.h", installed as <isc/<stage>/<name>.h>.
 # CGAL: the part's own sources use CGAL (linked privately, kept out of its
-# headers), so they compile with CGAL's flags.
+# headers), so they compile with CGAL's flags. The other parts reuse isc_pch
+# and compile as one unity source each (a file that cannot join says so in
+# its stage's CMakeLists.txt with SKIP_UNITY_BUILD_INCLUSION); in the
+# libFuzzer build, which has no isc_pch, every source compiles on its own.
 function(isc_library stage)
   cmake_parse_arguments(ARG "CGAL" "" "SOURCES;DEPS" ${ARGN})
   add_library(isc_${stage} STATIC ${ARG_SOURCES})
