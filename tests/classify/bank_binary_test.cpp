@@ -20,6 +20,7 @@
 #include "isc/core/exceptions.h"
 #include "isc/descriptor/descriptor_io.h"
 #include "isc/io/storage.h"
+#include "support/files.h"
 #include "support/refusals.h"
 #include "support/same_bytes.h"
 
@@ -97,12 +98,7 @@ void expect_same(const TemplateBank& a, const TemplateBank& b) {
 
 class BankBinary : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(ISC_TEST_TMP_DIR) /
-           ("bank_binary_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = test::fresh_test_folder("bank_binary_"); }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 

@@ -16,6 +16,7 @@
 
 #include "isc/core/atomic_file.h"
 #include "isc/core/exceptions.h"
+#include "support/files.h"
 
 namespace isc {
 namespace {
@@ -24,12 +25,7 @@ namespace fs = std::filesystem;
 
 class Interrupt : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(ISC_TEST_TMP_DIR) /
-           ("interrupt_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = test::fresh_test_folder("interrupt_"); }
   void TearDown() override { fs::remove_all(dir_); }
   std::vector<std::string> names() const {
     std::vector<std::string> out;

@@ -12,6 +12,7 @@
 
 #include "isc/core/exceptions.h"
 #include "isc/io/mesh_io.h"
+#include "support/files.h"
 #include "support/same_bytes.h"
 #include "support/shapes.h"
 
@@ -24,12 +25,7 @@ using test::same_bytes;
 
 struct DescribeFile : ::testing::Test {
   void SetUp() override {
-    // A folder per test: ctest runs the tests of this suite at once, and
-    // one's SetUp must not clear another's files.
-    dir = fs::path(ISC_TEST_TMP_DIR) /
-          ("describe_file_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    dir = test::fresh_test_folder("describe_file_");
     mesh = (dir / "torus.off").string();
     write_mesh(mesh, test::torus(24, 12, 1.0, 0.4));
     intake.vertices = 0;

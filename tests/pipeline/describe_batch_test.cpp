@@ -2,56 +2,29 @@
 
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <string>
 #include <vector>
 
 #include "isc/descriptor/describe_file.h"
 #include "isc/io/mesh_io.h"
+#include "support/files.h"
+#include "support/same_bytes.h"
 #include "support/shapes.h"
+#include "support/told_progress.h"
 
 namespace isc {
 namespace {
 
 namespace fs = std::filesystem;
 
-bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
-  return a.size == b.size && a.type() == b.type() && a.isContinuous() && b.isContinuous() &&
-         std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
-}
-
-/// What a run told its callbacks.
-struct Told {
-  std::vector<std::pair<std::string, std::size_t>> stages;
-  std::vector<std::size_t> done, totals;
-  std::vector<std::string> errors, warnings;
-  std::mutex lock;
-  ProgressCallbacks callbacks() {
-    ProgressCallbacks c;
-    c.on_stage = [this](const std::string& stage, std::size_t total) { stages.emplace_back(stage, total); };
-    c.on_progress = [this](std::size_t d, std::size_t total, const std::string& error) {
-      const std::lock_guard<std::mutex> guard(lock);
-      done.push_back(d);
-      totals.push_back(total);
-      if (!error.empty()) errors.push_back(error);
-    };
-    c.on_warning = [this](const std::string& text) {
-      const std::lock_guard<std::mutex> guard(lock);
-      warnings.push_back(text);
-    };
-    return c;
-  }
-};
+using test::same_bytes;
+using test::Told;
 
 struct DescribeBatch : ::testing::Test {
   void SetUp() override {
-    dir = fs::path(ISC_TEST_TMP_DIR) /
-          ("describe_batch_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    dir = test::fresh_test_folder("describe_batch_");
     meshes = {(dir / "torus.off").string(), (dir / "sphere.off").string(), (dir / "bumpy.off").string()};
     write_mesh(meshes[0], test::torus(24, 12, 1.0, 0.4));
     write_mesh(meshes[1], test::icosphere(2));

@@ -4,43 +4,24 @@
 
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <string>
 #include <vector>
 
 #include "isc/io/mesh_io.h"
+#include "support/files.h"
 #include "support/shapes.h"
+#include "support/told_progress.h"
 
 namespace isc {
-// Named, not anonymous: the stage's test files are compiled as one unity
-// source (tests/CMakeLists.txt), and other files define some of these names.
-namespace match_evaluation_test {
+namespace {
 
 namespace fs = std::filesystem;
 
-struct Told {
-  std::vector<std::pair<std::string, std::size_t>> stages;
-  std::vector<std::string> errors;
-  std::size_t items = 0;
-  std::mutex lock;
-  ProgressCallbacks callbacks() {
-    ProgressCallbacks c;
-    c.on_stage = [this](const std::string& stage, std::size_t total) { stages.emplace_back(stage, total); };
-    c.on_progress = [this](std::size_t, std::size_t, const std::string& error) {
-      const std::lock_guard<std::mutex> guard(lock);
-      ++items;
-      if (!error.empty()) errors.push_back(error);
-    };
-    return c;
-  }
-};
+using test::Told;
 
 struct MatchEvaluationTest : ::testing::Test {
   void SetUp() override {
-    dir = fs::path(ISC_TEST_TMP_DIR) /
-          ("match_evaluation_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    dir = test::fresh_test_folder("match_evaluation_");
     // Two poses of one numbering (a rigid motion), and a mesh alone in its class.
     write_mesh((dir / "a.off").string(), test::bumpy_torus(24, 12));
     write_mesh((dir / "b.off").string(), test::rigid_motion(test::bumpy_torus(24, 12), 3));
@@ -79,7 +60,7 @@ TEST_F(MatchEvaluationTest, ScoresEverySameClassPairAndDescribesOnlyTheMeshesPai
   EXPECT_EQ(e.failed_pairs, 0u);
   EXPECT_EQ(told.stages, (std::vector<std::pair<std::string, std::size_t>>{{"described", 2}, {"matched pairs:", 1}}))
       << "c.off, alone in its class, is not described";
-  EXPECT_EQ(told.items, 3u);
+  EXPECT_EQ(told.done.size(), 3u);
 
   // The result does not depend on the threads.
   run.threads = 1;
@@ -136,5 +117,5 @@ TEST_F(MatchEvaluationTest, DenseMapsScoreEveryInputVertexOrTheSamplesAsked) {
   EXPECT_EQ(told.stages, (std::vector<std::pair<std::string, std::size_t>>{{"described", 2}, {"matched pairs:", 1}}));
 }
 
-}  // namespace match_evaluation_test
+}  // namespace
 }  // namespace isc

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "support/files.h"
+
 namespace isc {
 namespace {
 
@@ -14,10 +16,7 @@ namespace fs = std::filesystem;
 
 struct OutputCheck : ::testing::Test {
   void SetUp() override {
-    dir = fs::path(ISC_TEST_TMP_DIR) /
-          ("output_check_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    dir = test::fresh_test_folder("output_check_");
     input = (dir / "mesh.off").string();
     std::ofstream(input) << "OFF\n0 0 0\n";
   }

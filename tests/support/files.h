@@ -2,6 +2,7 @@
 // Files for tests: the data folder's meshes, meshes written into the build tree's scratch folder, and
 // a small tmpfs that stands in for a full disk.
 
+#include <gtest/gtest.h>
 #include <sys/mount.h>
 #include <unistd.h>
 
@@ -19,6 +20,18 @@ namespace isc::test {
 /// The path of a file in the build tree's data folder (ISC_DATA_DIR):
 /// data("cgal/man.off").
 inline std::string data(const std::string& relative) { return std::string(ISC_DATA_DIR) + "/" + relative; }
+
+/// A fresh, empty folder ISC_TEST_TMP_DIR/<prefix><the running test's
+/// name>: a folder per test, since ctest runs the tests of a suite at once
+/// and one's SetUp must not clear another's files.
+inline std::filesystem::path fresh_test_folder(const std::string& prefix) {
+  const std::filesystem::path dir =
+      std::filesystem::path(ISC_TEST_TMP_DIR) /
+      (prefix + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 
 /// Reads a data mesh with the library's reader; false if it is missing.
 inline bool load_off(const std::string& path, TriMesh& mesh) {
